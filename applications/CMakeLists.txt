@@ -1,0 +1,1 @@
+# Applications: one folder per solver.

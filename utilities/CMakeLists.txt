@@ -1,0 +1,1 @@
+# Utilities: post-processing tools and benchmarks.
