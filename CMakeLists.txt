@@ -1,6 +1,6 @@
 # pendular: DEM of liquid and heat transport through sheared beds of wet particles.
 cmake_minimum_required(VERSION 3.20)
-project(pendular VERSION 0.1.0 LANGUAGES CXX)
+project(pendular VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,1 +1,2 @@
 # Sources of libsrc/contact.
+target_sources(pendular PRIVATE ContactParameters.cpp LinearSpringDashpot.cpp)

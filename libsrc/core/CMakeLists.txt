@@ -1,1 +1,2 @@
 # Sources of libsrc/core.
+target_sources(pendular PRIVATE Particles.cpp LeesEdwardsBox.cpp)

@@ -1,1 +1,2 @@
 # Sources of libsrc/neighbour.
+target_sources(pendular PRIVATE VerletList.cpp)

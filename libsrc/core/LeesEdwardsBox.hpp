@@ -1,0 +1,70 @@
+// Cubic periodic box with Lees–Edwards shear boundaries in y (physics.md §2).
+#pragma once
+
+#include "core/Vector.hpp"
+
+namespace pendular::core {
+
+/// Fully periodic cube of edge H in which the images above and below move (physics.md §2,
+/// Section 2.4 of the study). Flow x, gradient y, vorticity z; imposed mean flow
+/// u(y) = γ (y − H/2) e_x. The image at y + H is displaced by +Δ(t) = γ H t (mod H) in x and
+/// moves with +γH. With γ = 0 it is an ordinary periodic box.
+class LeesEdwardsBox {
+public:
+    LeesEdwardsBox(double length, double shearRate);
+
+    double length() const { return h_; }
+    double shearRate() const { return gamma_; }
+    /// Δ(t) in [0, H).
+    double offset() const { return offset_; }
+    /// Velocity γH of the image above relative to the box.
+    double imageVelocity() const { return gamma_ * h_; }
+    double volume() const { return h_ * h_ * h_; }
+
+    /// Advances Δ by γ H dt (kept in [0, H)).
+    void advance(double dt);
+    void setOffset(double offset);
+
+    /// Imposed mean velocity u_x(y) = γ (y − H/2).
+    double meanVelocity(double y) const { return gamma_ * (y - 0.5 * h_); }
+
+    /// Turns d = x_i − x_j into the minimum Lees–Edwards image separation, and subtracts the
+    /// image's extra x velocity from dvx = (v_i − v_j)_x. Requires |d| < H in each component,
+    /// which holds for positions inside the box.
+    void minimumImage(Vec3& d, double& dvx) const {
+        if (d.y() > halfH_) {
+            d.y() -= h_;
+            d.x() -= offset_;
+            dvx -= gamma_ * h_;
+        } else if (d.y() < -halfH_) {
+            d.y() += h_;
+            d.x() += offset_;
+            dvx += gamma_ * h_;
+        }
+        // After the shift |d.x| < 2H.
+        if (d.x() > halfH_) d.x() -= h_;
+        else if (d.x() < -halfH_) d.x() += h_;
+        if (d.x() > halfH_) d.x() -= h_;
+        else if (d.x() < -halfH_) d.x() += h_;
+        if (d.z() > halfH_) d.z() -= h_;
+        else if (d.z() < -halfH_) d.z() += h_;
+    }
+
+    /// Minimum image without velocity.
+    void minimumImage(Vec3& d) const {
+        double dvx = 0.0;
+        minimumImage(d, dvx);
+    }
+
+    /// Maps a particle that left the box back in: through y = H it re-enters at y − H with
+    /// x − Δ and v_x − γH; through y = 0 the reverse; x and z are plainly periodic.
+    void wrap(Vec3& x, Vec3& v) const;
+
+private:
+    double h_;
+    double halfH_;
+    double gamma_;
+    double offset_ = 0.0;
+};
+
+}  // namespace pendular::core

@@ -1,0 +1,2 @@
+# Sources of libsrc/solver.
+target_sources(pendular PRIVATE DemSolver.cpp)
