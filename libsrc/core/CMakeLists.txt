@@ -1,2 +1,2 @@
 # Sources of libsrc/core.
-target_sources(pendular PRIVATE Particles.cpp LeesEdwardsBox.cpp)
+target_sources(pendular PRIVATE Particles.cpp LeesEdwardsBox.cpp Range.cpp)

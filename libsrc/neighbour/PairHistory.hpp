@@ -15,13 +15,22 @@ struct PairHistory {
     /// Share n of the bridge that goes back to the lower-index particle of the pair at rupture
     /// (Eqs. 12, 16); stored at formation (physics.md §4 Decision for unequal spheres).
     double bridgeRatio = 0.5;
-    /// Surfaces touched (δ > 0) at the end of the previous step.
+    /// Liquid rates Q_i, Q_j [m^3/s] into the lower- and higher-index particle of the pair in
+    /// the last step: volume actually moved divided by Δt (physics.md §4, §6).
+    double rateI = 0.0;
+    double rateJ = 0.0;
+    /// Surfaces touched (δ > 0) at the last force evaluation (owned by the contact loop).
     bool touched = false;
+    /// Surfaces touched at the previous liquid-transfer step (owned by the transfer pass;
+    /// model B1 exchanges when this was true and the surfaces no longer touch).
+    bool transferContact = false;
     /// A liquid bridge exists.
     bool hasBridge = false;
 
     /// Whether this history must survive a rebuild (anything not at its default).
-    bool carriesState() const { return touched || hasBridge || !springT.isZero(0.0); }
+    bool carriesState() const {
+        return touched || transferContact || hasBridge || !springT.isZero(0.0);
+    }
 };
 
 }  // namespace pendular::neighbour
