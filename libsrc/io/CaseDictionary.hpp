@@ -8,33 +8,20 @@
 #include <string>
 #include <vector>
 
+#include "core/Dictionary.hpp"
+#include "core/Range.hpp"
 #include "io/InputError.hpp"
 
 namespace pendular::io {
 
-/// Allowed interval of a numeric value. Each bound is optional and open or closed.
-struct Range {
-    std::optional<double> lower;
-    bool lowerInclusive = true;
-    std::optional<double> upper;
-    bool upperInclusive = true;
-
-    static Range any() { return {}; }
-    static Range positive() { return {0.0, false, std::nullopt, true}; }     // (0, inf)
-    static Range nonNegative() { return {0.0, true, std::nullopt, true}; }   // [0, inf)
-    static Range open(double a, double b) { return {a, false, b, false}; }   // (a, b)
-    static Range closed(double a, double b) { return {a, true, b, true}; }   // [a, b]
-    static Range leftOpen(double a, double b) { return {a, false, b, true}; } // (a, b]
-    static Range atLeast(double a) { return {a, true, std::nullopt, true}; }  // [a, inf)
-
-    bool contains(double v) const;
-    /// Human-readable form used in messages, e.g. "0 < value <= 1".
-    std::string describe() const;
-};
+/// The allowed interval of a value; one type shared with the physics library, whose models
+/// read their coefficients through core::Dictionary.
+using Range = core::Range;
 
 /// All key = value pairs of a case: system/controlDict, constant/particleProperties and
 /// constant/transferProperties (INI syntax: `[section]`, `key = value`, `#` comments, read with
-/// Boost.Program_options' config-file parser), overridden by command-line `--set section.key=value`.
+/// Boost.Program_options' config-file parser), overridden by command-line `--set
+/// section.key=value`.
 ///
 /// The section of a key decides its file: `run`, `write` -> system/controlDict;
 /// `particles`, `contact`, `shear`, `packing`, `chain`, `collision` -> constant/particleProperties;
@@ -43,10 +30,15 @@ struct Range {
 /// InputError naming the file (or "--set"), the key, the value and the allowed range.
 /// After all consumers have read their keys, checkAllUsed() rejects every key that nobody read
 /// (unknown keys, typos), listing the keys that are valid in that section.
-class CaseDictionary {
+///
+/// Implements core::Dictionary, so models in the physics library read their own coefficients
+/// from it without depending on pendularIO.
+class CaseDictionary : public core::Dictionary {
 public:
-    /// Reads the case files in caseDir and applies overrides ("section.key=value").
-    /// Throws InputError for syntax errors, a key in the wrong file, or a malformed override.
+    /// Reads the case files in caseDir and applies overrides ("section.key=value"; a later
+    /// override wins over an earlier one and over the files). Throws InputError if caseDir is
+    /// not a directory, and for syntax errors, a key outside a known section, a key in the
+    /// wrong file, a key given twice in a file, or a malformed override.
     static CaseDictionary read(const std::filesystem::path& caseDir,
                                const std::vector<std::string>& overrides = {});
 
@@ -54,23 +46,24 @@ public:
     static CaseDictionary fromOverrides(const std::vector<std::string>& overrides);
 
     /// Required real value.
-    double getReal(const std::string& key, const Range& range) const;
+    double getReal(const std::string& key, const Range& range) const override;
     /// Real value with a default.
-    double getReal(const std::string& key, double defaultValue, const Range& range) const;
+    double getReal(const std::string& key, double defaultValue, const Range& range) const override;
     /// Optional real value (no default): empty when absent.
     std::optional<double> findReal(const std::string& key, const Range& range) const;
     /// Integer value (must parse as an integer, e.g. "50"; "50.5" is a type error).
-    long getInt(const std::string& key, long defaultValue, const Range& range) const;
+    long getInt(const std::string& key, long defaultValue, const Range& range) const override;
     long getInt(const std::string& key, const Range& range) const;
     /// Boolean: true/false, yes/no, on/off, 1/0.
-    bool getBool(const std::string& key, bool defaultValue) const;
+    bool getBool(const std::string& key, bool defaultValue) const override;
     /// A word from a fixed list (e.g. model names); the message lists the allowed words.
     std::string getWord(const std::string& key, const std::string& defaultValue,
-                        const std::vector<std::string>& allowed) const;
+                        const std::vector<std::string>& allowed) const override;
     /// Free text (e.g. a file name).
     std::string getString(const std::string& key, const std::string& defaultValue) const;
 
-    bool contains(const std::string& key) const;
+    /// Whether the key is given; does not count as reading it (see checkAllUsed).
+    bool contains(const std::string& key) const override;
 
     /// Marks a key as known without reading it (keys kept for other tools).
     void markUsed(const std::string& key) const;
@@ -81,7 +74,8 @@ public:
     /// Every key and value as given (after overrides), for the run summary.
     std::map<std::string, std::string> entries() const;
 
-    /// The file (relative to the case) that a section's keys belong in.
+    /// The file (relative to the case) that a section's keys belong in; throws
+    /// std::invalid_argument for a section that is not in the table.
     static std::string fileOfSection(const std::string& section);
 
 private:
@@ -89,7 +83,11 @@ private:
         std::string value;
         std::string origin;  // "constant/particleProperties" or "--set"
     };
+    void applyOverrides(const std::vector<std::string>& overrides);
+    /// Looks a key up and records it as read (used) and as a valid name of its section.
     const Entry* find(const std::string& key) const;
+    double parseRealEntry(const std::string& key, const Entry& e, const Range& range) const;
+    long parseIntEntry(const std::string& key, const Entry& e, const Range& range) const;
     [[noreturn]] void fail(const std::string& key, const Entry& e, const std::string& why) const;
 
     std::map<std::string, Entry> entries_;

@@ -1,0 +1,19 @@
+// The thin main() of every application: parse the command line, run, turn errors into a status.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "io/CommandLineOptions.hpp"
+
+namespace pendular::io {
+
+/// Runs an application body between command-line parsing and error reporting, so that main() is
+/// one line. Exit status: 0 on success or after --help/--version; 2 for an InputError (bad
+/// command line or case, reported before any step runs); 1 for any other exception. Errors are
+/// printed to stderr as "<appName>: error: <message>".
+int runApplication(int argc, char** argv, const std::string& appName,
+                   const std::string& description,
+                   const std::function<void(const CommandLineOptions&)>& body);
+
+}  // namespace pendular::io

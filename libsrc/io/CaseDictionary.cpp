@@ -1,0 +1,383 @@
+// Case dictionaries: reading the three case files and --set overrides, and validating values.
+#include "io/CaseDictionary.hpp"
+
+#include <algorithm>
+#include <array>
+#include <boost/program_options.hpp>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+#include <utility>
+
+namespace pendular::io {
+
+namespace {
+
+namespace po = boost::program_options;
+
+struct SectionFile {
+    std::string_view section;
+    std::string_view file;
+};
+
+// The one table deciding which file a section lives in (see the class comment).
+constexpr std::array<SectionFile, 10> sectionFiles{{
+    {"run", "system/controlDict"},
+    {"write", "system/controlDict"},
+    {"particles", "constant/particleProperties"},
+    {"contact", "constant/particleProperties"},
+    {"shear", "constant/particleProperties"},
+    {"packing", "constant/particleProperties"},
+    {"chain", "constant/particleProperties"},
+    {"collision", "constant/particleProperties"},
+    {"liquid", "constant/transferProperties"},
+    {"heat", "constant/transferProperties"},
+}};
+
+constexpr std::array<std::string_view, 3> caseFiles{
+    "system/controlDict", "constant/particleProperties", "constant/transferProperties"};
+
+constexpr std::string_view overrideOrigin = "--set";
+
+std::optional<std::string> lookupFile(std::string_view section) {
+    for (const auto& sf : sectionFiles) {
+        if (sf.section == section) return std::string(sf.file);
+    }
+    return std::nullopt;
+}
+
+std::string join(const std::vector<std::string>& words) {
+    std::string out;
+    for (const auto& w : words) {
+        if (!out.empty()) out += ", ";
+        out += w;
+    }
+    return out;
+}
+
+std::string sectionsOfFile(std::string_view file) {
+    std::vector<std::string> names;
+    for (const auto& sf : sectionFiles) {
+        if (file.empty() || sf.file == file) names.emplace_back(sf.section);
+    }
+    return join(names);
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+// Splits "section.key" at the first dot; empty section when there is no dot.
+std::pair<std::string, std::string> splitKey(const std::string& key) {
+    const auto dot = key.find('.');
+    if (dot == std::string::npos) return {"", key};
+    return {key.substr(0, dot), key.substr(dot + 1)};
+}
+
+std::string sectionOf(const std::string& key) {
+    auto [section, name] = splitKey(key);
+    if (section.empty() || name.empty()) {
+        throw std::invalid_argument("CaseDictionary: key '" + key +
+                                    "' is not of the form section.key");
+    }
+    return section;
+}
+
+std::string trim(std::string_view s) {
+    const auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+    while (!s.empty() && isSpace(s.front())) s.remove_prefix(1);
+    while (!s.empty() && isSpace(s.back())) s.remove_suffix(1);
+    return std::string(s);
+}
+
+bool isKeyName(std::string_view s) {
+    if (s.empty()) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+               c == '_' || c == '.';
+    });
+}
+
+std::string formatNumber(double v) {
+    std::array<char, 64> buf{};
+    const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+    if (ec != std::errc()) return std::to_string(v);
+    return std::string(buf.data(), end);
+}
+
+// Parses the whole string as a finite double; std::from_chars is locale-independent.
+std::optional<double> parseReal(const std::string& text) {
+    std::string_view s = text;
+    if (s.size() > 1 && s.front() == '+') s.remove_prefix(1);
+    if (s.empty()) return std::nullopt;
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+std::optional<long> parseInt(const std::string& text) {
+    std::string_view s = text;
+    if (s.size() > 1 && s.front() == '+') s.remove_prefix(1);
+    if (s.empty()) return std::nullopt;
+    long v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v, 10);
+    if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+    return v;
+}
+
+std::optional<bool> parseBool(const std::string& text) {
+    std::string s = text;
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (s == "true" || s == "yes" || s == "on" || s == "1") return true;
+    if (s == "false" || s == "no" || s == "off" || s == "0") return false;
+    return std::nullopt;
+}
+
+std::string allowedSuffix(const Range& range) { return " (allowed: " + range.describe() + ")"; }
+
+void checkDefault(const std::string& key, double defaultValue, const Range& range) {
+    if (!range.contains(defaultValue)) {
+        throw std::logic_error("CaseDictionary: default " + formatNumber(defaultValue) + " of " +
+                               key + " is outside its own range " + range.describe());
+    }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+CaseDictionary CaseDictionary::read(const std::filesystem::path& caseDir,
+                                    const std::vector<std::string>& overrides) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(caseDir, ec)) {
+        throw InputError("case directory '" + caseDir.string() + "' does not exist");
+    }
+
+    CaseDictionary dict;
+    for (const auto fileView : caseFiles) {
+        const std::string file(fileView);
+        const auto path = caseDir / file;
+        if (!std::filesystem::exists(path, ec)) continue;  // a missing file is an empty file
+        if (std::filesystem::is_directory(path, ec)) {
+            throw InputError(file + ": is a directory, expected a dictionary file");
+        }
+        std::ifstream in(path);
+        if (!in) throw InputError(file + ": cannot open " + path.string());
+
+        po::parsed_options parsed(nullptr);
+        try {
+            parsed = po::parse_config_file(in, po::options_description(), true);
+        } catch (const po::error& err) {
+            throw InputError(file + ": syntax error: " + err.what());
+        }
+
+        for (const auto& option : parsed.options) {
+            const std::string& key = option.string_key;
+            const std::string value = option.value.empty() ? std::string() : option.value.front();
+            const auto [section, name] = splitKey(key);
+            if (section.empty()) {
+                throw InputError(file + ": " + key + " = " + quoted(value) +
+                                 " is outside any section (sections of " + file + ": " +
+                                 sectionsOfFile(file) + ")");
+            }
+            const auto owner = lookupFile(section);
+            if (!owner) {
+                throw InputError(file + ": " + key + " = " + quoted(value) +
+                                 " has unknown section [" + section + "] (sections of " + file +
+                                 ": " + sectionsOfFile(file) + ")");
+            }
+            if (*owner != file) {
+                throw InputError(file + ": " + key + " = " + quoted(value) +
+                                 " is in the wrong file (section [" + section + "] belongs in " +
+                                 *owner + ")");
+            }
+            if (dict.entries_.count(key) != 0) {
+                throw InputError(file + ": " + key + " is given more than once");
+            }
+            dict.entries_.emplace(key, Entry{value, file});
+        }
+    }
+    dict.applyOverrides(overrides);
+    return dict;
+}
+
+CaseDictionary CaseDictionary::fromOverrides(const std::vector<std::string>& overrides) {
+    CaseDictionary dict;
+    dict.applyOverrides(overrides);
+    return dict;
+}
+
+void CaseDictionary::applyOverrides(const std::vector<std::string>& overrides) {
+    // Later --set options win over earlier ones, as a user running a sweep expects.
+    for (const auto& text : overrides) {
+        const auto malformed = [&text](const std::string& why) {
+            return InputError("--set " + quoted(text) + ": " + why +
+                              " (expected --set section.key=value)");
+        };
+        const auto eq = text.find('=');
+        if (eq == std::string::npos) throw malformed("missing '='");
+        const std::string key = trim(std::string_view(text).substr(0, eq));
+        const std::string value = trim(std::string_view(text).substr(eq + 1));
+        const auto [section, name] = splitKey(key);
+        if (section.empty() || name.empty() || !isKeyName(key)) {
+            throw malformed("'" + key + "' is not of the form section.key");
+        }
+        if (value.empty()) throw malformed("empty value");
+        if (!lookupFile(section)) {
+            throw malformed("unknown section [" + section +
+                            "] (valid sections: " + sectionsOfFile("") + ")");
+        }
+        entries_[key] = Entry{value, std::string(overrideOrigin)};
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Typed access
+
+const CaseDictionary::Entry* CaseDictionary::find(const std::string& key) const {
+    knownKeys_[sectionOf(key)].insert(splitKey(key).second);
+    used_.insert(key);
+    const auto it = entries_.find(key);
+    return it == entries_.end() ? nullptr : &it->second;
+}
+
+void CaseDictionary::fail(const std::string& key, const Entry& e, const std::string& why) const {
+    throw InputError(e.origin + ": " + key + " = " + why);
+}
+
+double CaseDictionary::parseRealEntry(const std::string& key, const Entry& e,
+                                      const Range& range) const {
+    const auto v = parseReal(e.value);
+    if (!v) fail(key, e, quoted(e.value) + " is not a finite number" + allowedSuffix(range));
+    if (!range.contains(*v)) fail(key, e, e.value + " is out of range" + allowedSuffix(range));
+    return *v;
+}
+
+long CaseDictionary::parseIntEntry(const std::string& key, const Entry& e,
+                                   const Range& range) const {
+    const auto v = parseInt(e.value);
+    if (!v) fail(key, e, quoted(e.value) + " is not an integer" + allowedSuffix(range));
+    if (!range.contains(static_cast<double>(*v))) {
+        fail(key, e, e.value + " is out of range" + allowedSuffix(range));
+    }
+    return *v;
+}
+
+double CaseDictionary::getReal(const std::string& key, const Range& range) const {
+    const Entry* e = find(key);
+    if (!e) {
+        throw InputError(fileOfSection(sectionOf(key)) + ": missing required key " + key +
+                         allowedSuffix(range));
+    }
+    return parseRealEntry(key, *e, range);
+}
+
+double CaseDictionary::getReal(const std::string& key, double defaultValue,
+                               const Range& range) const {
+    checkDefault(key, defaultValue, range);
+    const Entry* e = find(key);
+    return e ? parseRealEntry(key, *e, range) : defaultValue;
+}
+
+std::optional<double> CaseDictionary::findReal(const std::string& key, const Range& range) const {
+    const Entry* e = find(key);
+    if (!e) return std::nullopt;
+    return parseRealEntry(key, *e, range);
+}
+
+long CaseDictionary::getInt(const std::string& key, long defaultValue, const Range& range) const {
+    checkDefault(key, static_cast<double>(defaultValue), range);
+    const Entry* e = find(key);
+    return e ? parseIntEntry(key, *e, range) : defaultValue;
+}
+
+long CaseDictionary::getInt(const std::string& key, const Range& range) const {
+    const Entry* e = find(key);
+    if (!e) {
+        throw InputError(fileOfSection(sectionOf(key)) + ": missing required key " + key +
+                         allowedSuffix(range));
+    }
+    return parseIntEntry(key, *e, range);
+}
+
+bool CaseDictionary::getBool(const std::string& key, bool defaultValue) const {
+    const Entry* e = find(key);
+    if (!e) return defaultValue;
+    const auto v = parseBool(e->value);
+    if (!v) {
+        fail(key, *e,
+             quoted(e->value) + " is not a boolean (allowed: true, false, yes, no, on, off, 1, 0)");
+    }
+    return *v;
+}
+
+std::string CaseDictionary::getWord(const std::string& key, const std::string& defaultValue,
+                                    const std::vector<std::string>& allowed) const {
+    if (std::find(allowed.begin(), allowed.end(), defaultValue) == allowed.end()) {
+        throw std::logic_error("CaseDictionary: default '" + defaultValue + "' of " + key +
+                               " is not one of its allowed words (" + join(allowed) + ")");
+    }
+    const Entry* e = find(key);
+    if (!e) return defaultValue;
+    if (std::find(allowed.begin(), allowed.end(), e->value) == allowed.end()) {
+        fail(key, *e, quoted(e->value) + " is not valid (allowed: " + join(allowed) + ")");
+    }
+    return e->value;
+}
+
+std::string CaseDictionary::getString(const std::string& key,
+                                      const std::string& defaultValue) const {
+    const Entry* e = find(key);
+    return e ? e->value : defaultValue;
+}
+
+bool CaseDictionary::contains(const std::string& key) const {
+    // Asking about a key makes it a valid name, but does not consume it: a key that is present
+    // and only tested for presence is still reported by checkAllUsed().
+    knownKeys_[sectionOf(key)].insert(splitKey(key).second);
+    return entries_.count(key) != 0;
+}
+
+void CaseDictionary::markUsed(const std::string& key) const {
+    knownKeys_[sectionOf(key)].insert(splitKey(key).second);
+    used_.insert(key);
+}
+
+void CaseDictionary::checkAllUsed() const {
+    for (const auto& [key, entry] : entries_) {
+        if (used_.count(key) != 0) continue;
+        const auto section = splitKey(key).first;
+        std::string message = entry.origin + ": unknown key " + key;
+        const auto known = knownKeys_.find(section);
+        if (known == knownKeys_.end() || known->second.empty()) {
+            message += " (no keys in [" + section + "] are used by this application)";
+        } else {
+            message += " (valid keys in [" + section +
+                       "]: " + join({known->second.begin(), known->second.end()}) + ")";
+        }
+        throw InputError(message);
+    }
+}
+
+std::map<std::string, std::string> CaseDictionary::entries() const {
+    std::map<std::string, std::string> out;
+    for (const auto& [key, entry] : entries_) out.emplace(key, entry.value);
+    return out;
+}
+
+std::string CaseDictionary::fileOfSection(const std::string& section) {
+    const auto file = lookupFile(section);
+    if (!file) {
+        throw std::invalid_argument("CaseDictionary: unknown section [" + section +
+                                    "] (valid sections: " + sectionsOfFile("") + ")");
+    }
+    return *file;
+}
+
+}  // namespace pendular::io

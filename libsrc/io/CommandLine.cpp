@@ -1,0 +1,74 @@
+// Command-line parsing shared by every application, with Boost.Program_options.
+#include "io/CommandLine.hpp"
+
+#include <boost/program_options.hpp>
+#include <system_error>
+#include <vector>
+
+#include "core/Version.hpp"
+#include "io/InputError.hpp"
+
+namespace pendular::io {
+
+namespace po = boost::program_options;
+
+std::optional<CommandLineOptions> CommandLine::parse(int argc, char** argv,
+                                                     const std::string& appName,
+                                                     const std::string& description,
+                                                     std::ostream& out) {
+    po::options_description options("Options");
+    // clang-format off
+    options.add_options()
+        ("case", po::value<std::string>()->default_value(".")->value_name("DIR"),
+         "case directory (system/, constant/)")
+        ("set", po::value<std::vector<std::string>>()->composing()->value_name("section.key=value"),
+         "override a case-file key, e.g. --set particles.volumeFraction=0.3 (repeatable)")
+        ("restart", po::bool_switch(), "continue from checkpoint/state.h5")
+        ("help", "print this help and exit")
+        ("version", "print the version and exit");
+    // clang-format on
+
+    po::variables_map vm;
+    try {
+        // No abbreviations: "--rest" must not silently mean "--restart" in a user's script.
+        const auto style =
+            po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+        // An empty positional description makes any stray argument an error instead of being
+        // silently dropped (e.g. "myApp caseDir" where "--case caseDir" was meant).
+        const po::positional_options_description noPositional;
+        po::store(po::command_line_parser(argc, argv)
+                      .options(options)
+                      .positional(noPositional)
+                      .style(style)
+                      .run(),
+                  vm);
+        po::notify(vm);
+    } catch (const po::error& err) {
+        throw InputError(std::string(err.what()) + " (see " + appName + " --help)");
+    }
+
+    if (vm.count("help") != 0) {
+        out << "Usage: " << appName << " [options]\n\n" << description << "\n\n" << options;
+        return std::nullopt;
+    }
+    if (vm.count("version") != 0) {
+        out << appName << " (pendular " << pendular::version << ")\n";
+        return std::nullopt;
+    }
+
+    CommandLineOptions result;
+    result.caseDir = vm["case"].as<std::string>();
+    if (vm.count("set") != 0) result.overrides = vm["set"].as<std::vector<std::string>>();
+    result.restart = vm["restart"].as<bool>();
+
+    std::error_code ec;
+    if (!std::filesystem::exists(result.caseDir, ec)) {
+        throw InputError("case directory '" + result.caseDir.string() + "' does not exist");
+    }
+    if (!std::filesystem::is_directory(result.caseDir, ec)) {
+        throw InputError("case directory '" + result.caseDir.string() + "' is not a directory");
+    }
+    return result;
+}
+
+}  // namespace pendular::io

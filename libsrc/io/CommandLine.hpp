@@ -1,0 +1,32 @@
+// Command-line parsing shared by every application: --case, --set, --restart, --help, --version.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "io/CommandLineOptions.hpp"
+
+namespace pendular::io {
+
+/// Parses the common command line of a pendular application with Boost.Program_options:
+///
+///   --case DIR                    case directory (default ".")
+///   --set section.key=value       override a case-file key (repeatable; a later one wins)
+///   --restart                     continue from the checkpoint
+///   --help                        print usage and the option list, then stop
+///   --version                     print "<app> (pendular <version>)", then stop
+///
+/// Unknown options, positional arguments, a missing option value and a case directory that does
+/// not exist throw InputError. The overrides are passed on unchecked; CaseDictionary::read
+/// validates them.
+class CommandLine {
+public:
+    /// Returns the options, or std::nullopt after printing help or the version to out.
+    static std::optional<CommandLineOptions> parse(int argc, char** argv,
+                                                   const std::string& appName,
+                                                   const std::string& description,
+                                                   std::ostream& out);
+};
+
+}  // namespace pendular::io

@@ -1,0 +1,35 @@
+// CSV time-series writer (postProcessing/series.csv): one header line, then one row per sample.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace pendular::io {
+
+/// Writes a time series as CSV: a header line of column names, then one row of doubles per
+/// writeRow(). Values are written in the shortest form that reads back to the same double
+/// (std::to_chars), so nothing is lost; non-finite values appear as nan, inf, -inf. Every row
+/// is flushed, so a killed run leaves every completed row on disk. The file is truncated on
+/// construction; parent directories are created.
+class SeriesWriter {
+public:
+    /// Throws std::invalid_argument for no columns or a name that is empty or contains a comma,
+    /// quote or line break; std::runtime_error if the file cannot be created.
+    SeriesWriter(const std::filesystem::path& path, std::vector<std::string> columnNames);
+
+    /// Appends one row; throws std::invalid_argument unless values.size() equals the number of
+    /// columns, std::runtime_error if writing fails.
+    void writeRow(const std::vector<double>& values);
+
+    const std::filesystem::path& path() const { return path_; }
+    const std::vector<std::string>& columnNames() const { return columnNames_; }
+
+private:
+    std::filesystem::path path_;
+    std::vector<std::string> columnNames_;
+    std::ofstream out_;
+};
+
+}  // namespace pendular::io

@@ -1,0 +1,64 @@
+// Run summary (postProcessing/summary.json) written atomically.
+#include "io/SummaryWriter.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+namespace pendular::io {
+
+namespace {
+
+// Throws for the first NaN or infinity, naming its place as "a.b[2].c".
+void checkFinite(const nlohmann::json& value, const std::string& where) {
+    if (value.is_number_float()) {
+        if (!std::isfinite(value.get<double>())) {
+            throw std::invalid_argument("summary value " + (where.empty() ? "<root>" : where) +
+                                        " is not finite (" + std::to_string(value.get<double>()) +
+                                        "); JSON cannot represent it");
+        }
+    } else if (value.is_object()) {
+        for (const auto& [key, child] : value.items()) {
+            checkFinite(child, where.empty() ? key : where + "." + key);
+        }
+    } else if (value.is_array()) {
+        for (std::size_t i = 0; i < value.size(); ++i) {
+            checkFinite(value[i], where + "[" + std::to_string(i) + "]");
+        }
+    }
+}
+
+}  // namespace
+
+void SummaryWriter::writeJsonAtomically(const std::filesystem::path& path,
+                                        const nlohmann::json& doc) {
+    checkFinite(doc, "");
+    const std::string text = doc.dump(2) + "\n";
+
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    std::filesystem::path tmp = path;
+    tmp += ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
+        if (!out) throw std::runtime_error("cannot create " + tmp.string());
+        out << text;
+        out.close();
+        if (!out) {
+            std::error_code ignored;
+            std::filesystem::remove(tmp, ignored);
+            throw std::runtime_error("cannot write " + tmp.string());
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
+                                 ec.message());
+    }
+}
+
+}  // namespace pendular::io

@@ -1,0 +1,421 @@
+// Tests of CaseDictionary and Range: reading a case, overrides, defaults and every error message.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+#include "TempDirectory.hpp"
+#include "io/CaseDictionary.hpp"
+
+namespace pendular::io {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string controlDict = "system/controlDict";
+const std::string particleProperties = "constant/particleProperties";
+const std::string transferProperties = "constant/transferProperties";
+
+// The message of the InputError thrown by f; fails the test if f does not throw one.
+std::string inputErrorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "expected an InputError";
+    return {};
+}
+
+class CaseDictionaryTest : public ::testing::Test {
+protected:
+    CaseDictionary readCase(const std::vector<std::string>& overrides = {}) const {
+        return CaseDictionary::read(dir_.path(), overrides);
+    }
+    test::TempDirectory dir_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Reading and typed access
+
+TEST_F(CaseDictionaryTest, ReadsAllThreeFiles) {
+    dir_.write(controlDict,
+               "# run control\n"
+               "[run]\n"
+               "endStrain = 20   # total strain\n"
+               "stepsPerContactTime = 80\n"
+               "[write]\n"
+               "vtkInterval = 0.5\n");
+    dir_.write(particleProperties,
+               "[particles]\n"
+               "volumeFraction = 0.3\n"
+               "[contact]\n"
+               "model = linearSpringDashpot\n");
+    dir_.write(transferProperties,
+               "[liquid]\n"
+               "model = B2\n"
+               "Gamma = 1e-3\n"
+               "[heat]\n"
+               "enabled = yes\n"
+               "title = a b c\n");
+    const auto dict = readCase();
+
+    EXPECT_DOUBLE_EQ(dict.getReal("run.endStrain", Range::positive()), 20.0);
+    EXPECT_EQ(dict.getInt("run.stepsPerContactTime", 50, Range::atLeast(1)), 80);
+    EXPECT_DOUBLE_EQ(dict.getReal("write.vtkInterval", Range::positive()), 0.5);
+    EXPECT_DOUBLE_EQ(dict.getReal("particles.volumeFraction", Range::open(0.0, 0.7)), 0.3);
+    EXPECT_EQ(dict.getWord("contact.model", "linearSpringDashpot", {"linearSpringDashpot"}),
+              "linearSpringDashpot");
+    EXPECT_EQ(dict.getWord("liquid.model", "none", {"none", "A", "B1", "B2", "C"}), "B2");
+    EXPECT_DOUBLE_EQ(dict.getReal("liquid.Gamma", Range::positive()), 1e-3);
+    EXPECT_TRUE(dict.getBool("heat.enabled", false));
+    EXPECT_EQ(dict.getString("heat.title", ""), "a b c");
+    EXPECT_NO_THROW(dict.checkAllUsed());
+
+    const auto entries = dict.entries();
+    EXPECT_EQ(entries.size(), 9u);
+    EXPECT_EQ(entries.at("liquid.Gamma"), "1e-3");
+    EXPECT_EQ(entries.at("run.endStrain"), "20");
+}
+
+TEST_F(CaseDictionaryTest, DefaultsApplyWhenKeysAreAbsent) {
+    const auto dict = readCase();  // no case files at all: every file is empty
+    EXPECT_TRUE(dict.entries().empty());
+    EXPECT_DOUBLE_EQ(dict.getReal("particles.diameter", 1e-3, Range::positive()), 1e-3);
+    EXPECT_EQ(dict.getInt("run.seed", 1, Range::any()), 1);
+    EXPECT_FALSE(dict.getBool("run.verbose", false));
+    EXPECT_TRUE(dict.getBool("run.progress", true));
+    EXPECT_EQ(dict.getWord("liquid.model", "none", {"none", "A"}), "none");
+    EXPECT_EQ(dict.getString("write.prefix", "particles"), "particles");
+    EXPECT_FALSE(dict.findReal("run.endTime", Range::positive()).has_value());
+    EXPECT_FALSE(dict.contains("run.endTime"));
+    EXPECT_NO_THROW(dict.checkAllUsed());
+}
+
+TEST_F(CaseDictionaryTest, FindRealReturnsAPresentValue) {
+    dir_.write(controlDict, "[run]\nendTime = 0.25\n");
+    const auto dict = readCase();
+    EXPECT_TRUE(dict.contains("run.endTime"));
+    const auto endTime = dict.findReal("run.endTime", Range::positive());
+    ASSERT_TRUE(endTime.has_value());
+    EXPECT_DOUBLE_EQ(*endTime, 0.25);
+}
+
+TEST_F(CaseDictionaryTest, AcceptsNumberSpellings) {
+    const auto dict = CaseDictionary::fromOverrides(
+        {"run.a=1e-3", "run.b=+2", "run.c=-0.5", "run.d=.5", "run.e=7", "run.f=-12", "run.g=3E2"});
+    EXPECT_DOUBLE_EQ(dict.getReal("run.a", Range::any()), 1e-3);
+    EXPECT_DOUBLE_EQ(dict.getReal("run.b", Range::any()), 2.0);
+    EXPECT_DOUBLE_EQ(dict.getReal("run.c", Range::any()), -0.5);
+    EXPECT_DOUBLE_EQ(dict.getReal("run.d", Range::any()), 0.5);
+    EXPECT_DOUBLE_EQ(dict.getReal("run.e", Range::any()), 7.0);  // an integer is a real too
+    EXPECT_EQ(dict.getInt("run.f", Range::any()), -12);
+    EXPECT_DOUBLE_EQ(dict.getReal("run.g", Range::any()), 300.0);
+}
+
+TEST_F(CaseDictionaryTest, BooleanSpellings) {
+    const auto dict = CaseDictionary::fromOverrides(
+        {"run.a=true", "run.b=no", "run.c=On", "run.d=0", "run.e=1", "run.f=FALSE"});
+    EXPECT_TRUE(dict.getBool("run.a", false));
+    EXPECT_FALSE(dict.getBool("run.b", true));
+    EXPECT_TRUE(dict.getBool("run.c", false));
+    EXPECT_FALSE(dict.getBool("run.d", true));
+    EXPECT_TRUE(dict.getBool("run.e", false));
+    EXPECT_FALSE(dict.getBool("run.f", true));
+}
+
+TEST_F(CaseDictionaryTest, MissingCaseDirectoryIsAnInputError) {
+    const auto message = inputErrorOf([&] { CaseDictionary::read(dir_.path() / "doesNotExist"); });
+    EXPECT_THAT(message, HasSubstr("doesNotExist"));
+    EXPECT_THAT(message, HasSubstr("does not exist"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Overrides
+
+TEST_F(CaseDictionaryTest, OverridesWinOverFilesAndLaterOverridesWin) {
+    dir_.write(particleProperties, "[particles]\nvolumeFraction = 0.3\ndensity = 2500\n");
+    const auto dict =
+        readCase({"particles.volumeFraction=0.5", "shear.gammaStar = 0.1", "shear.gammaStar=0.2"});
+    EXPECT_DOUBLE_EQ(dict.getReal("particles.volumeFraction", Range::open(0.0, 0.7)), 0.5);
+    EXPECT_DOUBLE_EQ(dict.getReal("particles.density", Range::positive()), 2500.0);
+    EXPECT_DOUBLE_EQ(dict.getReal("shear.gammaStar", Range::positive()), 0.2);
+    EXPECT_EQ(dict.entries().at("particles.volumeFraction"), "0.5");
+}
+
+TEST_F(CaseDictionaryTest, OverriddenValueErrorsNameSetAsOrigin) {
+    dir_.write(particleProperties, "[particles]\nvolumeFraction = 0.3\n");
+    const auto dict = readCase({"particles.volumeFraction=0.8"});
+    EXPECT_EQ(
+        inputErrorOf([&] { dict.getReal("particles.volumeFraction", Range::open(0.0, 0.7)); }),
+        "--set: particles.volumeFraction = 0.8 is out of range (allowed: 0 < value < 0.7)");
+}
+
+TEST_F(CaseDictionaryTest, OverrideValueMayContainEquals) {
+    const auto dict = CaseDictionary::fromOverrides({"write.label=a=b"});
+    EXPECT_EQ(dict.getString("write.label", ""), "a=b");
+}
+
+TEST_F(CaseDictionaryTest, MalformedOverridesNameSetAndTheText) {
+    for (const std::string text : {"particles.volumeFraction", "volumeFraction=0.3", "=0.3", ".x=1",
+                                   "run.=1", "run.seed=", "run seed=1", "nosuchsection.key=1"}) {
+        SCOPED_TRACE(text);
+        const auto fromRead = inputErrorOf([&] { readCase({text}); });
+        EXPECT_THAT(fromRead, HasSubstr("--set"));
+        EXPECT_THAT(fromRead, HasSubstr("'" + text + "'"));
+        EXPECT_THAT(fromRead, HasSubstr("section.key=value"));
+        const auto fromOverrides = inputErrorOf([&] { CaseDictionary::fromOverrides({text}); });
+        EXPECT_EQ(fromOverrides, fromRead);
+    }
+    EXPECT_THAT(inputErrorOf([&] { readCase({"nosuchsection.key=1"}); }),
+                HasSubstr("unknown section [nosuchsection]"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Unknown keys
+
+TEST_F(CaseDictionaryTest, UnknownKeyListsTheValidKeysOfItsSection) {
+    dir_.write(controlDict, "[run]\nendStrian = 20\naverageFromStrain = 5\n");
+    const auto dict = readCase();
+    EXPECT_DOUBLE_EQ(dict.getReal("run.endStrain", 10.0, Range::positive()), 10.0);
+    dict.getReal("run.averageFromStrain", 0.0, Range::nonNegative());
+    dict.getInt("run.stepsPerContactTime", 50, Range::atLeast(1));
+    EXPECT_EQ(inputErrorOf([&] { dict.checkAllUsed(); }),
+              "system/controlDict: unknown key run.endStrian (valid keys in [run]: "
+              "averageFromStrain, endStrain, stepsPerContactTime)");
+}
+
+TEST_F(CaseDictionaryTest, UnknownKeyInASectionNobodyReads) {
+    dir_.write(transferProperties, "[heat]\nPe = 3\n");
+    const auto dict = readCase();
+    const auto message = inputErrorOf([&] { dict.checkAllUsed(); });
+    EXPECT_THAT(message, HasSubstr("constant/transferProperties: unknown key heat.Pe"));
+    EXPECT_THAT(message, HasSubstr("[heat]"));
+}
+
+TEST_F(CaseDictionaryTest, UnknownKeyFromAnOverrideNamesSet) {
+    const auto dict = readCase({"run.endStrian=3"});
+    dict.getReal("run.endStrain", 10.0, Range::positive());
+    EXPECT_EQ(inputErrorOf([&] { dict.checkAllUsed(); }),
+              "--set: unknown key run.endStrian (valid keys in [run]: endStrain)");
+}
+
+TEST_F(CaseDictionaryTest, ContainsDoesNotConsumeButMarkUsedDoes) {
+    const auto dict = CaseDictionary::fromOverrides({"run.endTime=1", "write.extra=x"});
+    EXPECT_TRUE(dict.contains("run.endTime"));
+    dict.markUsed("write.extra");
+    EXPECT_THAT(inputErrorOf([&] { dict.checkAllUsed(); }),
+                HasSubstr("unknown key run.endTime (valid keys in [run]: endTime)"));
+    dict.getReal("run.endTime", Range::positive());
+    EXPECT_NO_THROW(dict.checkAllUsed());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Missing required keys and wrong types
+
+TEST_F(CaseDictionaryTest, MissingRequiredKeyNamesFileKeyAndRange) {
+    const auto dict = readCase();
+    EXPECT_EQ(
+        inputErrorOf([&] { dict.getReal("particles.volumeFraction", Range::open(0.0, 0.7)); }),
+        "constant/particleProperties: missing required key particles.volumeFraction "
+        "(allowed: 0 < value < 0.7)");
+    EXPECT_EQ(inputErrorOf([&] { dict.getInt("run.seed", Range::atLeast(0)); }),
+              "system/controlDict: missing required key run.seed (allowed: 0 <= value)");
+}
+
+TEST_F(CaseDictionaryTest, NonIntegerIsATypeError) {
+    dir_.write(controlDict, "[run]\nstepsPerContactTime = abc\nseed = 50.5\nthreads = 1e3\n");
+    const auto dict = readCase();
+    const auto message =
+        inputErrorOf([&] { dict.getInt("run.stepsPerContactTime", 50, Range::atLeast(1)); });
+    EXPECT_THAT(message,
+                HasSubstr("system/controlDict: run.stepsPerContactTime = 'abc' is not an integer"));
+    EXPECT_THAT(message, HasSubstr("(allowed: 1 <= value)"));
+    EXPECT_THAT(inputErrorOf([&] { dict.getInt("run.seed", 1, Range::any()); }),
+                HasSubstr("system/controlDict: run.seed = '50.5' is not an integer"));
+    EXPECT_THAT(inputErrorOf([&] { dict.getInt("run.threads", 1, Range::atLeast(1)); }),
+                HasSubstr("run.threads = '1e3' is not an integer"));
+}
+
+TEST_F(CaseDictionaryTest, NonNumberIsATypeError) {
+    for (const std::string bad :
+         {"0.5x", "abc", "nan", "NaN", "inf", "-inf", "infinity", "1e999", "0x10", "1,5", "--1"}) {
+        SCOPED_TRACE(bad);
+        dir_.write(particleProperties, "[particles]\ndensity = " + bad + "\n");
+        const auto dict = readCase();
+        const auto message =
+            inputErrorOf([&] { dict.getReal("particles.density", 1000.0, Range::positive()); });
+        EXPECT_THAT(message, HasSubstr("constant/particleProperties: particles.density = '" + bad +
+                                       "' is not a finite number"));
+        EXPECT_THAT(message, HasSubstr("(allowed: 0 < value)"));
+    }
+}
+
+TEST_F(CaseDictionaryTest, EmptyValueIsATypeError) {
+    dir_.write(particleProperties, "[particles]\ndensity =\n");
+    const auto dict = readCase();
+    EXPECT_THAT(inputErrorOf([&] { dict.getReal("particles.density", Range::positive()); }),
+                HasSubstr("particles.density = '' is not a finite number"));
+}
+
+TEST_F(CaseDictionaryTest, NonBooleanIsATypeError) {
+    const auto dict = CaseDictionary::fromOverrides({"run.progress=maybe"});
+    const auto message = inputErrorOf([&] { dict.getBool("run.progress", true); });
+    EXPECT_THAT(message, HasSubstr("--set: run.progress = 'maybe' is not a boolean"));
+    EXPECT_THAT(message, HasSubstr("true, false"));
+}
+
+TEST_F(CaseDictionaryTest, WordNotInListNamesTheAllowedWords) {
+    dir_.write(transferProperties, "[liquid]\nmodel = D\n");
+    const auto dict = readCase();
+    EXPECT_EQ(inputErrorOf([&] {
+                  dict.getWord("liquid.model", "none", {"none", "A", "B1", "B2", "C"});
+              }),
+              "constant/transferProperties: liquid.model = 'D' is not valid "
+              "(allowed: none, A, B1, B2, C)");
+}
+
+TEST_F(CaseDictionaryTest, WordsAreCaseSensitive) {
+    const auto dict = CaseDictionary::fromOverrides({"liquid.model=b1"});
+    EXPECT_THAT(inputErrorOf([&] {
+                    dict.getWord("liquid.model", "none", {"none", "B1"});
+                }),
+                HasSubstr("'b1' is not valid"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Out of range, for each kind of Range
+
+struct RangeCase {
+    const char* name;
+    Range range;
+    std::vector<std::string> inside;
+    std::vector<std::string> outside;
+    const char* description;
+};
+
+TEST_F(CaseDictionaryTest, OutOfRangeForEveryRangeKind) {
+    const std::vector<RangeCase> cases{
+        {"positive", Range::positive(), {"1e-300", "5"}, {"0", "-1"}, "0 < value"},
+        {"nonNegative", Range::nonNegative(), {"0", "3"}, {"-1e-9"}, "0 <= value"},
+        {"open",
+         Range::open(0.0, 0.7),
+         {"1e-9", "0.3", "0.6999"},
+         {"0", "0.7", "0.8"},
+         "0 < value < 0.7"},
+        {"closed",
+         Range::closed(0.0, 1.0),
+         {"0", "0.5", "1"},
+         {"-0.1", "1.0001"},
+         "0 <= value <= 1"},
+        {"leftOpen", Range::leftOpen(0.0, 1.0), {"1", "0.5"}, {"0", "1.5"}, "0 < value <= 1"},
+        {"atLeast", Range::atLeast(1.0), {"1", "100"}, {"0.999"}, "1 <= value"},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.name);
+        EXPECT_EQ(c.range.describe(), c.description);
+        for (const auto& v : c.inside) {
+            const auto dict = CaseDictionary::fromOverrides({"contact.restitution=" + v});
+            EXPECT_NO_THROW(dict.getReal("contact.restitution", c.range)) << v;
+        }
+        for (const auto& v : c.outside) {
+            dir_.write(particleProperties, "[contact]\nrestitution = " + v + "\n");
+            const auto dict = readCase();
+            EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.restitution", c.range); }),
+                      "constant/particleProperties: contact.restitution = " + v +
+                          " is out of range (allowed: " + c.description + ")");
+        }
+    }
+}
+
+TEST_F(CaseDictionaryTest, IntegerOutOfRange) {
+    dir_.write(controlDict, "[run]\nthreads = 0\n");
+    const auto dict = readCase();
+    EXPECT_EQ(inputErrorOf([&] { dict.getInt("run.threads", 1, Range::atLeast(1)); }),
+              "system/controlDict: run.threads = 0 is out of range (allowed: 1 <= value)");
+}
+
+TEST_F(CaseDictionaryTest, OptionalRealIsRangeChecked) {
+    const auto dict = CaseDictionary::fromOverrides({"run.endTime=-1"});
+    EXPECT_THAT(inputErrorOf([&] { dict.findReal("run.endTime", Range::positive()); }),
+                HasSubstr("--set: run.endTime = -1 is out of range (allowed: 0 < value)"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// File structure errors
+
+TEST_F(CaseDictionaryTest, KeyInTheWrongFile) {
+    dir_.write(controlDict, "[run]\nendStrain = 1\n[liquid]\nmodel = A\n");
+    EXPECT_EQ(inputErrorOf([&] { readCase(); }),
+              "system/controlDict: liquid.model = 'A' is in the wrong file "
+              "(section [liquid] belongs in constant/transferProperties)");
+}
+
+TEST_F(CaseDictionaryTest, KeyInTheWrongFileFromParticleProperties) {
+    dir_.write(particleProperties, "[write]\nvtkInterval = 1\n");
+    EXPECT_THAT(inputErrorOf([&] { readCase(); }),
+                HasSubstr("constant/particleProperties: write.vtkInterval = '1' is in the wrong "
+                          "file (section [write] belongs in system/controlDict)"));
+}
+
+TEST_F(CaseDictionaryTest, UnknownSectionInAFile) {
+    dir_.write(transferProperties, "[liquids]\nmodel = A\n");
+    const auto message = inputErrorOf([&] { readCase(); });
+    EXPECT_THAT(message, HasSubstr("constant/transferProperties: liquids.model = 'A'"));
+    EXPECT_THAT(message, HasSubstr("unknown section [liquids]"));
+    EXPECT_THAT(message, HasSubstr("liquid, heat"));
+}
+
+TEST_F(CaseDictionaryTest, KeyOutsideAnySection) {
+    dir_.write(controlDict, "endStrain = 1\n");
+    const auto message = inputErrorOf([&] { readCase(); });
+    EXPECT_THAT(message, HasSubstr("system/controlDict: endStrain = '1' is outside any section"));
+    EXPECT_THAT(message, HasSubstr("run, write"));
+}
+
+TEST_F(CaseDictionaryTest, DuplicateKeyInAFile) {
+    dir_.write(controlDict, "[run]\nendStrain = 1\n[run]\nendStrain = 2\n");
+    EXPECT_EQ(inputErrorOf([&] { readCase(); }),
+              "system/controlDict: run.endStrain is given more than once");
+}
+
+TEST_F(CaseDictionaryTest, SyntaxErrorNamesTheFileAndTheLine) {
+    dir_.write(particleProperties, "[particles]\nvolumeFraction 0.3\n");
+    const auto message = inputErrorOf([&] { readCase(); });
+    EXPECT_THAT(message, HasSubstr("constant/particleProperties: syntax error"));
+    EXPECT_THAT(message, HasSubstr("volumeFraction 0.3"));
+}
+
+TEST_F(CaseDictionaryTest, ModelsReadThroughTheCoreDictionaryInterface) {
+    dir_.write(particleProperties, "[contact]\nrestitution = 0.8\nfriction = -1\n");
+    const auto dict = readCase();
+    const core::Dictionary& coefficients = dict;
+    EXPECT_DOUBLE_EQ(coefficients.getReal("contact.restitution", Range::leftOpen(0.0, 1.0)), 0.8);
+    EXPECT_TRUE(coefficients.contains("contact.friction"));
+    EXPECT_EQ(
+        inputErrorOf([&] { coefficients.getReal("contact.friction", 0.1, Range::nonNegative()); }),
+        "constant/particleProperties: contact.friction = -1 is out of range "
+        "(allowed: 0 <= value)");
+    EXPECT_NO_THROW(dict.checkAllUsed());
+}
+
+TEST(CaseDictionaryStatic, FileOfSection) {
+    EXPECT_EQ(CaseDictionary::fileOfSection("run"), "system/controlDict");
+    EXPECT_EQ(CaseDictionary::fileOfSection("write"), "system/controlDict");
+    for (const char* s : {"particles", "contact", "shear", "packing", "chain", "collision"}) {
+        EXPECT_EQ(CaseDictionary::fileOfSection(s), "constant/particleProperties") << s;
+    }
+    EXPECT_EQ(CaseDictionary::fileOfSection("liquid"), "constant/transferProperties");
+    EXPECT_EQ(CaseDictionary::fileOfSection("heat"), "constant/transferProperties");
+    EXPECT_THROW(CaseDictionary::fileOfSection("nosuch"), std::invalid_argument);
+}
+
+TEST(CaseDictionaryStatic, DefaultOutsideItsRangeIsAProgrammingError) {
+    const auto dict = CaseDictionary::fromOverrides({});
+    EXPECT_THROW(dict.getReal("run.endStrain", -1.0, Range::positive()), std::logic_error);
+    EXPECT_THROW(dict.getWord("liquid.model", "X", {"none", "A"}), std::logic_error);
+}
+
+}  // namespace
+}  // namespace pendular::io
