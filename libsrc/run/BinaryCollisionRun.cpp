@@ -1,0 +1,113 @@
+// Binary collision of two equal spheres: restitution and contact time against Eqs. 5–7.
+#include "run/BinaryCollisionRun.hpp"
+
+#include <cmath>
+#include <iostream>
+
+#include "contact/ContactParameters.hpp"
+#include "io/SeriesWriter.hpp"
+#include "io/SummaryWriter.hpp"
+#include "solver/DemSolver.hpp"
+
+namespace pendular::run {
+
+using core::Range;
+
+BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
+                                       const io::CaseDictionary& dict)
+    : caseDir_(caseDir) {
+    velocity_ = dict.getReal("collision.velocity", 1.0, Range::positive());
+    transverse_ = dict.getReal("collision.transverseVelocity", 0.0, Range::any());
+    gap_ = dict.getReal("collision.gap", 0.01, Range::nonNegative());
+    const double impact = std::hypot(velocity_, transverse_);
+    params_ = ParticleParameters::read(dict, ParticleParameters::Stiffness::fromStiffnessOrModulus,
+                                       64, impact);
+    const double approach = gap_ * params_.diameter / velocity_;
+    endTime_ = dict.getReal("run.endTime", approach + 3.0 * params_.contactTime, Range::positive());
+    inputs_ = dict.entries();
+    dict.checkAllUsed();
+}
+
+void BinaryCollisionRun::execute() {
+    const double d = params_.diameter;
+    const double r = 0.5 * d;
+    const double h = 20.0 * d;
+    core::Particles p;
+    const double xc = 0.5 * h;
+    // Surfaces gap_ d apart, symmetric about the box centre.
+    p.add(0, Vec3(xc - 0.5 * gap_ * d - r, 0.5 * h, 0.5 * h), r, params_.density);
+    p.add(1, Vec3(xc + 0.5 * gap_ * d + r, 0.5 * h, 0.5 * h), r, params_.density);
+    p.velocity()[0] = Vec3(velocity_, transverse_, 0.0);
+
+    solver::DemSettings settings{params_.timeStep, 0.1 * d, 0};
+    solver::DemSolver dem(std::move(p), core::LeesEdwardsBox(h, 0.0), params_.contactModel(),
+                          settings);
+    dem.computeForces();
+
+    auto state = [&](double& overlap, Vec3& n, Vec3& vrel) {
+        const auto& q = dem.particles();
+        const std::size_t a = q.id()[0] == 0 ? 0 : 1, b = 1 - a;
+        Vec3 sep = q.position()[a] - q.position()[b];
+        dem.box().minimumImage(sep);
+        overlap = q.radius()[a] + q.radius()[b] - sep.norm();
+        n = sep.normalized();
+        vrel = q.velocity()[a] - q.velocity()[b];
+    };
+
+    io::SeriesWriter series(caseDir_ / "postProcessing" / "series.csv",
+                            {"time", "overlap", "normalForce", "normalRelativeVelocity",
+                             "tangentialRelativeVelocity"});
+    double overlap, prevOverlap;
+    Vec3 n, vrel;
+    state(prevOverlap, n, vrel);
+    double tStart = -1.0, tEnd = -1.0, vnBefore = 0.0, vnAfter = 0.0, maxOverlap = 0.0;
+    const long long steps = static_cast<long long>(std::ceil(endTime_ / params_.timeStep));
+    for (long long s = 0; s < steps; ++s) {
+        const double tPrev = dem.time();
+        Vec3 nPrev = n, vPrev = vrel;
+        dem.step();
+        state(overlap, n, vrel);
+        const double vn = vrel.dot(n);
+        const double fn = overlap > 0.0 ? params_.kn * overlap - params_.etan * vn : 0.0;
+        series.writeRow({dem.time(), overlap, fn, vn, (vrel - vn * n).norm()});
+        maxOverlap = std::max(maxOverlap, overlap);
+        // Zero crossings of the overlap, interpolated linearly within the step.
+        if (prevOverlap <= 0.0 && overlap > 0.0 && tStart < 0.0) {
+            tStart = tPrev + params_.timeStep * (-prevOverlap) / (overlap - prevOverlap);
+            vnBefore = vPrev.dot(nPrev);
+        }
+        if (prevOverlap > 0.0 && overlap <= 0.0 && tStart >= 0.0 && tEnd < 0.0) {
+            tEnd = tPrev + params_.timeStep * prevOverlap / (prevOverlap - overlap);
+            vnAfter = vn;
+        }
+        prevOverlap = overlap;
+    }
+    if (tStart < 0.0 || tEnd < 0.0)
+        throw std::runtime_error("binaryCollision: the spheres did not " +
+                                 std::string(tStart < 0.0 ? "meet" : "separate") +
+                                 " before run.endTime; increase run.endTime");
+
+    const double meff = params_.effectiveMass();
+    nlohmann::json summary = {
+        {"application", "binaryCollision"},
+        {"inputs", inputs_},
+        {"parameters", params_.toJson()},
+        {"restitutionMeasured", -vnAfter / vnBefore},
+        {"restitutionTarget", params_.restitution},
+        {"restitutionTheory", contact::ContactParameters::restitution(meff, params_.kn, params_.etan)},
+        {"contactTimeMeasured", tEnd - tStart},
+        {"contactTimeTheory", params_.contactTime},
+        {"maxOverlap", maxOverlap},
+        {"maxOverlapOverDiameter", maxOverlap / d},
+        {"kn", params_.kn},
+        {"etan", params_.etan},
+        {"dt", params_.timeStep},
+        {"steps", steps}};
+    io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);
+    std::cout << "binaryCollision: restitution " << -vnAfter / vnBefore << " (target "
+              << params_.restitution << "), contact time " << tEnd - tStart << " s (theory "
+              << params_.contactTime << " s), max overlap " << maxOverlap / d << " d_p\n"
+              << "results: " << (caseDir_ / "postProcessing").string() << "/{summary.json,series.csv}\n";
+}
+
+}  // namespace pendular::run

@@ -1,0 +1,37 @@
+// Binary collision of two equal spheres: restitution and contact time against Eqs. 5–7.
+#pragma once
+
+#include <filesystem>
+
+#include "io/CaseDictionary.hpp"
+#include "run/ParticleParameters.hpp"
+
+namespace pendular::run {
+
+/// Two equal spheres in a large periodic box without shear; sphere 0 moves towards sphere 1
+/// (at rest) with velocity (v, v_t, 0), as in the study's Table 1 (v_x = 1 m/s, v_y = 0.01 m/s).
+/// Measures the normal restitution (ratio of normal relative velocities after/before) and the
+/// contact duration (overlap zero crossings interpolated linearly between steps) and compares
+/// them with Eqs. 5–7.
+///
+/// Keys: particleProperties as in ParticleParameters with the stiffness from
+/// contact.youngsModulus (5e6 Pa, Eqs. 8–9 with v_char = the impact speed) or contact.stiffness
+/// [N/m]; collision.velocity v [m/s] (1), collision.transverseVelocity v_t [m/s] (0),
+/// collision.gap initial surface gap in d_p (0.01); controlDict run.stepsPerContactTime (64),
+/// run.endTime [s] (default: contact time after the gap closes, plus 2 t_c).
+/// Writes postProcessing/series.csv (time, overlap, normalForce, relative velocities) and
+/// postProcessing/summary.json.
+class BinaryCollisionRun {
+public:
+    /// Reads and validates the whole case; nothing is written.
+    BinaryCollisionRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict);
+    void execute();
+
+private:
+    std::filesystem::path caseDir_;
+    ParticleParameters params_;
+    double velocity_, transverse_, gap_, endTime_;
+    nlohmann::json inputs_;
+};
+
+}  // namespace pendular::run

@@ -1,0 +1,56 @@
+// Particle and contact inputs of a case and the coefficients derived from them (physics.md §1, §7).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "contact/LinearSpringDashpot.hpp"
+#include "io/CaseDictionary.hpp"
+
+namespace pendular::run {
+
+/// The keys of constant/particleProperties shared by every solver, and what follows from them:
+/// k_n = ρ_p d_p³ (γ/γ*)² (Eq. 26), η_n from e_n (Eq. 10), t_c (Eqs. 5–6), Δt = t_c/N_tc, and
+/// Y_eff for v_char (Eqs. 8–9). Equal spheres of diameter d_p: m_eff = m/2, r_eff = d_p/2.
+///
+/// Keys: particles.diameter d_p [m] (1e-3), particles.density ρ_p [kg/m³] (1000),
+/// contact.model (linearSpringDashpot), contact.restitution e_n (0.9, (0, 1]), contact.friction
+/// μ (0.1, >= 0), contact.poissonRatio ν (0.45, [0, 0.5)), contact.stiffnessRatio k_t/k_n (1),
+/// contact.characteristicVelocity v_char [m/s] for the reported Y_eff (default γ d_p, or the
+/// impact velocity of a collision); the stiffness from one of shear.gammaStar (with
+/// shear.shearRate γ [1/s], 10), contact.stiffness k_n [N/m] or contact.youngsModulus Y [Pa]
+/// (which of them a solver accepts is its choice); run.stepsPerContactTime N_tc (integer >= 10,
+/// so that Δt <= t_c/10).
+struct ParticleParameters {
+    double diameter;
+    double density;
+    double restitution;
+    double friction;
+    double poissonRatio;
+    double stiffnessRatio;
+    double shearRate;        ///< γ [1/s]; 0 when the case has no shear
+    double gammaStar;        ///< γ* (Eq. 26) of k_n at γ (0 when γ = 0)
+    double kn;               ///< [N/m]
+    double etan;             ///< η_n of an equal pair [kg/s]
+    double contactTime;      ///< t_c [s]
+    long stepsPerContactTime;
+    double timeStep;         ///< Δt = t_c/N_tc [s]
+    double characteristicVelocity;  ///< v_char [m/s]
+    double effectiveYoungsModulus;  ///< Y_eff [Pa] at v_char
+    double youngsModulus;           ///< Y = 2(1 − ν²) Y_eff [Pa]
+
+    enum class Stiffness { fromGammaStar, fromStiffnessOrModulus };
+
+    /// Reads and validates the keys; throws io::InputError naming file, key, value and range.
+    /// defaultStepsPerContactTime is 50 for shear flows (Table 5) and 64 for collisions (Table 2).
+    static ParticleParameters read(const io::CaseDictionary& dict, Stiffness stiffness,
+                                   long defaultStepsPerContactTime,
+                                   double defaultCharacteristicVelocity = 0.0);
+
+    double mass() const;
+    double effectiveMass() const { return 0.5 * mass(); }
+    contact::LinearSpringDashpot contactModel() const;
+    /// Inputs and derived coefficients for summary.json.
+    nlohmann::json toJson() const;
+};
+
+}  // namespace pendular::run
