@@ -5,13 +5,12 @@
 
 #include <cmath>
 #include <iostream>
-#include <random>
 
 #include "io/SeriesWriter.hpp"
 #include "io/SummaryWriter.hpp"
 #include "measure/StressTensor.hpp"
 #include "run/ProgressReporter.hpp"
-#include "setup/RandomPacking.hpp"
+#include "run/ShearSetup.hpp"
 #include "solver/DemSolver.hpp"
 
 namespace pendular::run {
@@ -41,31 +40,10 @@ void ShearFlowRun::execute() {
     const double d = params_.diameter;
     const double gamma = params_.shearRate;
 
-    setup::RandomPackingSettings ps;
-    ps.volumeFraction = volumeFraction_;
-    ps.diameter = d;
-    ps.boxLengthInDiameters = boxLength_;
-    ps.density = params_.density;
-    ps.seed = static_cast<std::uint64_t>(seed_);
-    std::cout << "shearFlowLiquid: packing " << volumeFraction_ << " ..." << std::flush;
-    setup::RandomPackingResult packing = setup::RandomPacking::generate(ps);
-    const std::size_t n = packing.particles.size();
-    std::cout << " N = " << n << ", H = " << packing.boxLength / d
-              << " d_p, max overlap " << packing.maxOverlap / d << " d_p\n";
-
-    // Start on the imposed flow with small random fluctuations (physics.md §2).
-    core::LeesEdwardsBox box(packing.boxLength, gamma);
-    std::mt19937_64 rng(static_cast<std::uint64_t>(seed_) + 1);
-    std::normal_distribution<double> noise(0.0, 0.1 * gamma * d);
-    for (std::size_t i = 0; i < n; ++i) {
-        Vec3& v = packing.particles.velocity()[i];
-        v = Vec3(noise(rng), noise(rng), noise(rng));
-        v.x() += box.meanVelocity(packing.particles.position()[i].y());
-    }
-
-    solver::DemSolver dem(std::move(packing.particles), box, params_.contactModel(),
-                          {params_.timeStep, skin_ * d, 20});
-    dem.computeForces();
+    ShearSetup setup{volumeFraction_, boxLength_, static_cast<std::uint64_t>(seed_), skin_};
+    std::cout << "shearFlowLiquid: ";
+    solver::DemSolver dem = setup.build(params_, &std::cout);
+    const std::size_t n = dem.particles().size();
 
     const double strainPerStep = gamma * params_.timeStep;
     const auto totalSteps = static_cast<long long>(std::ceil(endStrain_ / strainPerStep - 1e-9));

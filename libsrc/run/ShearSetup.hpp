@@ -1,0 +1,26 @@
+// Initial state of a shear run: packed box, particles on the imposed flow, ready solver.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+
+#include "run/ParticleParameters.hpp"
+#include "solver/DemSolver.hpp"
+
+namespace pendular::run {
+
+/// Builds the DemSolver of a homogeneous shear run (physics.md §2): a random packing at φ_p
+/// (setup::RandomPacking, exact φ, overlaps below 5 % d_p), a Lees–Edwards box at γ, velocities
+/// u(y) = γ (y − H/2) e_x plus Gaussian fluctuations of standard deviation 0.1 γ d_p per
+/// component, and the forces of the initial state. Shared by shearFlowLiquid and the benchmark.
+struct ShearSetup {
+    double volumeFraction;
+    double boxLengthInDiameters = 15.0;
+    std::uint64_t seed = 1;
+    double skinInDiameters = 0.2;
+
+    /// Packs and builds; progress of the packing goes to log (may be null).
+    solver::DemSolver build(const ParticleParameters& params, std::ostream* log) const;
+};
+
+}  // namespace pendular::run
