@@ -72,13 +72,28 @@ void DemSolver::computeForces(PairStatistics* stats) {
     const std::size_t n = particles_.size();
     auto& f = particles_.force();
     auto& t = particles_.torque();
-    for (std::size_t i = 0; i < n; ++i) {
-        f[i].setZero();
-        t[i].setZero();
+    // Velocities at the end of the step predicted with the previous force (the velocity Verlet
+    // variant of Groot & Warren 1997 with λ = 1): the dashpots see v(t + Δt) to O(Δt²)
+    // instead of the half-step velocity, which would make e_n wrong by O(Δt) (1 % at e_n = 0.5
+    // and t_c/Δt = 64).
+    vPred_.resize(n);
+    wPred_.resize(n);
+    {
+        const double h = frozen_ ? 0.0 : 0.5 * settings_.timeStep;
+        const auto& v0 = particles_.velocity();
+        const auto& w0 = particles_.angularVelocity();
+        const auto& im0 = particles_.inverseMass();
+        const auto& ii0 = particles_.inverseInertia();
+        for (std::size_t i = 0; i < n; ++i) {
+            vPred_[i] = v0[i] + (h * im0[i]) * f[i];
+            wPred_[i] = w0[i] + (h * ii0[i]) * t[i];
+            f[i].setZero();
+            t[i].setZero();
+        }
     }
     const Vec3* x = particles_.position().data();
-    const Vec3* v = particles_.velocity().data();
-    const Vec3* w = particles_.angularVelocity().data();
+    const Vec3* v = vPred_.data();
+    const Vec3* w = wPred_.data();
     const double* r = particles_.radius().data();
     const double* im = particles_.inverseMass().data();
     const std::uint32_t* off = list_.offsets().data();

@@ -95,6 +95,7 @@ private:
     bool frozen_ = false;
     bool wantStats_ = false;
     PairStatistics stats_;
+    std::vector<Vec3> vPred_, wPred_;  // predicted end-of-step velocities seen by the pair loop
 };
 
 }  // namespace pendular::solver

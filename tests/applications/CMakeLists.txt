@@ -1,1 +1,5 @@
-# Tests of applications.
+# End-to-end tests: run the applications on tiny copies of the tutorials.
+pendular_add_test_binary(applicationsTests
+  SOURCES BinaryCollisionTest.cpp ShearFlowLiquidTest.cpp CaseErrorsTest.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(applicationsTests binaryCollision shearFlowLiquid)
