@@ -1,1 +1,2 @@
 # Sources of libsrc/boundary.
+target_sources(pendular PRIVATE FixedLayers.cpp)

@@ -1,0 +1,47 @@
+// Wet/dry (hot/cold) boundary layers that impose the gradient (physics.md §4, §5; Section 5.1).
+#pragma once
+
+#include "core/Particles.hpp"
+#include "neighbour/VerletList.hpp"
+
+namespace pendular::boundary {
+
+/// Volumes (or heat) a layer reset put into and took out of the system in one application.
+struct LayerBooking {
+    double injected = 0.0;  ///< [m³] for liquid, [J] for heat (m c_p T_ref Δθ)
+    double removed = 0.0;
+};
+
+/// Two slabs across y: the bottom layer y < bottomEnd and the top layer y >= topStart.
+/// Liquid: every step the films in the top layer are reset to L_p,0 and the bottom layer is kept
+/// dry — films and the volumes of all bridges with a bottom-layer particle set to 0. Heat: top
+/// θ = 1, bottom θ = 0. Every reset is booked, so that at every step
+/// total = initial + injected − removed to round-off.
+///
+/// Shear boxes use bottomEnd = ℓ, topStart = H − ℓ (ℓ = liquid.layerThickness d_p, default
+/// 1 d_p); a static chain uses slabs that hold exactly its end particles.
+class FixedLayers {
+public:
+    FixedLayers(double bottomEnd, double topStart);
+
+    double bottomEnd() const { return bottomEnd_; }
+    double topStart() const { return topStart_; }
+    bool inBottom(double y) const { return y < bottomEnd_; }
+    bool inTop(double y) const { return y >= topStart_; }
+
+    /// Resets films (top: topFilm, bottom: 0) and zeroes bottom bridges.
+    LayerBooking applyLiquid(core::Particles& p, neighbour::VerletList& list,
+                             double topFilm) const;
+    /// Resets temperatures (top: 1, bottom: 0); booked as m c_p T_ref Δθ.
+    LayerBooking applyTemperature(core::Particles& p, double heatCapacity,
+                                  double referenceTemperature) const;
+
+    /// The linear profile between the layers: 0 at bottomEnd, topValue at topStart, clipped.
+    double linearProfile(double y, double topValue) const;
+
+private:
+    double bottomEnd_;
+    double topStart_;
+};
+
+}  // namespace pendular::boundary
