@@ -17,6 +17,19 @@ int cellOf(double x, double cellSize, int n) {
 }
 
 int wrapIndex(int c, int n) { return ((c % n) + n) % n; }
+
+// The history of pair (i, j) is stored as seen from i, its particle of smaller index: u_t
+// accumulates the slip of i relative to j, n_i and Q_i belong to i. When reordering puts the
+// two particles the other way round, the same physical state seen from the new first particle
+// is u_t → −u_t, n → 1 − n, Q_i ↔ Q_j.
+PairHistory seenFromOtherSide(const PairHistory& h) {
+    PairHistory r = h;
+    r.springT = -h.springT;
+    r.bridgeRatio = 1.0 - h.bridgeRatio;
+    r.rateI = h.rateJ;
+    r.rateJ = h.rateI;
+    return r;
+}
 }  // namespace
 
 VerletList::VerletList(double skin) : skin_(skin) {
@@ -121,7 +134,8 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
             const std::size_t lo = std::min(oi, oj), hi = std::max(oi, oj);
             for (std::uint32_t k = offsets_[lo]; k < offsets_[lo + 1]; ++k) {
                 if (neighbours_[k] == hi) {
-                    hist[q] = history_[k];
+                    // pi[q] < pj[q]: the old order of the pair is kept when oi < oj.
+                    hist[q] = oi < oj ? history_[k] : seenFromOtherSide(history_[k]);
                     matched[k] = 1;
                     break;
                 }
@@ -139,7 +153,7 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
                 if (i >= n || j >= n) continue;
                 pi.push_back(static_cast<std::uint32_t>(std::min(i, j)));
                 pj.push_back(static_cast<std::uint32_t>(std::max(i, j)));
-                hist.push_back(history_[k]);
+                hist.push_back(i < j ? history_[k] : seenFromOtherSide(history_[k]));
             }
         }
     }
