@@ -18,8 +18,8 @@ struct ContactGeometry {
 /// Force on particle i of the pair and the torques on i and j.
 struct ContactForce {
     Vec3 force;    ///< on i; j gets −force
-    Vec3 torqueI;  ///< τ_i = −r_i n × f_t
-    Vec3 torqueJ;  ///< τ_j = −r_j n × f_t
+    Vec3 torqueI;  ///< τ_i = −(r_i − δ/2) n × f_t
+    Vec3 torqueJ;  ///< τ_j = −(r_j − δ/2) n × f_t
     double normalForce;  ///< signed magnitude k_n δ − η_n v_n
 };
 
@@ -30,6 +30,15 @@ struct ContactForce {
 /// stiffnessRatio (design.md `contact.stiffnessRatio`). The normal force is not clipped at zero,
 /// so a contact lasts exactly t_c = π/ω (Eqs. 5–7). Sliding (trial |f_t| > μ|f_n|): f_t is
 /// scaled to μ|f_n| and the spring set to u_t = −f_t/k_t, so |k_t u_t| = μ|f_n| (Eq. 4).
+///
+/// Lever arms: f_t acts at the contact point, which lies r_i − δ/2 from x_i and r_j − δ/2 from
+/// x_j on the line of centres (as LAMMPS granular does). So τ_i = −(r_i − δ/2) n × f_t,
+/// τ_j = −(r_j − δ/2) n × f_t, and the slip is that of the material points there,
+/// v_i − v_j − ((r_i − δ/2) w_i + (r_j − δ/2) w_j) × n. physics.md §1 writes the arms as r_i,
+/// r_j; they differ by δ/2 (≲ 1 % of r), but with r_i, r_j a pair's forces and torques add
+/// −δ n × f_t to the total angular momentum, while with the contact-point arms angular momentum
+/// is conserved exactly, and the power of the contact forces is exactly f_t · slip, so sliding
+/// can only dissipate.
 ///
 /// Case keys (constant/particleProperties): contact.model = linearSpringDashpot,
 /// contact.restitution (0.9), contact.friction (0.1), contact.stiffnessRatio (1).
@@ -53,11 +62,13 @@ public:
 
     /// Contact force for a touching pair (δ > 0). Updates the tangential spring u_t:
     /// rotates it into the tangent plane (keeping its length), adds v_t dt, truncates (Eq. 4).
-    /// wSum = r_i w_i + r_j w_j enters the contact-point velocity v_i − v_j − wSum × n.
-    ContactForce force(const ContactGeometry& g, double ri, double rj, const Vec3& wSum,
-                       double effectiveMass, double dt, Vec3& springT) const {
+    /// wi, wj are the angular velocities; the slip is taken at the contact point (see above).
+    ContactForce force(const ContactGeometry& g, double ri, double rj, const Vec3& wi,
+                       const Vec3& wj, double effectiveMass, double dt, Vec3& springT) const {
         const Vec3& n = g.normal;
-        const Vec3 vrel = g.relativeVelocity - wSum.cross(n);
+        const double armI = ri - 0.5 * g.overlap;
+        const double armJ = rj - 0.5 * g.overlap;
+        const Vec3 vrel = g.relativeVelocity - (armI * wi + armJ * wj).cross(n);
         const double vn = vrel.dot(n);
         const Vec3 vt = vrel - vn * n;
         const double sqrtMk = std::sqrt(effectiveMass * c_.kn);
@@ -84,8 +95,8 @@ public:
         ContactForce out;
         out.force = fn * n + ft;
         const Vec3 nxft = n.cross(ft);
-        out.torqueI = -ri * nxft;
-        out.torqueJ = -rj * nxft;
+        out.torqueI = -armI * nxft;
+        out.torqueJ = -armJ * nxft;
         out.normalForce = fn;
         return out;
     }

@@ -129,9 +129,9 @@ void DemSolver::computeForces(PairStatistics* stats) {
             g.overlap = sr - g.distance;
             g.relativeVelocity = v[i] - v[j];
             g.relativeVelocity.x() += dvx;
-            const Vec3 wSum = ri * w[i] + r[j] * w[j];
             const double meff = 1.0 / (im[i] + im[j]);
-            const contact::ContactForce c = contact_.force(g, ri, r[j], wSum, meff, dt, h.springT);
+            const contact::ContactForce c =
+                contact_.force(g, ri, r[j], w[i], w[j], meff, dt, h.springT);
             fi += c.force;
             ti += c.torqueI;
             f[j] -= c.force;
