@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
         "liquid fluxes (physics.md sections 2-6).",
         [](const io::CommandLineOptions& options) {
             const auto dict = io::CaseDictionary::read(options.caseDir, options.overrides);
-            run::ShearFlowRun run(options.caseDir, dict);
+            run::ShearFlowRun run(options.caseDir, dict, run::ShearFlowRun::Transport::liquid);
             run.execute();
         });
 }

@@ -84,13 +84,4 @@ Profile TransportMeasurement::profile(const core::Particles& p, const std::vecto
     return pr;
 }
 
-double TransportMeasurement::totalLiquid(const core::Particles& p,
-                                         const neighbour::VerletList& list) {
-    double total = 0.0;
-    for (double l : p.liquid()) total += l;
-    for (const auto& h : list.history())
-        if (h.hasBridge) total += h.bridgeVolume;
-    return total;
-}
-
 }  // namespace pendular::measure

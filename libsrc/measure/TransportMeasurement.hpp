@@ -70,9 +70,6 @@ public:
     static Profile profile(const core::Particles& p, const std::vector<double>& values,
                            double boxLength, std::size_t bins, const AveragingRegion& region);
 
-    /// Σ films + Σ bridge volumes [m³].
-    static double totalLiquid(const core::Particles& p, const neighbour::VerletList& list);
-
     /// A y coordinate mapped into [0, H).
     static double midpointY(double y, double h) {
         if (y < 0.0) y += h;

@@ -1,39 +1,55 @@
-// Homogeneous shear flow in a Lees–Edwards box: the shearFlowLiquid solver (dry form so far).
+// Homogeneous shear flow in a Lees–Edwards box: the shearFlowLiquid and shearFlowHeat solvers.
 #pragma once
 
 #include <filesystem>
-#include <map>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "io/CaseDictionary.hpp"
-#include "measure/BlockAverage.hpp"
+#include "run/HeatTransport.hpp"
+#include "run/LiquidTransport.hpp"
 #include "run/ParticleParameters.hpp"
 
 namespace pendular::run {
 
 /// Packs the cubic box at φ_p (setup::RandomPacking), starts the particles on the imposed flow
-/// u(y) = γ (y − H/2) with small random fluctuations, and shears to run.endStrain (physics.md
-/// §2). Measures the stress (Eqs. 27–28: p_c* = p_c d_p/k_n, σ_xy* = σ_xy d_p/k_n), the
-/// granular temperature T* = T/(γ d_p)² and Z_c = 2 N_contacts/N_p every write.seriesInterval
-/// of strain; averages them after run.averageFromStrain with block-averaging errors.
+/// u(y) = γ (y − H/2) with small random fluctuations and shears to run.endStrain (physics.md
+/// §2). With liquid (shearFlowLiquid) or heat (shearFlowHeat), the wet/hot top layer and
+/// dry/cold bottom layer of thickness ℓ impose a gradient and the transfer model moves liquid or
+/// heat every step (§4–5). Every write.seriesInterval of strain it measures the stress (Eqs.
+/// 27–28: p_c* = p_c d_p/k_n, σ_xy* = σ_xy d_p/k_n), the granular temperature T* = T/(γ d_p)²,
+/// Z_c and Z_b (Eq. 33) and the fluxes q*_cond, q*_conv (Eqs. 29–32) in the region
+/// ℓ <= y < H − ℓ; it averages them after run.averageFromStrain with block-averaging errors.
 ///
 /// Keys besides ParticleParameters (stiffness from shear.gammaStar): particles.volumeFraction φ_p
 /// (required, 0 < φ < 0.7), particles.boxLength H/d_p (15, >= 4); run.endStrain (required),
-/// run.averageFromStrain (0.5 of endStrain), run.seed (1), run.threads (1), run.neighbourSkin in
-/// d_p (0.2); write.seriesInterval in strain (0.01), write.progressInterval in s (10);
-/// liquid.model (none).
+/// run.averageFromStrain (half of endStrain), run.seed (1), run.threads (1),
+/// run.neighbourSkin [d_p] (0.2); write.seriesInterval [strain] (0.01), write.progressInterval
+/// [s] (10), write.profileBins (15); liquid: the model keys of transfer::LiquidModelRegistry and
+/// liquid.layerThickness ℓ/d_p (1); heat: transfer::HeatModelRegistry and heat.layerThickness.
 /// Writes postProcessing/series.csv and postProcessing/summary.json.
 class ShearFlowRun {
 public:
-    ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict);
+    enum class Transport { liquid, heat };
+
+    /// Reads and validates the whole case; nothing is written.
+    ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
+                 Transport transport);
     void execute();
 
 private:
+    std::string appName() const;
+
     std::filesystem::path caseDir_;
+    Transport transport_;
     ParticleParameters params_;
     double volumeFraction_, boxLength_, endStrain_, averageFrom_, skin_, seriesInterval_;
-    double progressInterval_;
-    long seed_, threads_;
+    double progressInterval_, layerThickness_;
+    long seed_, threads_, bins_;
+    std::optional<transfer::LiquidModel> liquid_;
+    std::optional<transfer::HeatModel> heat_;
+    double gamma_ = 0.0, epsilon_ = 0.0, peclet_ = 0.0;
     nlohmann::json inputs_;
 };
 

@@ -1,0 +1,17 @@
+// shearFlowHeat: heat transport through a sheared bed of particles (Lees–Edwards box).
+#include "io/Application.hpp"
+#include "io/CaseDictionary.hpp"
+#include "run/ShearFlowRun.hpp"
+
+int main(int argc, char** argv) {
+    using namespace pendular;
+    return io::runApplication(
+        argc, argv, "shearFlowHeat",
+        "Shears a random packing in a Lees-Edwards box with hot top and cold bottom layers "
+        "and measures the conductive and convective heat fluxes (physics.md sections 2-6).",
+        [](const io::CommandLineOptions& options) {
+            const auto dict = io::CaseDictionary::read(options.caseDir, options.overrides);
+            run::ShearFlowRun run(options.caseDir, dict, run::ShearFlowRun::Transport::heat);
+            run.execute();
+        });
+}
