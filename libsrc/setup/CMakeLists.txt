@@ -1,1 +1,2 @@
-# Sources of libsrc/setup.
+#Sources of libsrc / setup.
+target_sources(pendular PRIVATE RandomPacking.cpp OrderedChain.cpp)
