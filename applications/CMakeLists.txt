@@ -1,5 +1,5 @@
 # Applications: one folder per solver, each a thin main() over the libraries.
-foreach(app binaryCollision shearFlowLiquid shearFlowHeat)
+foreach(app binaryCollision shearFlowLiquid shearFlowHeat staticBed)
   add_executable(${app} ${app}/${app}.cpp)
   target_link_libraries(${app} PRIVATE pendularIO pendular_warnings)
 endforeach()

@@ -26,7 +26,7 @@ struct SectionFile {
 };
 
 // The one table deciding which file a section lives in (see the class comment).
-constexpr std::array<SectionFile, 10> sectionFiles{{
+constexpr std::array<SectionFile, 11> sectionFiles{{
     {"run", "system/controlDict"},
     {"write", "system/controlDict"},
     {"particles", "constant/particleProperties"},
@@ -35,6 +35,7 @@ constexpr std::array<SectionFile, 10> sectionFiles{{
     {"packing", "constant/particleProperties"},
     {"chain", "constant/particleProperties"},
     {"collision", "constant/particleProperties"},
+    {"bed", "constant/particleProperties"},
     {"liquid", "constant/transferProperties"},
     {"heat", "constant/transferProperties"},
 }};

@@ -24,7 +24,7 @@ using Range = core::Range;
 /// section.key=value`.
 ///
 /// The section of a key decides its file: `run`, `write` -> system/controlDict;
-/// `particles`, `contact`, `shear`, `packing`, `chain`, `collision` -> constant/particleProperties;
+/// `particles`, `contact`, `shear`, `packing`, `chain`, `collision`, `bed` -> constant/particleProperties;
 /// `liquid`, `heat` -> constant/transferProperties. A file that does not exist is treated as
 /// empty. Keys are read with typed getters that validate the value; every failure throws
 /// InputError naming the file (or "--set"), the key, the value and the allowed range.

@@ -54,17 +54,28 @@ void DemSolver::drift() {
 }
 
 void DemSolver::step() {
-    if (list_.empty()) computeForces();
-    if (!frozen_) {
-        kick();
-        drift();
+    if (frozen_) {
+        // A frozen bed does not move: its contacts (and their statistics) are those of the
+        // first evaluation, so the pair loop runs once.
+        if (!frozenForcesDone_) {
+            computeForces(&stats_);
+            frozenForcesDone_ = true;
+        }
+        updateNeighbours();  // only rebuilds if the interaction range grew
+        wantStats_ = false;
+        time_ += settings_.timeStep;
+        ++steps_;
+        return;
     }
+    if (list_.empty()) computeForces();
+    kick();
+    drift();
     time_ += settings_.timeStep;
     ++steps_;
     const bool stats = wantStats_;
     wantStats_ = false;
     computeForces(stats ? &stats_ : nullptr);
-    if (!frozen_) kick();
+    kick();
 }
 
 void DemSolver::computeForces(PairStatistics* stats) {
@@ -79,7 +90,7 @@ void DemSolver::computeForces(PairStatistics* stats) {
     vPred_.resize(n);
     wPred_.resize(n);
     {
-        const double h = frozen_ ? 0.0 : 0.5 * settings_.timeStep;
+        const double h = 0.5 * settings_.timeStep;
         const auto& v0 = particles_.velocity();
         const auto& w0 = particles_.angularVelocity();
         const auto& im0 = particles_.inverseMass();

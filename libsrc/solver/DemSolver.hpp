@@ -41,8 +41,12 @@ public:
     void step();
     /// Computes forces for the current state without moving (e.g. before the first step).
     void computeForces(PairStatistics* stats = nullptr);
-    /// Stops integrating motion: particles stay where they are (frozen/static beds).
-    void setFrozen(bool frozen) { frozen_ = frozen; }
+    /// Stops integrating motion: particles stay where they are (frozen/static beds); the
+    /// contacts are evaluated once.
+    void setFrozen(bool frozen) {
+        frozen_ = frozen;
+        frozenForcesDone_ = false;
+    }
 
     /// Ensures the list is valid for the current positions; rebuilds (and sorts) when needed.
     void updateNeighbours();
@@ -93,6 +97,7 @@ private:
     double range_ = 0.0;
     std::int64_t steps_ = 0;
     bool frozen_ = false;
+    bool frozenForcesDone_ = false;
     bool wantStats_ = false;
     PairStatistics stats_;
     std::vector<Vec3> vPred_, wPred_;  // predicted end-of-step velocities seen by the pair loop

@@ -1,0 +1,260 @@
+// Frozen beds (ordered chain or random dense packing) with wet/dry or hot/cold ends: staticBed.
+#include "run/StaticBedRun.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <numbers>
+
+#include "contact/LinearSpringDashpot.hpp"
+#include "io/SeriesWriter.hpp"
+#include "io/SummaryWriter.hpp"
+#include "measure/BlockAverage.hpp"
+#include "run/HeatTransport.hpp"
+#include "run/LiquidTransport.hpp"
+#include "run/ProgressReporter.hpp"
+#include "setup/OrderedChain.hpp"
+#include "setup/RandomPacking.hpp"
+#include "solver/DemSolver.hpp"
+#include "transfer/HeatModelRegistry.hpp"
+#include "transfer/LiquidModelRegistry.hpp"
+
+namespace pendular::run {
+
+using core::Range;
+
+StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict)
+    : caseDir_(caseDir) {
+    bedType_ = dict.getWord("bed.type", "random", {"random", "chain"});
+    chainLength_ = dict.getInt("bed.chainLength", 20, Range::atLeast(2));
+    diameter_ = dict.getReal("particles.diameter", 1e-3, Range::positive());
+    density_ = dict.getReal("particles.density", 1000.0, Range::positive());
+    if (bedType_ == "random") {
+        volumeFraction_ = dict.getReal("particles.volumeFraction", 0.64, Range::open(0.0, 0.7));
+        boxLength_ = dict.getReal("particles.boxLength", 15.0, Range::atLeast(4.0));
+    } else {
+        volumeFraction_ = 0.0;
+        boxLength_ = 0.0;
+    }
+    seed_ = dict.getInt("run.seed", 1, Range::nonNegative());
+    stepsPerTransfer_ = dict.getInt("run.stepsPerTransferTime", 50, Range::atLeast(2));
+    if (dict.contains("run.endTime")) endTime_ = dict.getReal("run.endTime", Range::positive());
+    endTransferTimes_ = dict.getReal("run.endTransferTimes", 1000.0, Range::positive());
+    if (dict.contains("run.averageFromTime"))
+        averageFrom_ = dict.getReal("run.averageFromTime", Range::nonNegative());
+    if (dict.contains("write.seriesInterval"))
+        seriesInterval_ = dict.getReal("write.seriesInterval", Range::positive());
+    progressInterval_ = dict.getReal("write.progressInterval", 10.0, Range::nonNegative());
+    bins_ = dict.getInt("write.profileBins", 15, Range::atLeast(3));
+
+    const std::string liquidName =
+        dict.getWord("liquid.model", "none", transfer::LiquidModelRegistry::names());
+    const std::string heatName =
+        dict.getWord("heat.model", "none", transfer::HeatModelRegistry::names());
+    if ((liquidName == "none") == (heatName == "none"))
+        throw io::InputError(
+            "constant/transferProperties: staticBed needs exactly one of liquid.model and "
+            "heat.model other than none (got liquid.model = " + liquidName +
+            ", heat.model = " + heatName + ")");
+    const Range layerRange{0.0, false, 0.5 * std::max(boxLength_, 2.0) - 0.5, false};
+    if (liquidName != "none") {
+        transfer::LiquidContext context{0.0, diameter_, 0.5 * diameter_};
+        liquid_ = transfer::LiquidModelRegistry::create(dict, context);
+        referenceTime_ = dict.getReal("liquid.referenceTime", Range::positive());
+        if (dict.contains("liquid.epsilon")) epsilon_ = dict.getReal("liquid.epsilon", Range::positive());
+        layerThickness_ = bedType_ == "random"
+                              ? dict.getReal("liquid.layerThickness", 1.0, layerRange)
+                              : 0.0;
+    } else {
+        transfer::HeatContext context{0.0, diameter_, density_};
+        heat_ = transfer::HeatModelRegistry::create(dict, context);
+        layerThickness_ = bedType_ == "random"
+                              ? dict.getReal("heat.layerThickness", 1.0, layerRange)
+                              : 0.0;
+    }
+    inputs_ = dict.entries();
+    dict.checkAllUsed();
+}
+
+void StaticBedRun::execute() {
+    const double d = diameter_;
+    core::Particles particles;
+    double h;
+    std::optional<boundary::FixedLayers> layers;
+    std::optional<measure::AveragingRegion> region;
+    double distance;  // between the held values
+    if (bedType_ == "chain") {
+        auto chain = setup::OrderedChain::generate(static_cast<std::size_t>(chainLength_), d, density_);
+        h = chain.boxLength;
+        const double y0 = chain.particles.position()[0].y();
+        const double y1 = y0 + static_cast<double>(chainLength_ - 1) * chain.spacing;
+        layers.emplace(y0 + 0.5 * d, y1 - 0.5 * d);
+        region = measure::AveragingRegion{y0 - 0.5 * d, y1 + 0.5 * d,
+                                          static_cast<double>(chainLength_) * d * d * d};
+        distance = y1 - y0;
+        particles = std::move(chain.particles);
+        std::cout << "staticBed: chain of " << chainLength_ << " particles\n";
+    } else {
+        setup::RandomPackingSettings ps{volumeFraction_, d, boxLength_, density_,
+                                        static_cast<std::uint64_t>(seed_), 0.05};
+        std::cout << "staticBed: packing phi = " << volumeFraction_ << " ..." << std::flush;
+        auto packing = setup::RandomPacking::generate(ps);
+        h = packing.boxLength;
+        std::cout << " N = " << packing.particles.size() << ", max overlap "
+                  << packing.maxOverlap / d << " d_p\n";
+        const double ell = layerThickness_ * d;
+        layers.emplace(ell, h - ell);
+        region = measure::AveragingRegion{ell, h - ell, h * h * (h - 2.0 * ell)};
+        distance = h - 2.0 * ell;
+        particles = std::move(packing.particles);
+    }
+    const std::size_t n = particles.size();
+
+    // The bed is frozen: the contact model only decides who touches (δ > 0).
+    const double mass = density_ * std::numbers::pi * d * d * d / 6.0;
+    contact::LinearSpringDashpot contact({1.0, 1.0, 1.0, 0.0});
+    double timeScale = referenceTime_;
+    std::string modelName;
+    double rateScale = 0.0;
+    if (liquid_) {
+        modelName = std::string(transfer::LiquidModelRegistry::nameOf(*liquid_));
+        if (const auto* a = std::get_if<transfer::ModelA>(&*liquid_)) rateScale = a->transferCoefficient();
+        else rateScale = 1.0 / referenceTime_;
+    } else {
+        modelName = std::string(transfer::HeatModelRegistry::nameOf(*heat_));
+    }
+    solver::DemSolver probe(particles, core::LeesEdwardsBox(h, 0.0), contact, {1.0, 0.2 * d, 0});
+    probe.setFrozen(true);
+    probe.step();
+    if (heat_) {
+        // Fastest relaxation: max_i Σ_j C K δ_ij / (m_i c_p).
+        const auto& c = std::get<transfer::HeatConduction>(*heat_);
+        std::vector<double> g(n, 0.0);
+        const auto off = probe.neighbours().offsets();
+        const auto nb = probe.neighbours().neighbours();
+        const auto& x = probe.particles().position();
+        for (std::size_t i = 0; i + 1 < off.size(); ++i)
+            for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+                Vec3 dd = x[i] - x[nb[k]];
+                probe.box().minimumImage(dd);
+                const double delta = d - dd.norm();
+                if (delta > 0.0) {
+                    g[i] += c.conductance(delta);
+                    g[nb[k]] += c.conductance(delta);
+                }
+            }
+        const double gmax = *std::max_element(g.begin(), g.end());
+        if (!(gmax > 0.0)) throw std::runtime_error("staticBed: no particle touches another");
+        timeScale = mass * c.heatCapacity() / gmax;
+    }
+    const double dt = timeScale / static_cast<double>(stepsPerTransfer_);
+    const double endTime = endTime_.value_or(endTransferTimes_ * timeScale);
+    const double averageFrom = averageFrom_.value_or(0.8 * endTime);
+    const double seriesInterval = seriesInterval_.value_or(endTime / 200.0);
+
+    solver::DemSolver dem(probe.particles(), core::LeesEdwardsBox(h, 0.0), contact,
+                          {dt, 0.2 * d, 0});
+    dem.setFrozen(true);
+
+    std::unique_ptr<LiquidTransport> liquid;
+    std::unique_ptr<HeatTransport> heat;
+    if (liquid_) {
+        const double lp0 = std::visit([](const auto& m) { return m.referenceFilm(); }, *liquid_);
+        liquid = std::make_unique<LiquidTransport>(
+            *liquid_, LiquidTransport::Settings{*layers, *region, lp0 / distance, rateScale, d,
+                                                static_cast<std::size_t>(bins_)});
+        liquid->initialise(dem);
+    } else {
+        heat = std::make_unique<HeatTransport>(
+            *heat_, HeatTransport::Settings{*layers, *region, distance,
+                                            static_cast<std::size_t>(bins_)});
+        heat->initialise(dem);
+    }
+
+    const auto totalSteps = static_cast<long long>(std::ceil(endTime / dt - 1e-9));
+    const auto seriesSteps =
+        std::max<long long>(1, static_cast<long long>(std::llround(seriesInterval / dt)));
+    const std::string balanceKey = liquid ? "liquidBalanceRelError" : "heatBalanceRelError";
+    io::SeriesWriter series(caseDir_ / "postProcessing" / "series.csv",
+                            {"time", "qcondX", "qcondY", "qcondZ", "qconvY", "qcondStar",
+                             "qconvStar", "qcondStarFitted", "fittedGradient", "Zc", "Zb",
+                             balanceKey});
+    std::map<std::string, measure::BlockAverage> avg;
+    ProgressReporter progress(std::cout, "time", endTime, progressInterval_, n);
+    for (long long s = 1; s <= totalSteps; ++s) {
+        if (liquid) liquid->beforeStep(dem);
+        dem.step();
+        if (liquid) liquid->afterStep(dem);
+        else heat->afterStep(dem);
+        progress.update(dem.time(), s);
+        if (s % seriesSteps != 0 && s != totalSteps) continue;
+        const TransportSample t = liquid ? liquid->sample(dem) : heat->sample(dem);
+        series.writeRow({dem.time(), t.qCond.x(), t.qCond.y(), t.qCond.z(), t.qConv.y(),
+                         t.qCondStar, t.qConvStar, t.qCondStarFitted, t.fittedGradient, t.Zc,
+                         t.Zb, t.balanceRelError});
+        if (dem.time() >= averageFrom - 1e-12 * endTime) {
+            avg["qcondStar"].add(t.qCondStar);
+            avg["qconvStar"].add(t.qConvStar);
+            avg["qcondStarFitted"].add(t.qCondStarFitted);
+            avg["Zc"].add(t.Zc);
+            avg["Zb"].add(t.Zb);
+        }
+    }
+    progress.finish(dem.time(), totalSteps);
+
+    nlohmann::json summary = {{"application", "staticBed"},
+                              {"bed", bedType_},
+                              {"model", modelName},
+                              {"inputs", inputs_},
+                              {"N", n},
+                              {"phi", bedType_ == "random" ? volumeFraction_ : 0.0},
+                              {"gammaStar", 0.0},
+                              {"pcStar", 0.0},
+                              {"dt", dt},
+                              {"endTime", dem.time()},
+                              {"averageFromTime", averageFrom},
+                              {"steps", totalSteps},
+                              {"samples", avg["Zc"].count()},
+                              {"wallTime", progress.elapsedSeconds()},
+                              {"particleStepsPerSecond", progress.rate(totalSteps)}};
+    for (auto& [key, a] : avg) {
+        summary[key] = a.mean();
+        summary[key + "Error"] = a.error();
+    }
+    if (liquid) {
+        summary["Gamma"] = 0.0;
+        summary["epsilon"] = epsilon_;
+        summary["referenceTime"] = referenceTime_;
+        summary["referenceFilm"] = liquid->referenceFilm();
+        summary["liquidBalanceRelError"] = liquid->maxBalanceError();
+        summary["liquid"] = liquid->books(dem);
+        if (bedType_ == "chain") {
+            // Closed forms of physics.md §8 (Eqs. 45, 47) for comparison.
+            const double np = static_cast<double>(chainLength_);
+            const double phiMobile = 1.0 - std::sqrt(3.0) / 2.0;
+            if (modelName == "A") summary["qcondStarTheory"] = 1.0 - 1.0 / np;
+            if (modelName == "C") {
+                const auto& c = std::get<transfer::ModelC>(*liquid_);
+                summary["qcondStarTheory"] =
+                    (1.0 - 1.0 / np) * c.coefficients().fillingRate * phiMobile / 2.0;
+            }
+            if (modelName == "B1" || modelName == "B2") summary["qcondStarTheory"] = 0.0;
+        }
+    } else {
+        summary["Pe"] = 0.0;
+        summary["conductivity"] = heat->conductivity();
+        summary["heatBalanceRelError"] = heat->maxBalanceError();
+        summary["heat"] = heat->books(dem);
+    }
+    io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);
+    std::cout << "staticBed (" << bedType_ << ", " << modelName
+              << "): q*_cond = " << avg["qcondStar"].mean() << " ± " << avg["qcondStar"].error()
+              << ", Z_c = " << avg["Zc"].mean() << ", Z_b = " << avg["Zb"].mean();
+    if (summary.contains("qcondStarTheory"))
+        std::cout << " (closed form q* = " << summary["qcondStarTheory"].get<double>() << ")";
+    std::cout << "\nresults: " << (caseDir_ / "postProcessing").string()
+              << "/{summary.json,series.csv}\n";
+}
+
+}  // namespace pendular::run

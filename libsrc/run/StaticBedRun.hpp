@@ -1,0 +1,53 @@
+// Frozen beds (ordered chain or random dense packing) with wet/dry or hot/cold ends: staticBed.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "io/CaseDictionary.hpp"
+#include "transfer/HeatModel.hpp"
+#include "transfer/LiquidModel.hpp"
+
+namespace pendular::run {
+
+/// A bed that does not move (physics.md §8, the study's Section 4.2): either an ordered chain of
+/// N_p touching spheres along y (centre spacing d_p(1 − 10⁻⁶)) whose end particles are held at
+/// L_p,0 (θ = 1) and 0, averaged over the whole chain (V = N_p d_p³, gradient from the end
+/// values), or a random packing at φ_p between a wet top and a dry bottom layer of thickness ℓ
+/// like the shear box. Liquid (liquid.model, models A–C) or heat (heat.model = conduction) moves
+/// until the end time; the steady-state fluxes are averaged after run.averageFromTime and scaled
+/// as Eqs. 43–44: model A q* = q_y/(−h_c ∇L/d_p), model C q* = q_y/(−∇L/(d_p t_ref)) (B1, B2
+/// likewise with 1/t_ref), heat q* = q_y/(−K ∇T) (Eq. 30).
+///
+/// Keys: bed.type (random | chain), bed.chainLength N_p (20, >= 2), particles.diameter,
+/// particles.density, particles.volumeFraction (0.64, random bed), particles.boxLength (15);
+/// liquid.model with its keys (t_ref from liquid.referenceTime [s], required), or heat.model =
+/// conduction with heat.conductivity K [W/(m K)]; liquid.layerThickness / heat.layerThickness
+/// ℓ/d_p (1, random bed); run.stepsPerTransferTime (50): Δt = t_ref/that (heat: the fastest
+/// particle relaxation time m c_p/Σ C K δ over that); run.endTime [s] (default
+/// run.endTransferTimes (1000) transfer times), run.averageFromTime [s] (0.8 endTime), run.seed;
+/// write.seriesInterval [s] (endTime/200), write.progressInterval [s] (10), write.profileBins.
+class StaticBedRun {
+public:
+    StaticBedRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict);
+    void execute();
+
+private:
+    std::filesystem::path caseDir_;
+    std::string bedType_;
+    long chainLength_, seed_, stepsPerTransfer_, bins_;
+    double diameter_, density_, volumeFraction_, boxLength_, layerThickness_;
+    std::optional<double> endTime_;
+    double endTransferTimes_;
+    std::optional<double> averageFrom_, seriesInterval_;
+    double progressInterval_;
+    std::optional<transfer::LiquidModel> liquid_;
+    std::optional<transfer::HeatModel> heat_;
+    double referenceTime_ = 0.0, epsilon_ = 0.0;
+    nlohmann::json inputs_;
+};
+
+}  // namespace pendular::run
