@@ -1,0 +1,116 @@
+// The per-step liquid transfer pass over the neighbour list (physics.md §4).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/LeesEdwardsBox.hpp"
+#include "core/Particles.hpp"
+#include "neighbour/VerletList.hpp"
+#include "transfer/LiquidModel.hpp"
+
+namespace pendular::transfer {
+
+/// Moves liquid between films and bridges for one time step Δt, after the contact forces of the
+/// step (positions at the end of the step). Films are Particles::liquid() [m³], bridge state and
+/// the pair rates live in neighbour::PairHistory. Precondition: films and bridges are >= 0 and
+/// the list is built for the current particle order.
+///
+/// For every listed pair (half list i < j, minimum Lees–Edwards image) the pass uses the
+/// surface separation s_c = |x_i − x_j| − r_i − r_j (Eq. 18), contact δ = −s_c > 0 (Eq. 1), film
+/// thicknesses h = L/(4π r²) and "films touch" s_c <= h_i + h_j, all from the state at the start
+/// of the pass. Then, in this order:
+///  1. Events (B1 exchanges, B2/C formations and ruptures; see the model classes). The volumes
+///     they take are computed from the films at the start of the step, so the result does not
+///     depend on pair order. If one particle's takings in a step would exceed its film (several
+///     contacts ending or bridges forming at once), all its takings are scaled by one factor so
+///     that no film goes negative.
+///  2. Continuous exchange (A: touching pairs, Eq. 11; C: bridged pairs, Eqs. 19–23), integrated
+///     over Δt with the contact graph frozen. The system is stiff (h_c Δt up to ≈ 32, physics.md
+///     §4 "Stiffness"), so it is sub-cycled: n_sub = max(1, ceil(Δt λ_max / 0.5)) with λ_max a
+///     bound on the largest diagonal rate (A: h_c max_i Z_i; C: (c_f/t_ref) max(2, max_i Σ_j
+///     φ_mobile,ij)). Each sub-step is SSP-RK2 (Heun: the mean of two forward-Euler stages), which
+///     keeps every film and bridge non-negative (and model A within the range of its inputs)
+///     because each Euler stage does at τ λ_max <= 1, and conserves liquid to round-off because
+///     every pair exchange is antisymmetric (C: what the films lose the bridge gains). Stage
+///     rates are computed for all pairs from one state and then applied in list order, so the
+///     result is deterministic.
+///  3. PairHistory::rateI/rateJ = volume actually moved into i / j by this pair over the step
+///     (events included) / Δt [m³/s] (physics.md §6); PairHistory::transferContact = (δ > 0).
+/// Model `none` only clears the rates.
+class LiquidTransfer {
+public:
+    /// Largest τ λ_max of a sub-step (half the forward-Euler positivity bound).
+    static constexpr double stageLimit = 0.5;
+    /// Sub-steps beyond this mean a mis-set case (Δt far too large for the transfer rate).
+    static constexpr int maxSubSteps = 100000;
+
+    /// What the last apply() did.
+    struct Statistics {
+        int subSteps = 0;                  ///< sub-steps of the continuous part (0: nothing active)
+        std::size_t activePairs = 0;       ///< pairs exchanging continuously
+        std::size_t exchanges = 0;         ///< B1 redistributions
+        std::size_t formations = 0;        ///< bridges formed
+        std::size_t ruptures = 0;          ///< bridges ruptured
+        std::size_t limitedParticles = 0;  ///< particles whose takings were scaled down
+    };
+
+    /// One step Δt [s] of a concrete model.
+    template <class Model>
+    void apply(const Model& model, core::Particles& particles, const core::LeesEdwardsBox& box,
+               neighbour::VerletList& list, double dt);
+
+    /// One step Δt [s] of whichever model the variant holds (one std::visit per step).
+    void apply(const LiquidModel& model, core::Particles& particles,
+               const core::LeesEdwardsBox& box, neighbour::VerletList& list, double dt);
+
+    /// Surface separation [m] up to which new pairs can start to interact, for
+    /// DemSolver::setInteractionRange (A, B1: 0; B2, C: 2 max_i h_i). The Verlet list rebuilds
+    /// whenever the range grows, so a caller may round it up to avoid rebuilds at every step.
+    static double interactionRange(const LiquidModel& model, const core::Particles& particles);
+
+    const Statistics& statistics() const { return stats_; }
+
+private:
+    struct ActivePair {
+        std::uint32_t pair, i, j;
+        double mobileI, mobileJ;  // φ_mobile of i and j (model C)
+    };
+
+    void geometry(const core::Particles& particles, const core::LeesEdwardsBox& box,
+                  const neighbour::VerletList& list);
+    template <class Model>
+    void events(const Model& model, core::Particles& particles, neighbour::VerletList& list);
+    template <class Model>
+    void integrate(const Model& model, core::Particles& particles, neighbour::VerletList& list,
+                   double dt);
+
+    Statistics stats_;
+    // Per pair, aligned with the list.
+    std::vector<std::uint32_t> pairI_;
+    std::vector<double> separation_, moveI_, moveJ_, takeI_, takeJ_;
+    std::vector<std::uint8_t> event_;
+    // Per particle.
+    std::vector<double> film0_, thickness_, demand_, limit_, diagonal_, filmStage_;
+    // Per active pair.
+    std::vector<ActivePair> active_;
+    std::vector<double> bridge_, bridgeStage_, q1I_, q1J_, q2I_, q2J_;
+};
+
+extern template void LiquidTransfer::apply(const NoLiquid&, core::Particles&,
+                                           const core::LeesEdwardsBox&, neighbour::VerletList&,
+                                           double);
+extern template void LiquidTransfer::apply(const ModelA&, core::Particles&,
+                                           const core::LeesEdwardsBox&, neighbour::VerletList&,
+                                           double);
+extern template void LiquidTransfer::apply(const ModelB1&, core::Particles&,
+                                           const core::LeesEdwardsBox&, neighbour::VerletList&,
+                                           double);
+extern template void LiquidTransfer::apply(const ModelB2&, core::Particles&,
+                                           const core::LeesEdwardsBox&, neighbour::VerletList&,
+                                           double);
+extern template void LiquidTransfer::apply(const ModelC&, core::Particles&,
+                                           const core::LeesEdwardsBox&, neighbour::VerletList&,
+                                           double);
+
+}  // namespace pendular::transfer
