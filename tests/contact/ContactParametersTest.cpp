@@ -1,11 +1,11 @@
 // Tests of contact::ContactParameters against the closed forms of physics.md §1 (Eqs. 5–10, 26).
-#include "contact/ContactParameters.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+
+#include "contact/ContactParameters.hpp"
 
 namespace pendular::contact {
 namespace {

@@ -1,7 +1,5 @@
 // Tests of contact::LinearSpringDashpot: Eqs. 2–4, symmetry of the pair, Newton's third law for
 // forces and torques, torque signs, the tangential spring in the tangent plane (physics.md §1).
-#include "contact/LinearSpringDashpot.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <stdexcept>
 
 #include "contact/ContactParameters.hpp"
+#include "contact/LinearSpringDashpot.hpp"
 
 namespace pendular::contact {
 namespace {
@@ -39,8 +38,8 @@ ContactGeometry geometryOf(const Sphere& i, const Sphere& j) {
     return g;
 }
 
-ContactForce forceOf(const LinearSpringDashpot& model, const Sphere& i, const Sphere& j,
-                     double dt, Vec3& spring) {
+ContactForce forceOf(const LinearSpringDashpot& model, const Sphere& i, const Sphere& j, double dt,
+                     Vec3& spring) {
     const double meff = sphereMass(i.r) * sphereMass(j.r) / (sphereMass(i.r) + sphereMass(j.r));
     return model.force(geometryOf(i, j), i.r, j.r, i.w, j.w, meff, dt, spring);
 }
@@ -70,8 +69,8 @@ RandomPair randomPair(std::mt19937_64& rng) {
     const double ri = kRadius * (0.8 + 0.4 * pos(rng)), rj = kRadius * (0.8 + 0.4 * pos(rng));
     const Vec3 n = Vec3(u(rng), u(rng), u(rng)).normalized();
     const double overlap = 0.02 * kRadius * (0.05 + pos(rng));
-    p.i = {Vec3(1e-3, 2e-3, 3e-3) + (ri + rj - overlap) * n, ri,
-           0.1 * Vec3(u(rng), u(rng), u(rng)), 100.0 * Vec3(u(rng), u(rng), u(rng))};
+    p.i = {Vec3(1e-3, 2e-3, 3e-3) + (ri + rj - overlap) * n, ri, 0.1 * Vec3(u(rng), u(rng), u(rng)),
+           100.0 * Vec3(u(rng), u(rng), u(rng))};
     p.j = {Vec3(1e-3, 2e-3, 3e-3), rj, 0.1 * Vec3(u(rng), u(rng), u(rng)),
            100.0 * Vec3(u(rng), u(rng), u(rng))};
     // A spring left from the previous step, slightly out of the current tangent plane.
@@ -129,7 +128,8 @@ TEST(LinearSpringDashpot, StickingTangentialForceIsSpringPlusDashpotEq3) {
     RandomPair p = randomPair(rng);
     const Vec3 n = geometryOf(p.i, p.j).normal;
     const double dt = contactTime() / 64.0;
-    const double meff = sphereMass(p.i.r) * sphereMass(p.j.r) / (sphereMass(p.i.r) + sphereMass(p.j.r));
+    const double meff =
+        sphereMass(p.i.r) * sphereMass(p.j.r) / (sphereMass(p.i.r) + sphereMass(p.j.r));
     const double etat = m.normalDamping(meff);  // η_t = η_n at stiffness ratio 1
     const Vec3 before = p.spring;
     Vec3 spring = p.spring;
@@ -288,8 +288,9 @@ TEST(LinearSpringDashpot, SpinningSphereIsBrakedByFriction) {
     const double slipAfter = tangentialPart(contactPointVelocity(i, j), Vec3::UnitY()).norm();
     EXPECT_LT(slipAfter, slipBefore);
     EXPECT_LT(i.w.z(), 200.0);
-    const double energyAfter = 0.5 * sphereMass(kRadius) * (i.v.squaredNorm() + j.v.squaredNorm()) +
-                               0.5 * sphereInertia(kRadius) * (i.w.squaredNorm() + j.w.squaredNorm());
+    const double energyAfter =
+        0.5 * sphereMass(kRadius) * (i.v.squaredNorm() + j.v.squaredNorm()) +
+        0.5 * sphereInertia(kRadius) * (i.w.squaredNorm() + j.w.squaredNorm());
     EXPECT_LT(energyAfter, energyBefore);
 }
 

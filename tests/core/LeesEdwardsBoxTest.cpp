@@ -1,6 +1,4 @@
 // Tests of core::LeesEdwardsBox: offset bookkeeping, wrapping and minimum images (physics.md §2).
-#include "core/LeesEdwardsBox.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,12 +6,14 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/LeesEdwardsBox.hpp"
+
 namespace pendular::core {
 namespace {
 
-constexpr double kH = 8e-3;       // box edge [m]
-constexpr double kGamma = 10.0;   // shear rate [1/s]
-constexpr double kTol = 1e-15;    // round-off on lengths of order H [m]
+constexpr double kH = 8e-3;      // box edge [m]
+constexpr double kGamma = 10.0;  // shear rate [1/s]
+constexpr double kTol = 1e-15;   // round-off on lengths of order H [m]
 
 TEST(LeesEdwardsBox, RejectsNonPositiveLength) {
     EXPECT_THROW(LeesEdwardsBox(0.0, 1.0), std::invalid_argument);

@@ -1,12 +1,12 @@
 // Tests of core::Particles: masses and inertia from radius and density, reordering, id look-up.
-#include "core/Particles.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
+
+#include "core/Particles.hpp"
 
 namespace pendular::core {
 namespace {
@@ -39,7 +39,8 @@ TEST(Particles, AddSetsMassInverseMassAndSolidSphereInertia) {
     EXPECT_EQ(p.position()[1], Vec3(4, 5, 6));
     EXPECT_EQ(p.maxRadius(), 2.0 * kRadius);
     EXPECT_EQ(p.minRadius(), kRadius);
-    const double v = 4.0 / 3.0 * std::numbers::pi * (std::pow(kRadius, 3) + std::pow(2 * kRadius, 3));
+    const double v =
+        4.0 / 3.0 * std::numbers::pi * (std::pow(kRadius, 3) + std::pow(2 * kRadius, 3));
     EXPECT_NEAR(p.solidVolume(), v, 1e-15 * v);
 }
 

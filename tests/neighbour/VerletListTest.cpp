@@ -1,7 +1,5 @@
 // Tests of neighbour::VerletList: the listed pairs, pair history carried by id across rebuilds
 // and reordering, bridged pairs kept, and the Lees–Edwards-aware rebuild test (physics.md §2).
-#include "neighbour/VerletList.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +11,8 @@
 #include <stdexcept>
 #include <utility>
 #include <vector>
+
+#include "neighbour/VerletList.hpp"
 
 namespace pendular::neighbour {
 namespace {
@@ -263,7 +263,7 @@ TEST(VerletList, ReorderedSpringStillPushesTheSameWay) {
     const Vec3 spring(0.0, 3e-7, 1e-7);
     list.history()[slotOf(list, 0, 1)].springT = spring;  // particle 0 (index 0) first
     list.history()[slotOf(list, 0, 1)].touched = true;
-    const Vec3 onZeroBefore = -spring;                     // per unit k_t
+    const Vec3 onZeroBefore = -spring;  // per unit k_t
 
     const std::vector<std::size_t> swap{1, 0, 2, 3, 4, 5};
     p.reorder(swap);
@@ -381,8 +381,8 @@ TEST(VerletList, LeesEdwardsDriftTriggersRebuildBeforeImagesTouch) {
         box.minimumImage(d);
         if (d.norm() < 2.0 * kR) {
             ++touchingSteps;
-            ASSERT_EQ(list.pairCount(), 1u) << "image touches an unlisted particle at Δ = "
-                                            << box.offset() / kD << " d";
+            ASSERT_EQ(list.pairCount(), 1u)
+                << "image touches an unlisted particle at Δ = " << box.offset() / kD << " d";
         }
     }
     EXPECT_GT(touchingSteps, 50);
