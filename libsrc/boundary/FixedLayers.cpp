@@ -6,8 +6,8 @@
 
 namespace pendular::boundary {
 
-FixedLayers::FixedLayers(double bottomEnd, double topStart)
-    : bottomEnd_(bottomEnd), topStart_(topStart) {
+FixedLayers::FixedLayers(double bottomEnd, double topStart, bool dryBridges)
+    : bottomEnd_(bottomEnd), topStart_(topStart), dryBridges_(dryBridges) {
     if (!(topStart > bottomEnd))
         throw std::invalid_argument("FixedLayers: the layers overlap (top start <= bottom end)");
 }
@@ -27,6 +27,7 @@ LayerBooking FixedLayers::applyLiquid(core::Particles& p, neighbour::VerletList&
         else b.removed -= change;
         film[i] = target;
     }
+    if (!dryBridges_) return b;
     const auto off = list.offsets();
     const auto nb = list.neighbours();
     auto hist = list.history();

@@ -19,17 +19,19 @@ struct LayerBooking {
 /// total = initial + injected − removed to round-off.
 ///
 /// Shear boxes use bottomEnd = ℓ, topStart = H − ℓ (ℓ = liquid.layerThickness d_p, default
-/// 1 d_p); a static chain uses slabs that hold exactly its end particles.
+/// 1 d_p). A static chain uses slabs that hold exactly its end particles, and only their films:
+/// the chain of physics.md §8 holds the end values, and its end bridge keeps the steady volume
+/// (L_0 + L_1) φ/2 of Eq. 46 (dryBridges = false).
 class FixedLayers {
 public:
-    FixedLayers(double bottomEnd, double topStart);
+    FixedLayers(double bottomEnd, double topStart, bool dryBridges = true);
 
     double bottomEnd() const { return bottomEnd_; }
     double topStart() const { return topStart_; }
     bool inBottom(double y) const { return y < bottomEnd_; }
     bool inTop(double y) const { return y >= topStart_; }
 
-    /// Resets films (top: topFilm, bottom: 0) and zeroes bottom bridges.
+    /// Resets films (top: topFilm, bottom: 0) and zeroes bottom bridges (if dryBridges).
     LayerBooking applyLiquid(core::Particles& p, neighbour::VerletList& list,
                              double topFilm) const;
     /// Resets temperatures (top: 1, bottom: 0); booked as m c_p T_ref Δθ.
@@ -42,6 +44,7 @@ public:
 private:
     double bottomEnd_;
     double topStart_;
+    bool dryBridges_;
 };
 
 }  // namespace pendular::boundary

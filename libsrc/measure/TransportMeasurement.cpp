@@ -38,12 +38,15 @@ Coordination TransportMeasurement::coordination(const core::Particles& p,
     for (std::size_t i = 0; i + 1 < off.size(); ++i) {
         for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
             const auto& h = hist[k];
-            if (!h.touched && !h.hasBridge) continue;
+            // A bridge counts when it holds liquid: B2 and C also "form" zero-volume bridges
+            // at every contact of dry particles (s_c <= h_i + h_j = 0), which are not bridges.
+            const bool bridge = h.hasBridge && h.bridgeVolume > 0.0;
+            if (!h.touched && !bridge) continue;
             Vec3 d = x[i] - x[nb[k]];
             box.minimumImage(d);
             if (!region.contains(midpointY(x[nb[k]].y() + 0.5 * d.y(), box.length()))) continue;
             contacts += h.touched ? 1 : 0;
-            bridges += h.hasBridge ? 1 : 0;
+            bridges += bridge ? 1 : 0;
         }
     }
     if (z.particles > 0) {

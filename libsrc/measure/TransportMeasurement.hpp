@@ -61,7 +61,7 @@ public:
     static std::vector<double> heatContent(const core::Particles& p, double heatCapacity,
                                            double referenceTemperature);
 
-    /// Z_c from PairHistory::touched and Z_b from PairHistory::hasBridge.
+    /// Z_c from PairHistory::touched, Z_b from bridges holding liquid (hasBridge, V_b > 0).
     static Coordination coordination(const core::Particles& p, const core::LeesEdwardsBox& box,
                                      const neighbour::VerletList& list,
                                      const AveragingRegion& region);

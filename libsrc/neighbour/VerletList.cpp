@@ -44,7 +44,10 @@ void VerletList::collectCandidates(const core::Particles& p, const core::LeesEdw
     const auto& r = p.radius();
     const double h = box.length();
     const double rcMax = 2.0 * p.maxRadius() + range + skin_;
-    const int nc = static_cast<int>(std::floor(h / rcMax));
+    // Cells at least r_cut wide; no more cells than about 2 per particle (a huge, sparse box
+    // would otherwise allocate a cell array far larger than the particles).
+    const int ncMax = std::max(3, static_cast<int>(std::cbrt(2.0 * static_cast<double>(n))));
+    const int nc = std::min(ncMax, static_cast<int>(std::floor(h / rcMax)));
 
     auto consider = [&](std::size_t i, std::size_t j) {
         Vec3 d = x[i] - x[j];

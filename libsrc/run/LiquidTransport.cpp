@@ -67,8 +67,9 @@ TransportSample LiquidTransport::sample(const solver::DemSolver& dem) const {
     });
     t.qConv = TransportMeasurement::convectiveFlux(p, p.liquid(), s_.region);
     const double scale = -s_.rateScale * s_.imposedGradient / s_.diameter;
-    t.qCondStar = t.qCond.y() / scale;
-    t.qConvStar = t.qConv.y() / scale;
+    // No liquid (model none): nothing to scale with, the fluxes are zero.
+    t.qCondStar = scale != 0.0 ? t.qCond.y() / scale : 0.0;
+    t.qConvStar = scale != 0.0 ? t.qConv.y() / scale : 0.0;
     const auto profile =
         TransportMeasurement::profile(p, p.liquid(), dem.box().length(), s_.profileBins, s_.region);
     t.fittedGradient = profile.slope;

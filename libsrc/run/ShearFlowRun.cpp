@@ -49,6 +49,9 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
         layerThickness_ = dict.getReal("heat.layerThickness", 1.0, layerRange);
         if (dict.contains("heat.Pe")) peclet_ = dict.getReal("heat.Pe", Range::positive());
     }
+    // Coefficients of the models not chosen may stay in the case (sweeps switch models).
+    for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
+    for (const auto key : transfer::HeatModelRegistry::keys()) dict.markUsed(std::string(key));
     inputs_ = dict.entries();
     dict.checkAllUsed();
 }

@@ -73,6 +73,9 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
                               ? dict.getReal("heat.layerThickness", 1.0, layerRange)
                               : 0.0;
     }
+    // Coefficients of the models not chosen may stay in the case (sweeps switch models).
+    for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
+    for (const auto key : transfer::HeatModelRegistry::keys()) dict.markUsed(std::string(key));
     inputs_ = dict.entries();
     dict.checkAllUsed();
 }
@@ -89,7 +92,7 @@ void StaticBedRun::execute() {
         h = chain.boxLength;
         const double y0 = chain.particles.position()[0].y();
         const double y1 = y0 + static_cast<double>(chainLength_ - 1) * chain.spacing;
-        layers.emplace(y0 + 0.5 * d, y1 - 0.5 * d);
+        layers.emplace(y0 + 0.5 * d, y1 - 0.5 * d, false);
         region = measure::AveragingRegion{y0 - 0.5 * d, y1 + 0.5 * d,
                                           static_cast<double>(chainLength_) * d * d * d};
         distance = y1 - y0;

@@ -58,7 +58,7 @@ void DemSolver::step() {
         // A frozen bed does not move: its contacts (and their statistics) are those of the
         // first evaluation, so the pair loop runs once.
         if (!frozenForcesDone_) {
-            computeForces(&stats_);
+            evaluateForces(&stats_, false);
             frozenForcesDone_ = true;
         }
         updateNeighbours();  // only rebuilds if the interaction range grew
@@ -74,11 +74,13 @@ void DemSolver::step() {
     ++steps_;
     const bool stats = wantStats_;
     wantStats_ = false;
-    computeForces(stats ? &stats_ : nullptr);
+    evaluateForces(stats ? &stats_ : nullptr, true);
     kick();
 }
 
-void DemSolver::computeForces(PairStatistics* stats) {
+void DemSolver::computeForces(PairStatistics* stats) { evaluateForces(stats, false); }
+
+void DemSolver::evaluateForces(PairStatistics* stats, bool predict) {
     updateNeighbours();
     const std::size_t n = particles_.size();
     auto& f = particles_.force();
@@ -90,7 +92,7 @@ void DemSolver::computeForces(PairStatistics* stats) {
     vPred_.resize(n);
     wPred_.resize(n);
     {
-        const double h = 0.5 * settings_.timeStep;
+        const double h = predict ? 0.5 * settings_.timeStep : 0.0;
         const auto& v0 = particles_.velocity();
         const auto& w0 = particles_.angularVelocity();
         const auto& im0 = particles_.inverseMass();

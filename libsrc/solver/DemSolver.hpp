@@ -39,7 +39,8 @@ public:
 
     /// Advances one step Δt.
     void step();
-    /// Computes forces for the current state without moving (e.g. before the first step).
+    /// Computes forces for the current state without moving (e.g. before the first step), with
+    /// the velocities as they are.
     void computeForces(PairStatistics* stats = nullptr);
     /// Stops integrating motion: particles stay where they are (frozen/static beds); the
     /// contacts are evaluated once.
@@ -87,6 +88,9 @@ public:
 private:
     void kick();
     void drift();
+    /// The pair loop. Inside step() (predict = true) the dashpots see the end-of-step velocity
+    /// predicted from the half-kicked one and the previous force.
+    void evaluateForces(PairStatistics* stats, bool predict);
 
     core::Particles particles_;
     core::LeesEdwardsBox box_;

@@ -18,9 +18,14 @@ constexpr HeatModelRegistry::Entry table[] = {
     {HeatConduction::typeName, &make<HeatConduction>},
 };
 
+
+constexpr std::string_view allKeys[] = {"heat.model", "heat.Pe", "heat.conductivity", "heat.conductanceConstant", "heat.heatCapacity", "heat.referenceTemperature"};
+
 }  // namespace
 
 std::span<const HeatModelRegistry::Entry> HeatModelRegistry::entries() { return table; }
+
+std::span<const std::string_view> HeatModelRegistry::keys() { return allKeys; }
 
 std::vector<std::string> HeatModelRegistry::names() {
     std::vector<std::string> out;

@@ -25,6 +25,9 @@ double LiquidContext::readReferenceFilm(const core::Dictionary& dict) const {
 double LiquidContext::readReferenceTime(const core::Dictionary& dict) const {
     const double gamma = std::abs(shearRate);
     if (gamma > 0.0) return dict.getReal("liquid.Gamma", core::Range::positive()) / gamma;
+    if (contactTime > 0.0 && !dict.contains("liquid.referenceTime"))
+        return dict.getReal("liquid.referenceTimeOverContactTime", core::Range::positive()) *
+               contactTime;
     return dict.getReal("liquid.referenceTime", core::Range::positive());
 }
 

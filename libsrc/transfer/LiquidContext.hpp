@@ -16,11 +16,15 @@ namespace pendular::transfer {
 ///    (π/2) ε d_p³ for r_eff = d_p/2 (Eq. 37).
 ///  - liquid.Gamma Γ > 0, required when γ > 0: t_ref = Γ/γ (Eq. 36; for model A h_c = γ/Γ).
 ///  - liquid.referenceTime t_ref [s] > 0, required when γ = 0 (static beds, where Γ = γ t_ref
-///    carries no time scale).
+///    carries no time scale), unless contactTime > 0 and liquid.referenceTimeOverContactTime
+///    t_ref/t_c is given.
 struct LiquidContext {
     double shearRate = 0.0;        ///< γ [1/s]; 0 for a static bed
     double diameter = 0.0;         ///< d_p [m]
     double effectiveRadius = 0.0;  ///< r_eff [m]
+    /// Contact time t_c [s] of a collision run; > 0 lets a static case give t_ref in units of
+    /// t_c (liquid.referenceTimeOverContactTime, the study's Fig. 6 and Table 4).
+    double contactTime = 0.0;
 
     /// Throws std::invalid_argument unless d_p > 0, r_eff > 0 and γ is finite.
     void validate() const;

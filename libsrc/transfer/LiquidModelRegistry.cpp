@@ -19,9 +19,14 @@ constexpr LiquidModelRegistry::Entry table[] = {
     {ModelC::typeName, &make<ModelC>},
 };
 
+
+constexpr std::string_view allKeys[] = {"liquid.model", "liquid.epsilon", "liquid.Gamma", "liquid.referenceTime", "liquid.referenceTimeOverContactTime", "liquid.fillingRate", "liquid.contactAngle"};
+
 }  // namespace
 
 std::span<const LiquidModelRegistry::Entry> LiquidModelRegistry::entries() { return table; }
+
+std::span<const std::string_view> LiquidModelRegistry::keys() { return allKeys; }
 
 std::vector<std::string> LiquidModelRegistry::names() {
     std::vector<std::string> out;

@@ -35,6 +35,11 @@ public:
     /// Builds a model by name; throws std::invalid_argument (listing the names) if unknown.
     static LiquidModel create(std::string_view name, const core::Dictionary& dict,
                               const LiquidContext& context);
+    /// Every key that some registered model reads. A case may keep the coefficients of other
+    /// models beside the chosen one (sweeps switch models with --set), so these keys are
+    /// known even when the chosen model does not read them; a test keeps this list complete.
+    static std::span<const std::string_view> keys();
+
     /// The registered name of a model.
     static std::string_view nameOf(const LiquidModel& model);
 };

@@ -1,6 +1,8 @@
 // The heat model registry: every name constructs, K from the Peclet number (Eq. 34).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "MapDictionary.hpp"
 #include "transfer/HeatModelRegistry.hpp"
 
@@ -71,6 +73,26 @@ TEST(HeatModelRegistry, ValidatesKeys) {
     MapDictionary bad{
         {"heat.model", "conduction"}, {"heat.Pe", "0.01"}, {"heat.heatCapacity", "0"}};
     EXPECT_THROW(HeatModelRegistry::create(bad, sheared), std::invalid_argument);
+}
+
+
+TEST(HeatModelRegistry, KeysListsEveryKeyAModelReads) {
+    const auto keys = HeatModelRegistry::keys();
+    const HeatContext frozen{0.0, 1e-3, 1000.0};
+    for (const auto* context : {&sheared, &frozen}) {
+        for (const auto& name : HeatModelRegistry::names()) {
+            MapDictionary d{{"heat.model", name},
+                            {"heat.Pe", "0.01"},
+                            {"heat.conductivity", "2"},
+                            {"heat.conductanceConstant", "1"},
+                            {"heat.heatCapacity", "800"},
+                            {"heat.referenceTemperature", "2"}};
+            HeatModelRegistry::create(d, *context);
+            for (const auto& k : d.readKeys())
+                EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end())
+                    << name << " reads " << k << ", which HeatModelRegistry::keys() misses";
+        }
+    }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The liquid model registry: every name constructs, coefficients come from the case keys.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "MapDictionary.hpp"
@@ -76,6 +77,15 @@ TEST(LiquidModelRegistry, DefaultsOfOptionalKeys) {
     EXPECT_TRUE(d.readKeys().count("liquid.contactAngle"));
 }
 
+TEST(LiquidModelRegistry, CollisionReadsReferenceTimeInContactTimes) {
+    const LiquidContext collision{0.0, 1e-3, 0.5e-3, 2e-4};
+    MapDictionary d{{"liquid.model", "C"},
+                    {"liquid.epsilon", "1e-3"},
+                    {"liquid.referenceTimeOverContactTime", "6.25"}};
+    const auto m = std::get<ModelC>(LiquidModelRegistry::create(d, collision));
+    EXPECT_DOUBLE_EQ(m.coefficients().referenceTime, 6.25 * 2e-4);
+}
+
 TEST(LiquidModelRegistry, StaticBedReadsReferenceTime) {
     MapDictionary d{{"liquid.model", "A"}, {"liquid.epsilon", "1e-3"}, {"liquid.Gamma", "0.1"}};
     EXPECT_THROW(LiquidModelRegistry::create(d, staticBed), std::invalid_argument);  // required
@@ -109,6 +119,25 @@ TEST(LiquidModelRegistry, ValidatesKeys) {
     EXPECT_NO_THROW(LiquidModelRegistry::create(none, sheared));  // needs no ε
     EXPECT_TRUE(none.readKeys().count("liquid.model"));
     EXPECT_EQ(none.readKeys().size(), 1u);
+}
+
+
+TEST(LiquidModelRegistry, KeysListsEveryKeyAModelReads) {
+    const auto keys = LiquidModelRegistry::keys();
+    const LiquidContext collision{0.0, 1e-3, 0.5e-3, 1e-4};
+    for (const auto* context : {&sheared, &staticBed, &collision}) {
+        for (const auto& name : LiquidModelRegistry::names()) {
+            MapDictionary d{{"liquid.model", name},        {"liquid.epsilon", "1e-3"},
+                            {"liquid.Gamma", "0.1"},       {"liquid.fillingRate", "1.5"},
+                            {"liquid.contactAngle", "0.1"}};
+            if (context == &collision) d.set("liquid.referenceTimeOverContactTime", "6.25");
+            else d.set("liquid.referenceTime", "1e-3");
+            LiquidModelRegistry::create(d, *context);
+            for (const auto& k : d.readKeys())
+                EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end())
+                    << name << " reads " << k << ", which LiquidModelRegistry::keys() misses";
+        }
+    }
 }
 
 }  // namespace

@@ -1,0 +1,101 @@
+// End-to-end: the transport solvers run their tutorials on tiny cases; summaries are complete,
+// liquid is conserved to round-off at every step for every model, and stiff transfer stays stable.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "RunApplication.hpp"
+
+using pendular::test::CaseCopy;
+using pendular::test::runApplication;
+
+namespace {
+
+const char* tiny = "--set particles.boxLength=5 --set run.endStrain=0.05 "
+                   "--set run.averageFromStrain=0.02 --set write.seriesInterval=0.005 ";
+
+void expectFiniteKeys(const nlohmann::json& s, const std::vector<std::string>& keys) {
+    for (const auto& k : keys) {
+        ASSERT_TRUE(s.contains(k)) << k;
+        if (s[k].is_number()) EXPECT_TRUE(std::isfinite(s[k].get<double>())) << k;
+        else EXPECT_TRUE(s[k].is_string()) << k;
+    }
+}
+
+const std::vector<std::string> liquidKeys = {
+    "model", "phi", "gammaStar", "Gamma", "epsilon", "N", "qcondStar", "qconvStar",
+    "qcondStarError", "qconvStarError", "Zc", "Zb", "pcStar", "liquidBalanceRelError"};
+
+}  // namespace
+
+TEST(TransportTutorials, ShearFlowLiquidEveryModelConservesLiquid) {
+    for (const char* phi : {"0.5", "0.64"}) {
+        for (const char* m : {"A", "B1", "B2", "C"}) {
+            CaseCopy c("shearFlowLiquid/modelC");
+            const auto r = runApplication(
+                "shearFlowLiquid", c.path(),
+                std::string(tiny) + "--set liquid.model=" + m + " --set particles.volumeFraction=" +
+                    phi + " --set liquid.epsilon=1e-3");
+            ASSERT_EQ(r.status, 0) << m << " " << phi << ": " << r.output;
+            const auto s = c.summary();
+            expectFiniteKeys(s, liquidKeys);
+            EXPECT_EQ(s["model"].get<std::string>(), m);
+            // Maximum over every step of |films + bridges − (initial + injected − removed)|.
+            EXPECT_LT(s["liquidBalanceRelError"].get<double>(), 1e-10) << m << " " << phi;
+            EXPECT_GE(s["liquid"]["minFilm"].get<double>(), 0.0);
+            EXPECT_GE(s["liquid"]["minBridge"].get<double>(), 0.0);
+        }
+    }
+}
+
+TEST(TransportTutorials, StiffTransferStaysBoundedAndConservative) {
+    // γ* = 1 and Γ = 10⁻³: h_c Δt ≈ 32 per step (physics.md §4 "Stiffness").
+    for (const char* m : {"A", "C"}) {
+        CaseCopy c("shearFlowLiquid/modelC");
+        const auto r = runApplication(
+            "shearFlowLiquid", c.path(),
+            std::string("--set particles.boxLength=5 --set run.endStrain=2 "
+                        "--set run.averageFromStrain=1 --set write.seriesInterval=0.05 "
+                        "--set particles.volumeFraction=0.64 --set shear.gammaStar=1 "
+                        "--set liquid.Gamma=1e-3 --set liquid.model=") + m);
+        ASSERT_EQ(r.status, 0) << m << ": " << r.output;
+        const auto s = c.summary();
+        EXPECT_LT(s["liquidBalanceRelError"].get<double>(), 1e-10) << m;
+        EXPECT_GE(s["liquid"]["minFilm"].get<double>(), 0.0) << m;
+        // Films stay within [0, L_p,0]-bounded totals: no more liquid than injected.
+        const double lp0 = s["referenceFilm"].get<double>();
+        EXPECT_LE(s["liquid"]["films"].get<double>() + s["liquid"]["bridges"].get<double>(),
+                  s["liquid"]["initial"].get<double>() + s["liquid"]["injected"].get<double>() +
+                      1e-12 * lp0);
+        EXPECT_TRUE(std::isfinite(s["qcondStar"].get<double>()));
+    }
+}
+
+TEST(TransportTutorials, ShearFlowHeatTinyCase) {
+    CaseCopy c("shearFlowHeat/conduction");
+    const auto r = runApplication("shearFlowHeat", c.path(), tiny);
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto s = c.summary();
+    expectFiniteKeys(s, {"model", "phi", "gammaStar", "Pe", "N", "qcondStar", "qconvStar",
+                         "qcondStarError", "qconvStarError", "Zc", "pcStar",
+                         "heatBalanceRelError"});
+    EXPECT_EQ(s["model"].get<std::string>(), "conduction");
+    EXPECT_LT(s["heatBalanceRelError"].get<double>(), 1e-10);
+    EXPECT_GT(s["qcondStar"].get<double>(), 0.0);  // heat flows from the hot top down
+}
+
+TEST(TransportTutorials, StaticBedTutorialsWriteCompleteSummaries) {
+    for (const char* t : {"staticBed/chainModelA", "staticBed/chainModelC"}) {
+        CaseCopy c(t);
+        const auto r = runApplication("staticBed", c.path(), "--set run.endTransferTimes=20");
+        ASSERT_EQ(r.status, 0) << t << ": " << r.output;
+        expectFiniteKeys(c.summary(), liquidKeys);
+    }
+    CaseCopy c("staticBed/chainModelA");
+    const auto r = runApplication("staticBed", c.path(),
+                                  "--set bed.type=random --set particles.boxLength=5 "
+                                  "--set run.endTransferTimes=20");
+    ASSERT_EQ(r.status, 0) << r.output;
+    expectFiniteKeys(c.summary(), liquidKeys);
+}
