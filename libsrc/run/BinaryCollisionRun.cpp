@@ -8,6 +8,9 @@
 #include "io/SeriesWriter.hpp"
 #include "io/SummaryWriter.hpp"
 #include "solver/DemSolver.hpp"
+#include "transfer/LiquidInventory.hpp"
+#include "transfer/LiquidModelRegistry.hpp"
+#include "transfer/LiquidTransfer.hpp"
 
 namespace pendular::run {
 
@@ -24,6 +27,10 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
                                        64, impact);
     const double approach = gap_ * params_.diameter / velocity_;
     endTime_ = dict.getReal("run.endTime", approach + 3.0 * params_.contactTime, Range::positive());
+    transfer::LiquidContext context{0.0, params_.diameter, 0.5 * params_.diameter,
+                                    params_.contactTime};
+    liquid_ = transfer::LiquidModelRegistry::create(dict, context);
+    for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
     inputs_ = dict.entries();
     dict.checkAllUsed();
 }
@@ -42,7 +49,19 @@ void BinaryCollisionRun::execute() {
     solver::DemSettings settings{params_.timeStep, 0.1 * d, 0};
     solver::DemSolver dem(std::move(p), core::LeesEdwardsBox(h, 0.0), params_.contactModel(),
                           settings);
+    const double lp0 = std::visit([](const auto& m) { return m.referenceFilm(); }, *liquid_);
+    const bool wet = !std::holds_alternative<transfer::NoLiquid>(*liquid_);
+    for (auto& l : dem.particles().liquid()) l = lp0;
+    transfer::LiquidTransfer transfer;
+    auto liquidRange = [&] {
+        const double range = transfer::LiquidTransfer::interactionRange(*liquid_, dem.particles());
+        if (range > dem.interactionRange()) dem.setInteractionRange(1.25 * range);
+    };
+    liquidRange();
     dem.computeForces();
+    const double liquid0 = transfer::LiquidInventory::of(dem.particles(), dem.neighbours()).total();
+    double maxBalance = 0.0, maxBridge = 0.0, ruptureVolume = -1.0, ruptureTime = -1.0;
+    bool hadBridge = false;
 
     auto state = [&](double& overlap, Vec3& n, Vec3& vrel) {
         const auto& q = dem.particles();
@@ -55,8 +74,9 @@ void BinaryCollisionRun::execute() {
     };
 
     io::SeriesWriter series(caseDir_ / "postProcessing" / "series.csv",
-                            {"time", "overlap", "normalForce", "normalRelativeVelocity",
-                             "tangentialRelativeVelocity"});
+                            {"time", "timeOverContactTime", "overlap", "normalForce",
+                             "normalRelativeVelocity", "tangentialRelativeVelocity",
+                             "bridgeVolumeStar", "film0Star", "film1Star"});
     double overlap, prevOverlap;
     Vec3 n, vrel;
     state(prevOverlap, n, vrel);
@@ -65,11 +85,34 @@ void BinaryCollisionRun::execute() {
     for (long long s = 0; s < steps; ++s) {
         const double tPrev = dem.time();
         Vec3 nPrev = n, vPrev = vrel;
+        if (wet) liquidRange();
         dem.step();
+        double bridge = 0.0;
+        bool hasBridge = false;
+        if (wet) {
+            transfer.apply(*liquid_, dem.particles(), dem.box(), dem.neighbours(), params_.timeStep);
+            for (const auto& h : dem.neighbours().history()) {
+                if (h.hasBridge) {
+                    hasBridge = true;
+                    bridge += h.bridgeVolume;
+                }
+            }
+            const auto inv = transfer::LiquidInventory::of(dem.particles(), dem.neighbours());
+            maxBalance = std::max(maxBalance, std::abs(inv.total() - liquid0) / liquid0);
+            if (hadBridge && !hasBridge && ruptureTime < 0.0) ruptureTime = dem.time();
+            if (hasBridge) ruptureVolume = bridge;
+            hadBridge = hadBridge || hasBridge;
+            maxBridge = std::max(maxBridge, bridge);
+        }
         state(overlap, n, vrel);
         const double vn = vrel.dot(n);
         const double fn = overlap > 0.0 ? params_.kn * overlap - params_.etan * vn : 0.0;
-        series.writeRow({dem.time(), overlap, fn, vn, (vrel - vn * n).norm()});
+        const auto& q = dem.particles();
+        const std::size_t a = q.id()[0] == 0 ? 0 : 1;
+        const double scale = wet ? 1.0 / lp0 : 0.0;
+        series.writeRow({dem.time(), dem.time() / params_.contactTime, overlap, fn, vn,
+                         (vrel - vn * n).norm(), bridge * scale, q.liquid()[a] * scale,
+                         q.liquid()[1 - a] * scale});
         maxOverlap = std::max(maxOverlap, overlap);
         // Zero crossings of the overlap, interpolated linearly within the step.
         if (prevOverlap <= 0.0 && overlap > 0.0 && tStart < 0.0) {
@@ -102,7 +145,25 @@ void BinaryCollisionRun::execute() {
         {"kn", params_.kn},
         {"etan", params_.etan},
         {"dt", params_.timeStep},
-        {"steps", steps}};
+        {"steps", steps},
+        {"model", std::string(transfer::LiquidModelRegistry::nameOf(*liquid_))}};
+    if (wet) {
+        const auto& q = dem.particles();
+        const std::size_t a = q.id()[0] == 0 ? 0 : 1;
+        summary["referenceFilm"] = lp0;
+        if (const auto* c = std::get_if<transfer::ModelC>(&*liquid_)) {
+            summary["referenceTime"] = c->coefficients().referenceTime;
+            summary["referenceTimeOverContactTime"] = c->coefficients().referenceTime / params_.contactTime;
+        }
+        summary["maxBridgeVolumeStar"] = maxBridge / lp0;
+        summary["bridgeVolumeAtRuptureStar"] = ruptureVolume >= 0.0 ? ruptureVolume / lp0 : 0.0;
+        summary["bridgeRuptured"] = ruptureTime >= 0.0;
+        summary["ruptureTimeOverContactTime"] =
+            ruptureTime >= 0.0 ? (ruptureTime - tStart) / params_.contactTime : 0.0;
+        summary["finalFilm0Star"] = q.liquid()[a] / lp0;
+        summary["finalFilm1Star"] = q.liquid()[1 - a] / lp0;
+        summary["liquidBalanceRelError"] = maxBalance;
+    }
     io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);
     std::cout << "binaryCollision: restitution " << -vnAfter / vnBefore << " (target "
               << params_.restitution << "), contact time " << tEnd - tStart << " s (theory "

@@ -4,7 +4,10 @@
 #include <filesystem>
 
 #include "io/CaseDictionary.hpp"
+#include <optional>
+
 #include "run/ParticleParameters.hpp"
+#include "transfer/LiquidModel.hpp"
 
 namespace pendular::run {
 
@@ -19,8 +22,12 @@ namespace pendular::run {
 /// [N/m]; collision.velocity v [m/s] (1), collision.transverseVelocity v_t [m/s] (0),
 /// collision.gap initial surface gap in d_p (0.01); controlDict run.stepsPerContactTime (64),
 /// run.endTime [s] (default: contact time after the gap closes, plus 2 t_c).
-/// Writes postProcessing/series.csv (time, overlap, normalForce, relative velocities) and
-/// postProcessing/summary.json.
+/// With liquid (constant/transferProperties liquid.model, keys of transfer::LiquidModelRegistry;
+/// t_ref from liquid.referenceTime [s] or liquid.referenceTimeOverContactTime t_ref/t_c) both
+/// spheres start with the film L_p,0 and the run follows the bridge volume V_b(t) of B2 and C
+/// (the study's Fig. 6) and the films.
+/// Writes postProcessing/series.csv (time, t/t_c, overlap, normalForce, relative velocities,
+/// V_b/L_p,0, L_0/L_p,0, L_1/L_p,0) and postProcessing/summary.json.
 class BinaryCollisionRun {
 public:
     /// Reads and validates the whole case; nothing is written.
@@ -31,6 +38,7 @@ private:
     std::filesystem::path caseDir_;
     ParticleParameters params_;
     double velocity_, transverse_, gap_, endTime_;
+    std::optional<transfer::LiquidModel> liquid_;
     nlohmann::json inputs_;
 };
 

@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "RunApplication.hpp"
 
@@ -37,4 +40,52 @@ TEST(BinaryCollision, RestitutionSweepWithOverrides) {
         EXPECT_NEAR(s["contactTimeMeasured"].get<double>() / s["contactTimeTheory"].get<double>(),
                     1.0, 0.01);
     }
+}
+
+TEST(BinaryCollision, ModelCBridgeFillsAsEq40AndB2TakesBothShares) {
+    // Model C between two equal spheres with equal films: V_b* = 2φ/(2+φ)(1 − exp(−c_f(φ+2)T*))
+    // from formation on (Eqs. 40–41), while the films touch; B2 takes V_b,i + V_b,j = φ L_p,0.
+    const double phi = 1.0 - std::sqrt(3.0) / 2.0;
+    for (const char* ratio : {"0.625", "6.25"}) {
+        CaseCopy c("binaryCollision/headOn");
+        const auto r = runApplication(
+            "binaryCollision", c.path(),
+            std::string("--set liquid.model=C --set liquid.epsilon=1e-3 "
+                        "--set liquid.referenceTimeOverContactTime=") + ratio);
+        ASSERT_EQ(r.status, 0) << r.output;
+        const auto s = c.summary();
+        EXPECT_TRUE(s["bridgeRuptured"].get<bool>());
+        EXPECT_LT(s["liquidBalanceRelError"].get<double>(), 1e-12);
+        // Read the series: the bridge rows (V_b > 0) and their times.
+        std::ifstream in(c.path() / "postProcessing" / "series.csv");
+        std::string line;
+        std::getline(in, line);
+        double tFirst = -1, tLast = -1, vLast = 0, dt = s["dt"].get<double>();
+        while (std::getline(in, line)) {
+            std::vector<double> v;
+            std::stringstream ss(line);
+            for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+            if (v[6] > 0.0) {
+                if (tFirst < 0) tFirst = v[0];
+                tLast = v[0];
+                vLast = v[6];
+            }
+        }
+        ASSERT_GT(tFirst, 0.0);
+        const double tref = s["referenceTime"].get<double>();
+        // The bridge forms at the start of the step that ends at tFirst.
+        const double tstar = (tLast - tFirst + dt) / tref;
+        const double expected = 2.0 * phi / (2.0 + phi) * (1.0 - std::exp(-(phi + 2.0) * tstar));
+        EXPECT_NEAR(vLast, expected, 0.01 * expected) << "t_ref/t_c = " << ratio;
+    }
+    CaseCopy c("binaryCollision/headOn");
+    const auto r = runApplication("binaryCollision", c.path(),
+                                  "--set liquid.model=B2 --set liquid.epsilon=1e-3");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto s = c.summary();
+    EXPECT_NEAR(s["maxBridgeVolumeStar"].get<double>(), phi, 1e-12);
+    EXPECT_TRUE(s["bridgeRuptured"].get<bool>());
+    // Equal spheres with equal films: each gets back half, so both films end at L_p,0.
+    EXPECT_NEAR(s["finalFilm0Star"].get<double>(), 1.0, 1e-12);
+    EXPECT_NEAR(s["finalFilm1Star"].get<double>(), 1.0, 1e-12);
 }
