@@ -38,7 +38,7 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
         boxLength_ = 0.0;
     }
     seed_ = dict.getInt("run.seed", 1, Range::nonNegative());
-    stepsPerTransfer_ = dict.getInt("run.stepsPerTransferTime", 50, Range::atLeast(2));
+    stepsPerTransfer_ = dict.getReal("run.stepsPerTransferTime", 50.0, Range::atLeast(1.0));
     if (dict.contains("run.endTime")) endTime_ = dict.getReal("run.endTime", Range::positive());
     endTransferTimes_ = dict.getReal("run.endTransferTimes", 1000.0, Range::positive());
     if (dict.contains("run.averageFromTime"))
@@ -151,7 +151,7 @@ void StaticBedRun::execute() {
         if (!(gmax > 0.0)) throw std::runtime_error("staticBed: no particle touches another");
         timeScale = mass * c.heatCapacity() / gmax;
     }
-    const double dt = timeScale / static_cast<double>(stepsPerTransfer_);
+    const double dt = timeScale / stepsPerTransfer_;
     const double endTime = endTime_.value_or(endTransferTimes_ * timeScale);
     const double averageFrom = averageFrom_.value_or(0.8 * endTime);
     const double seriesInterval = seriesInterval_.value_or(endTime / 200.0);

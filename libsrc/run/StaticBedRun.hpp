@@ -26,7 +26,7 @@ namespace pendular::run {
 /// particles.density, particles.volumeFraction (0.64, random bed), particles.boxLength (15);
 /// liquid.model with its keys (t_ref from liquid.referenceTime [s], required), or heat.model =
 /// conduction with heat.conductivity K [W/(m K)]; liquid.layerThickness / heat.layerThickness
-/// ℓ/d_p (1, random bed); run.stepsPerTransferTime (50): Δt = t_ref/that (heat: the fastest
+/// ℓ/d_p (1, random bed); run.stepsPerTransferTime (50, real >= 1; 50 t_ref/t_c gives the study's Δt = t_c/50): Δt = t_ref/that (heat: the fastest
 /// particle relaxation time m c_p/Σ C K δ over that); run.endTime [s] (default
 /// run.endTransferTimes (1000) transfer times), run.averageFromTime [s] (0.8 endTime), run.seed;
 /// write.seriesInterval [s] (endTime/200), write.progressInterval [s] (10), write.profileBins.
@@ -38,7 +38,8 @@ public:
 private:
     std::filesystem::path caseDir_;
     std::string bedType_;
-    long chainLength_, seed_, stepsPerTransfer_, bins_;
+    long chainLength_, seed_, bins_;
+    double stepsPerTransfer_;
     double diameter_, density_, volumeFraction_, boxLength_, layerThickness_;
     std::optional<double> endTime_;
     double endTransferTimes_;
