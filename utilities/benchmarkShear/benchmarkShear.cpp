@@ -1,42 +1,86 @@
 // benchmarkShear: particle-steps per second of named shear cases (not a test; timings are noisy).
 //
-// Prints one line per case: <case> <N> <steps> <seconds> <particle-steps/s> <peak-RSS-bytes>,
-// measured after a warm-up. Cases: dry-phi0.50, dry-phi0.64 (gamma* = 1e-2, H/d_p = 15,
-// e_n = 0.9, mu = 0.1, k_t = k_n, dt = t_c/50).
+// Prints one line per case:
+//   <case> <N> <steps> <seconds> <particle-steps/s> <peak-RSS-bytes> <peak-RSS-bytes/N>
+// measured after a warm-up. All cases: gamma* = 1e-2, e_n = 0.9, mu = 0.1, k_t = k_n,
+// dt = t_c/50, skin 0.2 d_p (--skin). Peak RSS is that of the process while the case ran (packing
+// included): it is reset before each case where Linux allows (/proc/self/clear_refs).
+//
+// Cases (see --help): dry-phi0.50, dry-phi0.64 (H/d_p = 15); liquid models C and B2 at the same
+// phi with Gamma = 1e-2, eps = 1e-3, the transfer pass run every step as the shearFlowLiquid
+// solver does (run::LiquidTransport: beforeStep, step, afterStep with wet/dry layers and the
+// liquid books); scaling cases dry-phi0.60-N1e3 ... N1e6 with H/d_p chosen for that N.
 #include <omp.h>
 #include <sys/resource.h>
 
 #include <boost/program_options.hpp>
 #include <chrono>
+#include <cmath>
+#include <fstream>
 #include <iostream>
-#include <map>
+#include <memory>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "boundary/FixedLayers.hpp"
 #include "core/Version.hpp"
 #include "io/CaseDictionary.hpp"
+#include "measure/AveragingRegion.hpp"
+#include "run/LiquidTransport.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/ShearSetup.hpp"
+#include "transfer/LiquidModelRegistry.hpp"
 
 namespace {
 
 struct BenchCase {
+    std::string name;
     double volumeFraction;
+    double boxLength;   ///< H/d_p
+    std::string liquid;  ///< liquid.model, empty: dry
+    long steps;         ///< default timed steps
 };
 
-const std::map<std::string, BenchCase>& cases() {
-    static const std::map<std::string, BenchCase> table = {
-        {"dry-phi0.50", {0.50}},
-        {"dry-phi0.64", {0.64}},
+/// H/d_p that holds about n spheres at phi (N = phi H^3 / (pi/6)).
+double boxFor(double n, double phi) { return std::cbrt(n * std::numbers::pi / (6.0 * phi)); }
+
+const std::vector<BenchCase>& cases() {
+    static const std::vector<BenchCase> table = {
+        {"dry-phi0.50", 0.50, 15.0, "", 4000},
+        {"dry-phi0.64", 0.64, 15.0, "", 4000},
+        {"C-phi0.50-eps1e-3", 0.50, 15.0, "C", 4000},
+        {"C-phi0.64-eps1e-3", 0.64, 15.0, "C", 4000},
+        {"B2-phi0.50-eps1e-3", 0.50, 15.0, "B2", 4000},
+        {"B2-phi0.64-eps1e-3", 0.64, 15.0, "B2", 4000},
+        {"dry-phi0.60-N1e3", 0.60, boxFor(1e3, 0.60), "", 16000},
+        {"dry-phi0.60-N1e4", 0.60, boxFor(1e4, 0.60), "", 1600},
+        {"dry-phi0.60-N1e5", 0.60, boxFor(1e5, 0.60), "", 400},
+        {"dry-phi0.60-N1e6", 0.60, boxFor(1e6, 0.60), "", 40},
     };
     return table;
 }
 
+const BenchCase* findCase(const std::string& name) {
+    for (const auto& c : cases())
+        if (c.name == name) return &c;
+    return nullptr;
+}
+
 long peakRssBytes() {
+    // VmHWM honours a reset through clear_refs; ru_maxrss does not.
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6)) * 1024L;
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     return u.ru_maxrss * 1024L;
+}
+
+void resetPeakRss() {
+    std::ofstream clear("/proc/self/clear_refs");
+    if (clear) clear << "5";
 }
 
 }  // namespace
@@ -46,14 +90,20 @@ int main(int argc, char** argv) {
     using namespace pendular;
     po::options_description desc(
         "benchmarkShear: particle-steps per second of named shear cases\nOptions");
-    std::string list = "dry-phi0.50,dry-phi0.64";
+    std::string list =
+        "dry-phi0.50,dry-phi0.64,C-phi0.50-eps1e-3,C-phi0.64-eps1e-3,B2-phi0.50-eps1e-3,"
+        "B2-phi0.64-eps1e-3,dry-phi0.60-N1e3,dry-phi0.60-N1e4,dry-phi0.60-N1e5";
     int threads = 1;
-    long steps = 4000, warmup = 1000;
+    long steps = 0, warmup = -1;
+    double skin = 0.2;
     desc.add_options()("help", "print this help")(
         "cases", po::value(&list)->default_value(list), "comma-separated case names")(
         "threads", po::value(&threads)->default_value(1), "OpenMP threads")(
-        "steps", po::value(&steps)->default_value(steps), "timed steps per case")(
-        "warmup", po::value(&warmup)->default_value(warmup), "untimed steps before timing");
+        "steps", po::value(&steps)->default_value(steps),
+        "timed steps per case (0: the case's default)")(
+        "warmup", po::value(&warmup)->default_value(warmup),
+        "untimed steps before timing (-1: a quarter of the timed steps)")(
+        "skin", po::value(&skin)->default_value(skin), "Verlet skin [d_p]");
     po::variables_map vm;
     try {
         po::store(po::parse_command_line(argc, argv, desc), vm);
@@ -63,41 +113,83 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (vm.count("help")) {
-        std::cout << desc << "\nCases:";
-        for (const auto& [name, c] : cases()) std::cout << " " << name;
-        std::cout << "\nOutput: <case> <N> <steps> <seconds> <particle-steps/s> <peak-RSS-bytes>\n";
+        std::cout << desc << "\nCases (default timed steps):\n";
+        for (const auto& c : cases()) std::cout << "  " << c.name << " (" << c.steps << ")\n";
+        std::cout << "Output: <case> <N> <steps> <seconds> <particle-steps/s> <peak-RSS-bytes> "
+                     "<peak-RSS-bytes/N>\n";
         return 0;
     }
-    std::vector<std::string> names;
+    if (threads < 1 || !(skin > 0.0)) {
+        std::cerr << "benchmarkShear: error: --threads must be >= 1 and --skin > 0\n";
+        return 2;
+    }
+    std::vector<const BenchCase*> chosen;
     std::stringstream ss(list);
     for (std::string s; std::getline(ss, s, ',');) {
-        if (!cases().count(s)) {
+        const BenchCase* c = findCase(s);
+        if (!c) {
             std::cerr << "benchmarkShear: error: unknown case '" << s << "' (allowed:";
-            for (const auto& [name, c] : cases()) std::cerr << " " << name;
+            for (const auto& k : cases()) std::cerr << " " << k.name;
             std::cerr << ")\n";
             return 2;
         }
-        names.push_back(s);
+        chosen.push_back(c);
     }
     omp_set_num_threads(threads);
 
-    for (const auto& name : names) {
-        const BenchCase& c = cases().at(name);
-        const auto dict = io::CaseDictionary::fromOverrides(
-            {"shear.gammaStar=1e-2", "contact.restitution=0.9", "contact.friction=0.1",
-             "contact.stiffnessRatio=1", "run.stepsPerContactTime=50"});
-        const auto params = run::ParticleParameters::read(
-            dict, run::ParticleParameters::Stiffness::fromGammaStar, 50);
-        run::ShearSetup setup{c.volumeFraction, 15.0, 1, 0.2};
-        solver::DemSolver dem = setup.build(params, nullptr);
-        for (long s = 0; s < warmup; ++s) dem.step();
-        const auto t0 = std::chrono::steady_clock::now();
-        for (long s = 0; s < steps; ++s) dem.step();
-        const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const std::size_t n = dem.particles().size();
-        std::cout << name << " " << n << " " << steps << " " << sec << " "
-                  << static_cast<double>(n) * static_cast<double>(steps) / sec << " "
-                  << peakRssBytes() << std::endl;
+    try {
+        for (const BenchCase* c : chosen) {
+            resetPeakRss();
+            std::vector<std::string> overrides = {
+                "shear.gammaStar=1e-2", "contact.restitution=0.9", "contact.friction=0.1",
+                "contact.stiffnessRatio=1", "run.stepsPerContactTime=50"};
+            if (!c->liquid.empty()) {
+                overrides.push_back("liquid.model=" + c->liquid);
+                overrides.push_back("liquid.Gamma=1e-2");
+                overrides.push_back("liquid.epsilon=1e-3");
+            }
+            const auto dict = io::CaseDictionary::fromOverrides(overrides);
+            const auto params = run::ParticleParameters::read(
+                dict, run::ParticleParameters::Stiffness::fromGammaStar, 50);
+            run::ShearSetup setup{c->volumeFraction, c->boxLength, 1, skin};
+            solver::DemSolver dem = setup.build(params, nullptr);
+
+            // The liquid side exactly as shearFlowLiquid couples it (layers of 1 d_p).
+            std::unique_ptr<run::LiquidTransport> liquid;
+            if (!c->liquid.empty()) {
+                const double d = params.diameter;
+                const transfer::LiquidContext context{params.shearRate, d, 0.5 * d};
+                const transfer::LiquidModel model = transfer::LiquidModelRegistry::create(dict, context);
+                const double h = dem.box().length();
+                const double ell = d;
+                const double lp0 = std::visit([](const auto& m) { return m.referenceFilm(); }, model);
+                liquid = std::make_unique<run::LiquidTransport>(
+                    model, run::LiquidTransport::Settings{boundary::FixedLayers(ell, h - ell),
+                                                          measure::AveragingRegion{ell, h - ell, h * h * (h - 2.0 * ell)},
+                                                          lp0 / (h - 2.0 * ell), params.shearRate, d, 15});
+                liquid->initialise(dem);
+            }
+            auto advance = [&] {
+                if (liquid) liquid->beforeStep(dem);
+                dem.step();
+                if (liquid) liquid->afterStep(dem);
+            };
+            const long timed = steps > 0 ? steps : c->steps;
+            const long untimed = warmup >= 0 ? warmup : timed / 4;
+            for (long s = 0; s < untimed; ++s) advance();
+            const auto t0 = std::chrono::steady_clock::now();
+            for (long s = 0; s < timed; ++s) advance();
+            const double sec =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const std::size_t n = dem.particles().size();
+            const long rss = peakRssBytes();
+            std::cout << c->name << " " << n << " " << timed << " " << sec << " "
+                      << static_cast<double>(n) * static_cast<double>(timed) / sec << " " << rss
+                      << " " << static_cast<double>(rss) / static_cast<double>(n) << std::endl;
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "benchmarkShear: error: " << e.what() << "\n";
+        return 1;
     }
     return 0;
 }
