@@ -6,4 +6,7 @@ pendular_add_test_binary(ioTests
     CommandLineTest.cpp
     SeriesWriterTest.cpp
     SummaryWriterTest.cpp
+    VtkWriterTest.cpp
   LIBS pendularIO GTest::gmock)
+# VtkWriterTest reads the snapshots back with VTK's own readers.
+target_link_libraries(ioTests PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

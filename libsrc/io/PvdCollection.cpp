@@ -1,0 +1,104 @@
+// ParaView Data collection (.pvd): the list of snapshot files of one kind with their times.
+#include "io/PvdCollection.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+namespace pendular::io {
+
+namespace {
+
+// Shortest text that reads back to the same double.
+std::string formatTime(double t) {
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, t);
+    return std::string(buffer, result.ptr);
+}
+
+void checkEntry(int index, double time, const std::filesystem::path& file) {
+    if (index < 0) {
+        throw std::invalid_argument(file.string() + ": snapshot index " + std::to_string(index) +
+                                    " is negative");
+    }
+    if (!std::isfinite(time)) {
+        throw std::invalid_argument(file.string() + ": time of snapshot " + std::to_string(index) +
+                                    " is not finite");
+    }
+}
+
+}  // namespace
+
+PvdCollection::PvdCollection(std::filesystem::path file, std::string prefix)
+    : file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+std::string PvdCollection::dataFileName(int index) const {
+    return prefix_ + "_" + std::to_string(index) + ".vtp";
+}
+
+void PvdCollection::add(int index, double time) {
+    checkEntry(index, time, file_);
+    const auto at = std::lower_bound(entries_.begin(), entries_.end(), index,
+                                     [](const Entry& e, int i) { return e.index < i; });
+    if (at != entries_.end() && at->index == index) {
+        at->time = time;
+    } else {
+        entries_.insert(at, Entry{index, time});
+    }
+    write();
+}
+
+void PvdCollection::setEntries(std::vector<Entry> entries) {
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        checkEntry(entries[k].index, entries[k].time, file_);
+        if (k > 0 && entries[k].index <= entries[k - 1].index) {
+            throw std::invalid_argument(file_.string() +
+                                        ": snapshot indices must be strictly increasing (" +
+                                        std::to_string(entries[k - 1].index) + " then " +
+                                        std::to_string(entries[k].index) + ")");
+        }
+    }
+    entries_ = std::move(entries);
+}
+
+void PvdCollection::write() const {
+    std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" ";
+    text += std::endian::native == std::endian::big ? "byte_order=\"BigEndian\">\n"
+                                                    : "byte_order=\"LittleEndian\">\n";
+    text += "  <Collection>\n";
+    for (const Entry& e : entries_) {
+        text += "    <DataSet timestep=\"" + formatTime(e.time) +
+                "\" group=\"\" part=\"0\" file=\"" + dataFileName(e.index) + "\"/>\n";
+    }
+    text += "  </Collection>\n</VTKFile>\n";
+
+    if (file_.has_parent_path()) std::filesystem::create_directories(file_.parent_path());
+    std::filesystem::path tmp = file_;
+    tmp += ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
+        if (!out) throw std::runtime_error("cannot create " + tmp.string());
+        out << text;
+        out.close();
+        if (!out) {
+            std::error_code ignored;
+            std::filesystem::remove(tmp, ignored);
+            throw std::runtime_error("cannot write " + tmp.string());
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, file_, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw std::runtime_error("cannot rename " + tmp.string() + " to " + file_.string() + ": " +
+                                 ec.message());
+    }
+}
+
+}  // namespace pendular::io

@@ -1,0 +1,289 @@
+// ParaView snapshots of a run: particles and liquid bridges as VTK XML poly data with .pvd lists.
+#include "io/VtkWriter.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <utility>
+
+namespace pendular::io {
+
+namespace {
+
+void checkSnapshot(int index, double time, const std::filesystem::path& directory) {
+    if (index < 0) {
+        throw std::invalid_argument("VTK snapshot in " + directory.string() + ": index " +
+                                    std::to_string(index) + " is negative");
+    }
+    if (!std::isfinite(time)) {
+        throw std::invalid_argument("VTK snapshot " + std::to_string(index) + " in " +
+                                    directory.string() + ": time is not finite");
+    }
+}
+
+// The list's rows must be the current particles (it is rebuilt after reordering).
+void checkList(const core::Particles& p, const neighbour::VerletList& list) {
+    if (list.empty()) return;
+    if (list.offsets().size() != p.size() + 1) {
+        throw std::invalid_argument(
+            "VTK snapshot: the Verlet list has " + std::to_string(list.offsets().size() - 1) +
+            " rows but there are " + std::to_string(p.size()) + " particles");
+    }
+    for (const std::uint32_t j : list.neighbours()) {
+        if (j >= p.size()) {
+            throw std::invalid_argument("VTK snapshot: the Verlet list names particle index " +
+                                        std::to_string(j) + " of " + std::to_string(p.size()));
+        }
+    }
+}
+
+// Calls f(i, j, history) for every listed pair.
+template <class F>
+void forEachPair(const neighbour::VerletList& list, F&& f) {
+    if (list.empty()) return;
+    const auto offsets = list.offsets();
+    const auto neighbours = list.neighbours();
+    const auto history = list.history();
+    for (std::size_t i = 0; i + 1 < offsets.size(); ++i) {
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) f(i, neighbours[k], history[k]);
+    }
+}
+
+bool holdsLiquid(const neighbour::PairHistory& h) { return h.hasBridge && h.bridgeVolume > 0.0; }
+
+vtkNew<vtkDoubleArray> doubleArray(const char* name, int components, vtkIdType tuples) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(components);
+    a->SetNumberOfTuples(tuples);
+    return a;
+}
+
+void setTime(vtkPolyData* data, double time) {
+    vtkNew<vtkDoubleArray> t;
+    t->SetName("TimeValue");
+    t->SetNumberOfTuples(1);
+    t->SetValue(0, time);
+    data->GetFieldData()->AddArray(t);
+}
+
+// Binary, appended (raw), zlib-compressed, written to file.tmp and renamed over file.
+void writePolyData(vtkPolyData* data, const std::filesystem::path& file) {
+    std::filesystem::create_directories(file.parent_path());
+    std::filesystem::path tmp = file;
+    tmp += ".tmp";
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(data);
+    writer->SetFileName(tmp.c_str());
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToZLib();
+    writer->SetHeaderTypeToUInt64();
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw std::runtime_error("cannot write " + tmp.string());
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, file, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw std::runtime_error("cannot rename " + tmp.string() + " to " + file.string() + ": " +
+                                 ec.message());
+    }
+}
+
+}  // namespace
+
+VtkWriter::VtkWriter(std::filesystem::path directory)
+    : directory_(std::move(directory)),
+      particles_(directory_ / "particles.pvd", "particles"),
+      bridges_(directory_ / "bridges.pvd", "bridges") {}
+
+void VtkWriter::writeParticles(int index, double time, const core::Particles& p,
+                               const core::LeesEdwardsBox& box, const neighbour::VerletList& list,
+                               double referenceFilm) {
+    checkSnapshot(index, time, directory_);
+    checkList(p, list);
+    const std::size_t n = p.size();
+
+    // Per-pair counts and bridge shares, by particle index.
+    std::vector<int> contacts(n, 0), bridges(n, 0);
+    std::vector<double> withBridges(p.liquid().begin(), p.liquid().end());
+    forEachPair(list, [&](std::size_t i, std::size_t j, const neighbour::PairHistory& h) {
+        if (h.touched) {
+            ++contacts[i];
+            ++contacts[j];
+        }
+        if (holdsLiquid(h)) {
+            ++bridges[i];
+            ++bridges[j];
+            withBridges[i] += h.bridgeRatio * h.bridgeVolume;
+            withBridges[j] += (1.0 - h.bridgeRatio) * h.bridgeVolume;
+        }
+    });
+
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    const auto& id = p.id();
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+
+    const auto tuples = static_cast<vtkIdType>(n);
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(tuples);
+    vtkNew<vtkCellArray> vertices;
+    vtkNew<vtkTypeInt64Array> ids;
+    ids->SetName("id");
+    ids->SetNumberOfTuples(tuples);
+    auto radius = doubleArray("radius", 1, tuples);
+    auto velocity = doubleArray("velocity", 3, tuples);
+    auto fluctuating = doubleArray("fluctuatingVelocity", 3, tuples);
+    auto angular = doubleArray("angularVelocity", 3, tuples);
+    auto liquid = doubleArray("liquid", 1, tuples);
+    auto relative = doubleArray("liquidRelative", 1, tuples);
+    auto liquidWithBridges = doubleArray("liquidWithBridges", 1, tuples);
+    auto temperature = doubleArray("temperature", 1, tuples);
+    vtkNew<vtkIntArray> contactCount, bridgeCount;
+    contactCount->SetName("contacts");
+    contactCount->SetNumberOfTuples(tuples);
+    bridgeCount->SetName("bridges");
+    bridgeCount->SetNumberOfTuples(tuples);
+
+    for (vtkIdType k = 0; k < tuples; ++k) {
+        const std::size_t i = order[static_cast<std::size_t>(k)];
+        const Vec3& x = p.position()[i];
+        const Vec3& v = p.velocity()[i];
+        const Vec3& w = p.angularVelocity()[i];
+        points->SetPoint(k, x.x(), x.y(), x.z());
+        vertices->InsertNextCell(1, &k);
+        ids->SetValue(k, id[i]);
+        radius->SetValue(k, p.radius()[i]);
+        velocity->SetTuple3(k, v.x(), v.y(), v.z());
+        fluctuating->SetTuple3(k, v.x() - box.meanVelocity(x.y()), v.y(), v.z());
+        angular->SetTuple3(k, w.x(), w.y(), w.z());
+        liquid->SetValue(k, p.liquid()[i]);
+        relative->SetValue(k, referenceFilm > 0.0 ? p.liquid()[i] / referenceFilm : 0.0);
+        liquidWithBridges->SetValue(k, withBridges[i]);
+        temperature->SetValue(k, p.temperature()[i]);
+        contactCount->SetValue(k, contacts[i]);
+        bridgeCount->SetValue(k, bridges[i]);
+    }
+
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(points);
+    data->SetVerts(vertices);
+    auto* pd = data->GetPointData();
+    pd->AddArray(ids);
+    pd->AddArray(radius);
+    pd->AddArray(velocity);
+    pd->AddArray(fluctuating);
+    pd->AddArray(angular);
+    pd->AddArray(liquid);
+    pd->AddArray(relative);
+    pd->AddArray(liquidWithBridges);
+    pd->AddArray(temperature);
+    pd->AddArray(contactCount);
+    pd->AddArray(bridgeCount);
+    setTime(data, time);
+
+    writePolyData(data, directory_ / particles_.dataFileName(index));
+    particles_.add(index, time);
+}
+
+void VtkWriter::writeBridges(int index, double time, const core::Particles& p,
+                             const core::LeesEdwardsBox& box, const neighbour::VerletList& list) {
+    checkSnapshot(index, time, directory_);
+    checkList(p, list);
+    const auto& id = p.id();
+    const auto& x = p.position();
+
+    struct Bridge {
+        std::size_t a, b;  // particle indices, id[a] < id[b]
+        double volume;
+    };
+    std::vector<Bridge> found;
+    forEachPair(list, [&](std::size_t i, std::size_t j, const neighbour::PairHistory& h) {
+        if (!holdsLiquid(h)) return;
+        if (id[j] < id[i]) std::swap(i, j);
+        found.push_back({i, j, h.bridgeVolume});
+    });
+    std::sort(found.begin(), found.end(), [&](const Bridge& l, const Bridge& r) {
+        return std::pair(id[l.a], id[l.b]) < std::pair(id[r.a], id[r.b]);
+    });
+
+    const auto lines = static_cast<vtkIdType>(found.size());
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(2 * lines);
+    vtkNew<vtkCellArray> cells;
+    auto volume = doubleArray("bridgeVolume", 1, lines);
+    vtkNew<vtkTypeInt64Array> ids;
+    ids->SetName("ids");
+    ids->SetNumberOfComponents(2);
+    ids->SetNumberOfTuples(lines);
+    for (vtkIdType c = 0; c < lines; ++c) {
+        const Bridge& bridge = found[static_cast<std::size_t>(c)];
+        Vec3 r = x[bridge.a] - x[bridge.b];
+        box.minimumImage(r);
+        const Vec3 end = x[bridge.a] - r;
+        points->SetPoint(2 * c, x[bridge.a].x(), x[bridge.a].y(), x[bridge.a].z());
+        points->SetPoint(2 * c + 1, end.x(), end.y(), end.z());
+        const std::array<vtkIdType, 2> ends{2 * c, 2 * c + 1};
+        cells->InsertNextCell(2, ends.data());
+        volume->SetValue(c, bridge.volume);
+        ids->SetTypedComponent(c, 0, id[bridge.a]);
+        ids->SetTypedComponent(c, 1, id[bridge.b]);
+    }
+
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(points);
+    data->SetLines(cells);
+    data->GetCellData()->AddArray(volume);
+    data->GetCellData()->AddArray(ids);
+    setTime(data, time);
+
+    writePolyData(data, directory_ / bridges_.dataFileName(index));
+    bridges_.add(index, time);
+}
+
+void VtkWriter::writeSnapshot(int index, double time, const core::Particles& p,
+                              const core::LeesEdwardsBox& box, const neighbour::VerletList& list,
+                              double referenceFilm) {
+    writeParticles(index, time, p, box, list, referenceFilm);
+    writeBridges(index, time, p, box, list);
+}
+
+VtkWriter::Entries VtkWriter::entries() const {
+    return Entries{particles_.entries(), bridges_.entries()};
+}
+
+void VtkWriter::setEntries(const Entries& entries) {
+    // Validate both before changing either.
+    PvdCollection particles = particles_, bridges = bridges_;
+    particles.setEntries(entries.particles);
+    bridges.setEntries(entries.bridges);
+    particles_ = std::move(particles);
+    bridges_ = std::move(bridges);
+}
+
+}  // namespace pendular::io
