@@ -9,6 +9,7 @@
 
 #include "io/SeriesWriter.hpp"
 #include "io/SummaryWriter.hpp"
+#include "io/VtkWriter.hpp"
 #include "measure/BlockAverage.hpp"
 #include "measure/StressTensor.hpp"
 #include "run/ProgressReporter.hpp"
@@ -33,6 +34,7 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
     threads_ = dict.getInt("run.threads", 1, Range::atLeast(1));
     skin_ = dict.getReal("run.neighbourSkin", 0.2, Range::open(0.0, 1.0));
     seriesInterval_ = dict.getReal("write.seriesInterval", 0.01, Range::positive());
+    vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
     progressInterval_ = dict.getReal("write.progressInterval", 10.0, Range::nonNegative());
     bins_ = dict.getInt("write.profileBins", 15, Range::atLeast(3));
     const Range layerRange{0.0, false, 0.5 * boxLength_ - 0.5, false};
@@ -106,6 +108,15 @@ void ShearFlowRun::execute() {
     std::map<std::string, measure::BlockAverage> avg;
     const double scale = d / params_.kn;
     ProgressReporter progress(std::cout, "strain", endStrain_, progressInterval_, n);
+    const double lp0 = liquid ? liquid->referenceFilm() : 0.0;
+    io::VtkWriter vtk(caseDir_ / "VTK");
+    int vtkIndex = 0;
+    const long long vtkSteps =
+        vtkInterval_ > 0.0
+            ? std::max<long long>(1, static_cast<long long>(std::llround(vtkInterval_ / strainPerStep)))
+            : 0;
+    if (vtkSteps > 0)
+        vtk.writeSnapshot(vtkIndex++, dem.time(), dem.particles(), dem.box(), dem.neighbours(), lp0);
 
     for (long long s = 1; s <= totalSteps; ++s) {
         const bool sample = s % seriesSteps == 0 || s == totalSteps;
@@ -115,6 +126,9 @@ void ShearFlowRun::execute() {
         if (liquid) liquid->afterStep(dem);
         else heat->afterStep(dem);
         progress.update(dem.strain(), s);
+        if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps))
+            vtk.writeSnapshot(vtkIndex++, dem.time(), dem.particles(), dem.box(), dem.neighbours(),
+                              lp0);
         if (!sample) continue;
         const auto& st = dem.statistics();
         const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);

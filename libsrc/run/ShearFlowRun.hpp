@@ -25,7 +25,9 @@ namespace pendular::run {
 /// Keys besides ParticleParameters (stiffness from shear.gammaStar): particles.volumeFraction φ_p
 /// (required, 0 < φ < 0.7), particles.boxLength H/d_p (15, >= 4); run.endStrain (required),
 /// run.averageFromStrain (half of endStrain), run.seed (1), run.threads (1),
-/// run.neighbourSkin [d_p] (0.2); write.seriesInterval [strain] (0.01), write.progressInterval
+/// run.neighbourSkin [d_p] (0.2); write.seriesInterval [strain] (0.01), write.vtkInterval
+/// [strain] (0: no snapshots; else VTK/particles_<i>.vtp, bridges_<i>.vtp and the .pvd
+/// collections, io::VtkWriter, at the start and every interval), write.progressInterval
 /// [s] (10), write.profileBins (15); liquid: the model keys of transfer::LiquidModelRegistry and
 /// liquid.layerThickness ℓ/d_p (1); heat: transfer::HeatModelRegistry and heat.layerThickness.
 /// Writes postProcessing/series.csv and postProcessing/summary.json.
@@ -45,7 +47,7 @@ private:
     Transport transport_;
     ParticleParameters params_;
     double volumeFraction_, boxLength_, endStrain_, averageFrom_, skin_, seriesInterval_;
-    double progressInterval_, layerThickness_;
+    double progressInterval_, layerThickness_, vtkInterval_;
     long seed_, threads_, bins_;
     std::optional<transfer::LiquidModel> liquid_;
     std::optional<transfer::HeatModel> heat_;

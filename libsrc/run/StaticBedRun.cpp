@@ -10,6 +10,7 @@
 #include "contact/LinearSpringDashpot.hpp"
 #include "io/SeriesWriter.hpp"
 #include "io/SummaryWriter.hpp"
+#include "io/VtkWriter.hpp"
 #include "measure/BlockAverage.hpp"
 #include "run/HeatTransport.hpp"
 #include "run/LiquidTransport.hpp"
@@ -46,6 +47,7 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
     if (dict.contains("write.seriesInterval"))
         seriesInterval_ = dict.getReal("write.seriesInterval", Range::positive());
     progressInterval_ = dict.getReal("write.progressInterval", 10.0, Range::nonNegative());
+    vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
     bins_ = dict.getInt("write.profileBins", 15, Range::atLeast(3));
 
     const std::string liquidName =
@@ -185,12 +187,24 @@ void StaticBedRun::execute() {
                              balanceKey});
     std::map<std::string, measure::BlockAverage> avg;
     ProgressReporter progress(std::cout, "time", endTime, progressInterval_, n);
+    const double lp0 = liquid ? liquid->referenceFilm() : 0.0;
+    io::VtkWriter vtk(caseDir_ / "VTK");
+    int vtkIndex = 0;
+    const long long vtkSteps =
+        vtkInterval_ > 0.0
+            ? std::max<long long>(1, static_cast<long long>(std::llround(vtkInterval_ / dt)))
+            : 0;
+    if (vtkSteps > 0)
+        vtk.writeSnapshot(vtkIndex++, dem.time(), dem.particles(), dem.box(), dem.neighbours(), lp0);
     for (long long s = 1; s <= totalSteps; ++s) {
         if (liquid) liquid->beforeStep(dem);
         dem.step();
         if (liquid) liquid->afterStep(dem);
         else heat->afterStep(dem);
         progress.update(dem.time(), s);
+        if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps))
+            vtk.writeSnapshot(vtkIndex++, dem.time(), dem.particles(), dem.box(), dem.neighbours(),
+                              lp0);
         if (s % seriesSteps != 0 && s != totalSteps) continue;
         const TransportSample t = liquid ? liquid->sample(dem) : heat->sample(dem);
         series.writeRow({dem.time(), t.qCond.x(), t.qCond.y(), t.qCond.z(), t.qConv.y(),

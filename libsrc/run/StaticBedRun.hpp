@@ -29,7 +29,8 @@ namespace pendular::run {
 /// ℓ/d_p (1, random bed); run.stepsPerTransferTime (50, real >= 1; 50 t_ref/t_c gives the study's Δt = t_c/50): Δt = t_ref/that (heat: the fastest
 /// particle relaxation time m c_p/Σ C K δ over that); run.endTime [s] (default
 /// run.endTransferTimes (1000) transfer times), run.averageFromTime [s] (0.8 endTime), run.seed;
-/// write.seriesInterval [s] (endTime/200), write.progressInterval [s] (10), write.profileBins.
+/// write.seriesInterval [s] (endTime/200), write.vtkInterval [s] (0: none), write.progressInterval
+/// [s] (10), write.profileBins.
 class StaticBedRun {
 public:
     StaticBedRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict);
@@ -44,7 +45,7 @@ private:
     std::optional<double> endTime_;
     double endTransferTimes_;
     std::optional<double> averageFrom_, seriesInterval_;
-    double progressInterval_;
+    double progressInterval_, vtkInterval_;
     std::optional<transfer::LiquidModel> liquid_;
     std::optional<transfer::HeatModel> heat_;
     double referenceTime_ = 0.0, epsilon_ = 0.0;
