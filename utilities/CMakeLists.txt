@@ -1,3 +1,9 @@
 # Utilities: post-processing tools and benchmarks, one folder each.
 add_executable(benchmarkShear benchmarkShear/benchmarkShear.cpp)
 target_link_libraries(benchmarkShear PRIVATE pendularIO Boost::program_options pendular_warnings)
+
+add_executable(timeSeries timeSeries/timeSeries.cpp)
+target_link_libraries(timeSeries PRIVATE pendularIO Boost::program_options pendular_warnings)
+
+add_executable(plotSeries plotSeries/plotSeries.cpp)
+target_link_libraries(plotSeries PRIVATE pendularIO Boost::program_options pendular_warnings)

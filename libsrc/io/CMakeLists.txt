@@ -4,6 +4,7 @@ target_sources(pendularIO PRIVATE
   CaseDictionary.cpp
   CommandLine.cpp
   PvdCollection.cpp
+  SeriesReader.cpp
   SeriesWriter.cpp
   SummaryWriter.cpp
   VtkWriter.cpp

@@ -1,0 +1,474 @@
+// plotSeries: PNG plots of postProcessing/series.csv, or of a parameter-sweep table, via gnuplot.
+//
+// Writes a gnuplot script (pngcairo terminal) next to the PNGs and runs `gnuplot <script>`.
+// Series mode: one PNG per quantity against strain (or time), by default the scaled fluxes
+// qcondStar and qconvStar, Zc, Zb and pcStar, as far as the series has them. Sweep mode
+// (--sweep FILE): one PNG with a line and error bars per series of a table series,x,y,yerr.
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "core/Version.hpp"
+#include "io/InputError.hpp"
+#include "io/SeriesReader.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+using pendular::io::InputError;
+using pendular::io::SeriesReader;
+
+constexpr const char* appName = "plotSeries";
+
+/// The quantities plotted by default, with their axis labels.
+const std::vector<std::pair<std::string, std::string>>& defaultQuantities() {
+    static const std::vector<std::pair<std::string, std::string>> table = {
+        {"qcondStar", "q*_cond (scaled conductive flux)"},
+        {"qconvStar", "q*_conv (scaled convective flux)"},
+        {"Zc", "Z_c (contacts per particle)"},
+        {"Zb", "Z_b (liquid bridges per particle)"},
+        {"pcStar", "p_c* = p_c d_p / k_n"},
+    };
+    return table;
+}
+
+std::string axisLabel(const std::string& column) {
+    for (const auto& [name, label] : defaultQuantities()) {
+        if (name == column) return label;
+    }
+    if (column == "time") return "time [s]";
+    if (column == "strain") return "strain";
+    return column;
+}
+
+struct Options {
+    fs::path caseDir = ".";
+    std::string columns;
+    std::optional<std::string> over;
+    std::optional<fs::path> outputDir;
+    std::optional<fs::path> sweep;
+    std::string xLabel = "x";
+    std::string yLabel = "y";
+    std::string title;
+    std::optional<fs::path> output;
+    std::string gnuplot = "gnuplot";
+    bool scriptOnly = false;
+    bool lines = false;
+    bool logx = false;
+    bool logy = false;
+};
+
+std::string exact(double v) {
+    char buf[32];
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    if (ec != std::errc()) throw std::runtime_error("cannot format a value");
+    return {buf, end};
+}
+
+/// A gnuplot single-quoted string literal (a quote inside is doubled).
+std::string gpString(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) {
+        out += c;
+        if (c == '\'') out += '\'';
+    }
+    return out + "'";
+}
+
+const char* usage =
+    "Usage: plotSeries [--case DIR] [--columns a,b,...] [--over COLUMN] [--output-dir DIR]\n"
+    "       plotSeries --sweep FILE.csv [--x LABEL] [--y LABEL] [--title TEXT] [--lines]\n"
+    "                  [--logx] [--logy] [--output FILE.png]\n";
+
+std::optional<Options> parse(int argc, char** argv) {
+    po::options_description series("Series mode (default): plots of DIR/postProcessing/series.csv",
+                                   100, 50);
+    // clang-format off
+    series.add_options()
+        ("case", po::value<std::string>()->default_value(".")->value_name("DIR"),
+         "case directory")
+        ("columns", po::value<std::string>()->value_name("a,b,..."),
+         "columns to plot, one PNG each (default: those of qcondStar, qconvStar, Zc, Zb, "
+         "pcStar present; if none is, every column but time and strain)")
+        ("over", po::value<std::string>()->value_name("COLUMN"),
+         "x axis (default: strain if present, else time)")
+        ("output-dir", po::value<std::string>()->value_name("DIR"),
+         "where the PNGs <column>.png and the script plotSeries.gp go "
+         "(default: <case>/postProcessing/plots)");
+    po::options_description sweep("Sweep mode: one PNG of y against x with error bars, a line per series", 100, 50);
+    sweep.add_options()
+        ("sweep", po::value<std::string>()->value_name("FILE.csv"),
+         "table with the header series,x,y,yerr, one line per point (series: e.g. the model "
+         "name); yerr is optional. Points are sorted by x within a series; rows with a "
+         "non-finite x or y are left out, a non-finite yerr draws no bar")
+        ("x", po::value<std::string>()->value_name("LABEL"),
+         "x-axis label, e.g. phi (default: x); if the table has a column of that name it is "
+         "used instead of column x")
+        ("y", po::value<std::string>()->value_name("LABEL"),
+         "y-axis label, e.g. q*_cond (default: y); if the table has a column of that name it is "
+         "used instead of column y")
+        ("title", po::value<std::string>()->value_name("TEXT"), "plot title (default: none)")
+        ("lines", po::bool_switch(), "plain lines, no points or error bars (dense curves, e.g. "
+         "a series per run)")
+        ("logx", po::bool_switch(), "logarithmic x axis")
+        ("logy", po::bool_switch(), "logarithmic y axis")
+        ("output", po::value<std::string>()->value_name("FILE.png"),
+         "the PNG (default: FILE with extension .png); the script goes beside it as .gp");
+    po::options_description general("General", 100, 50);
+    general.add_options()
+        ("gnuplot", po::value<std::string>()->default_value("gnuplot")->value_name("PROGRAM"),
+         "gnuplot program to run (looked up on PATH)")
+        ("script-only", po::bool_switch(), "write the gnuplot script but do not run gnuplot")
+        ("help", "print this help and exit")
+        ("version", "print the version and exit");
+    // clang-format on
+    po::options_description all(100, 50);
+    all.add(series).add(sweep).add(general);
+
+    po::variables_map vm;
+    try {
+        const auto style =
+            po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+        // Stray words are caught to name them (e.g. "plotSeries caseDir" where "--case caseDir"
+        // was meant) instead of being dropped.
+        po::options_description hidden;
+        hidden.add_options()("stray", po::value<std::vector<std::string>>());
+        po::options_description known;
+        known.add(all).add(hidden);
+        po::positional_options_description stray;
+        stray.add("stray", -1);
+        po::store(
+            po::command_line_parser(argc, argv).options(known).positional(stray).style(style).run(),
+            vm);
+        po::notify(vm);
+    } catch (const po::error& err) {
+        throw InputError(std::string(err.what()) + " (see " + appName + " --help)");
+    }
+    if (vm.count("stray") != 0) {
+        throw InputError("unexpected argument '" +
+                         vm["stray"].as<std::vector<std::string>>().front() +
+                         "' (options start with --; see " + appName + " --help)");
+    }
+    if (vm.count("help") != 0) {
+        std::cout
+            << usage
+            << "\nWrites PNG plots with gnuplot's pngcairo terminal. It writes a gnuplot script\n"
+               "next to the PNGs (rerun or edit it with `gnuplot SCRIPT`) and runs it.\n"
+            << all
+            << "\nExit status: 0 on success; 2 for bad input (unknown option or column, missing\n"
+               "or malformed file, nothing to plot); 1 if gnuplot is missing or fails.\n"
+               "\nExamples:\n"
+               "  plotSeries --case tutorials/shearFlowLiquid/modelC\n"
+               "  plotSeries --sweep qcond.csv --x phi --y 'q*_cond' --output sweep.png\n";
+        return std::nullopt;
+    }
+    if (vm.count("version") != 0) {
+        std::cout << appName << " (pendular " << pendular::version << ")\n";
+        return std::nullopt;
+    }
+
+    Options o;
+    o.caseDir = vm["case"].as<std::string>();
+    o.gnuplot = vm["gnuplot"].as<std::string>();
+    o.scriptOnly = vm["script-only"].as<bool>();
+    if (vm.count("sweep") != 0) {
+        o.sweep = fs::path(vm["sweep"].as<std::string>());
+        for (const char* seriesOnly : {"columns", "over", "output-dir"}) {
+            if (vm.count(seriesOnly) != 0) {
+                throw InputError(std::string("--") + seriesOnly + " cannot be used with --sweep");
+            }
+        }
+        if (!vm["case"].defaulted()) throw InputError("--case cannot be used with --sweep");
+        if (vm.count("x") != 0) o.xLabel = vm["x"].as<std::string>();
+        if (vm.count("y") != 0) o.yLabel = vm["y"].as<std::string>();
+        if (vm.count("title") != 0) o.title = vm["title"].as<std::string>();
+        o.lines = vm["lines"].as<bool>();
+        o.logx = vm["logx"].as<bool>();
+        o.logy = vm["logy"].as<bool>();
+        if (vm.count("output") != 0) o.output = fs::path(vm["output"].as<std::string>());
+        if (o.output && o.output->filename().empty()) {
+            throw InputError("--output '" + o.output->string() + "' is not a file name");
+        }
+        return o;
+    }
+    for (const char* sweepOnly : {"x", "y", "title", "output", "lines", "logx", "logy"}) {
+        if (vm.count(sweepOnly) != 0 && !vm[sweepOnly].defaulted()) {
+            throw InputError(std::string("--") + sweepOnly + " needs --sweep (see " + appName +
+                             " --help)");
+        }
+    }
+    if (vm.count("columns") != 0) o.columns = vm["columns"].as<std::string>();
+    if (vm.count("over") != 0) o.over = vm["over"].as<std::string>();
+    if (vm.count("output-dir") != 0) o.outputDir = fs::path(vm["output-dir"].as<std::string>());
+    std::error_code ec;
+    if (!fs::is_directory(o.caseDir, ec)) {
+        throw InputError("case directory '" + o.caseDir.string() + "' does not exist");
+    }
+    return o;
+}
+
+bool anyFinite(const std::vector<double>& values) {
+    return std::any_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+void writeFile(const fs::path& path, const std::string& text) {
+    if (path.has_parent_path()) fs::create_directories(path.parent_path());
+    std::ofstream out(path, std::ios::out | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string scriptHeader(const std::string& source) {
+    return "# Written by plotSeries (pendular " + std::string(pendular::version) + ") from " +
+           source +
+           "\n# Run it again with: gnuplot <this file>\n"
+           "set terminal pngcairo size 900,600 noenhanced font ',11'\n"
+           "set grid\n";
+}
+
+/// Runs `<program> <script>` without a shell; throws std::runtime_error (exit status 1) if the
+/// program cannot be started or fails.
+void runGnuplot(const std::string& program, const fs::path& script) {
+    std::vector<std::string> args = {program, script.string()};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    const int rc = posix_spawnp(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ);
+    if (rc != 0) {
+        throw std::runtime_error(
+            "cannot run '" + program + "' (" + std::strerror(rc) +
+            "): gnuplot is needed for the plots (Debian: apt-get install gnuplot-nox); the "
+            "script is in " +
+            script.string());
+    }
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0) {
+        if (errno != EINTR) throw std::runtime_error("waiting for gnuplot failed");
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        const std::string how = WIFEXITED(status)
+                                    ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                    : "killed by a signal";
+        throw std::runtime_error("'" + program + " " + script.string() + "' failed (" + how + ")");
+    }
+}
+
+void checkPng(const fs::path& png) {
+    std::error_code ec;
+    if (!fs::exists(png, ec) || fs::file_size(png, ec) == 0) {
+        throw std::runtime_error("gnuplot wrote no image to " + png.string());
+    }
+}
+
+/// "set yrange" for a column: autoscaled, unless every finite value is the same (a frozen bed's
+/// Z_c, a zero flux), where gnuplot would warn about an empty range and pick one itself.
+std::string yRange(const std::vector<double>& values) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (double v : values) {
+        if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    if (lo != hi) return "set yrange [*:*]\n";
+    const double pad = lo != 0.0 ? 0.01 * std::abs(lo) : 1.0;
+    return "set yrange [" + exact(lo - pad) + ":" + exact(lo + pad) + "]\n";
+}
+
+void plotSeriesFile(const Options& o) {
+    const SeriesReader series(o.caseDir / "postProcessing" / "series.csv");
+    if (series.rows() == 0) {
+        throw InputError("series file '" + series.path().string() + "' has no data rows");
+    }
+    std::string over;
+    if (o.over) {
+        over = *o.over;
+        series.columnIndex(over);
+    } else if (series.hasColumn("strain")) {
+        over = "strain";
+    } else if (series.hasColumn("time")) {
+        over = "time";
+    } else {
+        throw InputError(series.path().string() +
+                         " has neither a strain nor a time column; choose the x axis with --over");
+    }
+    std::vector<std::string> columns;
+    if (!o.columns.empty()) {
+        columns = series.selectColumns(o.columns);
+    } else {
+        for (const auto& [name, label] : defaultQuantities()) {
+            if (series.hasColumn(name)) columns.push_back(name);
+        }
+        if (columns.empty()) {
+            for (const auto& name : series.columnNames()) {
+                if (name != over && name != "time" && name != "strain") columns.push_back(name);
+            }
+        }
+    }
+    if (!anyFinite(series.numbers(over))) {
+        throw InputError("column '" + over + "' of " + series.path().string() +
+                         " has no finite values");
+    }
+    std::vector<std::string> plotted;
+    for (const auto& name : columns) {
+        if (anyFinite(series.numbers(name))) {
+            plotted.push_back(name);
+        } else {
+            std::cerr << appName << ": note: column '" << name
+                      << "' has no finite values; not plotted\n";
+        }
+    }
+    if (plotted.empty()) {
+        throw InputError("nothing to plot in " + series.path().string());
+    }
+
+    const fs::path dir = fs::absolute(o.outputDir.value_or(o.caseDir / "postProcessing" / "plots"))
+                             .lexically_normal();
+    fs::create_directories(dir);
+    const fs::path data = fs::absolute(series.path()).lexically_normal();
+    const auto xIndex = series.columnIndex(over) + 1;  // gnuplot counts columns from 1
+
+    std::string script = scriptHeader(data.string());
+    script +=
+        "set datafile separator comma\nset key off\nset xlabel " + gpString(axisLabel(over)) + "\n";
+    std::vector<fs::path> pngs;
+    for (const auto& name : plotted) {
+        const fs::path png = dir / (name + ".png");
+        pngs.push_back(png);
+        script += "\nset output " + gpString(png.string()) + "\nset ylabel " +
+                  gpString(axisLabel(name)) + "\nset title " + gpString(name) + "\n" +
+                  yRange(series.numbers(name)) + "plot " + gpString(data.string()) + " using " +
+                  std::to_string(xIndex) + ":" + std::to_string(series.columnIndex(name) + 1) +
+                  " skip 1 with lines linewidth 2\n";
+    }
+    script += "unset output\n";
+    const fs::path scriptPath = dir / "plotSeries.gp";
+    writeFile(scriptPath, script);
+    std::cout << appName << ": wrote " << scriptPath.string() << '\n';
+    if (o.scriptOnly) return;
+    for (const auto& png : pngs) fs::remove(png);
+    runGnuplot(o.gnuplot, scriptPath);
+    for (const auto& png : pngs) {
+        checkPng(png);
+        std::cout << appName << ": wrote " << png.string() << '\n';
+    }
+}
+
+struct SweepPoint {
+    double x, y, yerr;
+};
+
+void plotSweep(const Options& o) {
+    const SeriesReader table(*o.sweep);
+    const std::string xColumn = table.hasColumn(o.xLabel) ? o.xLabel : "x";
+    const std::string yColumn = table.hasColumn(o.yLabel) ? o.yLabel : "y";
+    for (const auto& required : {std::string("series"), xColumn, yColumn}) {
+        if (!table.hasColumn(required)) {
+            std::string columns;
+            for (const auto& c : table.columnNames()) columns += (columns.empty() ? "" : ",") + c;
+            throw InputError("sweep file '" + o.sweep->string() + "' has no column '" + required +
+                             "' (expected the header series,x,y,yerr; it has " + columns + ")");
+        }
+    }
+    const auto names = table.text("series");
+    const auto x = table.numbers(xColumn);
+    const auto y = table.numbers(yColumn);
+    const bool hasErrors = table.hasColumn("yerr");
+    const auto yerr = hasErrors ? table.numbers("yerr") : std::vector<double>(x.size(), 0.0);
+    if (table.rows() == 0) throw InputError("sweep file '" + o.sweep->string() + "' has no rows");
+
+    std::vector<std::string> order;
+    std::map<std::string, std::vector<SweepPoint>> points;
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+        if (!std::isfinite(x[r]) || !std::isfinite(y[r])) continue;
+        if (points.find(names[r]) == points.end()) order.push_back(names[r]);
+        points[names[r]].push_back({x[r], y[r], std::isfinite(yerr[r]) ? yerr[r] : 0.0});
+    }
+    if (order.empty()) {
+        throw InputError("nothing to plot in " + o.sweep->string() +
+                         ": no row has a finite x and y");
+    }
+
+    fs::path png = o.output.value_or(fs::path(*o.sweep).replace_extension(".png"));
+    png = fs::absolute(png).lexically_normal();
+    fs::path scriptPath = png;
+    scriptPath.replace_extension(".gp");
+    std::string script = scriptHeader(fs::absolute(*o.sweep).lexically_normal().string());
+    script += "set key top left box opaque width 1\nset xlabel " + gpString(o.xLabel) +
+              "\nset ylabel " + gpString(o.yLabel) + "\n";
+    if (!o.title.empty()) script += "set title " + gpString(o.title) + "\n";
+    if (o.logx) script += "set logscale x\n";
+    if (o.logy) script += "set logscale y\n";
+    if (!o.logx && !o.logy)
+        script += "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n";
+    std::string plot = "plot ";
+    for (std::size_t s = 0; s < order.size(); ++s) {
+        auto& pts = points[order[s]];
+        std::stable_sort(pts.begin(), pts.end(),
+                         [](const SweepPoint& a, const SweepPoint& b) { return a.x < b.x; });
+        const std::string block = "$series" + std::to_string(s + 1);
+        script += "\n# series " + order[s] + "\n" + block + " << EOD\n";
+        for (const auto& p : pts) {
+            script += exact(p.x) + " " + exact(p.y) + " " + exact(p.yerr) + "\n";
+        }
+        script += "EOD\n";
+        if (s != 0) plot += ", \\\n     ";
+        const std::string pointType =
+            " pointtype " + std::to_string(5 + 2 * static_cast<int>(s % 4));
+        if (o.lines) {
+            plot += block + " using 1:2 with lines linewidth 2";
+        } else if (hasErrors) {
+            plot += block + " using 1:2:3 with yerrorlines linewidth 2" + pointType;
+        } else {
+            plot += block + " using 1:2 with linespoints linewidth 2" + pointType;
+        }
+        plot += " title " + gpString(order[s]);
+    }
+    script += "\nset output " + gpString(png.string()) + "\n" + plot + "\nunset output\n";
+    writeFile(scriptPath, script);
+    std::cout << appName << ": wrote " << scriptPath.string() << '\n';
+    if (o.scriptOnly) return;
+    fs::remove(png);
+    runGnuplot(o.gnuplot, scriptPath);
+    checkPng(png);
+    std::cout << appName << ": wrote " << png.string() << " (" << order.size() << " series)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const auto options = parse(argc, argv);
+        if (!options) return 0;
+        if (options->sweep) {
+            plotSweep(*options);
+        } else {
+            plotSeriesFile(*options);
+        }
+        return 0;
+    } catch (const InputError& err) {
+        std::cerr << appName << ": error: " << err.what() << '\n';
+        return 2;
+    } catch (const std::exception& err) {
+        std::cerr << appName << ": error: " << err.what() << '\n';
+        return 1;
+    }
+}
