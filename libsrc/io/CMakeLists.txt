@@ -2,8 +2,17 @@
 target_sources(pendularIO PRIVATE
   Application.cpp
   CaseDictionary.cpp
+  CheckpointFile.cpp
+  CheckpointLayout.cpp
+  CheckpointWriter.cpp
   CommandLine.cpp
+  H5Attributes.cpp
+  H5ErrorScope.cpp
+  H5File.cpp
+  H5Handle.cpp
+  H5Types.cpp
   PvdCollection.cpp
+  SeriesH5Writer.cpp
   SeriesReader.cpp
   SeriesWriter.cpp
   SummaryWriter.cpp
@@ -11,3 +20,6 @@ target_sources(pendularIO PRIVATE
 )
 # VTK XML writers for VtkWriter (private: the headers of io do not expose VTK).
 target_link_libraries(pendularIO PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+# HDF5 (serial C API) for series.h5 and the checkpoint (private: the headers of io do not expose it).
+target_link_libraries(pendularIO PRIVATE ${HDF5_C_LIBRARIES})
+target_include_directories(pendularIO PRIVATE ${HDF5_C_INCLUDE_DIRS})

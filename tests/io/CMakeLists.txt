@@ -3,7 +3,11 @@ pendular_add_test_binary(ioTests
   SOURCES
     ApplicationTest.cpp
     CaseDictionaryTest.cpp
+    CheckpointFileTest.cpp
+    CheckpointWriterTest.cpp
     CommandLineTest.cpp
+    SeriesH5WriterTest.cpp
+    SeriesWriterResumeTest.cpp
     SeriesWriterTest.cpp
     SummaryWriterTest.cpp
     VtkWriterTest.cpp
