@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
         "liquid fluxes (physics.md sections 2-6).",
         [](const io::CommandLineOptions& options) {
             const auto dict = io::CaseDictionary::read(options.caseDir, options.overrides);
-            run::ShearFlowRun run(options.caseDir, dict, run::ShearFlowRun::Transport::liquid);
+            run::ShearFlowRun run(options.caseDir, dict, run::ShearFlowRun::Transport::liquid,
+                                  options.restart);
             run.execute();
         });
 }

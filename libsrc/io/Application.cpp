@@ -6,6 +6,7 @@
 
 #include "io/CommandLine.hpp"
 #include "io/InputError.hpp"
+#include "io/Interrupted.hpp"
 
 namespace pendular::io {
 
@@ -17,6 +18,9 @@ int runApplication(int argc, char** argv, const std::string& appName,
         if (!options) return 0;
         body(*options);
         return 0;
+    } catch (const Interrupted& stop) {
+        std::cerr << appName << ": " << stop.what() << '\n';
+        return 128 + stop.signal();
     } catch (const InputError& err) {
         std::cerr << appName << ": error: " << err.what() << '\n';
         return 2;

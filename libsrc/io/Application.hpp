@@ -11,7 +11,8 @@ namespace pendular::io {
 /// Runs an application body between command-line parsing and error reporting, so that main() is
 /// one line. Exit status: 0 on success or after --help/--version; 2 for an InputError (bad
 /// command line or case, reported before any step runs); 1 for any other exception. Errors are
-/// printed to stderr as "<appName>: error: <message>".
+/// printed to stderr as "<appName>: error: <message>". A run stopped by SIGINT/SIGTERM
+/// (io::Interrupted) exits with 128 + signal.
 int runApplication(int argc, char** argv, const std::string& appName,
                    const std::string& description,
                    const std::function<void(const CommandLineOptions&)>& body);

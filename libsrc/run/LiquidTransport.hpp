@@ -5,6 +5,7 @@
 
 #include "boundary/FixedLayers.hpp"
 #include "measure/AveragingRegion.hpp"
+#include "run/TransportBooks.hpp"
 #include "run/TransportSample.hpp"
 #include "solver/DemSolver.hpp"
 #include "transfer/LiquidModel.hpp"
@@ -48,6 +49,16 @@ public:
     const transfer::LiquidTransfer::Statistics& transferStatistics() const { return transfer_.statistics(); }
     /// Films and bridges of the current state as a JSON object (for summaries).
     nlohmann::json books(const solver::DemSolver& dem) const;
+
+    /// The running books, for checkpoints.
+    TransportBooks runningBooks() const { return {initial_, injected_, removed_, maxBalanceError_}; }
+    /// Continues from saved books instead of initialise() (restart).
+    void restoreBooks(const TransportBooks& b) {
+        initial_ = b.initial;
+        injected_ = b.injected;
+        removed_ = b.removed;
+        maxBalanceError_ = b.maxBalanceError;
+    }
 
 private:
     double balanceError(const solver::DemSolver& dem) const;

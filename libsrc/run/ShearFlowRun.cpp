@@ -6,10 +6,14 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "io/SeriesWriter.hpp"
 #include "io/SummaryWriter.hpp"
-#include "io/VtkWriter.hpp"
+#include "io/Interrupted.hpp"
+#include "run/RunOutputs.hpp"
+#include "run/StateCheckpoint.hpp"
+#include "run/StopRequest.hpp"
 #include "measure/BlockAverage.hpp"
 #include "measure/StressTensor.hpp"
 #include "run/ProgressReporter.hpp"
@@ -22,8 +26,8 @@ namespace pendular::run {
 using core::Range;
 
 ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
-                           Transport transport)
-    : caseDir_(caseDir), transport_(transport) {
+                           Transport transport, bool restart)
+    : caseDir_(caseDir), transport_(transport), restart_(restart) {
     params_ = ParticleParameters::read(dict, ParticleParameters::Stiffness::fromGammaStar, 50);
     volumeFraction_ = dict.getReal("particles.volumeFraction", Range::open(0.0, 0.7));
     boxLength_ = dict.getReal("particles.boxLength", 15.0, Range::atLeast(4.0));
@@ -35,6 +39,7 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
     skin_ = dict.getReal("run.neighbourSkin", 0.2, Range::open(0.0, 1.0));
     seriesInterval_ = dict.getReal("write.seriesInterval", 0.01, Range::positive());
     vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
+    checkpointInterval_ = dict.getReal("write.checkpointInterval", 0.0, Range::nonNegative());
     progressInterval_ = dict.getReal("write.progressInterval", 10.0, Range::nonNegative());
     bins_ = dict.getInt("write.profileBins", 15, Range::atLeast(3));
     const Range layerRange{0.0, false, 0.5 * boxLength_ - 0.5, false};
@@ -62,14 +67,54 @@ std::string ShearFlowRun::appName() const {
     return transport_ == Transport::liquid ? "shearFlowLiquid" : "shearFlowHeat";
 }
 
+std::vector<RunOutputs::Column> ShearFlowRun::columns() const {
+    const bool wet = transport_ == Transport::liquid;
+    const std::string q = wet ? "m/s" : "W/m^2";
+    const std::string what = wet ? "liquid" : "heat";
+    return {{"time", "s", "simulation time"},
+            {"strain", "1", "shear strain gamma t"},
+            {"qcondX", q, "conductive " + what + " flux, x (Eq. 31)"},
+            {"qcondY", q, "conductive " + what + " flux, y (Eq. 31)"},
+            {"qcondZ", q, "conductive " + what + " flux, z (Eq. 31)"},
+            {"qconvX", q, "convective " + what + " flux, x"},
+            {"qconvY", q, "convective " + what + " flux, y"},
+            {"qconvZ", q, "convective " + what + " flux, z"},
+            {"qcondStar", "1", "scaled conductive flux, imposed gradient (Eq. 32 / 30)"},
+            {"qconvStar", "1", "scaled convective flux, imposed gradient (Eq. 32 / 30)"},
+            {"qcondStarFitted", "1", "scaled conductive flux, fitted gradient"},
+            {"qconvStarFitted", "1", "scaled convective flux, fitted gradient"},
+            {"fittedGradient", wet ? "m^3/m" : "K/m", "gradient of the binned mean profile"},
+            {"Zc", "1", "contact coordination number in the region (Eq. 33)"},
+            {"Zb", "1", "bridge coordination number in the region (Eq. 33)"},
+            {"pcStar", "1", "contact pressure p_c d_p/k_n (Eq. 28)"},
+            {"pkStar", "1", "kinetic pressure d_p/k_n"},
+            {"sigmaxyStar", "1", "shear stress sigma_xy d_p/k_n (Eq. 27)"},
+            {"granularTemperatureStar", "1", "granular temperature T/(gamma d_p)^2"},
+            {wet ? "liquidBalanceRelError" : "heatBalanceRelError", "1",
+             "relative error of the " + what + " balance"},
+            {"maxOverlapOverDiameter", "1", "largest overlap / d_p"}};
+}
+
 void ShearFlowRun::execute() {
     omp_set_num_threads(static_cast<int>(threads_));
+    StopRequest::install();
     const double d = params_.diameter;
     const double gamma = params_.shearRate;
+    const std::filesystem::path checkpointPath = caseDir_ / "checkpoint" / "state.h5";
 
-    ShearSetup setup{volumeFraction_, boxLength_, static_cast<std::uint64_t>(seed_), skin_};
+    // Everything is read (and a bad checkpoint refused) before any file is written.
+    ShearSetup setup{volumeFraction_, boxLength_, static_cast<std::uint64_t>(seed_), skin_,
+                     static_cast<int>(threads_)};
+    std::optional<io::CheckpointFile> checkpoint;
+    if (restart_) checkpoint = io::CheckpointFile::open(checkpointPath);
     std::cout << appName() << ": ";
-    solver::DemSolver dem = setup.build(params_, &std::cout);
+    solver::DemSolver dem =
+        checkpoint ? StateCheckpoint::loadSolver(*checkpoint, params_.contactModel(), gamma,
+                                                 setup.settings(params_))
+                   : setup.build(params_, &std::cout);
+    if (checkpoint)
+        std::cout << "restart from " << checkpointPath.string() << " at strain " << dem.strain()
+                  << " (step " << dem.stepCount() << ")" << std::endl;
     const std::size_t n = dem.particles().size();
     const double h = dem.box().length();
     const double ell = layerThickness_ * d;
@@ -85,40 +130,48 @@ void ShearFlowRun::execute() {
         liquid = std::make_unique<LiquidTransport>(
             *liquid_, LiquidTransport::Settings{layers, region, lp0 / (h - 2.0 * ell), gamma, d,
                                                 static_cast<std::size_t>(bins_)});
-        liquid->initialise(dem);
+        if (checkpoint) liquid->restoreBooks(StateCheckpoint::loadBooks(*checkpoint, "liquid"));
+        else liquid->initialise(dem);
     } else {
         modelName = std::string(transfer::HeatModelRegistry::nameOf(*heat_));
         heat = std::make_unique<HeatTransport>(
             *heat_, HeatTransport::Settings{layers, region, h - 2.0 * ell,
                                             static_cast<std::size_t>(bins_)});
-        heat->initialise(dem);
+        if (checkpoint) heat->restoreBooks(StateCheckpoint::loadBooks(*checkpoint, "heat"));
+        else heat->initialise(dem);
     }
+    std::map<std::string, measure::BlockAverage> avg;
+    if (checkpoint) avg = StateCheckpoint::loadAverages(*checkpoint);
+    RunOutputs out = checkpoint ? RunOutputs(caseDir_, columns(), *checkpoint)
+                                : RunOutputs(caseDir_, columns());
 
     const double strainPerStep = gamma * params_.timeStep;
+    auto stepsOf = [&](double interval) {
+        return interval > 0.0 ? std::max<long long>(
+                                    1, static_cast<long long>(std::llround(interval / strainPerStep)))
+                              : 0;
+    };
     const auto totalSteps = static_cast<long long>(std::ceil(endStrain_ / strainPerStep - 1e-9));
-    const auto seriesSteps = std::max<long long>(
-        1, static_cast<long long>(std::llround(seriesInterval_ / strainPerStep)));
-
-    const std::string balanceKey = liquid ? "liquidBalanceRelError" : "heatBalanceRelError";
-    io::SeriesWriter series(
-        caseDir_ / "postProcessing" / "series.csv",
-        {"time", "strain", "qcondX", "qcondY", "qcondZ", "qconvX", "qconvY", "qconvZ", "qcondStar",
-         "qconvStar", "qcondStarFitted", "qconvStarFitted", "fittedGradient", "Zc", "Zb", "pcStar",
-         "pkStar", "sigmaxyStar", "granularTemperatureStar", balanceKey, "maxOverlapOverDiameter"});
-    std::map<std::string, measure::BlockAverage> avg;
+    const long long seriesSteps = stepsOf(seriesInterval_);
+    const long long vtkSteps = stepsOf(vtkInterval_);
+    const long long checkpointSteps = stepsOf(checkpointInterval_);
     const double scale = d / params_.kn;
-    ProgressReporter progress(std::cout, "strain", endStrain_, progressInterval_, n);
     const double lp0 = liquid ? liquid->referenceFilm() : 0.0;
-    io::VtkWriter vtk(caseDir_ / "VTK");
-    int vtkIndex = 0;
-    const long long vtkSteps =
-        vtkInterval_ > 0.0
-            ? std::max<long long>(1, static_cast<long long>(std::llround(vtkInterval_ / strainPerStep)))
-            : 0;
-    if (vtkSteps > 0)
-        vtk.writeSnapshot(vtkIndex++, dem.time(), dem.particles(), dem.box(), dem.neighbours(), lp0);
 
-    for (long long s = 1; s <= totalSteps; ++s) {
+    auto writeCheckpoint = [&] {
+        io::CheckpointWriter w(checkpointPath);
+        w.putStringAttribute("application", appName());
+        StateCheckpoint::saveSolver(w, dem);
+        if (liquid) StateCheckpoint::saveBooks(w, "liquid", liquid->runningBooks());
+        else StateCheckpoint::saveBooks(w, "heat", heat->runningBooks());
+        StateCheckpoint::saveAverages(w, avg);
+        out.save(w);
+        w.commit();
+    };
+
+    if (!checkpoint && vtkSteps > 0) out.writeSnapshot(dem, lp0);
+    ProgressReporter progress(std::cout, "strain", endStrain_, progressInterval_, n);
+    for (long long s = dem.stepCount() + 1; s <= totalSteps; ++s) {
         const bool sample = s % seriesSteps == 0 || s == totalSteps;
         if (sample) dem.requestStatistics();
         if (liquid) liquid->beforeStep(dem);
@@ -126,31 +179,40 @@ void ShearFlowRun::execute() {
         if (liquid) liquid->afterStep(dem);
         else heat->afterStep(dem);
         progress.update(dem.strain(), s);
-        if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps))
-            vtk.writeSnapshot(vtkIndex++, dem.time(), dem.particles(), dem.box(), dem.neighbours(),
-                              lp0);
-        if (!sample) continue;
-        const auto& st = dem.statistics();
-        const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
-        const TransportSample t = liquid ? liquid->sample(dem) : heat->sample(dem);
-        const double pc = stress.contactPressure() * scale;
-        const double sxy = stress.total()(0, 1) * scale;
-        const double temp = stress.granularTemperature / (gamma * gamma * d * d);
-        series.writeRow({dem.time(), dem.strain(), t.qCond.x(), t.qCond.y(), t.qCond.z(),
-                         t.qConv.x(), t.qConv.y(), t.qConv.z(), t.qCondStar, t.qConvStar,
-                         t.qCondStarFitted, t.qConvStarFitted, t.fittedGradient, t.Zc, t.Zb, pc,
-                         stress.kineticPressure() * scale, sxy, temp, t.balanceRelError,
-                         st.maxOverlap / d});
-        if (dem.strain() >= averageFrom_ - 1e-12) {
-            avg["qcondStar"].add(t.qCondStar);
-            avg["qconvStar"].add(t.qConvStar);
-            avg["qcondStarFitted"].add(t.qCondStarFitted);
-            avg["qconvStarFitted"].add(t.qConvStarFitted);
-            avg["Zc"].add(t.Zc);
-            avg["Zb"].add(t.Zb);
-            avg["pcStar"].add(pc);
-            avg["sigmaxyStar"].add(sxy);
-            avg["granularTemperature"].add(temp);
+        if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps)) out.writeSnapshot(dem, lp0);
+        if (sample) {
+            const auto& st = dem.statistics();
+            const auto stress =
+                measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
+            const TransportSample t = liquid ? liquid->sample(dem) : heat->sample(dem);
+            const double pc = stress.contactPressure() * scale;
+            const double sxy = stress.total()(0, 1) * scale;
+            const double temp = stress.granularTemperature / (gamma * gamma * d * d);
+            out.writeRow({dem.time(), dem.strain(), t.qCond.x(), t.qCond.y(), t.qCond.z(),
+                          t.qConv.x(), t.qConv.y(), t.qConv.z(), t.qCondStar, t.qConvStar,
+                          t.qCondStarFitted, t.qConvStarFitted, t.fittedGradient, t.Zc, t.Zb, pc,
+                          stress.kineticPressure() * scale, sxy, temp, t.balanceRelError,
+                          st.maxOverlap / d});
+            if (dem.strain() >= averageFrom_ - 1e-12) {
+                avg["qcondStar"].add(t.qCondStar);
+                avg["qconvStar"].add(t.qConvStar);
+                avg["qcondStarFitted"].add(t.qCondStarFitted);
+                avg["qconvStarFitted"].add(t.qConvStarFitted);
+                avg["Zc"].add(t.Zc);
+                avg["Zb"].add(t.Zb);
+                avg["pcStar"].add(pc);
+                avg["sigmaxyStar"].add(sxy);
+                avg["granularTemperature"].add(temp);
+            }
+        }
+        if ((checkpointSteps > 0 && s % checkpointSteps == 0) || s == totalSteps) writeCheckpoint();
+        if (StopRequest::requested() && s < totalSteps) {
+            writeCheckpoint();
+            throw io::Interrupted("stopped by signal " + std::to_string(StopRequest::signal()) +
+                                      " at strain " + std::to_string(dem.strain()) +
+                                      "; checkpoint written to " + checkpointPath.string() +
+                                      " (continue with --restart)",
+                                  StopRequest::signal());
         }
     }
     progress.finish(dem.strain(), totalSteps);
@@ -168,6 +230,7 @@ void ShearFlowRun::execute() {
                               {"averageFromStrain", averageFrom_},
                               {"samples", avg["Zc"].count()},
                               {"steps", totalSteps},
+                              {"threads", threads_},
                               {"neighbourBuilds", dem.neighbours().buildCount()},
                               {"wallTime", progress.elapsedSeconds()},
                               {"particleStepsPerSecond", progress.rate(totalSteps)}};

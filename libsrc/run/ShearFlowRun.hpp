@@ -10,6 +10,7 @@
 #include "run/HeatTransport.hpp"
 #include "run/LiquidTransport.hpp"
 #include "run/ParticleParameters.hpp"
+#include "run/RunOutputs.hpp"
 
 namespace pendular::run {
 
@@ -27,27 +28,31 @@ namespace pendular::run {
 /// run.averageFromStrain (half of endStrain), run.seed (1), run.threads (1),
 /// run.neighbourSkin [d_p] (0.2); write.seriesInterval [strain] (0.01), write.vtkInterval
 /// [strain] (0: no snapshots; else VTK/particles_<i>.vtp, bridges_<i>.vtp and the .pvd
-/// collections, io::VtkWriter, at the start and every interval), write.progressInterval
+/// collections, io::VtkWriter, at the start and every interval), write.checkpointInterval
+/// [strain] (0: only at the end; checkpoint/state.h5, also on SIGINT/SIGTERM, which then stop
+/// the run; --restart continues bit-identically), write.progressInterval
 /// [s] (10), write.profileBins (15); liquid: the model keys of transfer::LiquidModelRegistry and
 /// liquid.layerThickness ℓ/d_p (1); heat: transfer::HeatModelRegistry and heat.layerThickness.
-/// Writes postProcessing/series.csv and postProcessing/summary.json.
+/// Writes postProcessing/series.csv, series.h5 and summary.json.
 class ShearFlowRun {
 public:
     enum class Transport { liquid, heat };
 
     /// Reads and validates the whole case; nothing is written.
     ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
-                 Transport transport);
+                 Transport transport, bool restart = false);
     void execute();
 
 private:
     std::string appName() const;
+    std::vector<RunOutputs::Column> columns() const;
 
     std::filesystem::path caseDir_;
     Transport transport_;
     ParticleParameters params_;
     double volumeFraction_, boxLength_, endStrain_, averageFrom_, skin_, seriesInterval_;
-    double progressInterval_, layerThickness_, vtkInterval_;
+    double progressInterval_, layerThickness_, vtkInterval_, checkpointInterval_;
+    bool restart_;
     long seed_, threads_, bins_;
     std::optional<transfer::LiquidModel> liquid_;
     std::optional<transfer::HeatModel> heat_;

@@ -32,9 +32,13 @@ solver::DemSolver ShearSetup::build(const ParticleParameters& params, std::ostre
         v.x() += box.meanVelocity(packing.particles.position()[i].y());
     }
     solver::DemSolver dem(std::move(packing.particles), box, params.contactModel(),
-                          {params.timeStep, skinInDiameters * d, 20});
+                          settings(params));
     dem.computeForces();
     return dem;
+}
+
+solver::DemSettings ShearSetup::settings(const ParticleParameters& params) const {
+    return {params.timeStep, skinInDiameters * params.diameter, 20, threads};
 }
 
 }  // namespace pendular::run

@@ -18,6 +18,10 @@ struct ShearSetup {
     double boxLengthInDiameters = 15.0;
     std::uint64_t seed = 1;
     double skinInDiameters = 0.2;
+    int threads = 1;
+
+    /// Integration settings of the run (Δt = t_c/N_tc, skin, sorting, threads).
+    solver::DemSettings settings(const ParticleParameters& params) const;
 
     /// Packs and builds; progress of the packing goes to log (may be null).
     solver::DemSolver build(const ParticleParameters& params, std::ostream* log) const;

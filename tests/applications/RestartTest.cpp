@@ -1,0 +1,160 @@
+// End-to-end: checkpoints and --restart. A run killed with SIGKILL after a checkpoint and
+// restarted writes the same series rows and summary, to the last bit, as a run that went
+// through; SIGTERM writes a checkpoint and stops with status 143; bad checkpoints are refused
+// with status 2 and leave the case's outputs untouched.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include "RunApplication.hpp"
+
+extern char** environ;
+
+using pendular::test::CaseCopy;
+using pendular::test::runApplication;
+
+namespace {
+
+const std::vector<std::string> shortRun = {
+    "--set", "particles.boxLength=6",     "--set", "run.endStrain=10",
+    "--set", "run.averageFromStrain=2",   "--set", "write.checkpointInterval=1",
+    "--set", "write.vtkInterval=2",       "--set", "liquid.model=C"};
+
+std::string join(const std::vector<std::string>& a) {
+    std::string s;
+    for (const auto& x : a) s += x + " ";
+    return s;
+}
+
+std::string readFile(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::size_t lines(const std::filesystem::path& p) {
+    const std::string s = readFile(p);
+    return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+/// The summary without the entries that measure the machine (wall time, speed).
+nlohmann::json comparable(nlohmann::json s) {
+    s.erase("wallTime");
+    s.erase("particleStepsPerSecond");
+    return s;
+}
+
+/// Starts shearFlowLiquid on the case in the background; returns its pid.
+pid_t spawnRun(const std::filesystem::path& caseDir) {
+    std::vector<std::string> args = {std::string(PENDULAR_BIN_DIR) + "/shearFlowLiquid", "--case",
+                                     caseDir.string()};
+    args.insert(args.end(), shortRun.begin(), shortRun.end());
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    const std::string log = (caseDir / "log.first").string();
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    pid_t pid = -1;
+    posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    return pid;
+}
+
+/// Waits until the first checkpoint exists and the run has written some rows past it.
+void waitForCheckpoint(const std::filesystem::path& caseDir, pid_t pid) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (std::filesystem::exists(caseDir / "checkpoint" / "state.h5") &&
+            lines(caseDir / "postProcessing" / "series.csv") > 150)
+            return;
+        int status = 0;
+        if (waitpid(pid, &status, WNOHANG) == pid) FAIL() << "the run ended before it was killed";
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    FAIL() << "no checkpoint appeared";
+}
+
+}  // namespace
+
+TEST(Restart, KilledAndRestartedRunEqualsUninterruptedRun) {
+    CaseCopy reference("shearFlowLiquid/modelC");
+    const auto full = runApplication("shearFlowLiquid", reference.path(), join(shortRun));
+    ASSERT_EQ(full.status, 0) << full.output;
+
+    CaseCopy killed("shearFlowLiquid/modelC");
+    const pid_t pid = spawnRun(killed.path());
+    ASSERT_GT(pid, 0);
+    waitForCheckpoint(killed.path(), pid);
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the run was not killed";
+    ASSERT_LT(lines(killed.path() / "postProcessing" / "series.csv"), 1001u) << "it had finished";
+
+    const auto resumed =
+        runApplication("shearFlowLiquid", killed.path(), join(shortRun) + "--restart");
+    ASSERT_EQ(resumed.status, 0) << resumed.output;
+    EXPECT_NE(resumed.output.find("restart from"), std::string::npos);
+    EXPECT_EQ(readFile(killed.path() / "postProcessing" / "series.csv"),
+              readFile(reference.path() / "postProcessing" / "series.csv"));
+    EXPECT_EQ(comparable(killed.summary()), comparable(reference.summary()));
+    EXPECT_EQ(readFile(killed.path() / "VTK" / "particles.pvd"),
+              readFile(reference.path() / "VTK" / "particles.pvd"));
+    EXPECT_EQ(readFile(killed.path() / "VTK" / "particles_5.vtp"),
+              readFile(reference.path() / "VTK" / "particles_5.vtp"));
+}
+
+TEST(Restart, SigtermWritesCheckpointAndStops) {
+    CaseCopy reference("shearFlowLiquid/modelC");
+    ASSERT_EQ(runApplication("shearFlowLiquid", reference.path(), join(shortRun)).status, 0);
+
+    CaseCopy stopped("shearFlowLiquid/modelC");
+    const pid_t pid = spawnRun(stopped.path());
+    ASSERT_GT(pid, 0);
+    waitForCheckpoint(stopped.path(), pid);
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "a SIGTERM must stop the run cleanly";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+    EXPECT_NE(readFile(stopped.path() / "log.first").find("--restart"), std::string::npos);
+    const auto resumed =
+        runApplication("shearFlowLiquid", stopped.path(), join(shortRun) + "--restart");
+    ASSERT_EQ(resumed.status, 0) << resumed.output;
+    EXPECT_EQ(readFile(stopped.path() / "postProcessing" / "series.csv"),
+              readFile(reference.path() / "postProcessing" / "series.csv"));
+    EXPECT_EQ(comparable(stopped.summary()), comparable(reference.summary()));
+}
+
+TEST(Restart, TruncatedOrForeignCheckpointIsRefused) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    const std::string args = "--set particles.boxLength=5 --set run.endStrain=0.2 "
+                             "--set run.averageFromStrain=0.1 --set write.checkpointInterval=0.1 ";
+    ASSERT_EQ(runApplication("shearFlowLiquid", c.path(), args).status, 0);
+    const auto state = c.path() / "checkpoint" / "state.h5";
+    const std::string good = readFile(state);
+
+    for (const std::string& bad : {good.substr(0, good.size() / 2), std::string("not hdf5\n")}) {
+        std::ofstream(state, std::ios::binary) << bad;
+        const auto before = c.snapshot();
+        const auto r = runApplication("shearFlowLiquid", c.path(), args + "--restart");
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find("state.h5"), std::string::npos) << r.output;
+        EXPECT_EQ(c.snapshot(), before) << "the case's outputs changed";
+    }
+    std::filesystem::remove(state);
+    const auto before = c.snapshot();
+    const auto r = runApplication("shearFlowLiquid", c.path(), args + "--restart");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_EQ(c.snapshot(), before);
+}
