@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "contact/ContactParameters.hpp"
-#include "io/SeriesWriter.hpp"
+#include "run/RunOutputs.hpp"
 #include "io/SummaryWriter.hpp"
 #include "solver/DemSolver.hpp"
 #include "transfer/LiquidInventory.hpp"
@@ -73,10 +73,15 @@ void BinaryCollisionRun::execute() {
         vrel = q.velocity()[a] - q.velocity()[b];
     };
 
-    io::SeriesWriter series(caseDir_ / "postProcessing" / "series.csv",
-                            {"time", "timeOverContactTime", "overlap", "normalForce",
-                             "normalRelativeVelocity", "tangentialRelativeVelocity",
-                             "bridgeVolumeStar", "film0Star", "film1Star"});
+    RunOutputs series(caseDir_, {{"time", "s", "simulation time"},
+                                 {"timeOverContactTime", "1", "t / t_c"},
+                                 {"overlap", "m", "overlap delta (Eq. 1)"},
+                                 {"normalForce", "N", "k_n delta - eta_n v_n (Eq. 2)"},
+                                 {"normalRelativeVelocity", "m/s", "(v_0 - v_1) . n"},
+                                 {"tangentialRelativeVelocity", "m/s", "|v_t| of the centres"},
+                                 {"bridgeVolumeStar", "1", "bridge volume V_b / L_p,0"},
+                                 {"film0Star", "1", "film of sphere 0 / L_p,0"},
+                                 {"film1Star", "1", "film of sphere 1 / L_p,0"}});
     double overlap, prevOverlap;
     Vec3 n, vrel;
     state(prevOverlap, n, vrel);

@@ -10,7 +10,7 @@
 #include "contact/LinearSpringDashpot.hpp"
 #include "io/SeriesWriter.hpp"
 #include "io/SummaryWriter.hpp"
-#include "io/VtkWriter.hpp"
+#include "run/RunOutputs.hpp"
 #include "measure/BlockAverage.hpp"
 #include "run/HeatTransport.hpp"
 #include "run/LiquidTransport.hpp"
@@ -181,21 +181,28 @@ void StaticBedRun::execute() {
     const auto seriesSteps =
         std::max<long long>(1, static_cast<long long>(std::llround(seriesInterval / dt)));
     const std::string balanceKey = liquid ? "liquidBalanceRelError" : "heatBalanceRelError";
-    io::SeriesWriter series(caseDir_ / "postProcessing" / "series.csv",
-                            {"time", "qcondX", "qcondY", "qcondZ", "qconvY", "qcondStar",
-                             "qconvStar", "qcondStarFitted", "fittedGradient", "Zc", "Zb",
-                             balanceKey});
+    const std::string q = liquid ? "m/s" : "W/m^2";
+    RunOutputs out(caseDir_,
+                   {{"time", "s", "simulation time"},
+                    {"qcondX", q, "conductive flux, x (Eq. 31)"},
+                    {"qcondY", q, "conductive flux, y (Eq. 31)"},
+                    {"qcondZ", q, "conductive flux, z (Eq. 31)"},
+                    {"qconvY", q, "convective flux, y"},
+                    {"qcondStar", "1", "scaled conductive flux (Eqs. 43-44 / 30)"},
+                    {"qconvStar", "1", "scaled convective flux (Eqs. 43-44 / 30)"},
+                    {"qcondStarFitted", "1", "scaled conductive flux, fitted gradient"},
+                    {"fittedGradient", liquid ? "m^3/m" : "K/m", "gradient of the binned profile"},
+                    {"Zc", "1", "contact coordination number (Eq. 33)"},
+                    {"Zb", "1", "bridge coordination number (Eq. 33)"},
+                    {balanceKey, "1", "relative balance error"}});
     std::map<std::string, measure::BlockAverage> avg;
     ProgressReporter progress(std::cout, "time", endTime, progressInterval_, n);
     const double lp0 = liquid ? liquid->referenceFilm() : 0.0;
-    io::VtkWriter vtk(caseDir_ / "VTK");
-    int vtkIndex = 0;
     const long long vtkSteps =
         vtkInterval_ > 0.0
             ? std::max<long long>(1, static_cast<long long>(std::llround(vtkInterval_ / dt)))
             : 0;
-    if (vtkSteps > 0)
-        vtk.writeSnapshot(vtkIndex++, dem.time(), dem.particles(), dem.box(), dem.neighbours(), lp0);
+    if (vtkSteps > 0) out.writeSnapshot(dem, lp0);
     for (long long s = 1; s <= totalSteps; ++s) {
         if (liquid) liquid->beforeStep(dem);
         dem.step();
@@ -203,11 +210,10 @@ void StaticBedRun::execute() {
         else heat->afterStep(dem);
         progress.update(dem.time(), s);
         if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps))
-            vtk.writeSnapshot(vtkIndex++, dem.time(), dem.particles(), dem.box(), dem.neighbours(),
-                              lp0);
+            out.writeSnapshot(dem, lp0);
         if (s % seriesSteps != 0 && s != totalSteps) continue;
         const TransportSample t = liquid ? liquid->sample(dem) : heat->sample(dem);
-        series.writeRow({dem.time(), t.qCond.x(), t.qCond.y(), t.qCond.z(), t.qConv.y(),
+        out.writeRow({dem.time(), t.qCond.x(), t.qCond.y(), t.qCond.z(), t.qConv.y(),
                          t.qCondStar, t.qConvStar, t.qCondStarFitted, t.fittedGradient, t.Zc,
                          t.Zb, t.balanceRelError});
         if (dem.time() >= averageFrom - 1e-12 * endTime) {
