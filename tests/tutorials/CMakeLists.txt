@@ -1,0 +1,33 @@
+# Every tutorial's Allrun, run by ctest in a reduced form (label "tutorial").
+set(run ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/bin)
+set(tiny --set particles.boxLength=5 --set run.endStrain=0.05 --set run.averageFromStrain=0.02)
+set(shearOut "postProcessing/summary.json postProcessing/series.csv postProcessing/series.h5 postProcessing/timeSeries.csv postProcessing/plots/*.png")
+
+function(pendular_tutorial_test name)
+  add_test(NAME tutorial.${name} COMMAND ${ARGN})
+  set_tests_properties(tutorial.${name} PROPERTIES LABELS tutorial TIMEOUT 600)
+endfunction()
+
+pendular_tutorial_test(binaryCollision.headOn ${run} binaryCollision/headOn
+  "postProcessing/summary.json postProcessing/series.csv postProcessing/series.h5")
+pendular_tutorial_test(binaryCollision.modelsB2vsC ${run} binaryCollision/modelsB2vsC
+  "postProcessing/bridgeVolume.png postProcessing/bridgeVolume.csv runs/B2/postProcessing/summary.json")
+pendular_tutorial_test(shearFlowLiquid.dry ${run} shearFlowLiquid/dry "${shearOut}" ${tiny})
+pendular_tutorial_test(shearFlowLiquid.modelC ${run} shearFlowLiquid/modelC "${shearOut}" ${tiny})
+pendular_tutorial_test(shearFlowLiquid.denseModelC ${run} shearFlowLiquid/denseModelC
+  "${shearOut} VTK/particles.pvd VTK/particles_0.vtp VTK/bridges.pvd checkpoint/state.h5" ${tiny})
+pendular_tutorial_test(shearFlowLiquid.sweepPhi env "SWEEP_PHIS=0.5 0.64" ${run}
+  shearFlowLiquid/sweepPhi
+  "postProcessing/sweep.csv postProcessing/sweep-qcond.png postProcessing/sweep-qconv.png" ${tiny})
+pendular_tutorial_test(shearFlowHeat.conduction ${run} shearFlowHeat/conduction "${shearOut}" ${tiny})
+pendular_tutorial_test(shearFlowHeat.sweepPhi env "SWEEP_PHIS=0.5 0.64" ${run} shearFlowHeat/sweepPhi
+  "postProcessing/sweep.csv postProcessing/sweep.png" ${tiny})
+pendular_tutorial_test(staticBed.chainModelA ${run} staticBed/chainModelA
+  "postProcessing/summary.json postProcessing/series.h5 postProcessing/timeSeries.csv postProcessing/plots/*.png"
+  --set run.endTransferTimes=20)
+pendular_tutorial_test(staticBed.chainModelC ${run} staticBed/chainModelC
+  "postProcessing/summary.json postProcessing/series.h5 postProcessing/timeSeries.csv postProcessing/plots/*.png"
+  --set run.endTransferTimes=20)
+pendular_tutorial_test(staticBed.denseModelAC env "TABLE4_RATIOS=6.25 0.625" ${run} staticBed/denseModelAC
+  "postProcessing/table4.csv postProcessing/table4.png"
+  --set particles.boxLength=5 --set run.endTransferTimes=2)
