@@ -59,7 +59,9 @@ public:
             std::string entry = std::filesystem::relative(e.path(), dir_).string();
             if (e.is_regular_file()) {
                 std::ifstream in(e.path(), std::ios::binary);
-                entry += ":" + std::string(std::istreambuf_iterator<char>(in), {});
+                const std::string contents((std::istreambuf_iterator<char>(in)), {});
+                entry.push_back(':');
+                entry.append(contents);
             }
             s.insert(entry);
         }
