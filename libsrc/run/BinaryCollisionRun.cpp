@@ -27,6 +27,7 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
                                        64, impact);
     const double approach = gap_ * params_.diameter / velocity_;
     endTime_ = dict.getReal("run.endTime", approach + 3.0 * params_.contactTime, Range::positive());
+    vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
     transfer::LiquidContext context{0.0, params_.diameter, 0.5 * params_.diameter,
                                     params_.contactTime};
     liquid_ = transfer::LiquidModelRegistry::create(dict, context);
@@ -87,6 +88,9 @@ void BinaryCollisionRun::execute() {
     state(prevOverlap, n, vrel);
     double tStart = -1.0, tEnd = -1.0, vnBefore = 0.0, vnAfter = 0.0, maxOverlap = 0.0;
     const long long steps = static_cast<long long>(std::ceil(endTime_ / params_.timeStep));
+    const long long vtkSteps =
+        vtkInterval_ > 0.0 ? std::max<long long>(1, std::llround(vtkInterval_ / params_.timeStep)) : 0;
+    if (vtkSteps > 0) series.writeSnapshot(dem, lp0);
     for (long long s = 0; s < steps; ++s) {
         const double tPrev = dem.time();
         Vec3 nPrev = n, vPrev = vrel;
@@ -118,6 +122,7 @@ void BinaryCollisionRun::execute() {
         series.writeRow({dem.time(), dem.time() / params_.contactTime, overlap, fn, vn,
                          (vrel - vn * n).norm(), bridge * scale, q.liquid()[a] * scale,
                          q.liquid()[1 - a] * scale});
+        if (vtkSteps > 0 && ((s + 1) % vtkSteps == 0 || s + 1 == steps)) series.writeSnapshot(dem, lp0);
         maxOverlap = std::max(maxOverlap, overlap);
         // Zero crossings of the overlap, interpolated linearly within the step.
         if (prevOverlap <= 0.0 && overlap > 0.0 && tStart < 0.0) {
