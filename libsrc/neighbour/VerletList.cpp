@@ -1,15 +1,19 @@
 // Half Verlet list built from linked cells, with a Lees–Edwards-aware rebuild test.
 #include "neighbour/VerletList.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <tuple>
 
 namespace pendular::neighbour {
 
 namespace {
-constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
 int cellOf(double x, double cellSize, int n) {
     int c = static_cast<int>(std::floor(x / cellSize));
@@ -30,180 +34,275 @@ PairHistory seenFromOtherSide(const PairHistory& h) {
     r.rateJ = h.rateI;
     return r;
 }
+
+/// First row of block t of nthreads equal blocks of n rows.
+std::size_t blockStart(std::size_t n, int t, int nthreads) {
+    return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nthreads);
+}
+
+/// Particles binned into nc³ cubic cells of edge cs by counting sort; cell index
+/// (cy * nc + cz) * nc + cx, members of a cell in index order.
+struct LinkedCells {
+    int nc = 0;
+    double cs = 0.0;
+    std::vector<std::uint32_t> start, members;
+
+    LinkedCells(const std::vector<Vec3>& x, int cellsPerSide, double length)
+        : nc(cellsPerSide), cs(length / cellsPerSide) {
+        const std::size_t n = x.size();
+        const std::size_t ncell = static_cast<std::size_t>(nc) * nc * nc;
+        start.assign(ncell + 1, 0);
+        members.resize(n);
+        std::vector<std::uint32_t> cellOfParticle(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            cellOfParticle[i] = static_cast<std::uint32_t>(
+                (cellOf(x[i].y(), cs, nc) * nc + cellOf(x[i].z(), cs, nc)) * nc +
+                cellOf(x[i].x(), cs, nc));
+            ++start[cellOfParticle[i] + 1];
+        }
+        for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < n; ++i)
+            members[fill[cellOfParticle[i]]++] = static_cast<std::uint32_t>(i);
+    }
+};
 }  // namespace
 
 VerletList::VerletList(double skin) : skin_(skin) {
     if (!(skin > 0.0)) throw std::invalid_argument("VerletList: skin must be positive");
 }
 
-void VerletList::collectCandidates(const core::Particles& p, const core::LeesEdwardsBox& box,
-                                   double range, std::vector<std::uint32_t>& pi,
-                                   std::vector<std::uint32_t>& pj) const {
+int VerletList::threadCount() const { return threads_ > 0 ? threads_ : omp_get_max_threads(); }
+
+void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box, double time,
+                       double range) {
     const std::size_t n = p.size();
+    if (n >= none) throw std::invalid_argument("VerletList: too many particles");
+    const int nthreads = std::max(1, std::min<int>(threadCount(), static_cast<int>(n / 64) + 1));
     const auto& x = p.position();
     const auto& r = p.radius();
+    const auto& id = p.id();
+
+    // 1. Keep the histories that carry state in a compact copy, rows by old index (j ascending),
+    //    and release the old list: a build then needs about one list plus the contacts.
+    const std::size_t oldN = offsets_.empty() ? 0 : offsets_.size() - 1;
+    std::vector<std::uint32_t> carryOff, carryNb;
+    std::vector<PairHistory> carryHist;
+    if (oldN > 0) {
+        carryOff.assign(oldN + 1, 0);
+        for (std::size_t oi = 0; oi < oldN; ++oi)
+            for (std::uint32_t k = offsets_[oi]; k < offsets_[oi + 1]; ++k)
+                if (history_[k].carriesState()) ++carryOff[oi + 1];
+        for (std::size_t oi = 0; oi < oldN; ++oi) carryOff[oi + 1] += carryOff[oi];
+        carryNb.resize(carryOff[oldN]);
+        carryHist.resize(carryOff[oldN]);
+        std::size_t c = 0;
+        for (std::size_t oi = 0; oi < oldN; ++oi)
+            for (std::uint32_t k = offsets_[oi]; k < offsets_[oi + 1]; ++k)
+                if (history_[k].carriesState()) {
+                    carryNb[c] = neighbours_[k];
+                    carryHist[c] = history_[k];
+                    ++c;
+                }
+    }
+    std::vector<std::uint32_t>().swap(neighbours_);
+    std::vector<PairHistory>().swap(history_);
+    std::vector<std::uint8_t> matched(carryNb.size(), 0);
+
+    // Old index of each particle; the same index when the order did not change.
+    const bool sameOrder = ids_.size() == n && std::equal(ids_.begin(), ids_.end(), id.begin());
+    std::vector<std::uint32_t> oldOfNew;
+    if (!sameOrder && !carryNb.empty()) {
+        std::int64_t maxId = -1;
+        for (auto a : ids_) maxId = std::max(maxId, a);
+        std::vector<std::uint32_t> oldIndex(static_cast<std::size_t>(maxId + 1), none);
+        for (std::size_t k = 0; k < ids_.size(); ++k)
+            oldIndex[static_cast<std::size_t>(ids_[k])] = static_cast<std::uint32_t>(k);
+        oldOfNew.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            oldOfNew[i] = id[i] <= maxId ? oldIndex[static_cast<std::size_t>(id[i])] : none;
+    }
+
+    // 2. Linked cells at least r_cut wide; no more cells than about 2 per particle (a huge,
+    //    sparse box would otherwise allocate a cell array far larger than the particles).
     const double h = box.length();
     const double rcMax = 2.0 * p.maxRadius() + range + skin_;
-    // Cells at least r_cut wide; no more cells than about 2 per particle (a huge, sparse box
-    // would otherwise allocate a cell array far larger than the particles).
     const int ncMax = std::max(3, static_cast<int>(std::cbrt(2.0 * static_cast<double>(n))));
     const int nc = std::min(ncMax, static_cast<int>(std::floor(h / rcMax)));
+    const bool useCells = nc >= 3;
+    const LinkedCells cells = useCells ? LinkedCells(x, nc, h) : LinkedCells({}, 1, h);
 
-    auto consider = [&](std::size_t i, std::size_t j) {
-        Vec3 d = x[i] - x[j];
-        box.minimumImage(d);
-        const double rc = r[i] + r[j] + range + skin_;
-        if (d.squaredNorm() < rc * rc) {
-            pi.push_back(static_cast<std::uint32_t>(i));
-            pj.push_back(static_cast<std::uint32_t>(j));
-        }
-    };
-
-    if (nc < 3) {
-        for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t j = i + 1; j < n; ++j) consider(i, j);
-        return;
-    }
-
-    // Linked cells by counting sort; cell index (cy * nc + cz) * nc + cx.
-    const double cs = h / nc;
-    const std::size_t ncell = static_cast<std::size_t>(nc) * nc * nc;
-    std::vector<std::uint32_t> start(ncell + 1, 0), members(n), cellOfParticle(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const int cx = cellOf(x[i].x(), cs, nc), cy = cellOf(x[i].y(), cs, nc),
-                  cz = cellOf(x[i].z(), cs, nc);
-        cellOfParticle[i] = static_cast<std::uint32_t>((cy * nc + cz) * nc + cx);
-        ++start[cellOfParticle[i] + 1];
-    }
-    for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+    // 3. Rows: candidates j > i within r_i + r_j + range + skin, j ascending. Each thread
+    //    collects a block of rows; the blocks are then concatenated in row order.
+    offsets_.assign(n + 1, 0);
+    std::vector<std::vector<std::uint32_t>> blockRows(static_cast<std::size_t>(nthreads));
+#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
     {
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) members[fill[cellOfParticle[i]]++] = static_cast<std::uint32_t>(i);
-    }
-
-    for (std::size_t i = 0; i < n; ++i) {
-        const int cx = cellOf(x[i].x(), cs, nc), cy = cellOf(x[i].y(), cs, nc),
-                  cz = cellOf(x[i].z(), cs, nc);
-        for (int dy = -1; dy <= 1; ++dy) {
-            const int ny = cy + dy;
-            // Rows across the y boundary are displaced by the Lees–Edwards offset: the image
-            // above sits at x + Δ, the image below at x − Δ. Search the x cells around x_i ∓ Δ.
-            int xlo = cx - 1, xhi = cx + 1;
-            if (ny >= nc || ny < 0) {
-                const double xc = x[i].x() + (ny >= nc ? -box.offset() : box.offset());
-                xlo = static_cast<int>(std::floor((xc - rcMax) / cs));
-                xhi = static_cast<int>(std::floor((xc + rcMax) / cs));
-                if (xhi - xlo + 1 > nc) xhi = xlo + nc - 1;
+        const int t = omp_get_thread_num();
+        const std::size_t i0 = blockStart(n, t, nthreads), i1 = blockStart(n, t + 1, nthreads);
+        auto& out = blockRows[static_cast<std::size_t>(t)];
+        out.reserve((i1 - i0) * 8);
+        for (std::size_t i = i0; i < i1; ++i) {
+            const std::size_t begin = out.size();
+            const Vec3 xi = x[i];
+            const double ri = r[i] + range + skin_;
+            auto consider = [&](std::uint32_t j) {
+                Vec3 d = xi - x[j];
+                box.minimumImage(d);
+                const double rc = ri + r[j];
+                if (d.squaredNorm() < rc * rc) out.push_back(j);
+            };
+            if (!useCells) {
+                for (std::size_t j = i + 1; j < n; ++j) consider(static_cast<std::uint32_t>(j));
+            } else {
+                const double cs = cells.cs;
+                const int cx = cellOf(xi.x(), cs, nc), cy = cellOf(xi.y(), cs, nc),
+                          cz = cellOf(xi.z(), cs, nc);
+                for (int dy = -1; dy <= 1; ++dy) {
+                    const int ny = cy + dy;
+                    // Rows across the y boundary are displaced by the Lees–Edwards offset: the
+                    // image above sits at x + Δ, the image below at x − Δ. Search the x cells
+                    // around x_i ∓ Δ.
+                    int xlo = cx - 1, xhi = cx + 1;
+                    if (ny >= nc || ny < 0) {
+                        const double xc = xi.x() + (ny >= nc ? -box.offset() : box.offset());
+                        xlo = static_cast<int>(std::floor((xc - rcMax) / cs));
+                        xhi = static_cast<int>(std::floor((xc + rcMax) / cs));
+                        if (xhi - xlo + 1 > nc) xhi = xlo + nc - 1;
+                    }
+                    const int wy = wrapIndex(ny, nc);
+                    for (int dz = -1; dz <= 1; ++dz) {
+                        const int wz = wrapIndex(cz + dz, nc);
+                        for (int kx = xlo; kx <= xhi; ++kx) {
+                            const int wx = wrapIndex(kx, nc);
+                            const std::size_t c = static_cast<std::size_t>((wy * nc + wz) * nc + wx);
+                            for (std::uint32_t m = cells.start[c]; m < cells.start[c + 1]; ++m) {
+                                const std::uint32_t j = cells.members[m];
+                                if (j > i) consider(j);
+                            }
+                        }
+                    }
+                }
+                std::sort(out.begin() + static_cast<std::ptrdiff_t>(begin), out.end());
             }
-            const int wy = wrapIndex(ny, nc);
-            for (int dz = -1; dz <= 1; ++dz) {
-                const int wz = wrapIndex(cz + dz, nc);
-                for (int kx = xlo; kx <= xhi; ++kx) {
-                    const int wx = wrapIndex(kx, nc);
-                    const std::size_t c = static_cast<std::size_t>((wy * nc + wz) * nc + wx);
-                    for (std::uint32_t m = start[c]; m < start[c + 1]; ++m) {
-                        const std::size_t j = members[m];
-                        if (j > i) consider(i, j);
+            offsets_[i + 1] = static_cast<std::uint32_t>(out.size() - begin);
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (static_cast<std::uint64_t>(offsets_[i]) + offsets_[i + 1] >= none)
+            throw std::length_error("VerletList: more than 2^32 pairs");
+        offsets_[i + 1] += offsets_[i];
+    }
+    neighbours_.resize(offsets_[n]);
+    history_.resize(offsets_[n]);
+    const std::span<const std::uint32_t> nb = neighbours_;
+
+    // 4. Histories by particle id from the compact copy; then the rest of the new rows are
+    //    default histories.
+#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
+    {
+        const int t = omp_get_thread_num();
+        const std::size_t i0 = blockStart(n, t, nthreads), i1 = blockStart(n, t + 1, nthreads);
+        auto& rows = blockRows[static_cast<std::size_t>(t)];
+        std::copy(rows.begin(), rows.end(), neighbours_.begin() + offsets_[i0]);
+        std::vector<std::uint32_t>().swap(rows);
+        for (std::size_t i = i0; i < i1; ++i) {
+            if (carryNb.empty()) continue;
+            const std::uint32_t oi = sameOrder ? static_cast<std::uint32_t>(i) : oldOfNew[i];
+            if (oi == none) continue;
+            for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
+                const std::uint32_t oj = sameOrder ? nb[k] : oldOfNew[nb[k]];
+                if (oj == none) continue;
+                // The old pair is stored in the row of its lower old index.
+                const std::uint32_t lo = std::min(oi, oj), hi = std::max(oi, oj);
+                for (std::uint32_t c = carryOff[lo]; c < carryOff[lo + 1]; ++c) {
+                    if (carryNb[c] == hi) {
+                        // i < j: the old orientation holds when oi < oj.
+                        history_[k] = oi < oj ? carryHist[c] : seenFromOtherSide(carryHist[c]);
+                        matched[c] = 1;
+                        break;
                     }
                 }
             }
         }
     }
-}
 
-void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box, double time,
-                       double range) {
-    const std::size_t n = p.size();
-    std::vector<std::uint32_t> pi, pj;
-    pi.reserve(n * 8);
-    pj.reserve(n * 8);
-    collectCandidates(p, box, range, pi, pj);
-
-    // Carry history by particle id from the previous list.
-    std::vector<PairHistory> hist(pi.size());
-    std::vector<char> matched(neighbours_.size(), 0);
-    const auto& id = p.id();
-    if (!neighbours_.empty()) {
-        std::int64_t maxId = -1;
-        for (auto a : ids_) maxId = std::max(maxId, a);
-        std::vector<std::size_t> oldIndex(static_cast<std::size_t>(maxId + 1), none);
-        for (std::size_t k = 0; k < ids_.size(); ++k) oldIndex[static_cast<std::size_t>(ids_[k])] = k;
-        auto oldOf = [&](std::int64_t a) {
-            return a <= maxId ? oldIndex[static_cast<std::size_t>(a)] : none;
-        };
-        for (std::size_t q = 0; q < pi.size(); ++q) {
-            const std::size_t oi = oldOf(id[pi[q]]), oj = oldOf(id[pj[q]]);
-            if (oi == none || oj == none) continue;
-            const std::size_t lo = std::min(oi, oj), hi = std::max(oi, oj);
-            for (std::uint32_t k = offsets_[lo]; k < offsets_[lo + 1]; ++k) {
-                if (neighbours_[k] == hi) {
-                    // pi[q] < pj[q]: the old order of the pair is kept when oi < oj.
-                    hist[q] = oi < oj ? history_[k] : seenFromOtherSide(history_[k]);
-                    matched[k] = 1;
-                    break;
-                }
-            }
-        }
-        // A pair holding a liquid bridge is never dropped, however far apart.
-        const auto newIndex = p.indexOfId();
-        for (std::size_t oi = 0; oi + 1 < offsets_.size(); ++oi) {
-            for (std::uint32_t k = offsets_[oi]; k < offsets_[oi + 1]; ++k) {
-                if (matched[k] || !history_[k].hasBridge) continue;
+    // 5. A pair holding a liquid bridge is never dropped, however far apart.
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, PairHistory>> extra;
+    {
+        std::vector<std::size_t> newIndex;
+        for (std::size_t oi = 0; oi < oldN; ++oi) {
+            for (std::uint32_t c = carryOff[oi]; c < carryOff[oi + 1]; ++c) {
+                if (matched[c] || !carryHist[c].hasBridge) continue;
+                if (newIndex.empty()) newIndex = p.indexOfId();
                 const auto a = static_cast<std::size_t>(ids_[oi]);
-                const auto b = static_cast<std::size_t>(ids_[neighbours_[k]]);
+                const auto b = static_cast<std::size_t>(ids_[carryNb[c]]);
                 if (a >= newIndex.size() || b >= newIndex.size()) continue;
                 const std::size_t i = newIndex[a], j = newIndex[b];
                 if (i >= n || j >= n) continue;
-                pi.push_back(static_cast<std::uint32_t>(std::min(i, j)));
-                pj.push_back(static_cast<std::uint32_t>(std::max(i, j)));
-                hist.push_back(i < j ? history_[k] : seenFromOtherSide(history_[k]));
+                extra.emplace_back(static_cast<std::uint32_t>(std::min(i, j)),
+                                   static_cast<std::uint32_t>(std::max(i, j)),
+                                   i < j ? carryHist[c] : seenFromOtherSide(carryHist[c]));
             }
         }
     }
-
-    // Compressed rows by counting sort on i; j ascending within a row for locality.
-    offsets_.assign(n + 1, 0);
-    for (auto i : pi) ++offsets_[i + 1];
-    for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-    std::vector<std::uint32_t> order(pi.size());
-    {
-        std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
-        for (std::size_t q = 0; q < pi.size(); ++q) order[fill[pi[q]]++] = static_cast<std::uint32_t>(q);
-    }
-    for (std::size_t i = 0; i < n; ++i)
-        std::sort(order.begin() + offsets_[i], order.begin() + offsets_[i + 1],
-                  [&](std::uint32_t a, std::uint32_t b) { return pj[a] < pj[b]; });
-    neighbours_.resize(pi.size());
-    history_.resize(pi.size());
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        neighbours_[k] = pj[order[k]];
-        history_[k] = hist[order[k]];
+    if (!extra.empty()) {
+        std::sort(extra.begin(), extra.end(), [](const auto& a, const auto& b) {
+            return std::tie(std::get<0>(a), std::get<1>(a)) < std::tie(std::get<0>(b), std::get<1>(b));
+        });
+        std::vector<std::uint32_t> off2(n + 1, 0), nb2;
+        std::vector<PairHistory> h2;
+        nb2.reserve(neighbours_.size() + extra.size());
+        h2.reserve(neighbours_.size() + extra.size());
+        std::size_t e = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            std::uint32_t k = offsets_[i];
+            while (k < offsets_[i + 1] || (e < extra.size() && std::get<0>(extra[e]) == i)) {
+                const bool takeExtra = e < extra.size() && std::get<0>(extra[e]) == i &&
+                                       (k == offsets_[i + 1] || std::get<1>(extra[e]) < neighbours_[k]);
+                if (takeExtra) {
+                    nb2.push_back(std::get<1>(extra[e]));
+                    h2.push_back(std::get<2>(extra[e]));
+                    ++e;
+                } else {
+                    nb2.push_back(neighbours_[k]);
+                    h2.push_back(history_[k]);
+                    ++k;
+                }
+            }
+            off2[i + 1] = static_cast<std::uint32_t>(nb2.size());
+        }
+        offsets_.swap(off2);
+        neighbours_.swap(nb2);
+        history_.swap(h2);
     }
 
     ids_ = id;
-    x0_ = p.position();
+    x0_ = x;
     builtRange_ = range;
     builtCut_ = 2.0 * p.maxRadius() + range + skin_;
     builtTime_ = time;
     ++builds_;
+    ++revision_;
 }
 
 bool VerletList::needsRebuild(const core::Particles& p, const core::LeesEdwardsBox& box,
                               double time, double range) const {
     if (offsets_.size() != p.size() + 1 || range > builtRange_) return true;
-    const double tau = time - builtTime_;
-    const double gamma = box.shearRate();
-    const double affine = std::abs(gamma) * builtCut_ * tau;
-    const double half = 0.5 * box.length();
     const auto& x = p.position();
+    const std::size_t n = p.size();
+    const int nthreads = std::max(1, std::min<int>(threadCount(), static_cast<int>(n / 256) + 1));
     double maxA2 = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        Vec3 a = x[i] - x0_[i];
-        a.x() -= gamma * (x0_[i].y() - half) * tau;
-        box.minimumImage(a);
-        maxA2 = std::max(maxA2, a.squaredNorm());
-    }
-    return 2.0 * std::sqrt(maxA2) + affine > skin_;
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) reduction(max : maxA2) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) maxA2 = std::max(maxA2, displacementSquared(i, x[i], box, time));
+    return needsRebuild(maxA2, box, time, range, n);
+}
+
+bool VerletList::needsRebuild(double maxDisplacementSquared, const core::LeesEdwardsBox& box,
+                              double time, double range, std::size_t count) const {
+    if (offsets_.size() != count + 1 || range > builtRange_) return true;
+    const double affine = std::abs(box.shearRate()) * builtCut_ * (time - builtTime_);
+    return 2.0 * std::sqrt(maxDisplacementSquared) + affine > skin_;
 }
 
 std::vector<std::size_t> VerletList::cellOrder(const core::Particles& p,
@@ -213,15 +312,65 @@ std::vector<std::size_t> VerletList::cellOrder(const core::Particles& p,
     const int nc = std::max(1, static_cast<int>(std::floor(h / rcMax)));
     const double cs = h / nc;
     const auto& x = p.position();
-    std::vector<std::size_t> key(p.size()), order(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t n = p.size();
+    const std::size_t ncell = static_cast<std::size_t>(nc) * nc * nc;
+    std::vector<std::size_t> key(n), order(n);
+    for (std::size_t i = 0; i < n; ++i)
         key[i] = static_cast<std::size_t>(
             (cellOf(x[i].y(), cs, nc) * nc + cellOf(x[i].z(), cs, nc)) * nc + cellOf(x[i].x(), cs, nc));
-        order[i] = i;
+    if (ncell <= 4 * n + 4096) {
+        // Counting sort by cell (y, z, x): stable, O(N).
+        std::vector<std::size_t> start(ncell + 1, 0);
+        for (std::size_t i = 0; i < n; ++i) ++start[key[i] + 1];
+        for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+        for (std::size_t i = 0; i < n; ++i) order[start[key[i]]++] = i;
+    } else {
+        // A sparse box: fewer particles than cells.
+        for (std::size_t i = 0; i < n; ++i) order[i] = i;
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
     }
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
     return order;
+}
+
+VerletList::State VerletList::exportState() const {
+    return State{skin_, offsets_, neighbours_, history_, ids_, x0_,
+                 builtRange_, builtCut_, builtTime_, builds_};
+}
+
+void VerletList::importState(State s) {
+    auto fail = [](const std::string& what) {
+        throw std::invalid_argument("VerletList::importState: " + what);
+    };
+    if (s.skin != skin_)
+        fail("skin " + std::to_string(s.skin) + " m differs from this list's " +
+             std::to_string(skin_) + " m");
+    if (s.history.size() != s.neighbours.size()) fail("history and neighbours differ in length");
+    if (s.offsets.empty()) {
+        if (!s.neighbours.empty()) fail("pairs without row starts");
+    } else {
+        const std::size_t n = s.offsets.size() - 1;
+        if (s.ids.size() != n || s.x0.size() != n) fail("ids or x0 do not match the row count");
+        if (s.offsets.front() != 0 || s.offsets.back() != s.neighbours.size())
+            fail("row starts do not span the pairs");
+        for (std::size_t i = 0; i < n; ++i) {
+            if (s.offsets[i + 1] < s.offsets[i]) fail("row starts decrease");
+            for (std::uint32_t k = s.offsets[i]; k < s.offsets[i + 1]; ++k)
+                if (s.neighbours[k] <= i || s.neighbours[k] >= n ||
+                    (k > s.offsets[i] && s.neighbours[k] <= s.neighbours[k - 1]))
+                    fail("row " + std::to_string(i) + " is not j > i ascending");
+        }
+    }
+    offsets_ = std::move(s.offsets);
+    neighbours_ = std::move(s.neighbours);
+    history_ = std::move(s.history);
+    ids_ = std::move(s.ids);
+    x0_ = std::move(s.x0);
+    builtRange_ = s.builtRange;
+    builtCut_ = s.builtCut;
+    builtTime_ = s.builtTime;
+    builds_ = s.builds;
+    ++revision_;
 }
 
 }  // namespace pendular::neighbour

@@ -12,7 +12,8 @@
 namespace pendular::neighbour {
 
 /// Half neighbour list in compressed rows: the pairs of particle i are (i, j) with j > i, for
-/// k in [offsets()[i], offsets()[i+1]), j = neighbours()[k], history()[k] their PairHistory.
+/// k in [offsets()[i], offsets()[i+1]), j = neighbours()[k] ascending, history()[k] their
+/// PairHistory.
 ///
 /// A pair is listed when its centre distance (minimum Lees–Edwards image) is below
 /// r_i + r_j + range + skin at build time, where range is the largest surface separation at
@@ -28,11 +29,35 @@ namespace pendular::neighbour {
 /// 2 max|a_i| + γ r_cut,max (t − t_0) <= skin, so the list is rebuilt as soon as that fails
 /// (or the interaction range grew). History is matched by particle id, so particles may be
 /// reordered between builds.
+///
+/// Builds run on setThreads() OpenMP threads (rows are independent); the list and the carried
+/// history do not depend on the thread count. Only pair histories that carry state
+/// (PairHistory::carriesState) are kept through a build, in a compact copy, so the peak memory
+/// of a build is about one list plus the contacts, not two lists.
 class VerletList {
 public:
+    /// Everything the list needs to continue bit-identically (checkpoint/restart): the rows,
+    /// the pair histories, the particle ids and positions at the last build, and what the
+    /// rebuild test compares with. Plain data; see exportState()/importState().
+    struct State {
+        double skin = 0.0;                     ///< [m]; must equal the importing list's skin
+        std::vector<std::uint32_t> offsets;    ///< N + 1 row starts (empty: never built)
+        std::vector<std::uint32_t> neighbours; ///< j of each pair
+        std::vector<PairHistory> history;      ///< aligned with neighbours
+        std::vector<std::int64_t> ids;         ///< particle ids by index at the last build
+        std::vector<Vec3> x0;                  ///< positions at the last build [m]
+        double builtRange = 0.0;               ///< interaction range of the last build [m]
+        double builtCut = 0.0;                 ///< 2 r_max + range + skin of the last build [m]
+        double builtTime = 0.0;                ///< time of the last build [s]
+        std::size_t builds = 0;                ///< builds so far (drives spatial sorting)
+    };
+
     explicit VerletList(double skin);
 
     double skin() const { return skin_; }
+
+    /// OpenMP threads of build() and needsRebuild() (0: omp_get_max_threads()).
+    void setThreads(int threads) { threads_ = threads; }
 
     /// Builds the list for the current particle order; carries every pair history by id.
     void build(const core::Particles& p, const core::LeesEdwardsBox& box, double time,
@@ -42,6 +67,21 @@ public:
     bool needsRebuild(const core::Particles& p, const core::LeesEdwardsBox& box, double time,
                       double range) const;
 
+    /// The same test for a caller that has already computed max_i |a_i|² (e.g. fused with its
+    /// drift, using displacementSquared()) for count particles.
+    bool needsRebuild(double maxDisplacementSquared, const core::LeesEdwardsBox& box,
+                      double time, double range, std::size_t count) const;
+
+    /// |a_i|² of the class comment for particle i (index of the last build) now at x.
+    double displacementSquared(std::size_t i, const Vec3& x, const core::LeesEdwardsBox& box,
+                               double time) const {
+        const Vec3& x0 = x0_[i];
+        Vec3 a = x - x0;
+        a.x() -= box.shearRate() * (x0.y() - 0.5 * box.length()) * (time - builtTime_);
+        box.minimumImage(a);
+        return a.squaredNorm();
+    }
+
     std::span<const std::uint32_t> offsets() const { return offsets_; }
     std::span<const std::uint32_t> neighbours() const { return neighbours_; }
     std::span<PairHistory> history() { return history_; }
@@ -49,21 +89,30 @@ public:
     std::size_t pairCount() const { return neighbours_.size(); }
     std::size_t buildCount() const { return builds_; }
     bool empty() const { return offsets_.empty(); }
+    /// Changes whenever the rows change (build, importState): callers that keep arrays aligned
+    /// with the list compare it to know when to re-derive them.
+    std::uint64_t revision() const { return revision_; }
 
     /// Order of particles by cell (y, z, x) of the last build, for spatial sorting.
     std::vector<std::size_t> cellOrder(const core::Particles& p,
                                        const core::LeesEdwardsBox& box) const;
 
+    /// Copy of the complete state (see State).
+    State exportState() const;
+    /// Replaces the complete state. Throws std::invalid_argument if the skin differs or the
+    /// arrays are inconsistent (row starts, neighbour indices, history length, ids/x0 length).
+    void importState(State state);
+
 private:
-    void collectCandidates(const core::Particles& p, const core::LeesEdwardsBox& box,
-                           double range, std::vector<std::uint32_t>& pi,
-                           std::vector<std::uint32_t>& pj) const;
+    int threadCount() const;
 
     double skin_;
+    int threads_ = 0;
     double builtRange_ = 0.0;
     double builtCut_ = 0.0;
     double builtTime_ = 0.0;
     std::size_t builds_ = 0;
+    std::uint64_t revision_ = 0;
     std::vector<Vec3> x0_;
     std::vector<std::uint32_t> offsets_;
     std::vector<std::uint32_t> neighbours_;

@@ -7,6 +7,7 @@
 #include "core/LeesEdwardsBox.hpp"
 #include "core/Particles.hpp"
 #include "neighbour/VerletList.hpp"
+#include "solver/ContactBatch.hpp"
 
 namespace pendular::solver {
 
@@ -25,6 +26,9 @@ struct DemSettings {
     double timeStep;          ///< Δt [s]
     double skin;              ///< Verlet skin [m]
     int sortInterval = 20;    ///< spatial sort every this many list builds (0: never)
+    /// OpenMP threads of a step (0: omp_get_max_threads() at each step, i.e. what
+    /// omp_set_num_threads / OMP_NUM_THREADS set; run.threads sets it that way).
+    int threads = 0;
 };
 
 /// Owns the particles, the Lees–Edwards box, the contact model and the Verlet list, and
@@ -32,6 +36,19 @@ struct DemSettings {
 /// rotation likewise with I = (2/5) m r². The pair loop is a half list with Newton's third law
 /// and no virtual call. Particles may be reordered at list builds (spatial sorting); refer to
 /// them by id, not by index.
+///
+/// Speed (docs/performance.md): one fused pass per step does the first half kick, the drift,
+/// the wrap, the velocity prediction, the zeroing of forces and the rebuild test; the second
+/// half kick is done as soon as a particle's force is complete. With T > 1 threads the rows of
+/// the list are split into T contiguous blocks of about equal pair count; thread t adds the
+/// force on j directly when j is in its own block and into its own buffer otherwise, and the
+/// buffers are added afterwards in thread order. So a run is bit-identical to itself for a
+/// fixed thread count, and differs between thread counts only by the order of the force sums.
+///
+/// State for a bit-identical continuation (checkpoint/restart): the particles (all arrays,
+/// including force and torque, which the first half kick uses), box().offset(), time(),
+/// stepCount(), interactionRange(), frozenState(), statistics() and statisticsRequested(),
+/// and neighbours().exportState(). Everything else is derived.
 class DemSolver {
 public:
     DemSolver(core::Particles particles, core::LeesEdwardsBox box,
@@ -48,6 +65,21 @@ public:
         frozen_ = frozen;
         frozenForcesDone_ = false;
     }
+    /// Frozen bed flags for checkpoints: frozen, and whether its one force evaluation is done.
+    struct FrozenState {
+        bool frozen = false;
+        bool forcesDone = false;
+    };
+    FrozenState frozenState() const { return {frozen_, frozenForcesDone_}; }
+    void setFrozenState(FrozenState s) {
+        frozen_ = s.frozen;
+        frozenForcesDone_ = s.forcesDone;
+    }
+
+    /// OpenMP threads of a step (see DemSettings::threads; 0: OpenMP's default).
+    void setThreads(int threads) { settings_.threads = threads; }
+    /// Threads the next step will use.
+    int threadCount() const;
 
     /// Ensures the list is valid for the current positions; rebuilds (and sorts) when needed.
     void updateNeighbours();
@@ -75,6 +107,10 @@ public:
     const PairStatistics& statistics() const { return stats_; }
     /// Request statistics at the next step().
     void requestStatistics() { wantStats_ = true; }
+    /// Whether the next step() computes statistics (for checkpoints).
+    bool statisticsRequested() const { return wantStats_; }
+    /// Restores the statistics of the last evaluation (for checkpoints).
+    void setStatistics(const PairStatistics& s) { stats_ = s; }
 
     /// Σ ½ m v² + ½ I w² [J].
     double kineticEnergy() const;
@@ -86,11 +122,22 @@ public:
     Vec3 angularMomentum() const;
 
 private:
-    void kick();
-    void drift();
-    /// The pair loop. Inside step() (predict = true) the dashpots see the end-of-step velocity
-    /// predicted from the half-kicked one and the previous force.
-    void evaluateForces(PairStatistics* stats, bool predict);
+    /// Sorts (every sortInterval builds) and rebuilds the list; keeps vPred_/wPred_ aligned.
+    void rebuildNeighbours();
+    /// First half kick, drift, wrap, prediction of the end-of-step velocities and zeroing of
+    /// forces in one pass; returns max_i |a_i|² for the rebuild test.
+    double kickDriftPredict(int threads);
+    /// Forces without moving: prediction = current velocities.
+    void evaluateForces(PairStatistics* stats);
+    /// The pair loop on the predicted velocities; with Kick the second half kick follows.
+    template <bool Stats, bool Kick>
+    void pairLoop(PairStatistics* stats, int threads);
+    /// One thread's block of rows of the pair loop, then its share of the buffer reduction
+    /// (a barrier inside when threads > 1: call from within the parallel region).
+    template <bool Stats, bool Kick>
+    void pairRows(int tid, int threads);
+    /// Re-derives the arrays kept aligned with the list (contact flags, thread blocks).
+    void syncWithList(int threads);
 
     core::Particles particles_;
     core::LeesEdwardsBox box_;
@@ -105,6 +152,21 @@ private:
     bool wantStats_ = false;
     PairStatistics stats_;
     std::vector<Vec3> vPred_, wPred_;  // predicted end-of-step velocities seen by the pair loop
+    // Copy of PairHistory::touched, one byte per pair: non-contacts are screened without
+    // reading their 64-byte history.
+    std::vector<std::uint8_t> touched_;
+    std::vector<std::uint32_t> pairRow_;  // i of each pair of the list
+    std::uint64_t syncedRevision_ = ~std::uint64_t{0};
+    int syncedThreads_ = 0;
+    // Thread t owns rows [rowStart_[t], rowStart_[t+1]); forces on particles beyond its block
+    // go to its buffers (indices relative to rowStart_[t+1]).
+    std::vector<std::size_t> rowStart_;
+    std::vector<std::vector<Vec3>> bufferF_, bufferT_;
+    std::vector<PairStatistics> threadStats_;
+    // Per thread: the batch of touching pairs and their slot, row and column in the list.
+    static constexpr std::size_t batchSize = 128;
+    std::vector<ContactBatch> batches_;
+    std::vector<std::vector<std::uint32_t>> batchSlots_;
 };
 
 }  // namespace pendular::solver
