@@ -13,10 +13,23 @@ namespace pendular::io {
 int runApplication(int argc, char** argv, const std::string& appName,
                    const std::string& description,
                    const std::function<void(const CommandLineOptions&)>& body) {
+    return runApplication(argc, argv, appName, description,
+                          boost::program_options::options_description(),
+                          [&](const CommandLineOptions& o,
+                              const boost::program_options::variables_map&) { body(o); });
+}
+
+int runApplication(int argc, char** argv, const std::string& appName,
+                   const std::string& description,
+                   const boost::program_options::options_description& extra,
+                   const std::function<void(const CommandLineOptions&,
+                                            const boost::program_options::variables_map&)>& body) {
     try {
-        const auto options = CommandLine::parse(argc, argv, appName, description, std::cout);
+        boost::program_options::variables_map values;
+        const auto options =
+            CommandLine::parse(argc, argv, appName, description, std::cout, extra, values);
         if (!options) return 0;
-        body(*options);
+        body(*options, values);
         return 0;
     } catch (const Interrupted& stop) {
         std::cerr << appName << ": " << stop.what() << '\n';

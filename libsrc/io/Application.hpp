@@ -6,6 +6,8 @@
 
 #include "io/CommandLineOptions.hpp"
 
+#include <boost/program_options.hpp>
+
 namespace pendular::io {
 
 /// Runs an application body between command-line parsing and error reporting, so that main() is
@@ -16,5 +18,12 @@ namespace pendular::io {
 int runApplication(int argc, char** argv, const std::string& appName,
                    const std::string& description,
                    const std::function<void(const CommandLineOptions&)>& body);
+
+/// The same for a tool with options of its own (see CommandLine::parse).
+int runApplication(int argc, char** argv, const std::string& appName,
+                   const std::string& description,
+                   const boost::program_options::options_description& extra,
+                   const std::function<void(const CommandLineOptions&,
+                                            const boost::program_options::variables_map&)>& body);
 
 }  // namespace pendular::io

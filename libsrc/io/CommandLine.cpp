@@ -16,6 +16,16 @@ std::optional<CommandLineOptions> CommandLine::parse(int argc, char** argv,
                                                      const std::string& appName,
                                                      const std::string& description,
                                                      std::ostream& out) {
+    po::variables_map unused;
+    return parse(argc, argv, appName, description, out, po::options_description(), unused);
+}
+
+std::optional<CommandLineOptions> CommandLine::parse(int argc, char** argv,
+                                                     const std::string& appName,
+                                                     const std::string& description,
+                                                     std::ostream& out,
+                                                     const po::options_description& extra,
+                                                     po::variables_map& vm) {
     po::options_description options("Options");
     // clang-format off
     options.add_options()
@@ -27,8 +37,8 @@ std::optional<CommandLineOptions> CommandLine::parse(int argc, char** argv,
         ("help", "print this help and exit")
         ("version", "print the version and exit");
     // clang-format on
+    if (!extra.options().empty()) options.add(extra);
 
-    po::variables_map vm;
     try {
         // No abbreviations: "--rest" must not silently mean "--restart" in a user's script.
         const auto style =

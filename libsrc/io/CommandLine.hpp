@@ -1,6 +1,7 @@
 // Command-line parsing shared by every application: --case, --set, --restart, --help, --version.
 #pragma once
 
+#include <boost/program_options.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -27,6 +28,12 @@ public:
                                                    const std::string& appName,
                                                    const std::string& description,
                                                    std::ostream& out);
+    /// The same with tool-specific options (utilities): extra is added to the option list and
+    /// its values are stored in extraValues.
+    static std::optional<CommandLineOptions> parse(
+        int argc, char** argv, const std::string& appName, const std::string& description,
+        std::ostream& out, const boost::program_options::options_description& extra,
+        boost::program_options::variables_map& extraValues);
 };
 
 }  // namespace pendular::io

@@ -3,4 +3,5 @@ pendular_add_test_binary(applicationsTests
   SOURCES BinaryCollisionTest.cpp ShearFlowLiquidTest.cpp CaseErrorsTest.cpp StaticBedTest.cpp
           TransportTutorialsTest.cpp RestartTest.cpp
   LIBS nlohmann_json::nlohmann_json)
-add_dependencies(applicationsTests binaryCollision shearFlowLiquid shearFlowHeat staticBed)
+add_dependencies(applicationsTests binaryCollision shearFlowLiquid shearFlowHeat staticBed
+                 particlesToVTK)

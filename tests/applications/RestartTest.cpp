@@ -158,3 +158,25 @@ TEST(Restart, TruncatedOrForeignCheckpointIsRefused) {
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_EQ(c.snapshot(), before);
 }
+
+TEST(Restart, ParticlesToVTKConvertsACheckpoint) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    ASSERT_EQ(runApplication("shearFlowLiquid", c.path(),
+                             "--set particles.boxLength=5 --set run.endStrain=0.05 "
+                             "--set run.averageFromStrain=0.02")
+                  .status,
+              0);
+    const auto r = runApplication("particlesToVTK", c.path(), "");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto dir = c.path() / "VTK" / "checkpoint";
+    EXPECT_TRUE(std::filesystem::exists(dir / "particles.pvd"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "bridges.pvd"));
+    bool vtp = false;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        vtp = vtp || (e.path().extension() == ".vtp" && std::filesystem::file_size(e.path()) > 0);
+    EXPECT_TRUE(vtp);
+    const auto bad = runApplication("particlesToVTK", c.path(),
+                                    "--checkpoint " + (c.path() / "system" / "controlDict").string());
+    EXPECT_EQ(bad.status, 2) << bad.output;
+    EXPECT_NE(bad.output.find("not an HDF5 file"), std::string::npos) << bad.output;
+}
