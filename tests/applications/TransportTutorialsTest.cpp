@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "RunApplication.hpp"
+#include "io/SeriesH5Writer.hpp"
 
 using pendular::test::CaseCopy;
 using pendular::test::runApplication;
@@ -98,4 +100,35 @@ TEST(TransportTutorials, StaticBedTutorialsWriteCompleteSummaries) {
                                   "--set run.endTransferTimes=20");
     ASSERT_EQ(r.status, 0) << r.output;
     expectFiniteKeys(c.summary(), liquidKeys);
+}
+
+TEST(TransportTutorials, SeriesH5EqualsSeriesCsv) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    ASSERT_EQ(runApplication("shearFlowLiquid", c.path(), tiny).status, 0);
+    const auto h5 = pendular::io::SeriesH5Writer::readColumns(c.path() / "postProcessing" / "series.h5");
+    std::ifstream in(c.path() / "postProcessing" / "series.csv");
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> header;
+    {
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) header.push_back(cell);
+    }
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+        std::vector<double> v;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
+        rows.push_back(v);
+    }
+    ASSERT_EQ(h5.size(), header.size());
+    ASSERT_GT(rows.size(), 5u);
+    for (std::size_t col = 0; col < header.size(); ++col) {
+        EXPECT_EQ(h5[col].column.name, header[col]);
+        EXPECT_FALSE(h5[col].column.units.empty()) << header[col];
+        EXPECT_TRUE(h5[col].extendible) << header[col];
+        ASSERT_EQ(h5[col].values.size(), rows.size()) << header[col];
+        for (std::size_t r = 0; r < rows.size(); ++r)
+            EXPECT_EQ(h5[col].values[r], rows[r][col]) << header[col] << " row " << r;
+    }
 }
