@@ -29,7 +29,8 @@ struct PairHistory {
 
     /// Whether this history must survive a rebuild (anything not at its default).
     bool carriesState() const {
-        return touched || transferContact || hasBridge || !springT.isZero(0.0);
+        return touched || transferContact || hasBridge || springT.x() != 0.0 ||
+               springT.y() != 0.0 || springT.z() != 0.0;
     }
 };
 

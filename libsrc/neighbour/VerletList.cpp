@@ -20,7 +20,13 @@ int cellOf(double x, double cellSize, int n) {
     return std::clamp(c, 0, n - 1);
 }
 
-int wrapIndex(int c, int n) { return ((c % n) + n) % n; }
+// Cell index modulo n for the few cells outside [0, n) a stencil reaches (no integer division:
+// two of them per cell visited made the modulo the largest cost of a build).
+int wrapIndex(int c, int n) {
+    while (c < 0) c += n;
+    while (c >= n) c -= n;
+    return c;
+}
 
 // The history of pair (i, j) is stored as seen from i, its particle of smaller index: u_t
 // accumulates the slip of i relative to j, n_i and Q_i belong to i. When reordering puts the
@@ -141,18 +147,26 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
         const int t = omp_get_thread_num();
         const std::size_t i0 = blockStart(n, t, nthreads), i1 = blockStart(n, t + 1, nthreads);
         auto& out = blockRows[static_cast<std::size_t>(t)];
-        out.reserve((i1 - i0) * 8);
+        out.resize((i1 - i0) * 8 + 64);
+        std::size_t pos = 0;
         for (std::size_t i = i0; i < i1; ++i) {
-            const std::size_t begin = out.size();
+            const std::size_t begin = pos;
             const Vec3 xi = x[i];
             const double ri = r[i] + range + skin_;
+            // Every candidate is tested and written; the cursor advances only for a listed
+            // pair (j > i and within reach): no branch on either test, which are unpredictable.
             auto consider = [&](std::uint32_t j) {
                 Vec3 d = xi - x[j];
                 box.minimumImage(d);
                 const double rc = ri + r[j];
-                if (d.squaredNorm() < rc * rc) out.push_back(j);
+                out[pos] = j;
+                pos += (j > i) & (d.squaredNorm() < rc * rc) ? 1 : 0;
+            };
+            auto room = [&](std::size_t count) {
+                if (out.size() < pos + count) out.resize(2 * (pos + count));
             };
             if (!useCells) {
+                room(n - i);
                 for (std::size_t j = i + 1; j < n; ++j) consider(static_cast<std::uint32_t>(j));
             } else {
                 const double cs = cells.cs;
@@ -176,17 +190,18 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
                         for (int kx = xlo; kx <= xhi; ++kx) {
                             const int wx = wrapIndex(kx, nc);
                             const std::size_t c = static_cast<std::size_t>((wy * nc + wz) * nc + wx);
-                            for (std::uint32_t m = cells.start[c]; m < cells.start[c + 1]; ++m) {
-                                const std::uint32_t j = cells.members[m];
-                                if (j > i) consider(j);
-                            }
+                            room(cells.start[c + 1] - cells.start[c]);
+                            for (std::uint32_t m = cells.start[c]; m < cells.start[c + 1]; ++m)
+                                consider(cells.members[m]);
                         }
                     }
                 }
-                std::sort(out.begin() + static_cast<std::ptrdiff_t>(begin), out.end());
+                std::sort(out.begin() + static_cast<std::ptrdiff_t>(begin),
+                          out.begin() + static_cast<std::ptrdiff_t>(pos));
             }
-            offsets_[i + 1] = static_cast<std::uint32_t>(out.size() - begin);
+            offsets_[i + 1] = static_cast<std::uint32_t>(pos - begin);
         }
+        out.resize(pos);
     }
     for (std::size_t i = 0; i < n; ++i) {
         if (static_cast<std::uint64_t>(offsets_[i]) + offsets_[i + 1] >= none)

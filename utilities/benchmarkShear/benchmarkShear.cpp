@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
             const auto dict = io::CaseDictionary::fromOverrides(overrides);
             const auto params = run::ParticleParameters::read(
                 dict, run::ParticleParameters::Stiffness::fromGammaStar, 50);
-            run::ShearSetup setup{c->volumeFraction, c->boxLength, 1, skin};
+            run::ShearSetup setup{c->volumeFraction, c->boxLength, 1, skin, threads};
             solver::DemSolver dem = setup.build(params, nullptr);
 
             // The liquid side exactly as shearFlowLiquid couples it (layers of 1 d_p).
