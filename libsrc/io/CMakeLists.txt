@@ -1,6 +1,7 @@
 # Sources of libsrc/io.
 target_sources(pendularIO PRIVATE
   Application.cpp
+  AtomicFile.cpp
   CaseDictionary.cpp
   CheckpointFile.cpp
   CheckpointLayout.cpp

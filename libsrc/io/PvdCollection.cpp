@@ -1,6 +1,8 @@
 // ParaView Data collection (.pvd): the list of snapshot files of one kind with their times.
 #include "io/PvdCollection.hpp"
 
+#include "io/AtomicFile.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <charconv>
@@ -77,28 +79,7 @@ void PvdCollection::write() const {
     }
     text += "  </Collection>\n</VTKFile>\n";
 
-    if (file_.has_parent_path()) std::filesystem::create_directories(file_.parent_path());
-    std::filesystem::path tmp = file_;
-    tmp += ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
-        if (!out) throw std::runtime_error("cannot create " + tmp.string());
-        out << text;
-        out.close();
-        if (!out) {
-            std::error_code ignored;
-            std::filesystem::remove(tmp, ignored);
-            throw std::runtime_error("cannot write " + tmp.string());
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file_, ec);
-    if (ec) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw std::runtime_error("cannot rename " + tmp.string() + " to " + file_.string() + ": " +
-                                 ec.message());
-    }
+    AtomicFile::write(file_, text);
 }
 
 }  // namespace pendular::io

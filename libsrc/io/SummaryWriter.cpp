@@ -1,6 +1,8 @@
 // Run summary (postProcessing/summary.json) written atomically.
 #include "io/SummaryWriter.hpp"
 
+#include "io/AtomicFile.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -37,28 +39,7 @@ void SummaryWriter::writeJsonAtomically(const std::filesystem::path& path,
     checkFinite(doc, "");
     const std::string text = doc.dump(2) + "\n";
 
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
-        if (!out) throw std::runtime_error("cannot create " + tmp.string());
-        out << text;
-        out.close();
-        if (!out) {
-            std::error_code ignored;
-            std::filesystem::remove(tmp, ignored);
-            throw std::runtime_error("cannot write " + tmp.string());
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
-                                 ec.message());
-    }
+    AtomicFile::write(path, text);
 }
 
 }  // namespace pendular::io

@@ -1,10 +1,6 @@
 // Test helper: copy a tutorial case to a temporary directory and run an application on it.
 #pragma once
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,26 +8,15 @@
 #include <set>
 #include <string>
 
-namespace pendular::test {
+#include "support/RunCommand.hpp"
 
-struct RunResult {
-    int status;          ///< exit status of the application
-    std::string output;  ///< stdout and stderr together
-};
+namespace pendular::test {
 
 /// Runs `<bin>/<app> --case <dir> <args>` and captures its output and exit status.
 inline RunResult runApplication(const std::string& app, const std::filesystem::path& caseDir,
                                 const std::string& args) {
-    const std::string cmd = std::string(PENDULAR_BIN_DIR) + "/" + app + " --case '" +
-                            caseDir.string() + "' " + args + " 2>&1";
-    RunResult r{-1, {}};
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-    const int raw = pclose(pipe);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return r;
+    return runCommand(std::string(PENDULAR_BIN_DIR) + "/" + app + " --case '" + caseDir.string() +
+                      "' " + args);
 }
 
 /// A fresh copy of tutorials/<name> in a unique temporary directory, removed at destruction.

@@ -12,26 +12,17 @@
 #include <iterator>
 #include <string>
 
+#include "support/RunCommand.hpp"
+
 namespace pendular::utilities::test {
 
-struct RunResult {
-    int status;          ///< exit status of the utility (-1 if it did not exit normally)
-    std::string output;  ///< stdout and stderr together
-};
+using pendular::test::RunResult;
 
 /// Runs `[prefix] <bin>/<utility> <args>` through the shell and captures output and status.
 inline RunResult runUtility(const std::string& utility, const std::string& args,
                             const std::string& prefix = "") {
-    const std::string cmd =
-        prefix + " '" + std::string(PENDULAR_BIN_DIR) + "/" + utility + "' " + args + " 2>&1";
-    RunResult r{-1, {}};
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-    const int raw = pclose(pipe);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return r;
+    return pendular::test::runCommand(prefix + " '" + std::string(PENDULAR_BIN_DIR) + "/" +
+                                      utility + "' " + args);
 }
 
 /// A unique empty directory per test and process, removed with its contents on destruction.
