@@ -78,13 +78,11 @@ VerletList::VerletList(double skin) : skin_(skin) {
     if (!(skin > 0.0)) throw std::invalid_argument("VerletList: skin must be positive");
 }
 
-int VerletList::threadCount() const { return threads_ > 0 ? threads_ : omp_get_max_threads(); }
-
 void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box, double time,
                        double range) {
     const std::size_t n = p.size();
     if (n >= none) throw std::invalid_argument("VerletList: too many particles");
-    const int nthreads = std::max(1, std::min<int>(threadCount(), static_cast<int>(n / 64) + 1));
+    const int nthreads = std::max(1, std::min<int>(threads_, static_cast<int>(n / 64) + 1));
     const auto& x = p.position();
     const auto& r = p.radius();
     const auto& id = p.id();
@@ -113,6 +111,7 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
     }
     std::vector<std::uint32_t>().swap(neighbours_);
     std::vector<PairHistory>().swap(history_);
+    std::vector<std::uint32_t>().swap(rows_);
     std::vector<std::uint8_t> matched(carryNb.size(), 0);
 
     // Old index of each particle; the same index when the order did not change.
@@ -294,6 +293,7 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
 
     ids_ = id;
     x0_ = x;
+    deriveIndexes();
     builtRange_ = range;
     builtCut_ = 2.0 * p.maxRadius() + range + skin_;
     builtTime_ = time;
@@ -306,7 +306,7 @@ bool VerletList::needsRebuild(const core::Particles& p, const core::LeesEdwardsB
     if (offsets_.size() != p.size() + 1 || range > builtRange_) return true;
     const auto& x = p.position();
     const std::size_t n = p.size();
-    const int nthreads = std::max(1, std::min<int>(threadCount(), static_cast<int>(n / 256) + 1));
+    const int nthreads = std::max(1, std::min<int>(threads_, static_cast<int>(n / 256) + 1));
     double maxA2 = 0.0;
 #pragma omp parallel for num_threads(nthreads) if (nthreads > 1) reduction(max : maxA2) schedule(static)
     for (std::size_t i = 0; i < n; ++i) maxA2 = std::max(maxA2, displacementSquared(i, x[i], box, time));
@@ -385,7 +385,15 @@ void VerletList::importState(State s) {
     builtCut_ = s.builtCut;
     builtTime_ = s.builtTime;
     builds_ = s.builds;
+    deriveIndexes();
     ++revision_;
+}
+
+void VerletList::deriveIndexes() {
+    const std::size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
+    rows_.resize(neighbours_.size());
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) rows_[k] = static_cast<std::uint32_t>(i);
 }
 
 }  // namespace pendular::neighbour

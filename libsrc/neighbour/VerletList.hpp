@@ -56,8 +56,10 @@ public:
 
     double skin() const { return skin_; }
 
-    /// OpenMP threads of build() and needsRebuild() (0: omp_get_max_threads()).
-    void setThreads(int threads) { threads_ = threads; }
+    /// OpenMP threads of build() and needsRebuild() (1 unless set; DemSolver sets its own).
+    /// The transfer passes that run on this list use the same count (threads()).
+    void setThreads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+    int threads() const { return threads_; }
 
     /// Builds the list for the current particle order; carries every pair history by id.
     void build(const core::Particles& p, const core::LeesEdwardsBox& box, double time,
@@ -83,6 +85,9 @@ public:
     }
 
     std::span<const std::uint32_t> offsets() const { return offsets_; }
+    /// i of each pair (the row it is listed in), aligned with neighbours(): lets a pass over
+    /// the pairs run flat, without the row structure.
+    std::span<const std::uint32_t> pairRows() const { return rows_; }
     std::span<const std::uint32_t> neighbours() const { return neighbours_; }
     std::span<PairHistory> history() { return history_; }
     std::span<const PairHistory> history() const { return history_; }
@@ -104,10 +109,8 @@ public:
     void importState(State state);
 
 private:
-    int threadCount() const;
-
     double skin_;
-    int threads_ = 0;
+    int threads_ = 1;
     double builtRange_ = 0.0;
     double builtCut_ = 0.0;
     double builtTime_ = 0.0;
@@ -118,6 +121,8 @@ private:
     std::vector<std::uint32_t> neighbours_;
     std::vector<PairHistory> history_;
     std::vector<std::int64_t> ids_;  // particle ids at the last build, by index
+    std::vector<std::uint32_t> rows_;  // derived from offsets_ at every build and import
+    void deriveIndexes();
 };
 
 }  // namespace pendular::neighbour

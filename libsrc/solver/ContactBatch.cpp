@@ -19,6 +19,29 @@ ContactBatch::ContactBatch(const contact::LinearSpringDashpot& model, std::size_
     reserve(capacity);
 }
 
+ContactBatch::ContactBatch(const ContactBatch& other)
+    : kn_(other.kn_),
+      kt_(other.kt_),
+      betaN_(other.betaN_),
+      betaT_(other.betaT_),
+      friction_(other.friction_) {
+    reserve(other.capacity_);
+}
+
+ContactBatch& ContactBatch::operator=(const ContactBatch& other) {
+    if (this != &other) {
+        kn_ = other.kn_;
+        kt_ = other.kt_;
+        betaN_ = other.betaN_;
+        betaT_ = other.betaT_;
+        friction_ = other.friction_;
+        capacity_ = 0;
+        data_.clear();
+        reserve(other.capacity_);
+    }
+    return *this;
+}
+
 void ContactBatch::reserve(std::size_t capacity) {
     if (capacity <= capacity_ && !data_.empty()) return;
     capacity_ = capacity;

@@ -41,6 +41,11 @@ public:
     };
 
     explicit ContactBatch(const contact::LinearSpringDashpot& model, std::size_t capacity = 0);
+    /// A copy has the same model and capacity, freshly aligned columns and no contents.
+    ContactBatch(const ContactBatch& other);
+    ContactBatch& operator=(const ContactBatch& other);
+    ContactBatch(ContactBatch&&) noexcept = default;
+    ContactBatch& operator=(ContactBatch&&) noexcept = default;
 
     /// Room for at least capacity pairs (existing contents are lost).
     void reserve(std::size_t capacity);

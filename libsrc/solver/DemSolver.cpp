@@ -10,6 +10,13 @@
 
 namespace pendular::solver {
 
+namespace {
+/// First particle of block t of threads equal blocks of n (the motion pass).
+std::size_t blockStart(std::size_t n, int t, int threads) {
+    return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+}
+}  // namespace
+
 DemSolver::DemSolver(core::Particles particles, core::LeesEdwardsBox box,
                      contact::LinearSpringDashpot contactModel, const DemSettings& settings)
     : particles_(std::move(particles)),
@@ -18,14 +25,22 @@ DemSolver::DemSolver(core::Particles particles, core::LeesEdwardsBox box,
       list_(settings.skin),
       settings_(settings) {
     if (!(settings.timeStep > 0.0)) throw std::invalid_argument("DemSolver: time step must be positive");
+    if (settings.threads < 1) throw std::invalid_argument("DemSolver: threads must be >= 1");
     auto& x = particles_.position();
     auto& v = particles_.velocity();
     for (std::size_t i = 0; i < particles_.size(); ++i) box_.wrap(x[i], v[i]);
 }
 
 
+void DemSolver::setThreads(int threads) {
+    if (threads < 1) throw std::invalid_argument("DemSolver: threads must be >= 1");
+    settings_.threads = threads;
+}
+
 int DemSolver::threadCount() const {
-    return settings_.threads > 0 ? settings_.threads : std::max(1, omp_get_max_threads());
+    const auto perThread = static_cast<int>(std::min<std::size_t>(
+        particles_.size() / static_cast<std::size_t>(std::max(1, settings_.minParticlesPerThread)), 1024));
+    return std::max(1, std::min(settings_.threads, perThread));
 }
 
 void DemSolver::updateNeighbours() {
@@ -58,15 +73,16 @@ void DemSolver::syncWithList(int threads) {
         const auto hist = list_.history();
         touched_.resize(hist.size());
         for (std::size_t k = 0; k < hist.size(); ++k) touched_[k] = hist[k].touched ? 1 : 0;
-        const auto off = list_.offsets();
-        pairRow_.resize(hist.size());
-        for (std::size_t i = 0; i + 1 < off.size(); ++i)
-            for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) pairRow_[k] = static_cast<std::uint32_t>(i);
     }
     if (!newList && threads == syncedThreads_ && rowStart_.size() == static_cast<std::size_t>(threads) + 1)
         return;
-    // Blocks of rows with about equal pair counts.
+    // Blocks of rows with about equal pair counts. (Equal numbers of rows would leave the first
+    // block with more pairs: the rows at a block's end and at the bottom of the box hold the
+    // pairs to the next block and across the periodic boundary.) The blocks depend on the rows
+    // only, not on contact states, so a solver continued from an exported state
+    // (VerletList::exportState) sums its forces in the same order.
     const auto off = list_.offsets();
+    const auto nb = list_.neighbours();
     const std::size_t np = list_.pairCount();
     rowStart_.assign(static_cast<std::size_t>(threads) + 1, n);
     rowStart_[0] = 0;
@@ -75,8 +91,7 @@ void DemSolver::syncWithList(int threads) {
                                                        static_cast<std::size_t>(threads));
         const auto it = std::lower_bound(off.begin(), off.end() - 1, target);
         rowStart_[static_cast<std::size_t>(t)] =
-            std::max(rowStart_[static_cast<std::size_t>(t) - 1],
-                     static_cast<std::size_t>(it - off.begin()));
+            std::max(rowStart_[static_cast<std::size_t>(t) - 1], static_cast<std::size_t>(it - off.begin()));
     }
     bufferF_.resize(static_cast<std::size_t>(threads));
     bufferT_.resize(static_cast<std::size_t>(threads));
@@ -86,6 +101,18 @@ void DemSolver::syncWithList(int threads) {
         bufferT_[static_cast<std::size_t>(t)].assign(len, Vec3::Zero());
     }
     threadStats_.assign(static_cast<std::size_t>(threads), PairStatistics{});
+    // Particles that pairs of an earlier block reach: their forces are complete only after the
+    // buffers are added. With spatially sorted particles they are a few cell layers per block.
+    foreign_.assign(n, 0);
+    for (int s = 0; s + 1 < threads; ++s) {
+        const std::size_t end = rowStart_[static_cast<std::size_t>(s) + 1];
+        for (std::size_t i = rowStart_[static_cast<std::size_t>(s)]; i < end; ++i)
+            for (std::uint32_t k = off[i]; k < off[i + 1]; ++k)
+                if (nb[k] >= end) foreign_[nb[k]] = 1;
+    }
+    foreignList_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+        if (foreign_[i]) foreignList_.push_back(static_cast<std::uint32_t>(i));
     // Batches of about batchSize pairs (a batch's columns stay in L1), at least a whole row.
     std::size_t longest = 0;
     for (std::size_t i = 0; i < n; ++i) longest = std::max<std::size_t>(longest, off[i + 1] - off[i]);
@@ -100,7 +127,7 @@ void DemSolver::syncWithList(int threads) {
     syncedThreads_ = threads;
 }
 
-double DemSolver::kickDriftPredict(int threads) {
+double DemSolver::moveBlock(std::size_t i0, std::size_t i1) {
     const std::size_t n = particles_.size();
     const double dt = settings_.timeStep;
     const double h = 0.5 * dt;
@@ -111,8 +138,6 @@ double DemSolver::kickDriftPredict(int threads) {
     Vec3* __restrict t = particles_.torque().data();
     const double* __restrict im = particles_.inverseMass().data();
     const double* __restrict ii = particles_.inverseInertia().data();
-    vPred_.resize(n);
-    wPred_.resize(n);
     Vec3* __restrict vp = vPred_.data();
     Vec3* __restrict wp = wPred_.data();
     const bool test = list_.offsets().size() == n + 1;
@@ -120,8 +145,7 @@ double DemSolver::kickDriftPredict(int threads) {
     const double now = time_;
     const double length = box.length();
     double maxA2 = 0.0;
-#pragma omp parallel for num_threads(threads) if (threads > 1) reduction(max : maxA2) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = i0; i < i1; ++i) {
         const Vec3 fi = f[i], ti = t[i];
         const double hm = h * im[i], hi = h * ii[i];
         Vec3 vi = v[i] + hm * fi;
@@ -163,18 +187,71 @@ void DemSolver::step() {
     }
     if (list_.empty()) computeForces();
     const int threads = threadCount();
+    const std::size_t n = particles_.size();
     list_.setThreads(threads);
     box_.advance(settings_.timeStep);
     time_ += settings_.timeStep;
     ++steps_;
-    const double maxA2 = kickDriftPredict(threads);
-    if (list_.needsRebuild(maxA2, box_, time_, range_, particles_.size())) rebuildNeighbours();
     const bool stats = wantStats_;
     wantStats_ = false;
-    if (stats)
-        pairLoop<true, true>(&stats_, threads);
-    else
-        pairLoop<false, true>(nullptr, threads);
+    vPred_.resize(n);
+    wPred_.resize(n);
+    syncWithList(threads);  // nothing to do unless the list or the thread count changed
+    threadMax_.resize(static_cast<std::size_t>(threads));
+
+    // One parallel region for the motion and, unless the list must be rebuilt, the pair loop.
+    const double t0 = omp_get_wtime();
+    double t1 = t0;
+    bool rebuild = false;
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+        const int tid = threads > 1 ? omp_get_thread_num() : 0;
+        threadMax_[static_cast<std::size_t>(tid)] =
+            moveBlock(blockStart(n, tid, threads), blockStart(n, tid + 1, threads));
+        if (threads > 1) {
+#pragma omp barrier
+        }
+        double maxA2 = 0.0;
+        for (const double a : threadMax_) maxA2 = std::max(maxA2, a);
+        // The same decision in every thread.
+        const bool again = list_.needsRebuild(maxA2, box_, time_, range_, n);
+        if (tid == 0) {
+            rebuild = again;
+            t1 = omp_get_wtime();
+        }
+        if (!again) {
+            if (stats)
+                pairRows<true, true>(tid, threads);
+            else
+                pairRows<false, true>(tid, threads);
+        }
+    }
+    double t2 = t1;
+    if (rebuild) {
+        rebuildNeighbours();
+        t2 = omp_get_wtime();
+        if (stats)
+            pairLoop<true, true>(&stats_, threads);
+        else
+            pairLoop<false, true>(nullptr, threads);
+    } else if (stats) {
+        combineStatistics(&stats_, threads);
+    }
+    const double t3 = omp_get_wtime();
+    timings_.motion += t1 - t0;
+    timings_.neighbours += t2 - t1;
+    timings_.pairs += t3 - t2;
+}
+
+void DemSolver::combineStatistics(PairStatistics* stats, int threads) const {
+    PairStatistics sum = threadStats_[0];
+    for (int s = 1; s < threads; ++s) {
+        const PairStatistics& o = threadStats_[static_cast<std::size_t>(s)];
+        sum.virial += o.virial;
+        sum.contacts += o.contacts;
+        sum.maxOverlap = std::max(sum.maxOverlap, o.maxOverlap);
+    }
+    *stats = sum;
 }
 
 void DemSolver::computeForces(PairStatistics* stats) { evaluateForces(stats); }
@@ -204,16 +281,7 @@ void DemSolver::pairLoop(PairStatistics* stats, int threads) {
         const int tid = threads > 1 ? omp_get_thread_num() : 0;
         pairRows<Stats, Kick>(tid, threads);
     }
-    if constexpr (Stats) {
-        PairStatistics sum = threadStats_[0];
-        for (int s = 1; s < threads; ++s) {
-            const PairStatistics& o = threadStats_[static_cast<std::size_t>(s)];
-            sum.virial += o.virial;
-            sum.contacts += o.contacts;
-            sum.maxOverlap = std::max(sum.maxOverlap, o.maxOverlap);
-        }
-        *stats = sum;
-    }
+    if constexpr (Stats) combineStatistics(stats, threads);
 }
 
 template <bool Stats, bool Kick>
@@ -244,7 +312,8 @@ void DemSolver::pairRows(int tid, int threads) {
     Vec3* __restrict bt = bufferT_[static_cast<std::size_t>(tid)].data();
     ContactBatch& batch = batches_[static_cast<std::size_t>(tid)];
     std::uint32_t* __restrict slotOf = batchSlots_[static_cast<std::size_t>(tid)].data();
-    const std::uint32_t* __restrict pairRow = pairRow_.data();
+    const std::uint32_t* __restrict pairRow = list_.pairRows().data();
+    const std::uint8_t* __restrict foreign = foreign_.data();
     double* __restrict Dx = batch[B::dx];
     double* __restrict Dy = batch[B::dy];
     double* __restrict Dz = batch[B::dz];
@@ -379,36 +448,38 @@ void DemSolver::pairRows(int tid, int threads) {
             f[row] += fi;
             t[row] += ti;
         }
-        // Rows before these only add to higher rows, and rows of other threads never reach
-        // this block's start, so for the first block the forces of these rows are complete.
+        // Rows before these only add to higher rows, so the forces of these rows are complete
+        // unless a pair of an earlier block reaches them (those wait for the buffers).
         if constexpr (Kick) {
-            if (tid == 0) {
-                for (std::size_t a = rowsFrom; a < i; ++a) {
-                    v[a] += (h * im[a]) * f[a];
-                    w[a] += (h * ii[a]) * t[a];
-                }
+            for (std::size_t a = rowsFrom; a < i; ++a) {
+                if (foreign[a]) continue;
+                v[a] += (h * im[a]) * f[a];
+                w[a] += (h * ii[a]) * t[a];
             }
         }
     }
     if constexpr (Stats) threadStats_[static_cast<std::size_t>(tid)] = local;
     if (threads > 1) {
 #pragma omp barrier
-        // Add what the earlier blocks put into their buffers for this block, in block order.
-        if (tid > 0) {
-            for (std::size_t a = i0; a < i1; ++a) {
-                for (int s = 0; s < tid; ++s) {
-                    const std::size_t at = a - rowStart_[static_cast<std::size_t>(s) + 1];
-                    Vec3& fs = bufferF_[static_cast<std::size_t>(s)][at];
-                    Vec3& ts = bufferT_[static_cast<std::size_t>(s)][at];
-                    f[a] += fs;
-                    t[a] += ts;
-                    fs.setZero();
-                    ts.setZero();
-                }
-                if constexpr (Kick) {
-                    v[a] += (h * im[a]) * f[a];
-                    w[a] += (h * ii[a]) * t[a];
-                }
+        // Add what the earlier blocks put into their buffers, in block order, for the particles
+        // they reach; these are shared out among all threads.
+        const std::size_t nf = foreignList_.size();
+        const std::size_t q0 = nf * static_cast<std::size_t>(tid) / static_cast<std::size_t>(threads);
+        const std::size_t q1 = nf * static_cast<std::size_t>(tid + 1) / static_cast<std::size_t>(threads);
+        for (std::size_t q = q0; q < q1; ++q) {
+            const std::size_t a = foreignList_[q];
+            for (int s = 0; s + 1 < threads && rowStart_[static_cast<std::size_t>(s) + 1] <= a; ++s) {
+                const std::size_t at = a - rowStart_[static_cast<std::size_t>(s) + 1];
+                Vec3& fs = bufferF_[static_cast<std::size_t>(s)][at];
+                Vec3& ts = bufferT_[static_cast<std::size_t>(s)][at];
+                f[a] += fs;
+                t[a] += ts;
+                fs.setZero();
+                ts.setZero();
+            }
+            if constexpr (Kick) {
+                v[a] += (h * im[a]) * f[a];
+                w[a] += (h * ii[a]) * t[a];
             }
         }
     }

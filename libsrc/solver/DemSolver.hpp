@@ -21,14 +21,25 @@ struct PairStatistics {
     double maxOverlap = 0.0;
 };
 
+/// Wall time [s] spent in the parts of step() since construction or resetTimings(), for
+/// profiling (docs/performance.md).
+struct StepTimings {
+    double motion = 0.0;      ///< half kick, drift, wrap, prediction, rebuild test
+    double neighbours = 0.0;  ///< spatial sorting and list builds (incl. history carry)
+    double pairs = 0.0;       ///< the pair loop, the force reduction and the second half kick
+};
+
 /// Settings of the time integration.
 struct DemSettings {
     double timeStep;          ///< Δt [s]
     double skin;              ///< Verlet skin [m]
     int sortInterval = 20;    ///< spatial sort every this many list builds (0: never)
-    /// OpenMP threads of a step (0: omp_get_max_threads() at each step, i.e. what
-    /// omp_set_num_threads / OMP_NUM_THREADS set; run.threads sets it that way).
-    int threads = 0;
+    /// OpenMP threads of a step (run.threads). The neighbour list and the transfer passes on
+    /// it use the same count.
+    int threads = 1;
+    /// A system of N particles uses at most N / minParticlesPerThread threads (at least one):
+    /// below that the fork, join and barriers of a step cost more than they save.
+    int minParticlesPerThread = 256;
 };
 
 /// Owns the particles, the Lees–Edwards box, the contact model and the Verlet list, and
@@ -76,9 +87,9 @@ public:
         frozenForcesDone_ = s.forcesDone;
     }
 
-    /// OpenMP threads of a step (see DemSettings::threads; 0: OpenMP's default).
-    void setThreads(int threads) { settings_.threads = threads; }
-    /// Threads the next step will use.
+    /// OpenMP threads of a step (see DemSettings::threads), >= 1.
+    void setThreads(int threads);
+    /// Threads the next step will use (DemSettings::threads, fewer for a small system).
     int threadCount() const;
 
     /// Ensures the list is valid for the current positions; rebuilds (and sorts) when needed.
@@ -112,6 +123,10 @@ public:
     /// Restores the statistics of the last evaluation (for checkpoints).
     void setStatistics(const PairStatistics& s) { stats_ = s; }
 
+    /// Where step() spent its time (not state: not part of a checkpoint).
+    const StepTimings& timings() const { return timings_; }
+    void resetTimings() { timings_ = StepTimings{}; }
+
     /// Σ ½ m v² + ½ I w² [J].
     double kineticEnergy() const;
     /// Elastic energy in the normal and tangential springs, ½ k_n δ² + ½ k_t |u_t|² [J].
@@ -125,8 +140,11 @@ private:
     /// Sorts (every sortInterval builds) and rebuilds the list; keeps vPred_/wPred_ aligned.
     void rebuildNeighbours();
     /// First half kick, drift, wrap, prediction of the end-of-step velocities and zeroing of
-    /// forces in one pass; returns max_i |a_i|² for the rebuild test.
-    double kickDriftPredict(int threads);
+    /// forces in one pass over particles [i0, i1); returns their max |a_i|² for the rebuild
+    /// test. Called by each thread for its block.
+    double moveBlock(std::size_t i0, std::size_t i1);
+    /// Sums the per-thread statistics in thread order.
+    void combineStatistics(PairStatistics* stats, int threads) const;
     /// Forces without moving: prediction = current velocities.
     void evaluateForces(PairStatistics* stats);
     /// The pair loop on the predicted velocities; with Kick the second half kick follows.
@@ -151,18 +169,22 @@ private:
     bool frozenForcesDone_ = false;
     bool wantStats_ = false;
     PairStatistics stats_;
+    StepTimings timings_;
     std::vector<Vec3> vPred_, wPred_;  // predicted end-of-step velocities seen by the pair loop
     // Copy of PairHistory::touched, one byte per pair: non-contacts are screened without
     // reading their 64-byte history.
     std::vector<std::uint8_t> touched_;
-    std::vector<std::uint32_t> pairRow_;  // i of each pair of the list
     std::uint64_t syncedRevision_ = ~std::uint64_t{0};
     int syncedThreads_ = 0;
     // Thread t owns rows [rowStart_[t], rowStart_[t+1]); forces on particles beyond its block
     // go to its buffers (indices relative to rowStart_[t+1]).
     std::vector<std::size_t> rowStart_;
+    // Particles reached by pairs of an earlier block (flag by index, and their list).
+    std::vector<std::uint8_t> foreign_;
+    std::vector<std::uint32_t> foreignList_;
     std::vector<std::vector<Vec3>> bufferF_, bufferT_;
     std::vector<PairStatistics> threadStats_;
+    std::vector<double> threadMax_;  // max |a_i|² of each thread's block
     // Per thread: the batch of touching pairs and their slot, row and column in the list.
     static constexpr std::size_t batchSize = 128;
     std::vector<ContactBatch> batches_;

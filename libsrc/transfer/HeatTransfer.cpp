@@ -1,6 +1,8 @@
 // The per-step heat conduction pass over the neighbour list (physics.md §5).
 #include "transfer/HeatTransfer.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -8,6 +10,12 @@
 #include <type_traits>
 
 namespace pendular::transfer {
+
+namespace {
+std::size_t blockStart(std::size_t n, int t, int threads) {
+    return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+}
+}  // namespace
 
 template <class Model>
 void HeatTransfer::apply(const Model& model, core::Particles& p, const core::LeesEdwardsBox& box,
@@ -24,35 +32,55 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
         const std::size_t n = p.size();
         const auto off = list.offsets();
         const auto nb = list.neighbours();
-        const auto& x = p.position();
-        const auto& r = p.radius();
+        const Vec3* x = p.position().data();
+        const double* r = p.radius().data();
         const auto& m = p.mass();
         const double cp = model.heatCapacity();
+        const int threads = std::max(1, std::min<int>(list.threads(), static_cast<int>(n / 64) + 1));
 
-        // Freeze the contact graph (δ > 0, Eq. 1) and its conductances C K δ (Eq. 24).
-        active_.clear();
-        for (std::size_t i = 0; i < n; ++i) {
-            for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
-                const std::uint32_t j = nb[k];
-                Vec3 d = x[i] - x[j];
-                box.minimumImage(d);
-                const double overlap = r[i] + r[j] - d.norm();
-                if (overlap > 0.0)
-                    active_.push_back(
-                        {k, static_cast<std::uint32_t>(i), j, model.conductance(overlap)});
+        // Freeze the contact graph (δ > 0, Eq. 1) and its conductances C K δ (Eq. 24); rows in
+        // blocks per thread, concatenated in list order.
+        threadActive_.resize(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads) if (threads > 1)
+        {
+            const int t = threads > 1 ? omp_get_thread_num() : 0;
+            auto& active = threadActive_[static_cast<std::size_t>(t)];
+            active.clear();
+            const std::size_t i1 = blockStart(n, t + 1, threads);
+            for (std::size_t i = blockStart(n, t, threads); i < i1; ++i) {
+                const Vec3 xi = x[i];
+                for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+                    const std::uint32_t j = nb[k];
+                    Vec3 d = xi - x[j];
+                    box.minimumImage(d);
+                    const double sum = r[i] + r[j];
+                    const double d2 = d.squaredNorm();
+                    // Clearly apart: no square root.
+                    if (d2 > sum * sum * (1.0 + 1e-12)) continue;
+                    const double overlap = r[i] + r[j] - std::sqrt(d2);
+                    if (overlap > 0.0)
+                        active.push_back({k, static_cast<std::uint32_t>(i), j, model.conductance(overlap)});
+                }
             }
         }
+        active_.clear();
+        for (const auto& a : threadActive_) active_.insert(active_.end(), a.begin(), a.end());
         if (active_.empty()) return;
         const std::size_t na = active_.size();
+        slots_.resize(na);
+        for (std::size_t a = 0; a < na; ++a) slots_[a] = active_[a].pair;
+        incidence_.build(list, slots_, threads);
+        const neighbour::PairIncidence& inc = incidence_;
 
         // Largest diagonal rate Σ_j g_ij/(m_i c_p); forward Euler stays in range below 1/τ.
-        diagonal_.assign(n, 0.0);
-        for (const auto& a : active_) {
-            diagonal_[a.i] += a.conductance;
-            diagonal_[a.j] += a.conductance;
-        }
         double maxRate = 0.0;
-        for (std::size_t i = 0; i < n; ++i) maxRate = std::max(maxRate, diagonal_[i] / (m[i] * cp));
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static) reduction(max : maxRate)
+        for (std::size_t q = 0; q < n; ++q) {
+            double sum = 0.0;
+            for (std::uint32_t a = inc.rowBegin(q); a < inc.rowEnd(q); ++a) sum += active_[a].conductance;
+            for (const std::uint32_t a : inc.column(q)) sum += active_[a].conductance;
+            maxRate = std::max(maxRate, sum / (m[q] * cp));
+        }
         const double wanted = std::ceil(dt * maxRate / stageLimit);
         if (!(wanted <= maxSubSteps))
             throw std::runtime_error("HeatTransfer: conduction would need " +
@@ -63,29 +91,39 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
         subSteps_ = nsub;
 
         auto& theta = p.temperature();
+        stage_.resize(n);
         q1_.resize(na);
         q2_.resize(na);
         moved_.assign(na, 0.0);
-        // g (θ_j − θ_i) per pair [W/K · 1], from one state.
-        auto stageRates = [&](const std::vector<double>& t, std::vector<double>& q) {
-            for (std::size_t a = 0; a < na; ++a)
-                q[a] = active_[a].conductance * (t[active_[a].j] - t[active_[a].i]);
+        // θ ← base + Σ over the particle's contacts of the energy it receives / (m c_p), in a
+        // fixed order (its row, then its column); dE[a] is the energy into the pair's i.
+        auto gather = [&](const std::vector<double>& base, std::vector<double>& out,
+                          const std::vector<double>& e, std::size_t q) {
+            double v = base[q];
+            for (std::uint32_t a = inc.rowBegin(q); a < inc.rowEnd(q); ++a) v += e[a] / m[q];
+            for (const std::uint32_t a : inc.column(q)) v -= e[a] / m[q];
+            out[q] = v;
         };
-        for (int s = 0; s < nsub; ++s) {
-            stageRates(theta, q1_);
-            stage_.assign(theta.begin(), theta.end());
-            for (std::size_t a = 0; a < na; ++a) {
-                const double e = tau * q1_[a] / cp;  // energy / (c_p T_ref) moved into i
-                stage_[active_[a].i] += e / m[active_[a].i];
-                stage_[active_[a].j] -= e / m[active_[a].j];
-            }
-            stageRates(stage_, q2_);
-            for (std::size_t a = 0; a < na; ++a) {
-                const double flow = 0.5 * tau * (q1_[a] + q2_[a]);  // [J/K], Heun average
-                const double e = flow / cp;
-                theta[active_[a].i] += e / m[active_[a].i];
-                theta[active_[a].j] -= e / m[active_[a].j];
-                moved_[a] += flow;
+#pragma omp parallel num_threads(threads) if (threads > 1)
+        {
+            for (int s = 0; s < nsub; ++s) {
+                // g (θ_j − θ_i) per pair [W/K · 1], from one state; e = energy / (c_p T_ref).
+#pragma omp for schedule(static)
+                for (std::size_t a = 0; a < na; ++a) {
+                    q1_[a] = active_[a].conductance * (theta[active_[a].j] - theta[active_[a].i]);
+                    q2_[a] = tau * q1_[a] / cp;
+                }
+#pragma omp for schedule(static)
+                for (std::size_t q = 0; q < n; ++q) gather(theta, stage_, q2_, q);
+#pragma omp for schedule(static)
+                for (std::size_t a = 0; a < na; ++a) {
+                    const double q2 = active_[a].conductance * (stage_[active_[a].j] - stage_[active_[a].i]);
+                    const double flow = 0.5 * tau * (q1_[a] + q2);  // [J/K], Heun average
+                    moved_[a] += flow;
+                    q2_[a] = flow / cp;
+                }
+#pragma omp for schedule(static)
+                for (std::size_t q = 0; q < n; ++q) gather(theta, theta, q2_, q);
             }
         }
         const double scale = model.referenceTemperature() / dt;

@@ -7,6 +7,7 @@
 
 #include "core/LeesEdwardsBox.hpp"
 #include "core/Particles.hpp"
+#include "neighbour/PairIncidence.hpp"
 #include "neighbour/VerletList.hpp"
 #include "transfer/HeatModel.hpp"
 
@@ -21,6 +22,10 @@ namespace pendular::transfer {
 /// n_sub = max(1, ceil(Δt λ_max / 0.5)) sub-steps with λ_max = max_i Σ_j C K δ_ij/(m_i c_p)
 /// [1/s], each an SSP-RK2 (Heun) step, so temperatures stay within the range of their inputs
 /// and Σ_i m_i c_p θ_i T_ref is conserved to round-off (pair exchanges are antisymmetric).
+///
+/// Runs on list.threads() OpenMP threads; each temperature gathers the changes of its contacts
+/// in a fixed order (its row of the list, then its column), so the result does not depend on
+/// the thread count.
 ///
 /// rates()[k] is the heat [W] that pair k of the list delivered to its lower-index particle i
 /// over the step (energy actually moved / Δt); the higher-index particle received −rates()[k].
@@ -59,8 +64,11 @@ private:
 
     std::vector<double> rates_;
     int subSteps_ = 0;
+    std::vector<std::vector<ActivePair>> threadActive_;
     std::vector<ActivePair> active_;
-    std::vector<double> diagonal_, stage_, q1_, q2_, moved_;
+    std::vector<std::uint32_t> slots_;
+    neighbour::PairIncidence incidence_;
+    std::vector<double> stage_, q1_, q2_, moved_;
 };
 
 extern template void HeatTransfer::apply(const NoHeat&, core::Particles&,

@@ -1,113 +1,184 @@
 // The per-step liquid transfer pass over the neighbour list (physics.md §4).
 #include "transfer/LiquidTransfer.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
+#include "neighbour/PairIncidence.hpp"
 #include "transfer/LiquidBridge.hpp"
 
 namespace pendular::transfer {
 
 namespace {
-enum Event : std::uint8_t { noEvent, exchangeEvent, formationEvent, ruptureEvent };
+/// First element of block t of threads equal blocks of n.
+std::size_t blockStart(std::size_t n, int t, int threads) {
+    return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+}
+
+/// Squared distances within this relative margin of a threshold are decided on the exact
+/// separation s_c = |d| − r_i − r_j, computed as the plain pair loop always did.
+constexpr double nearMargin = 1e-12;
 }  // namespace
 
-void LiquidTransfer::geometry(const core::Particles& p, const core::LeesEdwardsBox& box,
-                              const neighbour::VerletList& list) {
+template <class Model>
+void LiquidTransfer::classify(const Model& model, const core::Particles& p,
+                              const core::LeesEdwardsBox& box, neighbour::VerletList& list,
+                              int threads) {
+    constexpr bool bridged = Model::formsBridges;
     const std::size_t n = p.size();
-    const std::size_t np = list.pairCount();
     const auto off = list.offsets();
     const auto nb = list.neighbours();
-    const auto& x = p.position();
-    const auto& r = p.radius();
-    pairI_.resize(np);
-    separation_.resize(np);
-    for (std::size_t i = 0; i < n; ++i) {
-        for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
-            const std::uint32_t j = nb[k];
-            Vec3 d = x[i] - x[j];
-            box.minimumImage(d);
-            pairI_[k] = static_cast<std::uint32_t>(i);
-            separation_[k] = d.norm() - r[i] - r[j];  // s_c = −δ (Eqs. 1, 18)
+    const auto hist = list.history();
+    const Vec3* x = p.position().data();
+    const double* r = p.radius().data();
+    const double* th = thickness_.data();
+    threadEvents_.resize(static_cast<std::size_t>(threads));
+    threadActive_.resize(static_cast<std::size_t>(threads));
+    const double equalMobile = LiquidBridge::mobileFraction(1.0, 1.0);
+    // s_r(V) = c V^{1/3} (Eq. 17): c³.
+    double ruptureCube = 0.0;
+    if constexpr (bridged) {
+        const double c = model.ruptureDistance(1.0);
+        ruptureCube = c * c * c;
+    }
+
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+        const int t = threads > 1 ? omp_get_thread_num() : 0;
+        auto& events = threadEvents_[static_cast<std::size_t>(t)];
+        auto& active = threadActive_[static_cast<std::size_t>(t)];
+        events.clear();
+        active.clear();
+        const std::size_t i1 = blockStart(n, t + 1, threads);
+        for (std::size_t i = blockStart(n, t, threads); i < i1; ++i) {
+            const Vec3 xi = x[i];
+            const double ri = r[i];
+            for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+                const std::uint32_t j = nb[k];
+                neighbour::PairHistory& h = hist[k];
+                Vec3 d = xi - x[j];
+                box.minimumImage(d);
+                const double d2 = d.squaredNorm();
+                const double reach = bridged ? th[i] + th[j] : 0.0;
+                const double limit = ri + r[j] + reach;
+                // Beyond film reach (most pairs) no decision needs s_c itself.
+                const bool near = d2 <= limit * limit * (1.0 + nearMargin);
+                double s = std::numeric_limits<double>::infinity();
+                if (near || (bridged && h.hasBridge)) s = std::sqrt(d2) - ri - r[j];  // Eq. 18
+                const bool contact = s < 0.0;
+                bool event = false;
+                EventKind kind = EventKind::exchange;
+                if constexpr (Model::exchangesAtSeparation) {
+                    // B1: the first step without contact after a contact (Eqs. 12–13).
+                    event = h.transferContact && !contact;
+                } else if constexpr (bridged) {
+                    if (h.hasBridge) {
+                        // Rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17, physics.md §4
+                        // Decision). s_r = c V_b^{1/3} needs a cube root: compare cubes, and
+                        // ask the model only when they are within round-off of each other.
+                        bool beyond = false;
+                        if (s > reach) {
+                            const double s3 = s * s * s, r3 = ruptureCube * h.bridgeVolume;
+                            beyond = s3 > r3 * (1.0 + 1e-9) ||
+                                     (s3 >= r3 * (1.0 - 1e-9) && s > model.ruptureDistance(h.bridgeVolume));
+                        }
+                        if (beyond) {
+                            event = true;
+                            kind = EventKind::rupture;
+                        }
+                    } else if (s <= reach) {
+                        event = true;
+                        kind = EventKind::formation;
+                    }
+                }
+                if (event) events.push_back({k, static_cast<std::uint32_t>(i), j, kind});
+                if constexpr (Model::continuous) {
+                    // The graph of exchanging pairs, frozen for the step: C the bridges after the
+                    // events of the step, A the touching pairs.
+                    bool exchanging = contact;
+                    if constexpr (bridged)
+                        exchanging = h.hasBridge ? !(event && kind == EventKind::rupture) : event;
+                    if (exchanging) {
+                        ActivePair a{k, static_cast<std::uint32_t>(i), j, 0.0, 0.0};
+                        if constexpr (bridged) {
+                            // Equal spheres (r_j/(r_i + r_j) = 1/2 exactly) share one value.
+                            a.mobileI = ri == r[j] ? equalMobile : LiquidBridge::mobileFraction(ri, r[j]);
+                            a.mobileJ = ri == r[j] ? equalMobile : LiquidBridge::mobileFraction(r[j], ri);
+                        }
+                        active.push_back(a);
+                    }
+                }
+                h.rateI = 0.0;
+                h.rateJ = 0.0;
+                h.transferContact = contact;
+            }
         }
     }
-    const auto& film = p.liquid();
-    film0_.assign(film.begin(), film.end());
-    thickness_.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-        thickness_[i] = LiquidBridge::filmThickness(film0_[i], r[i]);
+    events_.clear();
+    active_.clear();
+    for (int t = 0; t < threads; ++t) {
+        const auto& e = threadEvents_[static_cast<std::size_t>(t)];
+        events_.insert(events_.end(), e.begin(), e.end());
+        const auto& a = threadActive_[static_cast<std::size_t>(t)];
+        active_.insert(active_.end(), a.begin(), a.end());
+    }
 }
 
 template <class Model>
-void LiquidTransfer::events(const Model& model, core::Particles& p, neighbour::VerletList& list) {
-    const std::size_t n = p.size();
-    const std::size_t np = list.pairCount();
-    const auto nb = list.neighbours();
+void LiquidTransfer::applyEvents(const Model& /*model*/, core::Particles& p,
+                                 neighbour::VerletList& list) {
+    const std::size_t ne = events_.size();
     const auto hist = list.history();
     const auto& r = p.radius();
-    event_.assign(np, noEvent);
-    takeI_.assign(np, 0.0);
-    takeJ_.assign(np, 0.0);
-    demand_.assign(n, 0.0);
+    takeI_.assign(ne, 0.0);
+    takeJ_.assign(ne, 0.0);
+    eventMoveI_.resize(ne);
+    eventMoveJ_.resize(ne);
+    demandedList_.clear();
 
-    // Decide every event from the state at the start of the step.
-    for (std::size_t k = 0; k < np; ++k) {
-        const std::uint32_t i = pairI_[k], j = nb[k];
-        const neighbour::PairHistory& h = hist[k];
-        const double s = separation_[k];
-        bool takes = false;
-        if constexpr (Model::exchangesAtSeparation) {
-            // B1: the first step without contact after a contact (Eqs. 12–13).
-            if (h.transferContact && !(s < 0.0)) {
-                event_[k] = exchangeEvent;
-                takes = true;
-            }
-        } else if constexpr (Model::formsBridges) {
-            const double reach = thickness_[i] + thickness_[j];
-            if (h.hasBridge) {
-                // Rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17, physics.md §4 Decision).
-                if (s > std::max(model.ruptureDistance(h.bridgeVolume), reach))
-                    event_[k] = ruptureEvent;
-            } else if (s <= reach) {
-                event_[k] = formationEvent;
-                takes = !Model::continuous;  // B2 fills at once; C starts empty (V_b,0 = 0)
+    // Takings, decided from the films at the start of the step (Eqs. 13, 22).
+    for (std::size_t e = 0; e < ne; ++e) {
+        const Event& ev = events_[e];
+        const bool takes = ev.kind == EventKind::exchange ||
+                           (ev.kind == EventKind::formation && !Model::continuous);  // B2 fills at once; C starts empty (V_b,0 = 0)
+        if (!takes) continue;
+        takeI_[e] = LiquidBridge::contribution(film0_[ev.i], LiquidBridge::mobileFraction(r[ev.i], r[ev.j]));
+        takeJ_[e] = LiquidBridge::contribution(film0_[ev.j], LiquidBridge::mobileFraction(r[ev.j], r[ev.i]));
+        for (const std::uint32_t q : {ev.i, ev.j}) {
+            if (!demanded_[q]) {
+                demanded_[q] = 1;
+                demandedList_.push_back(q);
             }
         }
-        if (takes) {
-            // V_b,i = L_i φ_mobile,i / 2 (Eqs. 13, 22), from the films at the start of the step.
-            takeI_[k] =
-                LiquidBridge::contribution(film0_[i], LiquidBridge::mobileFraction(r[i], r[j]));
-            takeJ_[k] =
-                LiquidBridge::contribution(film0_[j], LiquidBridge::mobileFraction(r[j], r[i]));
-            demand_[i] += takeI_[k];
-            demand_[j] += takeJ_[k];
-        }
+        demand_[ev.i] += takeI_[e];
+        demand_[ev.j] += takeJ_[e];
     }
-
     // A particle asked for more than its film (several bridges forming or contacts ending at
     // once) gives each of them the same fraction of what they asked, so its film ends at zero
     // instead of below.
-    limit_.assign(n, 1.0);
-    for (std::size_t i = 0; i < n; ++i) {
-        if (demand_[i] > film0_[i]) {
-            limit_[i] = film0_[i] > 0.0 ? film0_[i] / demand_[i] : 0.0;
+    for (const std::uint32_t q : demandedList_) {
+        if (demand_[q] > film0_[q]) {
+            limit_[q] = film0_[q] > 0.0 ? film0_[q] / demand_[q] : 0.0;
             ++stats_.limitedParticles;
         }
     }
 
     auto& film = p.liquid();
-    for (std::size_t k = 0; k < np; ++k) {
-        if (event_[k] == noEvent) continue;
-        const std::uint32_t i = pairI_[k], j = nb[k];
-        neighbour::PairHistory& h = hist[k];
-        const double ti = limit_[i] * takeI_[k];
-        const double tj = limit_[j] * takeJ_[k];
+    for (std::size_t e = 0; e < ne; ++e) {
+        const Event& ev = events_[e];
+        const std::uint32_t i = ev.i, j = ev.j;
+        neighbour::PairHistory& h = hist[ev.pair];
+        const double ti = limit_[i] * takeI_[e];
+        const double tj = limit_[j] * takeJ_[e];
         double dI = 0.0, dJ = 0.0;
-        switch (event_[k]) {
-            case exchangeEvent: {
+        switch (ev.kind) {
+            case EventKind::exchange: {
                 // L_i ← L_i − V_b,i + n (V_b,i + V_b,j), L_j likewise with 1 − n (Eq. 12).
                 const double vb = ti + tj;
                 const double gi = LiquidBridge::redistributionRatio(r[i], r[j]) * vb;
@@ -116,7 +187,7 @@ void LiquidTransfer::events(const Model& model, core::Particles& p, neighbour::V
                 ++stats_.exchanges;
                 break;
             }
-            case formationEvent:
+            case EventKind::formation:
                 h.hasBridge = true;
                 h.bridgeVolume = ti + tj;
                 h.bridgeRatio = LiquidBridge::redistributionRatio(r[i], r[j]);
@@ -124,7 +195,7 @@ void LiquidTransfer::events(const Model& model, core::Particles& p, neighbour::V
                 dJ = -tj;
                 ++stats_.formations;
                 break;
-            case ruptureEvent: {
+            case EventKind::rupture: {
                 // n V_b back to i, (1 − n) V_b to j (Eq. 16).
                 const double vb = h.bridgeVolume;
                 dI = h.bridgeRatio * vb;
@@ -135,60 +206,67 @@ void LiquidTransfer::events(const Model& model, core::Particles& p, neighbour::V
                 ++stats_.ruptures;
                 break;
             }
-            default:
-                break;
         }
         film[i] += dI;
         film[j] += dJ;
-        moveI_[k] += dI;
-        moveJ_[k] += dJ;
+        eventMoveI_[e] = 0.0 + dI;
+        eventMoveJ_[e] = 0.0 + dJ;
     }
     // A film scaled to give exactly all it had can end a rounding error below zero.
-    for (std::size_t i = 0; i < n; ++i)
-        if (limit_[i] < 1.0 && film[i] < 0.0) film[i] = 0.0;
+    for (const std::uint32_t q : demandedList_) {
+        if (limit_[q] < 1.0 && film[q] < 0.0) film[q] = 0.0;
+        demand_[q] = 0.0;
+        limit_[q] = 1.0;
+        demanded_[q] = 0;
+    }
 }
 
 template <class Model>
 void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour::VerletList& list,
-                               double dt) {
+                               double dt, int threads) {
     constexpr bool bridged = Model::formsBridges;
     const std::size_t n = p.size();
-    const std::size_t np = list.pairCount();
-    const auto nb = list.neighbours();
-    const auto hist = list.history();
-    const auto& r = p.radius();
-
-    // Freeze the graph of exchanging pairs for the step.
-    active_.clear();
-    for (std::size_t k = 0; k < np; ++k) {
-        const std::uint32_t i = pairI_[k], j = nb[k];
-        ActivePair a{static_cast<std::uint32_t>(k), i, j, 0.0, 0.0};
-        if constexpr (bridged) {
-            if (!hist[k].hasBridge) continue;
-            a.mobileI = LiquidBridge::mobileFraction(r[i], r[j]);
-            a.mobileJ = LiquidBridge::mobileFraction(r[j], r[i]);
-        } else {
-            if (!(separation_[k] < 0.0)) continue;
-        }
-        active_.push_back(a);
-    }
-    stats_.activePairs = active_.size();
-    if (active_.empty()) return;
     const std::size_t na = active_.size();
+    stats_.activePairs = na;
+    if (na == 0) return;
+    const auto hist = list.history();
+    activeSlots_.resize(na);
+    for (std::size_t a = 0; a < na; ++a) activeSlots_[a] = active_[a].pair;
+    incidence_.build(list, activeSlots_, threads);
+    const neighbour::PairIncidence& inc = incidence_;
 
-    // Bound on the largest diagonal rate; forward Euler keeps every volume non-negative for
-    // τ λ_max <= 1 (film of i loses at most τ λ L_i; a bridge at most 2 τ k V_b).
-    diagonal_.assign(n, 0.0);
-    for (const auto& a : active_) {
-        if constexpr (bridged) {
-            diagonal_[a.i] += a.mobileI;
-            diagonal_[a.j] += a.mobileJ;
-        } else {
-            diagonal_[a.i] += 1.0;
-            diagonal_[a.j] += 1.0;
+    bridge_.resize(na);
+    moveI_.assign(na, 0.0);
+    moveJ_.assign(na, 0.0);
+    double maxDiagonal = 0.0;
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+#pragma omp for schedule(static)
+        for (std::size_t a = 0; a < na; ++a)
+            if constexpr (bridged) bridge_[a] = hist[active_[a].pair].bridgeVolume;
+        // Bound on the largest diagonal rate; forward Euler keeps every volume non-negative for
+        // τ λ_max <= 1 (film of i loses at most τ λ L_i; a bridge at most 2 τ k V_b).
+#pragma omp for schedule(static) reduction(max : maxDiagonal)
+        for (std::size_t q = 0; q < n; ++q) {
+            double sum = 0.0;
+            for (std::uint32_t a = inc.rowBegin(q); a < inc.rowEnd(q); ++a)
+                sum += bridged ? active_[a].mobileI : 1.0;
+            for (const std::uint32_t a : inc.column(q)) sum += bridged ? active_[a].mobileJ : 1.0;
+            maxDiagonal = std::max(maxDiagonal, sum);
         }
     }
-    const double maxDiagonal = *std::max_element(diagonal_.begin(), diagonal_.end());
+    // Events of the step that continue as exchanges (C: a bridge that formed) start from the
+    // volumes they moved.
+    // Both lists are in list order: merge.
+    for (std::size_t e = 0, a = 0; e < events_.size(); ++e) {
+        while (a < na && active_[a].pair < events_[e].pair) ++a;
+        if (a < na && active_[a].pair == events_[e].pair) {
+            moveI_[a] = eventMoveI_[e];
+            moveJ_[a] = eventMoveJ_[e];
+            eventContinues_[e] = 1;
+        }
+    }
+
     double maxRate;
     if constexpr (bridged)
         maxRate = model.rateConstant() * std::max(2.0, maxDiagonal);
@@ -204,59 +282,72 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
     stats_.subSteps = nsub;
 
     auto& film = p.liquid();
-    bridge_.resize(na);
+    filmStage_.resize(n);
     bridgeStage_.resize(na);
     q1I_.resize(na);
     q1J_.resize(na);
     q2I_.resize(na);
     q2J_.resize(na);
-    if constexpr (bridged)
-        for (std::size_t a = 0; a < na; ++a) bridge_[a] = hist[active_[a].pair].bridgeVolume;
-
     // Rates of every active pair from one state (films, bridges).
     auto stageRates = [&](const std::vector<double>& L, const std::vector<double>& vb,
-                          std::vector<double>& qI, std::vector<double>& qJ) {
-        for (std::size_t a = 0; a < na; ++a) {
-            const ActivePair& e = active_[a];
-            if constexpr (bridged) {
-                const auto q = model.rates(L[e.i], L[e.j], vb[a], e.mobileI, e.mobileJ);
-                qI[a] = q.intoI;
-                qJ[a] = q.intoJ;
-            } else {
-                const double q = model.rate(L[e.i], L[e.j]);
-                qI[a] = q;
-                qJ[a] = -q;
-            }
+                          std::vector<double>& qI, std::vector<double>& qJ, std::size_t a) {
+        const ActivePair& e = active_[a];
+        if constexpr (bridged) {
+            const auto q = model.rates(L[e.i], L[e.j], vb[a], e.mobileI, e.mobileJ);
+            qI[a] = q.intoI;
+            qJ[a] = q.intoJ;
+        } else {
+            const double q = model.rate(L[e.i], L[e.j]);
+            qI[a] = q;
+            qJ[a] = -q;
         }
     };
+    // L ← base + Σ over the particle's pairs of scale·dL, in the particle's fixed order.
+    auto gather = [&](const std::vector<double>& base, std::vector<double>& out,
+                      const std::vector<double>& dI, const std::vector<double>& dJ, double scale,
+                      std::size_t q) {
+        double v = base[q];
+        for (std::uint32_t a = inc.rowBegin(q); a < inc.rowEnd(q); ++a) v += scale * dI[a];
+        for (const std::uint32_t a : inc.column(q)) v += scale * dJ[a];
+        out[q] = v;
+    };
 
-    for (int s = 0; s < nsub; ++s) {
-        // Stage 1: forward Euler from the current state.
-        stageRates(film, bridge_, q1I_, q1J_);
-        filmStage_.assign(film.begin(), film.end());
-        if constexpr (bridged) bridgeStage_ = bridge_;
-        for (std::size_t a = 0; a < na; ++a) {
-            const ActivePair& e = active_[a];
-            filmStage_[e.i] += tau * q1I_[a];
-            filmStage_[e.j] += tau * q1J_[a];
-            if constexpr (bridged) bridgeStage_[a] -= tau * (q1I_[a] + q1J_[a]);  // Eq. 23
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+        for (int s = 0; s < nsub; ++s) {
+            // Stage 1: forward Euler from the current state.
+#pragma omp for schedule(static)
+            for (std::size_t a = 0; a < na; ++a) {
+                stageRates(film, bridge_, q1I_, q1J_, a);
+                if constexpr (bridged) bridgeStage_[a] = bridge_[a] - tau * (q1I_[a] + q1J_[a]);  // Eq. 23
+            }
+#pragma omp for schedule(static)
+            for (std::size_t q = 0; q < n; ++q) gather(film, filmStage_, q1I_, q1J_, tau, q);
+            // Stage 2 and the Heun average, written as per-pair increments so that the volume
+            // each pair moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2.
+#pragma omp for schedule(static)
+            for (std::size_t a = 0; a < na; ++a) {
+                stageRates(filmStage_, bridgeStage_, q2I_, q2J_, a);
+                const double dI = 0.5 * tau * (q1I_[a] + q2I_[a]);
+                const double dJ = 0.5 * tau * (q1J_[a] + q2J_[a]);
+                if constexpr (bridged) bridge_[a] -= dI + dJ;
+                moveI_[a] += dI;
+                moveJ_[a] += dJ;
+                q2I_[a] = dI;
+                q2J_[a] = dJ;
+            }
+#pragma omp for schedule(static)
+            for (std::size_t q = 0; q < n; ++q) gather(film, film, q2I_, q2J_, 1.0, q);
         }
-        // Stage 2 and the Heun average, written as per-pair increments so that the volume each
-        // pair moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2.
-        stageRates(filmStage_, bridgeStage_, q2I_, q2J_);
+        const double inv = 1.0 / dt;
+#pragma omp for schedule(static)
         for (std::size_t a = 0; a < na; ++a) {
-            const ActivePair& e = active_[a];
-            const double dI = 0.5 * tau * (q1I_[a] + q2I_[a]);
-            const double dJ = 0.5 * tau * (q1J_[a] + q2J_[a]);
-            film[e.i] += dI;
-            film[e.j] += dJ;
-            if constexpr (bridged) bridge_[a] -= dI + dJ;
-            moveI_[e.pair] += dI;
-            moveJ_[e.pair] += dJ;
+            neighbour::PairHistory& h = hist[active_[a].pair];
+            if constexpr (bridged) h.bridgeVolume = bridge_[a];
+            h.rateI = moveI_[a] * inv;
+            h.rateJ = moveJ_[a] * inv;
         }
     }
-    if constexpr (bridged)
-        for (std::size_t a = 0; a < na; ++a) hist[active_[a].pair].bridgeVolume = bridge_[a];
 }
 
 template <class Model>
@@ -271,17 +362,29 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         for (auto& h : hist) h.rateI = h.rateJ = 0.0;
         return;
     } else {
-        const std::size_t np = list.pairCount();
-        geometry(p, box, list);
-        moveI_.assign(np, 0.0);
-        moveJ_.assign(np, 0.0);
-        if constexpr (Model::exchangesAtSeparation || Model::formsBridges) events(model, p, list);
-        if constexpr (Model::continuous) integrate(model, p, list, dt);
+        const std::size_t n = p.size();
+        const int threads = std::max(1, std::min<int>(list.threads(), static_cast<int>(n / 64) + 1));
+        const auto& film = p.liquid();
+        const auto& r = p.radius();
+        film0_.assign(film.begin(), film.end());
+        thickness_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) thickness_[i] = LiquidBridge::filmThickness(film0_[i], r[i]);
+        if (demand_.size() != n) {
+            demand_.assign(n, 0.0);
+            limit_.assign(n, 1.0);
+            demanded_.assign(n, 0);
+        }
+        classify(model, p, box, list, threads);
+        eventContinues_.assign(events_.size(), 0);
+        if constexpr (Model::exchangesAtSeparation || Model::formsBridges) applyEvents(model, p, list);
+        if constexpr (Model::continuous) integrate(model, p, list, dt, threads);
+        // Rates of the events that did not continue as exchanges.
         const double inv = 1.0 / dt;
-        for (std::size_t k = 0; k < np; ++k) {
-            hist[k].rateI = moveI_[k] * inv;
-            hist[k].rateJ = moveJ_[k] * inv;
-            hist[k].transferContact = separation_[k] < 0.0;
+        for (std::size_t e = 0; e < events_.size(); ++e) {
+            if (eventContinues_[e]) continue;
+            neighbour::PairHistory& h = hist[events_[e].pair];
+            h.rateI = eventMoveI_[e] * inv;
+            h.rateJ = eventMoveJ_[e] * inv;
         }
     }
 }

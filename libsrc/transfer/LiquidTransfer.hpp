@@ -6,6 +6,7 @@
 
 #include "core/LeesEdwardsBox.hpp"
 #include "core/Particles.hpp"
+#include "neighbour/PairIncidence.hpp"
 #include "neighbour/VerletList.hpp"
 #include "transfer/LiquidModel.hpp"
 
@@ -33,11 +34,19 @@ namespace pendular::transfer {
 ///     keeps every film and bridge non-negative (and model A within the range of its inputs)
 ///     because each Euler stage does at τ λ_max <= 1, and conserves liquid to round-off because
 ///     every pair exchange is antisymmetric (C: what the films lose the bridge gains). Stage
-///     rates are computed for all pairs from one state and then applied in list order, so the
-///     result is deterministic.
+///     rates are computed for all pairs from one state; each film then adds the changes of its
+///     pairs in a fixed order (its row of the list, then its column), so the result is
+///     deterministic.
 ///  3. PairHistory::rateI/rateJ = volume actually moved into i / j by this pair over the step
 ///     (events included) / Δt [m³/s] (physics.md §6); PairHistory::transferContact = (δ > 0).
 /// Model `none` only clears the rates.
+///
+/// Speed (docs/performance.md): one pass over all pairs classifies them (distances squared;
+/// a square root only for pairs within film reach or holding a bridge, a cube root only for a
+/// stretched bridge) and clears the rates; events and the continuous exchange then run over
+/// compact lists of the pairs concerned. The passes run on list.threads() OpenMP threads
+/// (DemSolver sets it from run.threads); films are gathered per particle, never scattered, so
+/// the result is the same for every thread count (events, few per step, are applied serially).
 class LiquidTransfer {
 public:
     /// Largest τ λ_max of a sub-step (half the forward-Euler positivity bound).
@@ -72,29 +81,43 @@ public:
     const Statistics& statistics() const { return stats_; }
 
 private:
+    enum class EventKind : std::uint8_t { exchange, formation, rupture };
+    struct Event {
+        std::uint32_t pair, i, j;
+        EventKind kind;
+    };
     struct ActivePair {
         std::uint32_t pair, i, j;
         double mobileI, mobileJ;  // φ_mobile of i and j (model C)
     };
 
-    void geometry(const core::Particles& particles, const core::LeesEdwardsBox& box,
-                  const neighbour::VerletList& list);
     template <class Model>
-    void events(const Model& model, core::Particles& particles, neighbour::VerletList& list);
+    void classify(const Model& model, const core::Particles& particles,
+                  const core::LeesEdwardsBox& box, neighbour::VerletList& list, int threads);
+    template <class Model>
+    void applyEvents(const Model& model, core::Particles& particles, neighbour::VerletList& list);
     template <class Model>
     void integrate(const Model& model, core::Particles& particles, neighbour::VerletList& list,
-                   double dt);
+                   double dt, int threads);
 
     Statistics stats_;
-    // Per pair, aligned with the list.
-    std::vector<std::uint32_t> pairI_;
-    std::vector<double> separation_, moveI_, moveJ_, takeI_, takeJ_;
-    std::vector<std::uint8_t> event_;
-    // Per particle.
-    std::vector<double> film0_, thickness_, demand_, limit_, diagonal_, filmStage_;
-    // Per active pair.
+    // Per particle: films and film thicknesses at the start of the step; takings of the events.
+    std::vector<double> film0_, thickness_, demand_, limit_;
+    std::vector<std::uint8_t> demanded_;
+    std::vector<std::uint32_t> demandedList_;
+    // Per thread (row blocks of the classification), then concatenated in list order.
+    std::vector<std::vector<Event>> threadEvents_;
+    std::vector<std::vector<ActivePair>> threadActive_;
+    // Per event.
+    std::vector<Event> events_;
+    std::vector<double> takeI_, takeJ_, eventMoveI_, eventMoveJ_;
+    std::vector<std::uint8_t> eventContinues_;  // the pair also exchanges continuously
+    // Per active pair (in list order), their slots, and each particle's active pairs.
     std::vector<ActivePair> active_;
-    std::vector<double> bridge_, bridgeStage_, q1I_, q1J_, q2I_, q2J_;
+    std::vector<std::uint32_t> activeSlots_;
+    neighbour::PairIncidence incidence_;
+    std::vector<double> bridge_, bridgeStage_, q1I_, q1J_, q2I_, q2J_, moveI_, moveJ_;
+    std::vector<double> filmStage_;
 };
 
 extern template void LiquidTransfer::apply(const NoLiquid&, core::Particles&,

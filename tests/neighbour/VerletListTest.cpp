@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <numeric>
 #include <random>
@@ -20,6 +21,20 @@ namespace {
 constexpr double kD = 1e-3;  // diameter [m]
 constexpr double kR = 0.5 * kD;
 constexpr double kDensity = 1000.0;
+
+/// Threads of the list under test: ctest runs this binary once with 1 and once with 2
+/// (PENDULAR_TEST_THREADS, tests/neighbour/CMakeLists.txt); results must hold for both.
+int testThreads() {
+    const char* s = std::getenv("PENDULAR_TEST_THREADS");
+    return s ? std::max(1, std::atoi(s)) : 1;
+}
+
+/// A list with the test's thread count.
+VerletList makeList(double skin) {
+    VerletList list(skin);
+    list.setThreads(testThreads());
+    return list;
+}
 
 using IdPair = std::pair<std::int64_t, std::int64_t>;
 
@@ -91,7 +106,7 @@ TEST_P(VerletListPairs, ListsExactlyThePairsWithinTheCutOff) {
     for (double offset : {0.0, 0.37, 0.81}) {
         core::LeesEdwardsBox box(h, 10.0);
         box.setOffset(offset * h);
-        VerletList list(skin);
+        VerletList list = makeList(skin);
         list.build(p, box, 0.0, range);
         std::set<IdPair> expected;
         int acrossY = 0;
@@ -213,7 +228,7 @@ TEST(VerletList, HistoryIsCarriedAcrossRebuilds) {
     const double h = 12.0 * kD;
     core::Particles p = touchingRow(6, h);
     const core::LeesEdwardsBox box(h, 0.0);
-    VerletList list(0.2 * kD);
+    VerletList list = makeList(0.2 * kD);
     list.build(p, box, 0.0, 0.0);
     const auto expected = rowHistories(6);
     setHistories(list, p, expected);
@@ -228,7 +243,7 @@ TEST(VerletList, HistoryFollowsTheParticlesWhenTheyAreReordered) {
     const double h = 12.0 * kD;
     core::Particles p = touchingRow(6, h);
     const core::LeesEdwardsBox box(h, 0.0);
-    VerletList list(0.2 * kD);
+    VerletList list = makeList(0.2 * kD);
     list.build(p, box, 0.0, 0.0);
     const auto expected = rowHistories(6);
     setHistories(list, p, expected);
@@ -258,7 +273,7 @@ TEST(VerletList, ReorderedSpringStillPushesTheSameWay) {
     const double h = 12.0 * kD;
     core::Particles p = touchingRow(2, h);
     const core::LeesEdwardsBox box(h, 0.0);
-    VerletList list(0.2 * kD);
+    VerletList list = makeList(0.2 * kD);
     list.build(p, box, 0.0, 0.0);
     const Vec3 spring(0.0, 3e-7, 1e-7);
     list.history()[slotOf(list, 0, 1)].springT = spring;  // particle 0 (index 0) first
@@ -279,7 +294,7 @@ TEST(VerletList, BridgedPairIsKeptWhenFarApart) {
     const double h = 12.0 * kD, skin = 0.2 * kD;
     core::Particles p = touchingRow(3, h);
     const core::LeesEdwardsBox box(h, 0.0);
-    VerletList list(skin);
+    VerletList list = makeList(skin);
     list.build(p, box, 0.0, 0.0);
     std::map<IdPair, Expected> expected;
     expected[idPair(0, 1)] = Expected{Vec3::Zero(), 0.3, 0.0, 0.0, 5e-12};
@@ -311,7 +326,7 @@ TEST(VerletList, RebuildWhenAParticleHasMovedHalfTheSkin) {
     const double h = 10.0 * kD, skin = 0.2 * kD;
     core::Particles p = randomParticles(60, h, 3);
     const core::LeesEdwardsBox box(h, 0.0);
-    VerletList list(skin);
+    VerletList list = makeList(skin);
     EXPECT_TRUE(list.needsRebuild(p, box, 0.0, 0.0));  // never built
     list.build(p, box, 0.0, 0.0);
     EXPECT_FALSE(list.needsRebuild(p, box, 0.0, 0.0));
@@ -339,7 +354,7 @@ TEST(VerletList, CrossingAPeriodicBoundaryIsNotADisplacement) {
     p.add(1, Vec3(0.3 * h, h - 0.01 * skin, 0.5 * h), kR, kDensity);
     core::LeesEdwardsBox box(h, gamma);
     box.setOffset(0.3 * h);
-    VerletList list(skin);
+    VerletList list = makeList(skin);
     list.build(p, box, 0.0, 0.0);
     // Both move by 0.2 skin; particle 1 follows the flow u = γ (y − H/2) in x meanwhile.
     const double tau = 1e-6;
@@ -366,7 +381,7 @@ TEST(VerletList, LeesEdwardsDriftTriggersRebuildBeforeImagesTouch) {
     p.add(0, Vec3(0.25 * h, h - 0.45 * kD, 0.5 * h), kR, kDensity);
     p.add(1, Vec3(0.75 * h, 0.45 * kD, 0.5 * h), kR, kDensity);
     core::LeesEdwardsBox box(h, gamma);
-    VerletList list(skin);
+    VerletList list = makeList(skin);
     list.build(p, box, 0.0, 0.0);
     EXPECT_EQ(list.pairCount(), 0u);
     // The image moves 0.01 d per step; run until it has passed by 1 d.
@@ -387,6 +402,107 @@ TEST(VerletList, LeesEdwardsDriftTriggersRebuildBeforeImagesTouch) {
     }
     EXPECT_GT(touchingSteps, 50);
     EXPECT_GT(list.buildCount(), 2u);
+}
+
+TEST(VerletList, BuildDoesNotDependOnTheThreadCount) {
+    // Rows are collected in blocks per thread and concatenated; histories matched by id.
+    const double h = 10.0 * kD;
+    core::Particles p = randomParticles(500, h, 9);
+    core::LeesEdwardsBox box(h, 10.0);
+    box.setOffset(0.3 * h);
+    VerletList one(0.2 * kD), two(0.2 * kD);
+    one.setThreads(1);
+    two.setThreads(2);
+    one.build(p, box, 0.0, 0.05 * kD);
+    two.build(p, box, 0.0, 0.05 * kD);
+    // Give every third pair some state, reorder the particles, rebuild: carried alike.
+    for (auto* list : {&one, &two})
+        for (std::size_t k = 0; k < list->pairCount(); k += 3) {
+            list->history()[k].touched = true;
+            list->history()[k].springT = Vec3(1e-6 * static_cast<double>(k), 2e-7, -3e-7);
+            list->history()[k].hasBridge = k % 2 == 0;
+            list->history()[k].bridgeVolume = 1e-12 * static_cast<double>(k);
+        }
+    std::vector<std::size_t> order(p.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), std::mt19937_64(3));
+    p.reorder(order);
+    one.build(p, box, 0.0, 0.05 * kD);
+    two.build(p, box, 0.0, 0.05 * kD);
+    ASSERT_GT(one.pairCount(), 800u);
+    EXPECT_TRUE(std::equal(one.offsets().begin(), one.offsets().end(), two.offsets().begin(), two.offsets().end()));
+    EXPECT_TRUE(std::equal(one.neighbours().begin(), one.neighbours().end(), two.neighbours().begin(),
+                           two.neighbours().end()));
+    EXPECT_TRUE(std::equal(one.pairRows().begin(), one.pairRows().end(), two.pairRows().begin(),
+                           two.pairRows().end()));
+    std::size_t carried = 0;
+    for (std::size_t k = 0; k < one.pairCount(); ++k) {
+        const auto &a = one.history()[k], &b = two.history()[k];
+        EXPECT_EQ(a.springT, b.springT);
+        EXPECT_EQ(a.bridgeVolume, b.bridgeVolume);
+        EXPECT_EQ(a.hasBridge, b.hasBridge);
+        carried += a.touched ? 1 : 0;
+        EXPECT_EQ(one.pairRows()[k], std::upper_bound(one.offsets().begin(), one.offsets().end(), k) -
+                                          one.offsets().begin() - 1);
+    }
+    EXPECT_GT(carried, 250u);
+}
+
+TEST(VerletList, ExportedStateContinuesBitIdentically) {
+    const double h = 8.0 * kD, skin = 0.2 * kD;
+    core::Particles p = randomParticles(200, h, 11);
+    core::LeesEdwardsBox box(h, 10.0);
+    VerletList a = makeList(skin);
+    a.build(p, box, 0.0, 0.0);
+    for (std::size_t k = 0; k < a.pairCount(); k += 2) a.history()[k].touched = true;
+    VerletList b = makeList(skin);
+    b.importState(a.exportState());
+    EXPECT_EQ(b.buildCount(), a.buildCount());
+    // Move the particles; both lists decide alike and rebuild alike.
+    std::mt19937_64 rng(1);
+    std::normal_distribution<double> step(0.0, 0.02 * kD);
+    double t = 0.0;
+    for (int s = 0; s < 40; ++s) {
+        for (auto& x : p.position()) x += Vec3(step(rng), step(rng), step(rng));
+        for (std::size_t i = 0; i < p.size(); ++i) box.wrap(p.position()[i], p.velocity()[i]);
+        t += 1e-4;
+        box.advance(1e-4);
+        const bool ra = a.needsRebuild(p, box, t, 0.0), rb = b.needsRebuild(p, box, t, 0.0);
+        ASSERT_EQ(ra, rb);
+        if (ra) {
+            a.build(p, box, t, 0.0);
+            b.build(p, box, t, 0.0);
+        }
+    }
+    EXPECT_GT(a.buildCount(), 2u);
+    const auto sa = a.exportState(), sb = b.exportState();
+    EXPECT_EQ(sa.offsets, sb.offsets);
+    EXPECT_EQ(sa.neighbours, sb.neighbours);
+    EXPECT_EQ(sa.ids, sb.ids);
+    EXPECT_EQ(sa.builtTime, sb.builtTime);
+    EXPECT_EQ(sa.builds, sb.builds);
+    ASSERT_EQ(sa.history.size(), sb.history.size());
+    for (std::size_t k = 0; k < sa.history.size(); ++k) EXPECT_EQ(sa.history[k].touched, sb.history[k].touched);
+}
+
+TEST(VerletList, ImportRejectsAnInconsistentState) {
+    const double h = 8.0 * kD;
+    core::Particles p = randomParticles(100, h, 12);
+    VerletList a = makeList(0.2 * kD);
+    a.build(p, core::LeesEdwardsBox(h, 0.0), 0.0, 0.0);
+    ASSERT_GT(a.pairCount(), 10u);
+    VerletList other = makeList(0.3 * kD);
+    EXPECT_THROW(other.importState(a.exportState()), std::invalid_argument);  // skin differs
+    auto s = a.exportState();
+    s.history.pop_back();
+    EXPECT_THROW(a.importState(s), std::invalid_argument);
+    s = a.exportState();
+    s.neighbours[0] = 0;  // j > i violated
+    EXPECT_THROW(a.importState(s), std::invalid_argument);
+    s = a.exportState();
+    s.x0.pop_back();
+    EXPECT_THROW(a.importState(s), std::invalid_argument);
+    EXPECT_NO_THROW(a.importState(a.exportState()));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <numbers>
 #include <ostream>
@@ -29,6 +30,13 @@ constexpr double kD = 1e-3;  // d_p [m]
 constexpr double kR = 0.5 * kD;
 constexpr double kDensity = 1000.0;  // ρ_p [kg/m³]
 constexpr double kPi = std::numbers::pi;
+
+/// Threads of the solver under test: ctest runs this binary once with 1 and once with 2
+/// (PENDULAR_TEST_THREADS, tests/solver/CMakeLists.txt); results must hold for both.
+int testThreads() {
+    const char* s = std::getenv("PENDULAR_TEST_THREADS");
+    return s ? std::max(1, std::atoi(s)) : 1;
+}
 
 double sphereMass() { return kDensity * kPi / 6.0 * kD * kD * kD; }
 double sphereInertia() { return 0.4 * sphereMass() * kR * kR; }
@@ -85,7 +93,7 @@ struct Collision {
         p.angularVelocity()[0] = c.spin0;
         p.angularVelocity()[1] = c.spin1;
         return DemSolver(std::move(p), core::LeesEdwardsBox(h, 0.0), model,
-                         DemSettings{dt, 0.1 * kD, 1});  // sort at every build: reorders too
+                         DemSettings{dt, 0.1 * kD, 1, testThreads(), 1});  // sort at every build: reorders too
     }
 
     /// δ = 2r − |x_0 − x_1|.
@@ -320,7 +328,7 @@ DemSolver shearSolver(const ShearCase& c, double volumeFraction, double gamma, s
     const double tc = ContactParameters::contactTime(meff, kn, model.normalDamping(meff));
     return DemSolver(latticeBox(volumeFraction, h, gamma, 0.5 * shearRate * kD, latticeCells, seed),
                      core::LeesEdwardsBox(h, gamma), model,
-                     DemSettings{tc / 50.0, c.skinInDiameters * kD, 20});
+                     DemSettings{tc / 50.0, c.skinInDiameters * kD, 20, testThreads(), 32});
 }
 
 void PrintTo(const ShearCase& c, std::ostream* os) {

@@ -1,0 +1,270 @@
+// Tests of the OpenMP paths: from one state, one step with 1 and with 2 threads gives the same
+// forces, torques and transfer rates (liquid model C, heat conduction) to round-off; a run is
+// bit-identical to itself for a fixed thread count; long-run averages agree within their
+// errors; a solver continues bit-identically from an exported and re-imported state.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+#include <random>
+#include <cstdlib>
+#include <tuple>
+#include <vector>
+
+#include "contact/ContactParameters.hpp"
+#include "measure/BlockAverage.hpp"
+#include "solver/DemSolver.hpp"
+#include "transfer/HeatConduction.hpp"
+#include "transfer/HeatTransfer.hpp"
+#include "transfer/LiquidBridge.hpp"
+#include "transfer/LiquidTransfer.hpp"
+#include "transfer/ModelC.hpp"
+
+namespace pendular::solver {
+namespace {
+
+// These tests choose their thread counts themselves: the threads2 registration of this binary
+// (tests/solver/CMakeLists.txt) skips them.
+#define SKIP_IN_THREADS2_RUN()                                                                 \
+    do {                                                                                       \
+        const char* t = std::getenv("PENDULAR_TEST_THREADS");                                  \
+        if (t && std::atoi(t) != 1) GTEST_SKIP() << "thread counts are set by the test";       \
+    } while (0)
+
+constexpr double kD = 1e-3;
+constexpr double kR = 0.5 * kD;
+constexpr double kDensity = 1000.0;
+constexpr double kGamma = 10.0;  // shear rate [1/s]
+
+/// φ = 0.6 in a Lees–Edwards box of H = 8 d (587 spheres on a jittered bcc lattice of 7³
+/// cells), γ = 10 1/s, γ* = 0.15, e_n = 0.9, μ = 0.3, Δt = t_c/50, sorting every 5 builds.
+DemSolver shearBed(int threads) {
+    const double h = 8.0 * kD;
+    const int cells = 7;
+    const double a = h / cells;
+    std::vector<Vec3> sites;
+    for (int i = 0; i < cells; ++i)
+        for (int j = 0; j < cells; ++j)
+            for (int k = 0; k < cells; ++k) {
+                sites.emplace_back((i + 0.25) * a, (j + 0.25) * a, (k + 0.25) * a);
+                sites.emplace_back((i + 0.75) * a, (j + 0.75) * a, (k + 0.75) * a);
+            }
+    const auto n = static_cast<std::size_t>(
+        std::lround(0.6 * h * h * h / (std::numbers::pi / 6.0 * kD * kD * kD)));
+    std::mt19937_64 rng(5);
+    std::shuffle(sites.begin(), sites.end(), rng);
+    std::uniform_real_distribution<double> jitter(-0.02 * kD, 0.02 * kD);
+    std::normal_distribution<double> thermal(0.0, 0.5 * kGamma * kD);
+    core::Particles p;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 x = sites[i] + Vec3(jitter(rng), jitter(rng), jitter(rng));
+        p.add(static_cast<std::int64_t>(i), x, kR, kDensity);
+        p.velocity()[i] = Vec3(kGamma * (x.y() - 0.5 * h) + thermal(rng), thermal(rng), thermal(rng));
+    }
+    const double kn = contact::ContactParameters::stiffnessFromShearRate(kDensity, kD, kGamma, 0.15);
+    const contact::LinearSpringDashpot model({kn, 0.9, 1.0, 0.3});
+    const double meff = 0.5 * p.mass()[0];
+    const double tc = contact::ContactParameters::contactTime(meff, kn, model.normalDamping(meff));
+    DemSolver s(std::move(p), core::LeesEdwardsBox(h, kGamma), model,
+                DemSettings{tc / 50.0, 0.2 * kD, 5, threads, 32});
+    s.computeForces();
+    return s;
+}
+
+/// Liquid model C at Γ = 1e-2 (t_ref = Γ/γ), ε = 1e-3.
+transfer::ModelC liquidModel() {
+    const double lp0 = 0.5 * std::numbers::pi * 1e-3 * kD * kD * kD;
+    return transfer::ModelC({lp0, 1e-2 / kGamma});
+}
+
+/// The bed sheared for 400 steps with 1 thread, wetted with model C from the start (films on a
+/// linear profile in y, bridges formed and filling), temperatures on a linear profile.
+DemSolver preparedBed(transfer::LiquidTransfer& transfer) {
+    DemSolver s = shearBed(1);
+    const transfer::ModelC model = liquidModel();
+    auto& p = s.particles();
+    const double h = s.box().length();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.liquid()[i] = model.referenceFilm() * p.position()[i].y() / h;
+        p.temperature()[i] = p.position()[i].y() / h;
+    }
+    for (int k = 0; k < 400; ++k) {
+        s.setInteractionRange(std::max(s.interactionRange(), 1.25 * model.interactionRange(p)));
+        s.step();
+        transfer.apply(model, s.particles(), s.box(), s.neighbours(), s.timeStep());
+    }
+    return s;
+}
+
+/// Values by particle id.
+std::vector<Vec3> byId(const DemSolver& s, const std::vector<Vec3>& a) {
+    std::vector<Vec3> out(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) out[static_cast<std::size_t>(s.particles().id()[i])] = a[i];
+    return out;
+}
+
+double largestNorm(const std::vector<Vec3>& a) {
+    double m = 0.0;
+    for (const Vec3& v : a) m = std::max(m, v.norm());
+    return m;
+}
+
+TEST(Threads, OneStepGivesTheSameForcesAndTransferRatesWithOneAndTwoThreads) {
+    SKIP_IN_THREADS2_RUN();
+    transfer::LiquidTransfer prep;
+    const DemSolver base = preparedBed(prep);
+    std::size_t bridges = 0;
+    for (const auto& h : base.neighbours().history()) bridges += h.hasBridge ? 1 : 0;
+    ASSERT_GT(bridges, 100u);
+
+    DemSolver one = base, two = base;
+    one.setThreads(1);
+    two.setThreads(2);
+    ASSERT_EQ(two.threadCount(), 2);
+    one.step();
+    two.step();
+    ASSERT_EQ(one.particles().id(), two.particles().id());  // same sorting and list
+    ASSERT_EQ(one.neighbours().pairCount(), two.neighbours().pairCount());
+
+    const auto f1 = byId(one, one.particles().force()), f2 = byId(two, two.particles().force());
+    const auto t1 = byId(one, one.particles().torque()), t2 = byId(two, two.particles().torque());
+    const double fScale = largestNorm(f1), tScale = largestNorm(t1);
+    ASSERT_GT(fScale, 0.0);
+    double worstF = 0.0, worstT = 0.0;
+    for (std::size_t id = 0; id < f1.size(); ++id) {
+        worstF = std::max(worstF, (f1[id] - f2[id]).norm() / fScale);
+        worstT = std::max(worstT, (t1[id] - t2[id]).norm() / tScale);
+    }
+    EXPECT_LT(worstF, 1e-13);
+    EXPECT_LT(worstT, 1e-13);
+    // Positions moved with the forces of the previous step, which were the same: identical.
+    EXPECT_EQ(0, std::memcmp(one.particles().position().data(), two.particles().position().data(),
+                             sizeof(Vec3) * one.particles().size()));
+
+    // Liquid (model C) and heat on the two states: the transfer passes gather per particle, so
+    // they give the same result for any thread count; the inputs differ only by the velocities'
+    // round-off, and the positions (which the passes use) are identical.
+    const transfer::ModelC model = liquidModel();
+    transfer::LiquidTransfer l1, l2;
+    l1.apply(model, one.particles(), one.box(), one.neighbours(), one.timeStep());
+    l2.apply(model, two.particles(), two.box(), two.neighbours(), two.timeStep());
+    EXPECT_GT(l1.statistics().activePairs, 100u);
+    EXPECT_EQ(l1.statistics().activePairs, l2.statistics().activePairs);
+    EXPECT_EQ(l1.statistics().formations + l1.statistics().ruptures,
+              l2.statistics().formations + l2.statistics().ruptures);
+    EXPECT_EQ(one.particles().liquid(), two.particles().liquid());
+    const auto h1 = one.neighbours().history(), h2 = two.neighbours().history();
+    double rateScale = 0.0;
+    for (const auto& h : h1) rateScale = std::max(rateScale, std::abs(h.rateI));
+    ASSERT_GT(rateScale, 0.0);
+    for (std::size_t k = 0; k < h1.size(); ++k) {
+        ASSERT_EQ(h1[k].rateI, h2[k].rateI) << "pair " << k;
+        ASSERT_EQ(h1[k].rateJ, h2[k].rateJ) << "pair " << k;
+        ASSERT_EQ(h1[k].bridgeVolume, h2[k].bridgeVolume) << "pair " << k;
+        ASSERT_EQ(h1[k].hasBridge, h2[k].hasBridge) << "pair " << k;
+        // The springs went through the batch kernel in the same order: same to round-off.
+        ASSERT_LE((h1[k].springT - h2[k].springT).norm(), 1e-12 * kD) << "pair " << k;
+    }
+
+    const transfer::HeatConduction heatModel({0.1, 1.0, 1000.0, 1.0});
+    transfer::HeatTransfer q1, q2;
+    q1.apply(heatModel, one.particles(), one.box(), one.neighbours(), one.timeStep());
+    q2.apply(heatModel, two.particles(), two.box(), two.neighbours(), two.timeStep());
+    EXPECT_EQ(one.particles().temperature(), two.particles().temperature());
+    ASSERT_EQ(q1.rates().size(), q2.rates().size());
+    for (std::size_t k = 0; k < q1.rates().size(); ++k) ASSERT_EQ(q1.rates()[k], q2.rates()[k]);
+    std::printf("[ info     ] %zu particles, %zu bridges, %zu exchanging pairs: max force "
+                "difference %.1e, torque %.1e of the largest\n",
+                one.particles().size(), bridges, l1.statistics().activePairs, worstF, worstT);
+}
+
+TEST(Threads, RunIsBitIdenticalToItselfForAFixedThreadCount) {
+    SKIP_IN_THREADS2_RUN();
+    for (const int threads : {1, 2}) {
+        DemSolver a = shearBed(threads), b = shearBed(threads);
+        for (int k = 0; k < 600; ++k) {
+            a.step();
+            b.step();
+        }
+        EXPECT_GT(a.neighbours().buildCount(), 5u);  // rebuilt and reordered on the way
+        const std::size_t n = a.particles().size();
+        ASSERT_EQ(a.particles().id(), b.particles().id());
+        EXPECT_EQ(0, std::memcmp(a.particles().position().data(), b.particles().position().data(), sizeof(Vec3) * n));
+        EXPECT_EQ(0, std::memcmp(a.particles().velocity().data(), b.particles().velocity().data(), sizeof(Vec3) * n));
+        EXPECT_EQ(0, std::memcmp(a.particles().angularVelocity().data(),
+                                 b.particles().angularVelocity().data(), sizeof(Vec3) * n));
+        EXPECT_EQ(0, std::memcmp(a.particles().force().data(), b.particles().force().data(), sizeof(Vec3) * n));
+    }
+}
+
+TEST(Threads, LongRunAveragesAgreeWithOneAndTwoThreads) {
+    SKIP_IN_THREADS2_RUN();
+    // Trajectories separate after a few hundred steps (round-off grows chaotically), so only
+    // statistics can agree: the contact pressure Σ r·f/(3V) and the coordination number.
+    struct Averages {
+        measure::BlockAverage pressure, coordination;
+    };
+    auto run = [](int threads) {
+        DemSolver s = shearBed(threads);
+        Averages out;
+        const double volume = std::pow(s.box().length(), 3);
+        for (int k = 0; k < 8000; ++k) {
+            const bool sample = k >= 1000 && k % 10 == 0;
+            if (sample) s.requestStatistics();
+            s.step();
+            if (!sample) continue;
+            const auto& st = s.statistics();
+            out.pressure.add(st.virial.trace() / (3.0 * volume));
+            out.coordination.add(2.0 * static_cast<double>(st.contacts) / static_cast<double>(s.particles().size()));
+        }
+        return out;
+    };
+    const Averages one = run(1), two = run(2);
+    for (const auto& [name, a, b] :
+         {std::tuple{"pressure", &one.pressure, &two.pressure},
+          std::tuple{"coordination", &one.coordination, &two.coordination}}) {
+        const double diff = a->mean() - b->mean();
+        const double err = std::hypot(a->error(), b->error());
+        std::printf("[ info     ] %s: 1 thread %.5g +- %.2g, 2 threads %.5g +- %.2g\n", name,
+                    a->mean(), a->error(), b->mean(), b->error());
+        EXPECT_GT(err, 0.0);
+        EXPECT_LT(std::abs(diff), 4.0 * err) << name;
+    }
+}
+
+TEST(Threads, SolverContinuesBitIdenticallyFromAnExportedState) {
+    SKIP_IN_THREADS2_RUN();
+    // What a checkpoint holds (DemSolver class comment): particles, box offset, time, steps,
+    // interaction range, frozen state, statistics and the Verlet list state.
+    for (const int threads : {1, 2}) {
+        DemSolver a = shearBed(threads);
+        for (int k = 0; k < 300; ++k) a.step();
+        core::Particles copy = a.particles();
+        DemSolver b(std::move(copy), core::LeesEdwardsBox(a.box().length(), a.box().shearRate()),
+                    a.contactModel(), DemSettings{a.timeStep(), 0.2 * kD, 5, threads, 32});
+        b.box().setOffset(a.box().offset());
+        b.neighbours().importState(a.neighbours().exportState());
+        b.setTime(a.time());
+        b.setStepCount(a.stepCount());
+        b.setInteractionRange(a.interactionRange());
+        b.setFrozenState(a.frozenState());
+        b.setStatistics(a.statistics());
+        for (int k = 0; k < 300; ++k) {
+            a.step();
+            b.step();
+        }
+        const std::size_t n = a.particles().size();
+        ASSERT_EQ(a.particles().id(), b.particles().id());
+        EXPECT_EQ(0, std::memcmp(a.particles().position().data(), b.particles().position().data(), sizeof(Vec3) * n));
+        EXPECT_EQ(0, std::memcmp(a.particles().velocity().data(), b.particles().velocity().data(), sizeof(Vec3) * n));
+        EXPECT_EQ(a.neighbours().buildCount(), b.neighbours().buildCount());
+        EXPECT_EQ(a.stepCount(), b.stepCount());
+    }
+}
+
+}  // namespace
+}  // namespace pendular::solver
