@@ -109,6 +109,7 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
                     ++c;
                 }
     }
+    const std::size_t pairsBefore = neighbours_.size();
     std::vector<std::uint32_t>().swap(neighbours_);
     std::vector<PairHistory>().swap(history_);
     std::vector<std::uint32_t>().swap(rows_);
@@ -139,6 +140,10 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
 
     // 3. Rows: candidates j > i within r_i + r_j + range + skin, j ascending. Each thread
     //    collects a block of rows; the blocks are then concatenated in row order.
+    // Room for the rows: the pairs per particle of the last build and a margin.
+    const double perParticle =
+        oldN > 0 ? 1.1 * static_cast<double>(pairsBefore) / static_cast<double>(oldN) + 1.0 : 8.0;
+    std::vector<Vec3>().swap(x0_);  // rewritten at the end; not needed meanwhile
     offsets_.assign(n + 1, 0);
     std::vector<std::vector<std::uint32_t>> blockRows(static_cast<std::size_t>(nthreads));
 #pragma omp parallel num_threads(nthreads) if (nthreads > 1)
@@ -146,7 +151,7 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
         const int t = omp_get_thread_num();
         const std::size_t i0 = blockStart(n, t, nthreads), i1 = blockStart(n, t + 1, nthreads);
         auto& out = blockRows[static_cast<std::size_t>(t)];
-        out.resize((i1 - i0) * 8 + 64);
+        out.resize(static_cast<std::size_t>(perParticle * static_cast<double>(i1 - i0)) + 64);
         std::size_t pos = 0;
         for (std::size_t i = i0; i < i1; ++i) {
             const std::size_t begin = pos;
