@@ -194,9 +194,13 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
                         for (int kx = xlo; kx <= xhi; ++kx) {
                             const int wx = wrapIndex(kx, nc);
                             const std::size_t c = static_cast<std::size_t>((wy * nc + wz) * nc + wx);
-                            room(cells.start[c + 1] - cells.start[c]);
-                            for (std::uint32_t m = cells.start[c]; m < cells.start[c + 1]; ++m)
-                                consider(cells.members[m]);
+                            const std::uint32_t m0 = cells.start[c], m1 = cells.start[c + 1];
+                            // Members are in index order, and particles are nearly in cell
+                            // order (sorted every few builds): most cells lie wholly below i
+                            // (nothing to test) or wholly above.
+                            if (m0 == m1 || cells.members[m1 - 1] <= i) continue;
+                            room(m1 - m0);
+                            for (std::uint32_t m = m0; m < m1; ++m) consider(cells.members[m]);
                         }
                     }
                 }

@@ -9,47 +9,14 @@
 
 namespace pendular::solver {
 
-ContactBatch::ContactBatch(const contact::LinearSpringDashpot& model, std::size_t capacity)
+ContactBatch::ContactBatch(const contact::LinearSpringDashpot& model)
     : kn_(model.kn()),
       kt_(model.kt()),
       // The constants of LinearSpringDashpot's constructor, computed the same way.
       betaN_(contact::ContactParameters::dampingFactor(model.coefficients().restitution)),
       betaT_(model.coefficients().stiffnessRatio * betaN_),
-      friction_(model.friction()) {
-    reserve(capacity);
-}
-
-ContactBatch::ContactBatch(const ContactBatch& other)
-    : kn_(other.kn_),
-      kt_(other.kt_),
-      betaN_(other.betaN_),
-      betaT_(other.betaT_),
-      friction_(other.friction_) {
-    reserve(other.capacity_);
-}
-
-ContactBatch& ContactBatch::operator=(const ContactBatch& other) {
-    if (this != &other) {
-        kn_ = other.kn_;
-        kt_ = other.kt_;
-        betaN_ = other.betaN_;
-        betaT_ = other.betaT_;
-        friction_ = other.friction_;
-        capacity_ = 0;
-        data_.clear();
-        reserve(other.capacity_);
-    }
-    return *this;
-}
-
-void ContactBatch::reserve(std::size_t capacity) {
-    if (capacity <= capacity_ && !data_.empty()) return;
-    capacity_ = capacity;
-    stride_ = (capacity + 7) / 8 * 8;  // whole cache lines per column
-    data_.assign(stride_ * columnCount + 8, 0.0);
-    const auto address = reinterpret_cast<std::uintptr_t>(data_.data());
-    offset_ = ((64 - address % 64) % 64) / sizeof(double);
-}
+      friction_(model.friction()),
+      columns_{} {}
 
 void ContactBatch::evaluate(std::size_t n, double dt) {
     double* __restrict Dx = (*this)[dx];

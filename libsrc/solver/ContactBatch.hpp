@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cstddef>
-#include <vector>
 
 #include "contact/LinearSpringDashpot.hpp"
 
@@ -19,7 +18,9 @@ namespace pendular::solver {
 /// bound the dense (φ = 0.64) shear benchmark (docs/performance.md).
 ///
 /// Units: SI, as in LinearSpringDashpot. Usage: fill the input columns of pairs 0..n−1,
-/// evaluate(n), read the output columns; the spring columns are updated in place.
+/// evaluate(n), read the output columns; the spring columns are updated in place. The columns
+/// sit at fixed offsets in the object, so a loop that fills or reads them needs one base
+/// register for all of them.
 class ContactBatch {
 public:
     /// Columns. Inputs: d = x_i − x_j (minimum image) [m], r2 = |d|² [m²], sr = r_i + r_j [m],
@@ -40,29 +41,22 @@ public:
         columnCount
     };
 
-    explicit ContactBatch(const contact::LinearSpringDashpot& model, std::size_t capacity = 0);
-    /// A copy has the same model and capacity, freshly aligned columns and no contents.
-    ContactBatch(const ContactBatch& other);
-    ContactBatch& operator=(const ContactBatch& other);
-    ContactBatch(ContactBatch&&) noexcept = default;
-    ContactBatch& operator=(ContactBatch&&) noexcept = default;
+    /// Pairs per batch: the columns (30 × 128 doubles, 30 KiB) stay in the L1 cache.
+    static constexpr std::size_t capacity = 128;
 
-    /// Room for at least capacity pairs (existing contents are lost).
-    void reserve(std::size_t capacity);
-    std::size_t capacity() const { return capacity_; }
+    explicit ContactBatch(const contact::LinearSpringDashpot& model);
 
-    /// Start of column c (capacity() entries, 64-byte aligned).
-    double* operator[](Column c) { return data_.data() + offset_ + c * stride_; }
-    const double* operator[](Column c) const { return data_.data() + offset_ + c * stride_; }
+    /// Start of column c (capacity entries, 64-byte aligned).
+    double* operator[](Column c) { return columns_[c]; }
+    const double* operator[](Column c) const { return columns_[c]; }
 
-    /// Evaluates pairs 0..n−1 (n <= capacity()) with time step dt [s]: δ, n = d/|d|, the force
+    /// Evaluates pairs 0..n−1 (n <= capacity) with time step dt [s]: δ, n = d/|d|, the force
     /// and torques, and the new spring (Eqs. 2–4, see LinearSpringDashpot::force).
     void evaluate(std::size_t n, double dt);
 
 private:
     double kn_, kt_, betaN_, betaT_, friction_;
-    std::size_t capacity_ = 0, stride_ = 0, offset_ = 0;
-    std::vector<double> data_;
+    alignas(64) double columns_[columnCount][capacity];
 };
 
 }  // namespace pendular::solver

@@ -113,16 +113,9 @@ void DemSolver::syncWithList(int threads) {
     foreignList_.clear();
     for (std::size_t i = 0; i < n; ++i)
         if (foreign_[i]) foreignList_.push_back(static_cast<std::uint32_t>(i));
-    // Batches of about batchSize pairs (a batch's columns stay in L1), at least a whole row.
-    std::size_t longest = 0;
-    for (std::size_t i = 0; i < n; ++i) longest = std::max<std::size_t>(longest, off[i + 1] - off[i]);
-    const std::size_t capacity = std::max<std::size_t>(batchSize, longest);
     while (batches_.size() < static_cast<std::size_t>(threads)) batches_.emplace_back(contact_);
     batchSlots_.resize(static_cast<std::size_t>(threads));
-    for (int t = 0; t < threads; ++t) {
-        batches_[static_cast<std::size_t>(t)].reserve(capacity);
-        batchSlots_[static_cast<std::size_t>(t)].resize(batches_[static_cast<std::size_t>(t)].capacity());
-    }
+    for (auto& slots : batchSlots_) slots.resize(ContactBatch::capacity);
     syncedRevision_ = list_.revision();
     syncedThreads_ = threads;
 }
@@ -284,26 +277,123 @@ void DemSolver::pairLoop(PairStatistics* stats, int threads) {
     if constexpr (Stats) combineStatistics(stats, threads);
 }
 
+namespace {
+
+/// What the screening of pairs reads and writes besides the batch.
+struct ScreenInput {
+    const double* x;              // positions, 3 per particle
+    const double* r;              // radii
+    const std::uint32_t* nb;      // j of each pair
+    const std::uint32_t* rows;    // i of each pair
+    std::uint8_t* touched;        // copy of PairHistory::touched
+    neighbour::PairHistory* hist;
+    double length, halfLength, shift, imageVelocity;  // the Lees–Edwards box
+};
+
+/// Screens pairs [k0, k1) (at most ContactBatch::capacity): writes d, |d|², r_i + r_j and the
+/// image velocity of every pair at batch slot m and advances m only for a touching pair, so
+/// there is no branch on contact (about half the pairs of a dense bed touch: a branch would
+/// mispredict often). Resets the spring of pairs that stopped touching. Returns m; slot[q] is
+/// the list slot of touching pair q. Kept out of line: with few live pointers the loop keeps
+/// them in registers.
+[[gnu::noinline]] std::size_t screenPairs(const ScreenInput& in, std::uint32_t k0,
+                                          std::uint32_t k1, ContactBatch& batch,
+                                          std::uint32_t* __restrict slot) {
+    using B = ContactBatch;
+    const double* __restrict x = in.x;
+    const double* __restrict r = in.r;
+    const std::uint32_t* __restrict nb = in.nb;
+    const std::uint32_t* __restrict rows = in.rows;
+    std::uint8_t* __restrict touched = in.touched;
+    const double length = in.length, halfLength = in.halfLength;
+    const double shift = in.shift, imageVelocity = in.imageVelocity;
+    std::size_t m = 0;
+    for (std::uint32_t k = k0; k < k1; ++k) {
+        const std::size_t a = rows[k], b = nb[k];
+        double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1], dz = x[3 * a + 2] - x[3 * b + 2];
+        // LeesEdwardsBox::minimumImage without branches (the same operations: ±1 and 0 factors
+        // make the shifts exact).
+        const double sy = dy > halfLength ? 1.0 : (dy < -halfLength ? -1.0 : 0.0);
+        dy -= sy * length;
+        dx -= sy * shift;
+        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
+        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
+        dz -= dz > halfLength ? length : (dz < -halfLength ? -length : 0.0);
+        const double sum = r[a] + r[b];
+        const double dd = dx * dx + dy * dy + dz * dz;
+        batch[B::dx][m] = dx;
+        batch[B::dy][m] = dy;
+        batch[B::dz][m] = dz;
+        batch[B::r2][m] = dd;
+        batch[B::sr][m] = sum;
+        batch[B::rvx][m] = -sy * imageVelocity;
+        slot[m] = k;
+        const bool inside = dd < sum * sum;
+        m += inside ? 1u : 0u;
+        if (touched[k] && !inside) [[unlikely]] {
+            in.hist[k].touched = false;
+            in.hist[k].springT.setZero();
+        }
+        touched[k] = inside ? 1 : 0;
+    }
+    return m;
+}
+
+/// Gathers velocities, spins, radii, effective masses and springs of touching pairs 0..m−1.
+[[gnu::noinline]] void gatherContacts(std::size_t m, ContactBatch& batch,
+                                      const std::uint32_t* __restrict slot,
+                                      const std::uint32_t* __restrict rows,
+                                      const std::uint32_t* __restrict nb, const Vec3* __restrict vp,
+                                      const Vec3* __restrict wp, const double* __restrict r,
+                                      const double* __restrict im,
+                                      const neighbour::PairHistory* __restrict hist) {
+    using B = ContactBatch;
+    for (std::size_t q = 0; q < m; ++q) {
+        const std::uint32_t k = slot[q];
+        const std::uint32_t a = rows[k], b = nb[k];
+        const Vec3 rv = vp[a] - vp[b];
+        batch[B::rvx][q] = rv.x() + batch[B::rvx][q];
+        batch[B::rvy][q] = rv.y();
+        batch[B::rvz][q] = rv.z();
+        batch[B::wix][q] = wp[a].x();
+        batch[B::wiy][q] = wp[a].y();
+        batch[B::wiz][q] = wp[a].z();
+        batch[B::wjx][q] = wp[b].x();
+        batch[B::wjy][q] = wp[b].y();
+        batch[B::wjz][q] = wp[b].z();
+        batch[B::ri][q] = r[a];
+        batch[B::rj][q] = r[b];
+        batch[B::meff][q] = 1.0 / (im[a] + im[b]);
+        const Vec3& u = hist[k].springT;
+        batch[B::sx][q] = u.x();
+        batch[B::sy][q] = u.y();
+        batch[B::sz][q] = u.z();
+    }
+}
+
+}  // namespace
+
 template <bool Stats, bool Kick>
 void DemSolver::pairRows(int tid, int threads) {
     using B = ContactBatch;
-    const Vec3* __restrict x = particles_.position().data();
     const Vec3* __restrict vp = vPred_.data();
     const Vec3* __restrict wp = wPred_.data();
-    const double* __restrict r = particles_.radius().data();
     const double* __restrict im = particles_.inverseMass().data();
     const double* __restrict ii = particles_.inverseInertia().data();
     const std::uint32_t* __restrict off = list_.offsets().data();
     const std::uint32_t* __restrict nb = list_.neighbours().data();
+    const std::uint32_t* __restrict pairRow = list_.pairRows().data();
     neighbour::PairHistory* __restrict hist = list_.history().data();
-    std::uint8_t* __restrict touched = touched_.data();
     Vec3* __restrict f = particles_.force().data();
     Vec3* __restrict t = particles_.torque().data();
     Vec3* __restrict v = particles_.velocity().data();
     Vec3* __restrict w = particles_.angularVelocity().data();
+    const std::uint8_t* __restrict foreign = foreign_.data();
     const double dt = settings_.timeStep;
     const double h = 0.5 * dt;
-    const core::LeesEdwardsBox box = box_;
+    const ScreenInput screen{particles_.position().data()->data(), particles_.radius().data(), nb,
+                             pairRow, touched_.data(), hist, box_.length(), 0.5 * box_.length(),
+                             box_.offset(), box_.imageVelocity()};
 
     const std::size_t i0 = rowStart_[static_cast<std::size_t>(tid)];
     const std::size_t i1 = rowStart_[static_cast<std::size_t>(tid) + 1];
@@ -312,112 +402,24 @@ void DemSolver::pairRows(int tid, int threads) {
     Vec3* __restrict bt = bufferT_[static_cast<std::size_t>(tid)].data();
     ContactBatch& batch = batches_[static_cast<std::size_t>(tid)];
     std::uint32_t* __restrict slotOf = batchSlots_[static_cast<std::size_t>(tid)].data();
-    const std::uint32_t* __restrict pairRow = list_.pairRows().data();
-    const std::uint8_t* __restrict foreign = foreign_.data();
-    double* __restrict Dx = batch[B::dx];
-    double* __restrict Dy = batch[B::dy];
-    double* __restrict Dz = batch[B::dz];
-    double* __restrict R2 = batch[B::r2];
-    double* __restrict Sr = batch[B::sr];
-    double* __restrict Rvx = batch[B::rvx];
-    double* __restrict Rvy = batch[B::rvy];
-    double* __restrict Rvz = batch[B::rvz];
-    double* __restrict Wix = batch[B::wix];
-    double* __restrict Wiy = batch[B::wiy];
-    double* __restrict Wiz = batch[B::wiz];
-    double* __restrict Wjx = batch[B::wjx];
-    double* __restrict Wjy = batch[B::wjy];
-    double* __restrict Wjz = batch[B::wjz];
-    double* __restrict Ri = batch[B::ri];
-    double* __restrict Rj = batch[B::rj];
-    double* __restrict Meff = batch[B::meff];
-    double* __restrict Sx = batch[B::sx];
-    double* __restrict Sy = batch[B::sy];
-    double* __restrict Sz = batch[B::sz];
-    const double* __restrict Fx = batch[B::fx];
-    const double* __restrict Fy = batch[B::fy];
-    const double* __restrict Fz = batch[B::fz];
-    const double* __restrict Tix = batch[B::tix];
-    const double* __restrict Tiy = batch[B::tiy];
-    const double* __restrict Tiz = batch[B::tiz];
-    const double* __restrict Tjx = batch[B::tjx];
-    const double* __restrict Tjy = batch[B::tjy];
-    const double* __restrict Tjz = batch[B::tjz];
-    const double* __restrict Overlap = batch[B::overlap];
-    const std::size_t capacity = batch.capacity();
 
     PairStatistics local;
-    std::size_t i = i0;
-    while (i < i1) {
-        // 1. Screen whole rows into the batch without branching on contact (about half the
-        //    pairs of a dense bed touch, so a branch would mispredict often): every pair is
-        //    written at slot m, and m advances only for a touching pair.
-        const std::size_t rowsFrom = i;
-        while (i < i1 && off[i + 1] - off[rowsFrom] <= capacity) ++i;
-        std::size_t m = 0;
-        const double* __restrict X = x->data();
-        const double length = box.length(), halfLength = 0.5 * length;
-        const double shift = box.offset(), imageVelocity = box.imageVelocity();
-        for (std::uint32_t k = off[rowsFrom]; k < off[i]; ++k) {
-            const std::size_t a = 3 * std::size_t{pairRow[k]}, b = 3 * std::size_t{nb[k]};
-            double ddx = X[a] - X[b], ddy = X[a + 1] - X[b + 1], ddz = X[a + 2] - X[b + 2];
-            // LeesEdwardsBox::minimumImage without branches (the same operations: ±1 and 0
-            // factors make the shifts exact).
-            const double sy = ddy > halfLength ? 1.0 : (ddy < -halfLength ? -1.0 : 0.0);
-            ddy -= sy * length;
-            ddx -= sy * shift;
-            const double dvx = -sy * imageVelocity;
-            ddx -= ddx > halfLength ? length : (ddx < -halfLength ? -length : 0.0);
-            ddx -= ddx > halfLength ? length : (ddx < -halfLength ? -length : 0.0);
-            ddz -= ddz > halfLength ? length : (ddz < -halfLength ? -length : 0.0);
-            const double sum = r[pairRow[k]] + r[nb[k]];
-            const double dd = ddx * ddx + ddy * ddy + ddz * ddz;
-            Dx[m] = ddx;
-            Dy[m] = ddy;
-            Dz[m] = ddz;
-            R2[m] = dd;
-            Sr[m] = sum;
-            Rvx[m] = dvx;
-            slotOf[m] = k;
-            const bool in = dd < sum * sum;
-            m += in ? 1u : 0u;
-            if (touched[k] && !in) [[unlikely]] {
-                hist[k].touched = false;
-                hist[k].springT.setZero();
-            }
-            touched[k] = in ? 1 : 0;
-        }
-        // 2. Gather what the contacts need.
-        for (std::size_t q = 0; q < m; ++q) {
-            const std::uint32_t a = pairRow[slotOf[q]], b = nb[slotOf[q]];
-            const Vec3 rv = vp[a] - vp[b];
-            Rvx[q] = rv.x() + Rvx[q];
-            Rvy[q] = rv.y();
-            Rvz[q] = rv.z();
-            Wix[q] = wp[a].x();
-            Wiy[q] = wp[a].y();
-            Wiz[q] = wp[a].z();
-            Wjx[q] = wp[b].x();
-            Wjy[q] = wp[b].y();
-            Wjz[q] = wp[b].z();
-            Ri[q] = r[a];
-            Rj[q] = r[b];
-            Meff[q] = 1.0 / (im[a] + im[b]);
-            const Vec3& u = hist[slotOf[q]].springT;
-            Sx[q] = u.x();
-            Sy[q] = u.y();
-            Sz[q] = u.z();
-        }
-        // 3. The contact law in SIMD lanes.
+    std::size_t rowDone = i0;  // rows before this one have been kicked
+    const std::uint32_t kEnd = off[i1];
+    for (std::uint32_t k = off[i0]; k < kEnd;) {
+        // Batches of consecutive pairs; a row may span two batches.
+        const std::uint32_t k1 = std::min<std::uint32_t>(kEnd, k + static_cast<std::uint32_t>(B::capacity));
+        const std::size_t m = screenPairs(screen, k, k1, batch, slotOf);
+        gatherContacts(m, batch, slotOf, pairRow, nb, vp, wp, particles_.radius().data(), im, hist);
         batch.evaluate(m, dt);
-        // 4. Scatter in list order: the sums are those of a plain row-by-row loop.
+        // Scatter in list order: the force on i of its pairs in this batch is summed first.
         std::size_t row = i1;
         Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
         for (std::size_t q = 0; q < m; ++q) {
             const std::uint32_t a = pairRow[slotOf[q]], b = nb[slotOf[q]];
             neighbour::PairHistory& hk = hist[slotOf[q]];
             hk.touched = true;
-            hk.springT = Vec3(Sx[q], Sy[q], Sz[q]);
+            hk.springT = Vec3(batch[B::sx][q], batch[B::sy][q], batch[B::sz][q]);
             if (a != row) {
                 if (row != i1) {
                     f[row] += fi;
@@ -427,10 +429,10 @@ void DemSolver::pairRows(int tid, int threads) {
                 fi.setZero();
                 ti.setZero();
             }
-            const Vec3 fq(Fx[q], Fy[q], Fz[q]);
-            const Vec3 tj(Tjx[q], Tjy[q], Tjz[q]);
+            const Vec3 fq(batch[B::fx][q], batch[B::fy][q], batch[B::fz][q]);
+            const Vec3 tj(batch[B::tjx][q], batch[B::tjy][q], batch[B::tjz][q]);
             fi += fq;
-            ti += Vec3(Tix[q], Tiy[q], Tiz[q]);
+            ti += Vec3(batch[B::tix][q], batch[B::tiy][q], batch[B::tiz][q]);
             if (b < i1) {
                 f[b] -= fq;
                 t[b] += tj;
@@ -439,23 +441,32 @@ void DemSolver::pairRows(int tid, int threads) {
                 bt[b - i1] += tj;
             }
             if constexpr (Stats) {
-                local.virial += Vec3(Dx[q], Dy[q], Dz[q]) * fq.transpose();
+                local.virial += Vec3(batch[B::dx][q], batch[B::dy][q], batch[B::dz][q]) * fq.transpose();
                 ++local.contacts;
-                local.maxOverlap = std::max(local.maxOverlap, Overlap[q]);
+                local.maxOverlap = std::max(local.maxOverlap, batch[B::overlap][q]);
             }
         }
         if (row != i1) {
             f[row] += fi;
             t[row] += ti;
         }
-        // Rows before these only add to higher rows, so the forces of these rows are complete
-        // unless a pair of an earlier block reaches them (those wait for the buffers).
+        k = k1;
+        // Rows before these only add to higher rows, so the force of a row whose pairs are all
+        // done is complete, unless a pair of an earlier block reaches it (that waits for the
+        // buffers).
         if constexpr (Kick) {
-            for (std::size_t a = rowsFrom; a < i; ++a) {
-                if (foreign[a]) continue;
-                v[a] += (h * im[a]) * f[a];
-                w[a] += (h * ii[a]) * t[a];
+            for (; rowDone < i1 && off[rowDone + 1] <= k1; ++rowDone) {
+                if (foreign[rowDone]) continue;
+                v[rowDone] += (h * im[rowDone]) * f[rowDone];
+                w[rowDone] += (h * ii[rowDone]) * t[rowDone];
             }
+        }
+    }
+    if constexpr (Kick) {
+        for (; rowDone < i1; ++rowDone) {  // rows without pairs after the last batch
+            if (foreign[rowDone]) continue;
+            v[rowDone] += (h * im[rowDone]) * f[rowDone];
+            w[rowDone] += (h * ii[rowDone]) * t[rowDone];
         }
     }
     if constexpr (Stats) threadStats_[static_cast<std::size_t>(tid)] = local;

@@ -185,8 +185,7 @@ private:
     std::vector<std::vector<Vec3>> bufferF_, bufferT_;
     std::vector<PairStatistics> threadStats_;
     std::vector<double> threadMax_;  // max |a_i|² of each thread's block
-    // Per thread: the batch of touching pairs and their slot, row and column in the list.
-    static constexpr std::size_t batchSize = 128;
+    // Per thread: the batch of touching pairs and their slots in the list.
     std::vector<ContactBatch> batches_;
     std::vector<std::vector<std::uint32_t>> batchSlots_;
 };

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -80,55 +81,60 @@ TEST_P(ContactBatchMatchesModel, ForceTorquesSpringAndOverlap) {
     const contact::LinearSpringDashpot model({400.0, 0.7, 0.8, friction});
     const double dt = 1e-6;
     const auto pairs = randomPairs(301, 17);  // not a multiple of any SIMD width
-    ContactBatch batch(model, pairs.size());
-    for (std::size_t q = 0; q < pairs.size(); ++q) {
-        const PairInput& a = pairs[q];
-        batch[B::dx][q] = a.d.x();
-        batch[B::dy][q] = a.d.y();
-        batch[B::dz][q] = a.d.z();
-        batch[B::r2][q] = a.r2;
-        batch[B::sr][q] = a.sr;
-        batch[B::rvx][q] = a.rv.x();
-        batch[B::rvy][q] = a.rv.y();
-        batch[B::rvz][q] = a.rv.z();
-        batch[B::wix][q] = a.wi.x();
-        batch[B::wiy][q] = a.wi.y();
-        batch[B::wiz][q] = a.wi.z();
-        batch[B::wjx][q] = a.wj.x();
-        batch[B::wjy][q] = a.wj.y();
-        batch[B::wjz][q] = a.wj.z();
-        batch[B::ri][q] = a.ri;
-        batch[B::rj][q] = a.rj;
-        batch[B::meff][q] = a.meff;
-        batch[B::sx][q] = a.spring.x();
-        batch[B::sy][q] = a.spring.y();
-        batch[B::sz][q] = a.spring.z();
-    }
-    batch.evaluate(pairs.size(), dt);
-
+    auto batchPtr = std::make_unique<ContactBatch>(model);  // 30 KiB: not on the stack
+    ContactBatch& batch = *batchPtr;
     int sliding = 0;
     double worst = 0.0;
-    for (std::size_t q = 0; q < pairs.size(); ++q) {
-        const PairInput& a = pairs[q];
-        contact::ContactGeometry g;
-        g.distance = std::sqrt(a.r2);
-        g.normal = a.d / g.distance;
-        g.overlap = a.sr - g.distance;
-        g.relativeVelocity = a.rv;
-        Vec3 spring = a.spring;
-        const contact::ContactForce c = model.force(g, a.ri, a.rj, a.wi, a.wj, a.meff, dt, spring);
-        const Vec3 f(batch[B::fx][q], batch[B::fy][q], batch[B::fz][q]);
-        const Vec3 ti(batch[B::tix][q], batch[B::tiy][q], batch[B::tiz][q]);
-        const Vec3 tj(batch[B::tjx][q], batch[B::tjy][q], batch[B::tjz][q]);
-        const Vec3 s(batch[B::sx][q], batch[B::sy][q], batch[B::sz][q]);
-        const double e = std::max({relativeError(f, c.force), relativeError(ti, c.torqueI),
-                                   relativeError(tj, c.torqueJ), relativeError(s, spring)});
-        worst = std::max(worst, e);
-        EXPECT_LT(e, 1e-12) << "pair " << q;
-        EXPECT_NEAR(batch[B::overlap][q], g.overlap, 1e-15 * a.sr) << "pair " << q;
-        const Vec3 ft = c.force - c.normalForce * g.normal;
-        if (friction > 0.0 && ft.norm() >= (1.0 - 1e-12) * friction * std::abs(c.normalForce))
-            ++sliding;
+    // In chunks of the batch capacity; the last chunk is not full.
+    for (std::size_t c0 = 0; c0 < pairs.size(); c0 += ContactBatch::capacity) {
+        const std::size_t m = std::min(ContactBatch::capacity, pairs.size() - c0);
+        for (std::size_t q = 0; q < m; ++q) {
+            const PairInput& a = pairs[c0 + q];
+            batch[B::dx][q] = a.d.x();
+            batch[B::dy][q] = a.d.y();
+            batch[B::dz][q] = a.d.z();
+            batch[B::r2][q] = a.r2;
+            batch[B::sr][q] = a.sr;
+            batch[B::rvx][q] = a.rv.x();
+            batch[B::rvy][q] = a.rv.y();
+            batch[B::rvz][q] = a.rv.z();
+            batch[B::wix][q] = a.wi.x();
+            batch[B::wiy][q] = a.wi.y();
+            batch[B::wiz][q] = a.wi.z();
+            batch[B::wjx][q] = a.wj.x();
+            batch[B::wjy][q] = a.wj.y();
+            batch[B::wjz][q] = a.wj.z();
+            batch[B::ri][q] = a.ri;
+            batch[B::rj][q] = a.rj;
+            batch[B::meff][q] = a.meff;
+            batch[B::sx][q] = a.spring.x();
+            batch[B::sy][q] = a.spring.y();
+            batch[B::sz][q] = a.spring.z();
+        }
+        batch.evaluate(m, dt);
+        for (std::size_t q = 0; q < m; ++q) {
+            const PairInput& a = pairs[c0 + q];
+            contact::ContactGeometry g;
+            g.distance = std::sqrt(a.r2);
+            g.normal = a.d / g.distance;
+            g.overlap = a.sr - g.distance;
+            g.relativeVelocity = a.rv;
+            Vec3 spring = a.spring;
+            const contact::ContactForce c =
+                model.force(g, a.ri, a.rj, a.wi, a.wj, a.meff, dt, spring);
+            const Vec3 f(batch[B::fx][q], batch[B::fy][q], batch[B::fz][q]);
+            const Vec3 ti(batch[B::tix][q], batch[B::tiy][q], batch[B::tiz][q]);
+            const Vec3 tj(batch[B::tjx][q], batch[B::tjy][q], batch[B::tjz][q]);
+            const Vec3 s(batch[B::sx][q], batch[B::sy][q], batch[B::sz][q]);
+            const double e = std::max({relativeError(f, c.force), relativeError(ti, c.torqueI),
+                                       relativeError(tj, c.torqueJ), relativeError(s, spring)});
+            worst = std::max(worst, e);
+            EXPECT_LT(e, 1e-12) << "pair " << c0 + q;
+            EXPECT_NEAR(batch[B::overlap][q], g.overlap, 1e-15 * a.sr) << "pair " << c0 + q;
+            const Vec3 ft = c.force - c.normalForce * g.normal;
+            if (friction > 0.0 && ft.norm() >= (1.0 - 1e-12) * friction * std::abs(c.normalForce))
+                ++sliding;
+        }
     }
     std::printf("[ info     ] mu = %.2f: %d of %zu pairs sliding, worst relative difference %.1e\n",
                 friction, sliding, pairs.size(), worst);
@@ -143,15 +149,12 @@ INSTANTIATE_TEST_SUITE_P(Friction, ContactBatchMatchesModel, ::testing::Values(0
                              return "mu" + std::to_string(static_cast<int>(info.param * 100));
                          });
 
-TEST(ContactBatch, CapacityGrowsAndColumnsAreAligned) {
+TEST(ContactBatch, ColumnsAreAligned) {
     SKIP_IN_THREADS2_RUN();
     const contact::LinearSpringDashpot model({400.0, 0.9, 1.0, 0.1});
-    ContactBatch batch(model, 5);
-    EXPECT_GE(batch.capacity(), 5u);
-    batch.reserve(1000);
-    EXPECT_GE(batch.capacity(), 1000u);
+    auto batch = std::make_unique<ContactBatch>(model);
     for (std::size_t c = 0; c < B::columnCount; ++c)
-        EXPECT_EQ(reinterpret_cast<std::uintptr_t>(batch[static_cast<B::Column>(c)]) % 64, 0u);
+        EXPECT_EQ(reinterpret_cast<std::uintptr_t>((*batch)[static_cast<B::Column>(c)]) % 64, 0u);
 }
 
 }  // namespace
