@@ -40,6 +40,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
     const double* th = thickness_.data();
     threadEvents_.resize(static_cast<std::size_t>(threads));
     threadActive_.resize(static_cast<std::size_t>(threads));
+    activeCount_.assign(static_cast<std::size_t>(threads), 0);
     const double equalMobile = LiquidBridge::mobileFraction(1.0, 1.0);
     // s_r(V) = c V^{1/3} (Eq. 17): c³.
     double ruptureCube = 0.0;
@@ -53,10 +54,12 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
         const int t = threads > 1 ? omp_get_thread_num() : 0;
         auto& events = threadEvents_[static_cast<std::size_t>(t)];
         auto& active = threadActive_[static_cast<std::size_t>(t)];
+        const std::size_t i0 = blockStart(n, t, threads), i1 = blockStart(n, t + 1, threads);
+        // Written by index (at most one entry per pair), trimmed below.
+        if (active.size() < off[i1] - off[i0]) active.resize(off[i1] - off[i0]);
+        std::size_t na = 0;
         events.clear();
-        active.clear();
-        const std::size_t i1 = blockStart(n, t + 1, threads);
-        for (std::size_t i = blockStart(n, t, threads); i < i1; ++i) {
+        for (std::size_t i = i0; i < i1; ++i) {
             const Vec3 xi = x[i];
             const double ri = r[i];
             for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
@@ -65,34 +68,49 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                 Vec3 d = xi - x[j];
                 box.minimumImage(d);
                 const double d2 = d.squaredNorm();
-                const double reach = bridged ? th[i] + th[j] : 0.0;
-                const double limit = ri + r[j] + reach;
-                // Beyond film reach (most pairs) no decision needs s_c itself.
-                const bool near = d2 <= limit * limit * (1.0 + nearMargin);
-                double s = std::numeric_limits<double>::infinity();
-                if (near || (bridged && h.hasBridge)) s = std::sqrt(d2) - ri - r[j];  // Eq. 18
-                const bool contact = s < 0.0;
+                const double rj = r[j];
+                // s_c = |d| − r_i − r_j (Eq. 18) is compared with 0 and with h_i + h_j through
+                // d²; only within round-off of a threshold, or for the rupture of a stretched
+                // bridge, is s_c itself computed (as the plain loop always did).
+                double s = 0.0;
+                bool haveS = false;
+                auto separation = [&] {
+                    if (!haveS) {
+                        s = std::sqrt(d2) - ri - rj;
+                        haveS = true;
+                    }
+                    return s;
+                };
+                // −1: |d| clearly below edge, +1: clearly above, 0: within round-off.
+                auto side = [&](double edge) {
+                    const double e2 = edge * edge;
+                    return d2 < e2 * (1.0 - nearMargin) ? -1 : (d2 > e2 * (1.0 + nearMargin) ? 1 : 0);
+                };
+                const int c0 = side(ri + rj);
+                const bool contact = c0 == 0 ? separation() < 0.0 : c0 < 0;
                 bool event = false;
                 EventKind kind = EventKind::exchange;
                 if constexpr (Model::exchangesAtSeparation) {
                     // B1: the first step without contact after a contact (Eqs. 12–13).
                     event = h.transferContact && !contact;
                 } else if constexpr (bridged) {
+                    const double reach = th[i] + th[j];
+                    const int c1 = side(ri + rj + reach);
+                    const bool withinReach = c1 == 0 ? separation() <= reach : c1 < 0;
                     if (h.hasBridge) {
                         // Rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17, physics.md §4
                         // Decision). s_r = c V_b^{1/3} needs a cube root: compare cubes, and
                         // ask the model only when they are within round-off of each other.
-                        bool beyond = false;
-                        if (s > reach) {
-                            const double s3 = s * s * s, r3 = ruptureCube * h.bridgeVolume;
-                            beyond = s3 > r3 * (1.0 + 1e-9) ||
-                                     (s3 >= r3 * (1.0 - 1e-9) && s > model.ruptureDistance(h.bridgeVolume));
+                        if (!withinReach) {
+                            const double sc = separation();
+                            const double s3 = sc * sc * sc, r3 = ruptureCube * h.bridgeVolume;
+                            if (s3 > r3 * (1.0 + 1e-9) ||
+                                (s3 >= r3 * (1.0 - 1e-9) && sc > model.ruptureDistance(h.bridgeVolume))) {
+                                event = true;
+                                kind = EventKind::rupture;
+                            }
                         }
-                        if (beyond) {
-                            event = true;
-                            kind = EventKind::rupture;
-                        }
-                    } else if (s <= reach) {
+                    } else if (withinReach) {
                         event = true;
                         kind = EventKind::formation;
                     }
@@ -105,13 +123,17 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                     if constexpr (bridged)
                         exchanging = h.hasBridge ? !(event && kind == EventKind::rupture) : event;
                     if (exchanging) {
-                        ActivePair a{k, static_cast<std::uint32_t>(i), j, 0.0, 0.0};
+                        ActivePair& e = active[na++];
+                        e.pair = k;
+                        e.i = static_cast<std::uint32_t>(i);
+                        e.j = j;
                         if constexpr (bridged) {
                             // Equal spheres (r_j/(r_i + r_j) = 1/2 exactly) share one value.
-                            a.mobileI = ri == r[j] ? equalMobile : LiquidBridge::mobileFraction(ri, r[j]);
-                            a.mobileJ = ri == r[j] ? equalMobile : LiquidBridge::mobileFraction(r[j], ri);
+                            e.mobileI = ri == rj ? equalMobile : LiquidBridge::mobileFraction(ri, rj);
+                            e.mobileJ = ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri);
+                        } else {
+                            e.mobileI = e.mobileJ = 0.0;
                         }
-                        active.push_back(a);
                     }
                 }
                 h.rateI = 0.0;
@@ -119,6 +141,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                 h.transferContact = contact;
             }
         }
+        activeCount_[static_cast<std::size_t>(t)] = na;
     }
     events_.clear();
     active_.clear();
@@ -126,7 +149,8 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
         const auto& e = threadEvents_[static_cast<std::size_t>(t)];
         events_.insert(events_.end(), e.begin(), e.end());
         const auto& a = threadActive_[static_cast<std::size_t>(t)];
-        active_.insert(active_.end(), a.begin(), a.end());
+        active_.insert(active_.end(), a.begin(),
+                       a.begin() + static_cast<std::ptrdiff_t>(activeCount_[static_cast<std::size_t>(t)]));
     }
 }
 

@@ -108,6 +108,7 @@ private:
     // Per thread (row blocks of the classification), then concatenated in list order.
     std::vector<std::vector<Event>> threadEvents_;
     std::vector<std::vector<ActivePair>> threadActive_;
+    std::vector<std::size_t> activeCount_;
     // Per event.
     std::vector<Event> events_;
     std::vector<double> takeI_, takeJ_, eventMoveI_, eventMoveJ_;
