@@ -42,7 +42,8 @@ void PairIncidence::build(const VerletList& list, std::span<const std::uint32_t>
     // particle's entries stay ascending.
     for (std::size_t e = 0; e < ns; ++e) ++columnStart_[nb[slots[e]] + 2];
     for (std::size_t q = 0; q < n; ++q) columnStart_[q + 2] += columnStart_[q + 1];
-    for (std::size_t e = 0; e < ns; ++e) columns_[columnStart_[nb[slots[e]] + 1]++] = static_cast<std::uint32_t>(e);
+    for (std::size_t e = 0; e < ns; ++e)
+        columns_[columnStart_[nb[slots[e]] + 1]++] = static_cast<std::uint32_t>(e);
     columnStart_.pop_back();
 }
 

@@ -193,7 +193,8 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
                         const int wz = wrapIndex(cz + dz, nc);
                         for (int kx = xlo; kx <= xhi; ++kx) {
                             const int wx = wrapIndex(kx, nc);
-                            const std::size_t c = static_cast<std::size_t>((wy * nc + wz) * nc + wx);
+                            const std::size_t c =
+                                static_cast<std::size_t>((wy * nc + wz) * nc + wx);
                             const std::uint32_t m0 = cells.start[c], m1 = cells.start[c + 1];
                             // Members are in index order, and particles are nearly in cell
                             // order (sorted every few builds): most cells lie wholly below i
@@ -271,7 +272,8 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
     }
     if (!extra.empty()) {
         std::sort(extra.begin(), extra.end(), [](const auto& a, const auto& b) {
-            return std::tie(std::get<0>(a), std::get<1>(a)) < std::tie(std::get<0>(b), std::get<1>(b));
+            return std::tie(std::get<0>(a), std::get<1>(a)) <
+                   std::tie(std::get<0>(b), std::get<1>(b));
         });
         std::vector<std::uint32_t> off2(n + 1, 0), nb2;
         std::vector<PairHistory> h2;
@@ -281,8 +283,9 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
         for (std::size_t i = 0; i < n; ++i) {
             std::uint32_t k = offsets_[i];
             while (k < offsets_[i + 1] || (e < extra.size() && std::get<0>(extra[e]) == i)) {
-                const bool takeExtra = e < extra.size() && std::get<0>(extra[e]) == i &&
-                                       (k == offsets_[i + 1] || std::get<1>(extra[e]) < neighbours_[k]);
+                const bool takeExtra =
+                    e < extra.size() && std::get<0>(extra[e]) == i &&
+                    (k == offsets_[i + 1] || std::get<1>(extra[e]) < neighbours_[k]);
                 if (takeExtra) {
                     nb2.push_back(std::get<1>(extra[e]));
                     h2.push_back(std::get<2>(extra[e]));
@@ -317,8 +320,11 @@ bool VerletList::needsRebuild(const core::Particles& p, const core::LeesEdwardsB
     const std::size_t n = p.size();
     const int nthreads = std::max(1, std::min<int>(threads_, static_cast<int>(n / 256) + 1));
     double maxA2 = 0.0;
-#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) reduction(max : maxA2) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) maxA2 = std::max(maxA2, displacementSquared(i, x[i], box, time));
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) reduction(max      \
+                                                                           : maxA2) \
+    schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+        maxA2 = std::max(maxA2, displacementSquared(i, x[i], box, time));
     return needsRebuild(maxA2, box, time, range, n);
 }
 
@@ -341,7 +347,8 @@ std::vector<std::size_t> VerletList::cellOrder(const core::Particles& p,
     std::vector<std::size_t> key(n), order(n);
     for (std::size_t i = 0; i < n; ++i)
         key[i] = static_cast<std::size_t>(
-            (cellOf(x[i].y(), cs, nc) * nc + cellOf(x[i].z(), cs, nc)) * nc + cellOf(x[i].x(), cs, nc));
+            (cellOf(x[i].y(), cs, nc) * nc + cellOf(x[i].z(), cs, nc)) * nc +
+            cellOf(x[i].x(), cs, nc));
     if (ncell <= 4 * n + 4096) {
         // Counting sort by cell (y, z, x): stable, O(N).
         std::vector<std::size_t> start(ncell + 1, 0);
@@ -358,8 +365,8 @@ std::vector<std::size_t> VerletList::cellOrder(const core::Particles& p,
 }
 
 VerletList::State VerletList::exportState() const {
-    return State{skin_, offsets_, neighbours_, history_, ids_, x0_,
-                 builtRange_, builtCut_, builtTime_, builds_};
+    return State{skin_, offsets_,    neighbours_, history_,   ids_,
+                 x0_,   builtRange_, builtCut_,   builtTime_, builds_};
 }
 
 void VerletList::importState(State s) {
@@ -402,7 +409,8 @@ void VerletList::deriveIndexes() {
     const std::size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
     rows_.resize(neighbours_.size());
     for (std::size_t i = 0; i < n; ++i)
-        for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) rows_[k] = static_cast<std::uint32_t>(i);
+        for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k)
+            rows_[k] = static_cast<std::uint32_t>(i);
 }
 
 }  // namespace pendular::neighbour

@@ -21,8 +21,8 @@ namespace pendular::neighbour {
 /// liquid bridge are kept in the list, however far apart, until the bridge ruptures.
 ///
 /// Rebuild test (physics.md §2 pitfall). Let a_i be the displacement of particle i since the
-/// build relative to the affine shear flow, a_i = x_i(t) − x_i(t_0) − γ (y_i(t_0) − H/2)(t − t_0) e_x,
-/// taken as a minimum Lees–Edwards image (so it is correct for particles that crossed the y
+/// build relative to the affine shear flow, a_i = x_i(t) − x_i(t_0) − γ (y_i(t_0) − H/2)(t − t_0)
+/// e_x, taken as a minimum Lees–Edwards image (so it is correct for particles that crossed the y
 /// boundary). Two particles whose y separation at build was |Δy_0| move apart affinely by at most
 /// γ |Δy_0| (t − t_0) — this covers pairs across the y boundary, which drift by γH per unit time
 /// in box coordinates. No unlisted pair can come within reach while
@@ -40,16 +40,16 @@ public:
     /// the pair histories, the particle ids and positions at the last build, and what the
     /// rebuild test compares with. Plain data; see exportState()/importState().
     struct State {
-        double skin = 0.0;                     ///< [m]; must equal the importing list's skin
-        std::vector<std::uint32_t> offsets;    ///< N + 1 row starts (empty: never built)
-        std::vector<std::uint32_t> neighbours; ///< j of each pair
-        std::vector<PairHistory> history;      ///< aligned with neighbours
-        std::vector<std::int64_t> ids;         ///< particle ids by index at the last build
-        std::vector<Vec3> x0;                  ///< positions at the last build [m]
-        double builtRange = 0.0;               ///< interaction range of the last build [m]
-        double builtCut = 0.0;                 ///< 2 r_max + range + skin of the last build [m]
-        double builtTime = 0.0;                ///< time of the last build [s]
-        std::size_t builds = 0;                ///< builds so far (drives spatial sorting)
+        double skin = 0.0;                      ///< [m]; must equal the importing list's skin
+        std::vector<std::uint32_t> offsets;     ///< N + 1 row starts (empty: never built)
+        std::vector<std::uint32_t> neighbours;  ///< j of each pair
+        std::vector<PairHistory> history;       ///< aligned with neighbours
+        std::vector<std::int64_t> ids;          ///< particle ids by index at the last build
+        std::vector<Vec3> x0;                   ///< positions at the last build [m]
+        double builtRange = 0.0;                ///< interaction range of the last build [m]
+        double builtCut = 0.0;                  ///< 2 r_max + range + skin of the last build [m]
+        double builtTime = 0.0;                 ///< time of the last build [s]
+        std::size_t builds = 0;                 ///< builds so far (drives spatial sorting)
     };
 
     explicit VerletList(double skin);
@@ -71,8 +71,8 @@ public:
 
     /// The same test for a caller that has already computed max_i |a_i|² (e.g. fused with its
     /// drift, using displacementSquared()) for count particles.
-    bool needsRebuild(double maxDisplacementSquared, const core::LeesEdwardsBox& box,
-                      double time, double range, std::size_t count) const;
+    bool needsRebuild(double maxDisplacementSquared, const core::LeesEdwardsBox& box, double time,
+                      double range, std::size_t count) const;
 
     /// |a_i|² of the class comment for particle i (index of the last build) now at x.
     double displacementSquared(std::size_t i, const Vec3& x, const core::LeesEdwardsBox& box,
@@ -120,7 +120,7 @@ private:
     std::vector<std::uint32_t> offsets_;
     std::vector<std::uint32_t> neighbours_;
     std::vector<PairHistory> history_;
-    std::vector<std::int64_t> ids_;  // particle ids at the last build, by index
+    std::vector<std::int64_t> ids_;    // particle ids at the last build, by index
     std::vector<std::uint32_t> rows_;  // derived from offsets_ at every build and import
     void deriveIndexes();
 };

@@ -24,13 +24,13 @@ DemSolver::DemSolver(core::Particles particles, core::LeesEdwardsBox box,
       contact_(contactModel),
       list_(settings.skin),
       settings_(settings) {
-    if (!(settings.timeStep > 0.0)) throw std::invalid_argument("DemSolver: time step must be positive");
+    if (!(settings.timeStep > 0.0))
+        throw std::invalid_argument("DemSolver: time step must be positive");
     if (settings.threads < 1) throw std::invalid_argument("DemSolver: threads must be >= 1");
     auto& x = particles_.position();
     auto& v = particles_.velocity();
     for (std::size_t i = 0; i < particles_.size(); ++i) box_.wrap(x[i], v[i]);
 }
-
 
 void DemSolver::setThreads(int threads) {
     if (threads < 1) throw std::invalid_argument("DemSolver: threads must be >= 1");
@@ -39,7 +39,8 @@ void DemSolver::setThreads(int threads) {
 
 int DemSolver::threadCount() const {
     const auto perThread = static_cast<int>(std::min<std::size_t>(
-        particles_.size() / static_cast<std::size_t>(std::max(1, settings_.minParticlesPerThread)), 1024));
+        particles_.size() / static_cast<std::size_t>(std::max(1, settings_.minParticlesPerThread)),
+        1024));
     return std::max(1, std::min(settings_.threads, perThread));
 }
 
@@ -74,7 +75,8 @@ void DemSolver::syncWithList(int threads) {
         touched_.resize(hist.size());
         for (std::size_t k = 0; k < hist.size(); ++k) touched_[k] = hist[k].touched ? 1 : 0;
     }
-    if (!newList && threads == syncedThreads_ && rowStart_.size() == static_cast<std::size_t>(threads) + 1)
+    if (!newList && threads == syncedThreads_ &&
+        rowStart_.size() == static_cast<std::size_t>(threads) + 1)
         return;
     // Blocks of rows with about equal pair counts. (Equal numbers of rows would leave the first
     // block with more pairs: the rows at a block's end and at the bottom of the box hold the
@@ -90,8 +92,8 @@ void DemSolver::syncWithList(int threads) {
         const auto target = static_cast<std::uint32_t>(np * static_cast<std::size_t>(t) /
                                                        static_cast<std::size_t>(threads));
         const auto it = std::lower_bound(off.begin(), off.end() - 1, target);
-        rowStart_[static_cast<std::size_t>(t)] =
-            std::max(rowStart_[static_cast<std::size_t>(t) - 1], static_cast<std::size_t>(it - off.begin()));
+        rowStart_[static_cast<std::size_t>(t)] = std::max(
+            rowStart_[static_cast<std::size_t>(t) - 1], static_cast<std::size_t>(it - off.begin()));
     }
     bufferF_.resize(static_cast<std::size_t>(threads));
     bufferT_.resize(static_cast<std::size_t>(threads));
@@ -281,11 +283,11 @@ namespace {
 
 /// What the screening of pairs reads and writes besides the batch.
 struct ScreenInput {
-    const double* x;              // positions, 3 per particle
-    const double* r;              // radii
-    const std::uint32_t* nb;      // j of each pair
-    const std::uint32_t* rows;    // i of each pair
-    std::uint8_t* touched;        // copy of PairHistory::touched
+    const double* x;            // positions, 3 per particle
+    const double* r;            // radii
+    const std::uint32_t* nb;    // j of each pair
+    const std::uint32_t* rows;  // i of each pair
+    std::uint8_t* touched;      // copy of PairHistory::touched
     neighbour::PairHistory* hist;
     double length, halfLength, shift, imageVelocity;  // the Lees–Edwards box
 };
@@ -296,9 +298,8 @@ struct ScreenInput {
 /// mispredict often). Resets the spring of pairs that stopped touching. Returns m; slot[q] is
 /// the list slot of touching pair q. Kept out of line: with few live pointers the loop keeps
 /// them in registers.
-[[gnu::noinline]] std::size_t screenPairs(const ScreenInput& in, std::uint32_t k0,
-                                          std::uint32_t k1, ContactBatch& batch,
-                                          std::uint32_t* __restrict slot) {
+[[gnu::noinline]] std::size_t screenPairs(const ScreenInput& in, std::uint32_t k0, std::uint32_t k1,
+                                          ContactBatch& batch, std::uint32_t* __restrict slot) {
     using B = ContactBatch;
     const double* __restrict x = in.x;
     const double* __restrict r = in.r;
@@ -310,7 +311,8 @@ struct ScreenInput {
     std::size_t m = 0;
     for (std::uint32_t k = k0; k < k1; ++k) {
         const std::size_t a = rows[k], b = nb[k];
-        double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1], dz = x[3 * a + 2] - x[3 * b + 2];
+        double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
+               dz = x[3 * a + 2] - x[3 * b + 2];
         // LeesEdwardsBox::minimumImage without branches (the same operations: ±1 and 0 factors
         // make the shifts exact).
         const double sy = dy > halfLength ? 1.0 : (dy < -halfLength ? -1.0 : 0.0);
@@ -391,9 +393,16 @@ void DemSolver::pairRows(int tid, int threads) {
     const std::uint8_t* __restrict foreign = foreign_.data();
     const double dt = settings_.timeStep;
     const double h = 0.5 * dt;
-    const ScreenInput screen{particles_.position().data()->data(), particles_.radius().data(), nb,
-                             pairRow, touched_.data(), hist, box_.length(), 0.5 * box_.length(),
-                             box_.offset(), box_.imageVelocity()};
+    const ScreenInput screen{particles_.position().data()->data(),
+                             particles_.radius().data(),
+                             nb,
+                             pairRow,
+                             touched_.data(),
+                             hist,
+                             box_.length(),
+                             0.5 * box_.length(),
+                             box_.offset(),
+                             box_.imageVelocity()};
 
     const std::size_t i0 = rowStart_[static_cast<std::size_t>(tid)];
     const std::size_t i1 = rowStart_[static_cast<std::size_t>(tid) + 1];
@@ -408,7 +417,8 @@ void DemSolver::pairRows(int tid, int threads) {
     const std::uint32_t kEnd = off[i1];
     for (std::uint32_t k = off[i0]; k < kEnd;) {
         // Batches of consecutive pairs; a row may span two batches.
-        const std::uint32_t k1 = std::min<std::uint32_t>(kEnd, k + static_cast<std::uint32_t>(B::capacity));
+        const std::uint32_t k1 =
+            std::min<std::uint32_t>(kEnd, k + static_cast<std::uint32_t>(B::capacity));
         const std::size_t m = screenPairs(screen, k, k1, batch, slotOf);
         gatherContacts(m, batch, slotOf, pairRow, nb, vp, wp, particles_.radius().data(), im, hist);
         batch.evaluate(m, dt);
@@ -441,7 +451,8 @@ void DemSolver::pairRows(int tid, int threads) {
                 bt[b - i1] += tj;
             }
             if constexpr (Stats) {
-                local.virial += Vec3(batch[B::dx][q], batch[B::dy][q], batch[B::dz][q]) * fq.transpose();
+                local.virial +=
+                    Vec3(batch[B::dx][q], batch[B::dy][q], batch[B::dz][q]) * fq.transpose();
                 ++local.contacts;
                 local.maxOverlap = std::max(local.maxOverlap, batch[B::overlap][q]);
             }
@@ -475,11 +486,14 @@ void DemSolver::pairRows(int tid, int threads) {
         // Add what the earlier blocks put into their buffers, in block order, for the particles
         // they reach; these are shared out among all threads.
         const std::size_t nf = foreignList_.size();
-        const std::size_t q0 = nf * static_cast<std::size_t>(tid) / static_cast<std::size_t>(threads);
-        const std::size_t q1 = nf * static_cast<std::size_t>(tid + 1) / static_cast<std::size_t>(threads);
+        const std::size_t q0 =
+            nf * static_cast<std::size_t>(tid) / static_cast<std::size_t>(threads);
+        const std::size_t q1 =
+            nf * static_cast<std::size_t>(tid + 1) / static_cast<std::size_t>(threads);
         for (std::size_t q = q0; q < q1; ++q) {
             const std::size_t a = foreignList_[q];
-            for (int s = 0; s + 1 < threads && rowStart_[static_cast<std::size_t>(s) + 1] <= a; ++s) {
+            for (int s = 0; s + 1 < threads && rowStart_[static_cast<std::size_t>(s) + 1] <= a;
+                 ++s) {
                 const std::size_t at = a - rowStart_[static_cast<std::size_t>(s) + 1];
                 Vec3& fs = bufferF_[static_cast<std::size_t>(s)][at];
                 Vec3& ts = bufferT_[static_cast<std::size_t>(s)][at];

@@ -31,9 +31,9 @@ struct StepTimings {
 
 /// Settings of the time integration.
 struct DemSettings {
-    double timeStep;          ///< Δt [s]
-    double skin;              ///< Verlet skin [m]
-    int sortInterval = 20;    ///< spatial sort every this many list builds (0: never)
+    double timeStep;        ///< Δt [s]
+    double skin;            ///< Verlet skin [m]
+    int sortInterval = 20;  ///< spatial sort every this many list builds (0: never)
     /// OpenMP threads of a step (run.threads). The neighbour list and the transfer passes on
     /// it use the same count.
     int threads = 1;
@@ -50,11 +50,16 @@ struct DemSettings {
 ///
 /// Speed (docs/performance.md): one fused pass per step does the first half kick, the drift,
 /// the wrap, the velocity prediction, the zeroing of forces and the rebuild test; the second
-/// half kick is done as soon as a particle's force is complete. With T > 1 threads the rows of
-/// the list are split into T contiguous blocks of about equal pair count; thread t adds the
-/// force on j directly when j is in its own block and into its own buffer otherwise, and the
-/// buffers are added afterwards in thread order. So a run is bit-identical to itself for a
-/// fixed thread count, and differs between thread counts only by the order of the force sums.
+/// half kick is done as soon as a particle's force is complete. The pair loop takes the list
+/// in batches of 128 consecutive pairs: it screens them without a branch on contact (a byte
+/// per pair mirrors PairHistory::touched, so non-touching pairs never read their history),
+/// evaluates the touching ones in SIMD lanes (ContactBatch, the equations of
+/// LinearSpringDashpot) and adds the forces in list order. With T > 1 threads (one parallel
+/// region per step) the rows of the list are split into T contiguous blocks of about equal
+/// pair count; thread t adds the force on j directly when j is in its own block and into its
+/// own buffer otherwise; after a barrier the particles reached from earlier blocks add those
+/// buffers in block order. So a run is bit-identical to itself for a fixed thread count, and
+/// differs between thread counts only by the order of the force sums.
 ///
 /// State for a bit-identical continuation (checkpoint/restart): the particles (all arrays,
 /// including force and torque, which the first half kick uses), box().offset(), time(),

@@ -36,7 +36,8 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
         const double* r = p.radius().data();
         const auto& m = p.mass();
         const double cp = model.heatCapacity();
-        const int threads = std::max(1, std::min<int>(list.threads(), static_cast<int>(n / 64) + 1));
+        const int threads =
+            std::max(1, std::min<int>(list.threads(), static_cast<int>(n / 64) + 1));
 
         // Freeze the contact graph (δ > 0, Eq. 1) and its conductances C K δ (Eq. 24); rows in
         // blocks per thread, concatenated in list order.
@@ -59,7 +60,8 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
                     if (d2 > sum * sum * (1.0 + 1e-12)) continue;
                     const double overlap = r[i] + r[j] - std::sqrt(d2);
                     if (overlap > 0.0)
-                        active.push_back({k, static_cast<std::uint32_t>(i), j, model.conductance(overlap)});
+                        active.push_back(
+                            {k, static_cast<std::uint32_t>(i), j, model.conductance(overlap)});
                 }
             }
         }
@@ -74,10 +76,13 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
 
         // Largest diagonal rate Σ_j g_ij/(m_i c_p); forward Euler stays in range below 1/τ.
         double maxRate = 0.0;
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static) reduction(max : maxRate)
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static) \
+    reduction(max                                                               \
+              : maxRate)
         for (std::size_t q = 0; q < n; ++q) {
             double sum = 0.0;
-            for (std::uint32_t a = inc.rowBegin(q); a < inc.rowEnd(q); ++a) sum += active_[a].conductance;
+            for (std::uint32_t a = inc.rowBegin(q); a < inc.rowEnd(q); ++a)
+                sum += active_[a].conductance;
             for (const std::uint32_t a : inc.column(q)) sum += active_[a].conductance;
             maxRate = std::max(maxRate, sum / (m[q] * cp));
         }
@@ -117,7 +122,8 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
                 for (std::size_t q = 0; q < n; ++q) gather(theta, stage_, q2_, q);
 #pragma omp for schedule(static)
                 for (std::size_t a = 0; a < na; ++a) {
-                    const double q2 = active_[a].conductance * (stage_[active_[a].j] - stage_[active_[a].i]);
+                    const double q2 =
+                        active_[a].conductance * (stage_[active_[a].j] - stage_[active_[a].i]);
                     const double flow = 0.5 * tau * (q1_[a] + q2);  // [J/K], Heun average
                     moved_[a] += flow;
                     q2_[a] = flow / cp;

@@ -84,7 +84,8 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                 // −1: |d| clearly below edge, +1: clearly above, 0: within round-off.
                 auto side = [&](double edge) {
                     const double e2 = edge * edge;
-                    return d2 < e2 * (1.0 - nearMargin) ? -1 : (d2 > e2 * (1.0 + nearMargin) ? 1 : 0);
+                    return d2 < e2 * (1.0 - nearMargin) ? -1
+                                                        : (d2 > e2 * (1.0 + nearMargin) ? 1 : 0);
                 };
                 const int c0 = side(ri + rj);
                 const bool contact = c0 == 0 ? separation() < 0.0 : c0 < 0;
@@ -105,7 +106,8 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                             const double sc = separation();
                             const double s3 = sc * sc * sc, r3 = ruptureCube * h.bridgeVolume;
                             if (s3 > r3 * (1.0 + 1e-9) ||
-                                (s3 >= r3 * (1.0 - 1e-9) && sc > model.ruptureDistance(h.bridgeVolume))) {
+                                (s3 >= r3 * (1.0 - 1e-9) &&
+                                 sc > model.ruptureDistance(h.bridgeVolume))) {
                                 event = true;
                                 kind = EventKind::rupture;
                             }
@@ -129,8 +131,10 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                         e.j = j;
                         if constexpr (bridged) {
                             // Equal spheres (r_j/(r_i + r_j) = 1/2 exactly) share one value.
-                            e.mobileI = ri == rj ? equalMobile : LiquidBridge::mobileFraction(ri, rj);
-                            e.mobileJ = ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri);
+                            e.mobileI =
+                                ri == rj ? equalMobile : LiquidBridge::mobileFraction(ri, rj);
+                            e.mobileJ =
+                                ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri);
                         } else {
                             e.mobileI = e.mobileJ = 0.0;
                         }
@@ -149,8 +153,9 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
         const auto& e = threadEvents_[static_cast<std::size_t>(t)];
         events_.insert(events_.end(), e.begin(), e.end());
         const auto& a = threadActive_[static_cast<std::size_t>(t)];
-        active_.insert(active_.end(), a.begin(),
-                       a.begin() + static_cast<std::ptrdiff_t>(activeCount_[static_cast<std::size_t>(t)]));
+        active_.insert(
+            active_.end(), a.begin(),
+            a.begin() + static_cast<std::ptrdiff_t>(activeCount_[static_cast<std::size_t>(t)]));
     }
 }
 
@@ -170,10 +175,13 @@ void LiquidTransfer::applyEvents(const Model& /*model*/, core::Particles& p,
     for (std::size_t e = 0; e < ne; ++e) {
         const Event& ev = events_[e];
         const bool takes = ev.kind == EventKind::exchange ||
-                           (ev.kind == EventKind::formation && !Model::continuous);  // B2 fills at once; C starts empty (V_b,0 = 0)
+                           (ev.kind == EventKind::formation &&
+                            !Model::continuous);  // B2 fills at once; C starts empty (V_b,0 = 0)
         if (!takes) continue;
-        takeI_[e] = LiquidBridge::contribution(film0_[ev.i], LiquidBridge::mobileFraction(r[ev.i], r[ev.j]));
-        takeJ_[e] = LiquidBridge::contribution(film0_[ev.j], LiquidBridge::mobileFraction(r[ev.j], r[ev.i]));
+        takeI_[e] = LiquidBridge::contribution(film0_[ev.i],
+                                               LiquidBridge::mobileFraction(r[ev.i], r[ev.j]));
+        takeJ_[e] = LiquidBridge::contribution(film0_[ev.j],
+                                               LiquidBridge::mobileFraction(r[ev.j], r[ev.i]));
         for (const std::uint32_t q : {ev.i, ev.j}) {
             if (!demanded_[q]) {
                 demanded_[q] = 1;
@@ -268,8 +276,8 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
 #pragma omp for schedule(static)
         for (std::size_t a = 0; a < na; ++a)
             if constexpr (bridged) bridge_[a] = hist[active_[a].pair].bridgeVolume;
-        // Bound on the largest diagonal rate; forward Euler keeps every volume non-negative for
-        // τ λ_max <= 1 (film of i loses at most τ λ L_i; a bridge at most 2 τ k V_b).
+                // Bound on the largest diagonal rate; forward Euler keeps every volume non-negative
+                // for τ λ_max <= 1 (film of i loses at most τ λ L_i; a bridge at most 2 τ k V_b).
 #pragma omp for schedule(static) reduction(max : maxDiagonal)
         for (std::size_t q = 0; q < n; ++q) {
             double sum = 0.0;
@@ -343,12 +351,13 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
 #pragma omp for schedule(static)
             for (std::size_t a = 0; a < na; ++a) {
                 stageRates(film, bridge_, q1I_, q1J_, a);
-                if constexpr (bridged) bridgeStage_[a] = bridge_[a] - tau * (q1I_[a] + q1J_[a]);  // Eq. 23
+                if constexpr (bridged)
+                    bridgeStage_[a] = bridge_[a] - tau * (q1I_[a] + q1J_[a]);  // Eq. 23
             }
 #pragma omp for schedule(static)
             for (std::size_t q = 0; q < n; ++q) gather(film, filmStage_, q1I_, q1J_, tau, q);
-            // Stage 2 and the Heun average, written as per-pair increments so that the volume
-            // each pair moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2.
+                // Stage 2 and the Heun average, written as per-pair increments so that the volume
+                // each pair moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2.
 #pragma omp for schedule(static)
             for (std::size_t a = 0; a < na; ++a) {
                 stageRates(filmStage_, bridgeStage_, q2I_, q2J_, a);
@@ -387,12 +396,14 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         return;
     } else {
         const std::size_t n = p.size();
-        const int threads = std::max(1, std::min<int>(list.threads(), static_cast<int>(n / 64) + 1));
+        const int threads =
+            std::max(1, std::min<int>(list.threads(), static_cast<int>(n / 64) + 1));
         const auto& film = p.liquid();
         const auto& r = p.radius();
         film0_.assign(film.begin(), film.end());
         thickness_.resize(n);
-        for (std::size_t i = 0; i < n; ++i) thickness_[i] = LiquidBridge::filmThickness(film0_[i], r[i]);
+        for (std::size_t i = 0; i < n; ++i)
+            thickness_[i] = LiquidBridge::filmThickness(film0_[i], r[i]);
         if (demand_.size() != n) {
             demand_.assign(n, 0.0);
             limit_.assign(n, 1.0);
@@ -400,7 +411,8 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         }
         classify(model, p, box, list, threads);
         eventContinues_.assign(events_.size(), 0);
-        if constexpr (Model::exchangesAtSeparation || Model::formsBridges) applyEvents(model, p, list);
+        if constexpr (Model::exchangesAtSeparation || Model::formsBridges)
+            applyEvents(model, p, list);
         if constexpr (Model::continuous) integrate(model, p, list, dt, threads);
         // Rates of the events that did not continue as exchanges.
         const double inv = 1.0 / dt;

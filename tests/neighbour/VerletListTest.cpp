@@ -430,9 +430,10 @@ TEST(VerletList, BuildDoesNotDependOnTheThreadCount) {
     one.build(p, box, 0.0, 0.05 * kD);
     two.build(p, box, 0.0, 0.05 * kD);
     ASSERT_GT(one.pairCount(), 800u);
-    EXPECT_TRUE(std::equal(one.offsets().begin(), one.offsets().end(), two.offsets().begin(), two.offsets().end()));
-    EXPECT_TRUE(std::equal(one.neighbours().begin(), one.neighbours().end(), two.neighbours().begin(),
-                           two.neighbours().end()));
+    EXPECT_TRUE(std::equal(one.offsets().begin(), one.offsets().end(), two.offsets().begin(),
+                           two.offsets().end()));
+    EXPECT_TRUE(std::equal(one.neighbours().begin(), one.neighbours().end(),
+                           two.neighbours().begin(), two.neighbours().end()));
     EXPECT_TRUE(std::equal(one.pairRows().begin(), one.pairRows().end(), two.pairRows().begin(),
                            two.pairRows().end()));
     std::size_t carried = 0;
@@ -442,8 +443,9 @@ TEST(VerletList, BuildDoesNotDependOnTheThreadCount) {
         EXPECT_EQ(a.bridgeVolume, b.bridgeVolume);
         EXPECT_EQ(a.hasBridge, b.hasBridge);
         carried += a.touched ? 1 : 0;
-        EXPECT_EQ(one.pairRows()[k], std::upper_bound(one.offsets().begin(), one.offsets().end(), k) -
-                                          one.offsets().begin() - 1);
+        EXPECT_EQ(one.pairRows()[k],
+                  std::upper_bound(one.offsets().begin(), one.offsets().end(), k) -
+                      one.offsets().begin() - 1);
     }
     EXPECT_GT(carried, 250u);
 }
@@ -482,7 +484,8 @@ TEST(VerletList, ExportedStateContinuesBitIdentically) {
     EXPECT_EQ(sa.builtTime, sb.builtTime);
     EXPECT_EQ(sa.builds, sb.builds);
     ASSERT_EQ(sa.history.size(), sb.history.size());
-    for (std::size_t k = 0; k < sa.history.size(); ++k) EXPECT_EQ(sa.history[k].touched, sb.history[k].touched);
+    for (std::size_t k = 0; k < sa.history.size(); ++k)
+        EXPECT_EQ(sa.history[k].touched, sb.history[k].touched);
 }
 
 TEST(VerletList, ImportRejectsAnInconsistentState) {

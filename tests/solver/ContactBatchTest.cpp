@@ -22,10 +22,10 @@ namespace {
 using B = ContactBatch;
 
 // No threads here: the threads2 registration of this binary skips these tests.
-#define SKIP_IN_THREADS2_RUN()                                                                 \
-    do {                                                                                       \
-        const char* t = std::getenv("PENDULAR_TEST_THREADS");                                  \
-        if (t && std::atoi(t) != 1) GTEST_SKIP() << "independent of the thread count";        \
+#define SKIP_IN_THREADS2_RUN()                                                         \
+    do {                                                                               \
+        const char* t = std::getenv("PENDULAR_TEST_THREADS");                          \
+        if (t && std::atoi(t) != 1) GTEST_SKIP() << "independent of the thread count"; \
     } while (0)
 
 struct PairInput {
@@ -80,7 +80,7 @@ TEST_P(ContactBatchMatchesModel, ForceTorquesSpringAndOverlap) {
     const double friction = GetParam();
     const contact::LinearSpringDashpot model({400.0, 0.7, 0.8, friction});
     const double dt = 1e-6;
-    const auto pairs = randomPairs(301, 17);  // not a multiple of any SIMD width
+    const auto pairs = randomPairs(301, 17);                // not a multiple of any SIMD width
     auto batchPtr = std::make_unique<ContactBatch>(model);  // 30 KiB: not on the stack
     ContactBatch& batch = *batchPtr;
     int sliding = 0;
@@ -139,7 +139,7 @@ TEST_P(ContactBatchMatchesModel, ForceTorquesSpringAndOverlap) {
     std::printf("[ info     ] mu = %.2f: %d of %zu pairs sliding, worst relative difference %.1e\n",
                 friction, sliding, pairs.size(), worst);
     if (friction == 0.5) {
-        EXPECT_GT(sliding, 30);                                // both branches are exercised
+        EXPECT_GT(sliding, 30);  // both branches are exercised
         EXPECT_LT(sliding, static_cast<int>(pairs.size()) - 30);
     }
 }

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <ostream>
 #include <random>
@@ -92,8 +92,9 @@ struct Collision {
         p.velocity()[1] = drift;
         p.angularVelocity()[0] = c.spin0;
         p.angularVelocity()[1] = c.spin1;
-        return DemSolver(std::move(p), core::LeesEdwardsBox(h, 0.0), model,
-                         DemSettings{dt, 0.1 * kD, 1, testThreads(), 1});  // sort at every build: reorders too
+        return DemSolver(
+            std::move(p), core::LeesEdwardsBox(h, 0.0), model,
+            DemSettings{dt, 0.1 * kD, 1, testThreads(), 1});  // sort at every build: reorders too
     }
 
     /// δ = 2r − |x_0 − x_1|.

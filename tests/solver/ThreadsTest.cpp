@@ -8,10 +8,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <numbers>
 #include <random>
-#include <cstdlib>
 #include <tuple>
 #include <vector>
 
@@ -29,10 +29,10 @@ namespace {
 
 // These tests choose their thread counts themselves: the threads2 registration of this binary
 // (tests/solver/CMakeLists.txt) skips them.
-#define SKIP_IN_THREADS2_RUN()                                                                 \
-    do {                                                                                       \
-        const char* t = std::getenv("PENDULAR_TEST_THREADS");                                  \
-        if (t && std::atoi(t) != 1) GTEST_SKIP() << "thread counts are set by the test";       \
+#define SKIP_IN_THREADS2_RUN()                                                           \
+    do {                                                                                 \
+        const char* t = std::getenv("PENDULAR_TEST_THREADS");                            \
+        if (t && std::atoi(t) != 1) GTEST_SKIP() << "thread counts are set by the test"; \
     } while (0)
 
 constexpr double kD = 1e-3;
@@ -63,9 +63,11 @@ DemSolver shearBed(int threads) {
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3 x = sites[i] + Vec3(jitter(rng), jitter(rng), jitter(rng));
         p.add(static_cast<std::int64_t>(i), x, kR, kDensity);
-        p.velocity()[i] = Vec3(kGamma * (x.y() - 0.5 * h) + thermal(rng), thermal(rng), thermal(rng));
+        p.velocity()[i] =
+            Vec3(kGamma * (x.y() - 0.5 * h) + thermal(rng), thermal(rng), thermal(rng));
     }
-    const double kn = contact::ContactParameters::stiffnessFromShearRate(kDensity, kD, kGamma, 0.15);
+    const double kn =
+        contact::ContactParameters::stiffnessFromShearRate(kDensity, kD, kGamma, 0.15);
     const contact::LinearSpringDashpot model({kn, 0.9, 1.0, 0.3});
     const double meff = 0.5 * p.mass()[0];
     const double tc = contact::ContactParameters::contactTime(meff, kn, model.normalDamping(meff));
@@ -103,7 +105,8 @@ DemSolver preparedBed(transfer::LiquidTransfer& transfer) {
 /// Values by particle id.
 std::vector<Vec3> byId(const DemSolver& s, const std::vector<Vec3>& a) {
     std::vector<Vec3> out(a.size());
-    for (std::size_t i = 0; i < a.size(); ++i) out[static_cast<std::size_t>(s.particles().id()[i])] = a[i];
+    for (std::size_t i = 0; i < a.size(); ++i)
+        out[static_cast<std::size_t>(s.particles().id()[i])] = a[i];
     return out;
 }
 
@@ -177,9 +180,10 @@ TEST(Threads, OneStepGivesTheSameForcesAndTransferRatesWithOneAndTwoThreads) {
     EXPECT_EQ(one.particles().temperature(), two.particles().temperature());
     ASSERT_EQ(q1.rates().size(), q2.rates().size());
     for (std::size_t k = 0; k < q1.rates().size(); ++k) ASSERT_EQ(q1.rates()[k], q2.rates()[k]);
-    std::printf("[ info     ] %zu particles, %zu bridges, %zu exchanging pairs: max force "
-                "difference %.1e, torque %.1e of the largest\n",
-                one.particles().size(), bridges, l1.statistics().activePairs, worstF, worstT);
+    std::printf(
+        "[ info     ] %zu particles, %zu bridges, %zu exchanging pairs: max force "
+        "difference %.1e, torque %.1e of the largest\n",
+        one.particles().size(), bridges, l1.statistics().activePairs, worstF, worstT);
 }
 
 TEST(Threads, RunIsBitIdenticalToItselfForAFixedThreadCount) {
@@ -193,11 +197,14 @@ TEST(Threads, RunIsBitIdenticalToItselfForAFixedThreadCount) {
         EXPECT_GT(a.neighbours().buildCount(), 5u);  // rebuilt and reordered on the way
         const std::size_t n = a.particles().size();
         ASSERT_EQ(a.particles().id(), b.particles().id());
-        EXPECT_EQ(0, std::memcmp(a.particles().position().data(), b.particles().position().data(), sizeof(Vec3) * n));
-        EXPECT_EQ(0, std::memcmp(a.particles().velocity().data(), b.particles().velocity().data(), sizeof(Vec3) * n));
+        EXPECT_EQ(0, std::memcmp(a.particles().position().data(), b.particles().position().data(),
+                                 sizeof(Vec3) * n));
+        EXPECT_EQ(0, std::memcmp(a.particles().velocity().data(), b.particles().velocity().data(),
+                                 sizeof(Vec3) * n));
         EXPECT_EQ(0, std::memcmp(a.particles().angularVelocity().data(),
                                  b.particles().angularVelocity().data(), sizeof(Vec3) * n));
-        EXPECT_EQ(0, std::memcmp(a.particles().force().data(), b.particles().force().data(), sizeof(Vec3) * n));
+        EXPECT_EQ(0, std::memcmp(a.particles().force().data(), b.particles().force().data(),
+                                 sizeof(Vec3) * n));
     }
 }
 
@@ -219,7 +226,8 @@ TEST(Threads, LongRunAveragesAgreeWithOneAndTwoThreads) {
             if (!sample) continue;
             const auto& st = s.statistics();
             out.pressure.add(st.virial.trace() / (3.0 * volume));
-            out.coordination.add(2.0 * static_cast<double>(st.contacts) / static_cast<double>(s.particles().size()));
+            out.coordination.add(2.0 * static_cast<double>(st.contacts) /
+                                 static_cast<double>(s.particles().size()));
         }
         return out;
     };
@@ -259,8 +267,10 @@ TEST(Threads, SolverContinuesBitIdenticallyFromAnExportedState) {
         }
         const std::size_t n = a.particles().size();
         ASSERT_EQ(a.particles().id(), b.particles().id());
-        EXPECT_EQ(0, std::memcmp(a.particles().position().data(), b.particles().position().data(), sizeof(Vec3) * n));
-        EXPECT_EQ(0, std::memcmp(a.particles().velocity().data(), b.particles().velocity().data(), sizeof(Vec3) * n));
+        EXPECT_EQ(0, std::memcmp(a.particles().position().data(), b.particles().position().data(),
+                                 sizeof(Vec3) * n));
+        EXPECT_EQ(0, std::memcmp(a.particles().velocity().data(), b.particles().velocity().data(),
+                                 sizeof(Vec3) * n));
         EXPECT_EQ(a.neighbours().buildCount(), b.neighbours().buildCount());
         EXPECT_EQ(a.stepCount(), b.stepCount());
     }

@@ -39,9 +39,9 @@ namespace {
 struct BenchCase {
     std::string name;
     double volumeFraction;
-    double boxLength;   ///< H/d_p
+    double boxLength;    ///< H/d_p
     std::string liquid;  ///< liquid.model, empty: dry
-    long steps;         ///< default timed steps
+    long steps;          ///< default timed steps
 };
 
 /// H/d_p that holds about n spheres at phi (N = phi H^3 / (pi/6)).
@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
     int threads = 1;
     long steps = 0, warmup = -1;
     double skin = 0.2;
-    desc.add_options()("help", "print this help")(
-        "cases", po::value(&list)->default_value(list), "comma-separated case names")(
+    desc.add_options()("help", "print this help")("cases", po::value(&list)->default_value(list),
+                                                  "comma-separated case names")(
         "threads", po::value(&threads)->default_value(1), "OpenMP threads")(
         "steps", po::value(&steps)->default_value(steps),
         "timed steps per case (0: the case's default)")(
@@ -166,14 +166,17 @@ int main(int argc, char** argv) {
             if (!c->liquid.empty()) {
                 const double d = params.diameter;
                 const transfer::LiquidContext context{params.shearRate, d, 0.5 * d};
-                const transfer::LiquidModel model = transfer::LiquidModelRegistry::create(dict, context);
+                const transfer::LiquidModel model =
+                    transfer::LiquidModelRegistry::create(dict, context);
                 const double h = dem.box().length();
                 const double ell = d;
-                const double lp0 = std::visit([](const auto& m) { return m.referenceFilm(); }, model);
+                const double lp0 =
+                    std::visit([](const auto& m) { return m.referenceFilm(); }, model);
                 liquid = std::make_unique<run::LiquidTransport>(
-                    model, run::LiquidTransport::Settings{boundary::FixedLayers(ell, h - ell),
-                                                          measure::AveragingRegion{ell, h - ell, h * h * (h - 2.0 * ell)},
-                                                          lp0 / (h - 2.0 * ell), params.shearRate, d, 15});
+                    model, run::LiquidTransport::Settings{
+                               boundary::FixedLayers(ell, h - ell),
+                               measure::AveragingRegion{ell, h - ell, h * h * (h - 2.0 * ell)},
+                               lp0 / (h - 2.0 * ell), params.shearRate, d, 15});
                 liquid->initialise(dem);
             }
             auto advance = [&] {
