@@ -93,21 +93,35 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
     std::vector<std::uint32_t> carryOff, carryNb;
     std::vector<PairHistory> carryHist;
     if (oldN > 0) {
+        // Count per old row, then copy; both over blocks of rows in parallel.
         carryOff.assign(oldN + 1, 0);
-        for (std::size_t oi = 0; oi < oldN; ++oi)
-            for (std::uint32_t k = offsets_[oi]; k < offsets_[oi + 1]; ++k)
-                if (history_[k].carriesState()) ++carryOff[oi + 1];
-        for (std::size_t oi = 0; oi < oldN; ++oi) carryOff[oi + 1] += carryOff[oi];
-        carryNb.resize(carryOff[oldN]);
-        carryHist.resize(carryOff[oldN]);
-        std::size_t c = 0;
-        for (std::size_t oi = 0; oi < oldN; ++oi)
-            for (std::uint32_t k = offsets_[oi]; k < offsets_[oi + 1]; ++k)
-                if (history_[k].carriesState()) {
-                    carryNb[c] = neighbours_[k];
-                    carryHist[c] = history_[k];
-                    ++c;
-                }
+        const int ct = std::max(1, std::min<int>(threads_, static_cast<int>(oldN / 64) + 1));
+#pragma omp parallel num_threads(ct) if (ct > 1)
+        {
+#pragma omp for schedule(static)
+            for (std::size_t oi = 0; oi < oldN; ++oi) {
+                std::uint32_t c = 0;
+                for (std::uint32_t k = offsets_[oi]; k < offsets_[oi + 1]; ++k)
+                    c += history_[k].carriesState() ? 1 : 0;
+                carryOff[oi + 1] = c;
+            }
+#pragma omp single
+            {
+                for (std::size_t oi = 0; oi < oldN; ++oi) carryOff[oi + 1] += carryOff[oi];
+                carryNb.resize(carryOff[oldN]);
+                carryHist.resize(carryOff[oldN]);
+            }
+#pragma omp for schedule(static)
+            for (std::size_t oi = 0; oi < oldN; ++oi) {
+                std::uint32_t c = carryOff[oi];
+                for (std::uint32_t k = offsets_[oi]; k < offsets_[oi + 1]; ++k)
+                    if (history_[k].carriesState()) {
+                        carryNb[c] = neighbours_[k];
+                        carryHist[c] = history_[k];
+                        ++c;
+                    }
+            }
+        }
     }
     const std::size_t pairsBefore = neighbours_.size();
     std::vector<std::uint32_t>().swap(neighbours_);
@@ -304,7 +318,9 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
     }
 
     ids_ = id;
-    x0_ = x;
+    x0_.resize(n);
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) x0_[i] = x[i];
     deriveIndexes();
     builtRange_ = range;
     builtCut_ = 2.0 * p.maxRadius() + range + skin_;
@@ -408,6 +424,8 @@ void VerletList::importState(State s) {
 void VerletList::deriveIndexes() {
     const std::size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
     rows_.resize(neighbours_.size());
+    const int nt = std::max(1, std::min<int>(threads_, static_cast<int>(n / 64) + 1));
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k)
             rows_[k] = static_cast<std::uint32_t>(i);

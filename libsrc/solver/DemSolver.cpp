@@ -73,6 +73,7 @@ void DemSolver::syncWithList(int threads) {
     if (newList) {
         const auto hist = list_.history();
         touched_.resize(hist.size());
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
         for (std::size_t k = 0; k < hist.size(); ++k) touched_[k] = hist[k].touched ? 1 : 0;
     }
     if (!newList && threads == syncedThreads_ &&
