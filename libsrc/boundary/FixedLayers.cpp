@@ -13,7 +13,8 @@ FixedLayers::FixedLayers(double bottomEnd, double topStart, bool dryBridges)
 }
 
 LayerBooking FixedLayers::applyLiquid(core::Particles& p, neighbour::VerletList& list,
-                                      double topFilm) const {
+                                      double topFilm,
+                                      std::span<const std::uint32_t> bridgeSlots) const {
     LayerBooking b;
     auto& film = p.liquid();
     const auto& x = p.position();
@@ -28,19 +29,16 @@ LayerBooking FixedLayers::applyLiquid(core::Particles& p, neighbour::VerletList&
         film[i] = target;
     }
     if (!dryBridges_) return b;
-    const auto off = list.offsets();
+    const auto rows = list.pairRows();
     const auto nb = list.neighbours();
     auto hist = list.history();
-    for (std::size_t i = 0; i + 1 < off.size(); ++i) {
-        const bool bottomI = inBottom(x[i].y());
-        for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
-            neighbour::PairHistory& h = hist[k];
-            if (!h.hasBridge || h.bridgeVolume == 0.0) continue;
-            if (bottomI || inBottom(x[nb[k]].y())) {
-                b.removed += h.bridgeVolume;
-                h.bridgeVolume = 0.0;
-            }
-        }
+    for (const std::uint32_t k : bridgeSlots) {
+        // Positions first: only pairs reaching into the bottom layer read their history.
+        if (!inBottom(x[rows[k]].y()) && !inBottom(x[nb[k]].y())) continue;
+        neighbour::PairHistory& h = hist[k];
+        if (!h.hasBridge || h.bridgeVolume == 0.0) continue;
+        b.removed += h.bridgeVolume;
+        h.bridgeVolume = 0.0;
     }
     return b;
 }

@@ -1,6 +1,9 @@
 // Wet/dry (hot/cold) boundary layers that impose the gradient (physics.md §4, §5; Section 5.1).
 #pragma once
 
+#include <cstdint>
+#include <span>
+
 #include "core/Particles.hpp"
 #include "neighbour/VerletList.hpp"
 
@@ -32,8 +35,10 @@ public:
     bool inTop(double y) const { return y >= topStart_; }
 
     /// Resets films (top: topFilm, bottom: 0) and zeroes bottom bridges (if dryBridges).
-    LayerBooking applyLiquid(core::Particles& p, neighbour::VerletList& list,
-                             double topFilm) const;
+    /// bridgeSlots: slots (any order) of list pairs that may hold a bridge; every bridge of
+    /// the list must be among them (transfer::LiquidTransfer::trackedPairs(), or all slots).
+    LayerBooking applyLiquid(core::Particles& p, neighbour::VerletList& list, double topFilm,
+                             std::span<const std::uint32_t> bridgeSlots) const;
     /// Resets temperatures (top: 1, bottom: 0); booked as m c_p T_ref Δθ.
     LayerBooking applyTemperature(core::Particles& p, double heatCapacity,
                                   double referenceTemperature) const;

@@ -25,8 +25,10 @@ void LiquidTransport::initialise(solver::DemSolver& dem) {
     }
     beforeStep(dem);
     dem.updateNeighbours();
-    const auto b = s_.layers.applyLiquid(p, dem.neighbours(), referenceFilm_);
-    (void)b;  // the profile already satisfies the layers; nothing to book before the start
+    // No bridges yet; the profile already satisfies the layers: nothing to book before the
+    // start.
+    const auto b = s_.layers.applyLiquid(p, dem.neighbours(), referenceFilm_, {});
+    (void)b;
     initial_ = transfer::LiquidInventory::of(p, dem.neighbours()).total();
     injected_ = removed_ = maxBalanceError_ = 0.0;
 }
@@ -35,14 +37,19 @@ void LiquidTransport::beforeStep(solver::DemSolver& dem) const {
     // Round the film range up so the list is not rebuilt every time a film grows a little.
     const double range = transfer::LiquidTransfer::interactionRange(model_, dem.particles());
     if (range > dem.interactionRange()) dem.setInteractionRange(1.25 * range);
+    // The force loop lists the pairs within that range: the transfer pass screens only those
+    // and the pairs that hold a bridge.
+    dem.setNearPairsWanted(true);
 }
 
 void LiquidTransport::afterStep(solver::DemSolver& dem) {
-    transfer_.apply(model_, dem.particles(), dem.box(), dem.neighbours(), dem.timeStep());
-    const auto b = s_.layers.applyLiquid(dem.particles(), dem.neighbours(), referenceFilm_);
+    const auto near = dem.nearPairs();
+    transfer_.apply(model_, dem.particles(), dem.box(), dem.neighbours(), dem.timeStep(),
+                    near ? &*near : nullptr);
+    const auto b = s_.layers.applyLiquid(dem.particles(), dem.neighbours(), referenceFilm_,
+                                         transfer_.trackedPairs());
     injected_ += b.injected;
     removed_ += b.removed;
-    maxBalanceError_ = std::max(maxBalanceError_, balanceError(dem));
 }
 
 double LiquidTransport::balanceError(const solver::DemSolver& dem) const {
@@ -56,7 +63,7 @@ double LiquidTransport::balanceError(const solver::DemSolver& dem) const {
     return std::abs(inv.total() - expected) / scale;
 }
 
-TransportSample LiquidTransport::sample(const solver::DemSolver& dem) const {
+TransportSample LiquidTransport::sample(const solver::DemSolver& dem) {
     using measure::TransportMeasurement;
     const auto& p = dem.particles();
     const auto& list = dem.neighbours();
@@ -80,6 +87,7 @@ TransportSample LiquidTransport::sample(const solver::DemSolver& dem) const {
     t.Zc = z.contacts;
     t.Zb = z.bridges;
     t.balanceRelError = balanceError(dem);
+    maxBalanceError_ = std::max(maxBalanceError_, t.balanceRelError);
     return t;
 }
 

@@ -15,8 +15,11 @@ namespace pendular::run {
 
 /// Couples a liquid model (transfer::LiquidModel) to a DemSolver run: films start on the
 /// imposed linear profile with no bridges; after every DEM step the transfer pass moves liquid,
-/// then the layers reset the top films to L_p,0 and dry the bottom layer, and the books are
-/// checked: films + bridges = initial + injected − removed (physics.md §4). Samples give
+/// then the layers reset the top films to L_p,0 and dry the bottom layer, booking every reset.
+/// Every sample checks the books, films + bridges = initial + injected − removed (physics.md
+/// §4), and keeps the largest relative error (maxBalanceError()); a negative film or bridge
+/// stops the run there. (Taking stock walks every pair, so it is not done every step.)
+/// Samples give
 /// q_cond, q_conv, their scaled forms q* = q_y/(−rate ∇_y L/d_p) with rate = γ (shear, Eq. 32),
 /// h_c (static model A, Eq. 43) or 1/t_ref (static model C, Eq. 44), and Z_c, Z_b.
 class LiquidTransport {
@@ -36,12 +39,15 @@ public:
     void initialise(solver::DemSolver& dem);
     /// Before a DEM step: the neighbour range for film contact.
     void beforeStep(solver::DemSolver& dem) const;
-    /// After a DEM step: transfer, layers, books. Throws if a film or bridge went negative.
+    /// After a DEM step: transfer, layers, books.
     void afterStep(solver::DemSolver& dem);
-    TransportSample sample(const solver::DemSolver& dem) const;
+    /// Fluxes, coordination and the balance check of the current state. Throws if a film or
+    /// bridge went negative.
+    TransportSample sample(const solver::DemSolver& dem);
 
     const transfer::LiquidModel& model() const { return model_; }
     double referenceFilm() const { return referenceFilm_; }
+    /// Largest relative balance error of the samples so far.
     double maxBalanceError() const { return maxBalanceError_; }
     double injected() const { return injected_; }
     double removed() const { return removed_; }

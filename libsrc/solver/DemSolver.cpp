@@ -104,6 +104,8 @@ void DemSolver::syncWithList(int threads) {
         bufferT_[static_cast<std::size_t>(t)].assign(len, Vec3::Zero());
     }
     threadStats_.assign(static_cast<std::size_t>(threads), PairStatistics{});
+    nearSlots_.resize(static_cast<std::size_t>(threads));
+    nearCount_.assign(static_cast<std::size_t>(threads), 0);
     // Particles that pairs of an earlier block reach: their forces are complete only after the
     // buffers are added. With spatially sorted particles they are a few cell layers per block.
     foreign_.assign(n, 0);
@@ -215,23 +217,16 @@ void DemSolver::step() {
             rebuild = again;
             t1 = omp_get_wtime();
         }
-        if (!again) {
-            if (stats)
-                pairRows<true, true>(tid, threads);
-            else
-                pairRows<false, true>(tid, threads);
-        }
+        if (!again) pairRowsFor<true>(stats, tid, threads);
     }
     double t2 = t1;
     if (rebuild) {
         rebuildNeighbours();
         t2 = omp_get_wtime();
-        if (stats)
-            pairLoop<true, true>(&stats_, threads);
-        else
-            pairLoop<false, true>(nullptr, threads);
-    } else if (stats) {
-        combineStatistics(&stats_, threads);
+        pairLoop<true>(stats ? &stats_ : nullptr, threads);
+    } else {
+        if (stats) combineStatistics(&stats_, threads);
+        if (nearWanted_) finishNearPairs(threads);
     }
     const double t3 = omp_get_wtime();
     timings_.motion += t1 - t0;
@@ -263,21 +258,54 @@ void DemSolver::evaluateForces(PairStatistics* stats) {
         f[i].setZero();
         t[i].setZero();
     }
-    if (stats)
-        pairLoop<true, false>(stats, threadCount());
-    else
-        pairLoop<false, false>(nullptr, threadCount());
+    pairLoop<false>(stats, threadCount());
 }
 
-template <bool Stats, bool Kick>
+template <bool Kick>
 void DemSolver::pairLoop(PairStatistics* stats, int threads) {
     syncWithList(threads);
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const int tid = threads > 1 ? omp_get_thread_num() : 0;
-        pairRows<Stats, Kick>(tid, threads);
+        pairRowsFor<Kick>(stats != nullptr, tid, threads);
     }
-    if constexpr (Stats) combineStatistics(stats, threads);
+    if (stats) combineStatistics(stats, threads);
+    if (nearWanted_) finishNearPairs(threads);
+}
+
+template <bool Kick>
+void DemSolver::pairRowsFor(bool stats, int tid, int threads) {
+    if (stats) {
+        if (nearWanted_) pairRows<true, Kick, true>(tid, threads);
+        else pairRows<true, Kick, false>(tid, threads);
+    } else {
+        if (nearWanted_) pairRows<false, Kick, true>(tid, threads);
+        else pairRows<false, Kick, false>(tid, threads);
+    }
+}
+
+void DemSolver::finishNearPairs(int threads) {
+    if (threads > 1) {
+        nearJoined_.clear();
+        for (int t = 0; t < threads; ++t) {
+            const auto& slots = nearSlots_[static_cast<std::size_t>(t)];
+            nearJoined_.insert(nearJoined_.end(), slots.begin(),
+                               slots.begin() + static_cast<std::ptrdiff_t>(
+                                                   nearCount_[static_cast<std::size_t>(t)]));
+        }
+    }
+    nearStep_ = steps_;
+    nearRevision_ = list_.revision();
+    nearRange_ = range_;
+    nearThreads_ = threads;
+}
+
+std::optional<neighbour::NearPairs> DemSolver::nearPairs() const {
+    if (!nearWanted_ || nearStep_ != steps_ || nearRevision_ != list_.revision() ||
+        nearRange_ != range_)
+        return std::nullopt;
+    if (nearThreads_ > 1) return neighbour::NearPairs{nearJoined_, nearRange_};
+    return neighbour::NearPairs{{nearSlots_[0].data(), nearCount_[0]}, nearRange_};
 }
 
 namespace {
@@ -291,16 +319,21 @@ struct ScreenInput {
     std::uint8_t* touched;      // copy of PairHistory::touched
     neighbour::PairHistory* hist;
     double length, halfLength, shift, imageVelocity;  // the Lees–Edwards box
+    std::uint32_t* near;        // with Near: slots of the pairs within range of contact
+    double range;               // the interaction range [m]
 };
 
 /// Screens pairs [k0, k1) (at most ContactBatch::capacity): writes d, |d|², r_i + r_j and the
 /// image velocity of every pair at batch slot m and advances m only for a touching pair, so
 /// there is no branch on contact (about half the pairs of a dense bed touch: a branch would
 /// mispredict often). Resets the spring of pairs that stopped touching. Returns m; slot[q] is
-/// the list slot of touching pair q. Kept out of line: with few live pointers the loop keeps
-/// them in registers.
+/// the list slot of touching pair q. With Near, also appends the slots of the pairs with
+/// |d| <= (r_i + r_j + range)(1 + 5e-10) at in.near[nearCount] (the same way, without a
+/// branch). Kept out of line: with few live pointers the loop keeps them in registers.
+template <bool Near>
 [[gnu::noinline]] std::size_t screenPairs(const ScreenInput& in, std::uint32_t k0, std::uint32_t k1,
-                                          ContactBatch& batch, std::uint32_t* __restrict slot) {
+                                          ContactBatch& batch, std::uint32_t* __restrict slot,
+                                          std::size_t& nearCount) {
     using B = ContactBatch;
     const double* __restrict x = in.x;
     const double* __restrict r = in.r;
@@ -309,7 +342,9 @@ struct ScreenInput {
     std::uint8_t* __restrict touched = in.touched;
     const double length = in.length, halfLength = in.halfLength;
     const double shift = in.shift, imageVelocity = in.imageVelocity;
-    std::size_t m = 0;
+    std::uint32_t* __restrict near = in.near;
+    const double range = in.range;
+    std::size_t m = 0, nn = nearCount;
     for (std::uint32_t k = k0; k < k1; ++k) {
         const std::size_t a = rows[k], b = nb[k];
         double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
@@ -338,7 +373,13 @@ struct ScreenInput {
             in.hist[k].springT.setZero();
         }
         touched[k] = inside ? 1 : 0;
+        if constexpr (Near) {
+            const double reach = sum + range;
+            near[nn] = k;
+            nn += dd <= reach * reach * (1.0 + 1e-9) ? 1u : 0u;
+        }
     }
+    nearCount = nn;
     return m;
 }
 
@@ -376,7 +417,7 @@ struct ScreenInput {
 
 }  // namespace
 
-template <bool Stats, bool Kick>
+template <bool Stats, bool Kick, bool Near>
 void DemSolver::pairRows(int tid, int threads) {
     using B = ContactBatch;
     const Vec3* __restrict vp = vPred_.data();
@@ -394,7 +435,7 @@ void DemSolver::pairRows(int tid, int threads) {
     const std::uint8_t* __restrict foreign = foreign_.data();
     const double dt = settings_.timeStep;
     const double h = 0.5 * dt;
-    const ScreenInput screen{particles_.position().data()->data(),
+    ScreenInput screen{particles_.position().data()->data(),
                              particles_.radius().data(),
                              nb,
                              pairRow,
@@ -403,10 +444,20 @@ void DemSolver::pairRows(int tid, int threads) {
                              box_.length(),
                              0.5 * box_.length(),
                              box_.offset(),
-                             box_.imageVelocity()};
+                             box_.imageVelocity(),
+                             nullptr,
+                             range_};
 
     const std::size_t i0 = rowStart_[static_cast<std::size_t>(tid)];
     const std::size_t i1 = rowStart_[static_cast<std::size_t>(tid) + 1];
+    std::size_t nearCount = 0;
+    if constexpr (Near) {
+        // Each thread sizes its own list (at most every pair of its block is near).
+        auto& slots = nearSlots_[static_cast<std::size_t>(tid)];
+        const std::size_t need = off[i1] - off[i0];
+        if (slots.size() < need) slots.resize(need);
+        screen.near = slots.data();
+    }
     // Forces on particles beyond this thread's block go to its buffers.
     Vec3* __restrict bf = bufferF_[static_cast<std::size_t>(tid)].data();
     Vec3* __restrict bt = bufferT_[static_cast<std::size_t>(tid)].data();
@@ -420,7 +471,7 @@ void DemSolver::pairRows(int tid, int threads) {
         // Batches of consecutive pairs; a row may span two batches.
         const std::uint32_t k1 =
             std::min<std::uint32_t>(kEnd, k + static_cast<std::uint32_t>(B::capacity));
-        const std::size_t m = screenPairs(screen, k, k1, batch, slotOf);
+        const std::size_t m = screenPairs<Near>(screen, k, k1, batch, slotOf, nearCount);
         gatherContacts(m, batch, slotOf, pairRow, nb, vp, wp, particles_.radius().data(), im, hist);
         batch.evaluate(m, dt);
         // Scatter in list order: the force on i of its pairs in this batch is summed first.
@@ -482,6 +533,7 @@ void DemSolver::pairRows(int tid, int threads) {
         }
     }
     if constexpr (Stats) threadStats_[static_cast<std::size_t>(tid)] = local;
+    if constexpr (Near) nearCount_[static_cast<std::size_t>(tid)] = nearCount;
     if (threads > 1) {
 #pragma omp barrier
         // Add what the earlier blocks put into their buffers, in block order, for the particles

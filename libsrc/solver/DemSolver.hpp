@@ -2,10 +2,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "contact/LinearSpringDashpot.hpp"
 #include "core/LeesEdwardsBox.hpp"
 #include "core/Particles.hpp"
+#include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
 #include "solver/ContactBatch.hpp"
 
@@ -102,6 +104,14 @@ public:
     /// Largest surface separation s_c at which pairs interact (0 dry; film or bridge range).
     void setInteractionRange(double range) { range_ = range; }
     double interactionRange() const { return range_; }
+    /// Whether the pair loop also lists the pairs within interactionRange() of contact (for
+    /// the liquid pass, which then need not screen every listed pair again; off by default).
+    void setNearPairsWanted(bool wanted) { nearWanted_ = wanted; }
+    /// The pairs the last force evaluation found within the interaction range, if wanted and
+    /// still current: evaluated at this step's positions (stepCount() unchanged since), with
+    /// the current list and interactionRange(). Otherwise std::nullopt (e.g. frozen beds after
+    /// their one evaluation, or the step after setInteractionRange()).
+    std::optional<neighbour::NearPairs> nearPairs() const;
 
     core::Particles& particles() { return particles_; }
     const core::Particles& particles() const { return particles_; }
@@ -153,12 +163,18 @@ private:
     /// Forces without moving: prediction = current velocities.
     void evaluateForces(PairStatistics* stats);
     /// The pair loop on the predicted velocities; with Kick the second half kick follows.
-    template <bool Stats, bool Kick>
+    template <bool Kick>
     void pairLoop(PairStatistics* stats, int threads);
     /// One thread's block of rows of the pair loop, then its share of the buffer reduction
-    /// (a barrier inside when threads > 1: call from within the parallel region).
-    template <bool Stats, bool Kick>
+    /// (a barrier inside when threads > 1: call from within the parallel region). With Near,
+    /// also the thread's near pairs (nearSlots_).
+    template <bool Stats, bool Kick, bool Near>
     void pairRows(int tid, int threads);
+    /// pairRows for the run-time choice of statistics and near pairs.
+    template <bool Kick>
+    void pairRowsFor(bool stats, int tid, int threads);
+    /// After a pair loop with near pairs: joins the threads' lists and marks them current.
+    void finishNearPairs(int threads);
     /// Re-derives the arrays kept aligned with the list (contact flags, thread blocks).
     void syncWithList(int threads);
 
@@ -193,6 +209,16 @@ private:
     // Per thread: the batch of touching pairs and their slots in the list.
     std::vector<ContactBatch> batches_;
     std::vector<std::vector<std::uint32_t>> batchSlots_;
+    // Near pairs (setNearPairsWanted): per thread in its block, joined in block order, and the
+    // step, list revision and range they belong to.
+    bool nearWanted_ = false;
+    std::vector<std::vector<std::uint32_t>> nearSlots_;
+    std::vector<std::size_t> nearCount_;
+    std::vector<std::uint32_t> nearJoined_;
+    std::int64_t nearStep_ = -1;
+    std::uint64_t nearRevision_ = 0;
+    double nearRange_ = 0.0;
+    int nearThreads_ = 1;
 };
 
 }  // namespace pendular::solver

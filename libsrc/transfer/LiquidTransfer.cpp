@@ -10,7 +10,6 @@
 #include <string>
 #include <type_traits>
 
-#include "neighbour/PairIncidence.hpp"
 #include "transfer/LiquidBridge.hpp"
 
 namespace pendular::transfer {
@@ -31,8 +30,9 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                               const core::LeesEdwardsBox& box, neighbour::VerletList& list,
                               int threads) {
     constexpr bool bridged = Model::formsBridges;
-    const std::size_t n = p.size();
-    const auto off = list.offsets();
+    const std::size_t nc = candidates_.size();
+    const std::uint32_t* cand = candidates_.data();
+    const auto rows = list.pairRows();
     const auto nb = list.neighbours();
     const auto hist = list.history();
     const Vec3* x = p.position().data();
@@ -40,7 +40,9 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
     const double* th = thickness_.data();
     threadEvents_.resize(static_cast<std::size_t>(threads));
     threadActive_.resize(static_cast<std::size_t>(threads));
+    threadTracked_.resize(static_cast<std::size_t>(threads));
     activeCount_.assign(static_cast<std::size_t>(threads), 0);
+    trackedCount_.assign(static_cast<std::size_t>(threads), 0);
     const double equalMobile = LiquidBridge::mobileFraction(1.0, 1.0);
     // s_r(V) = c V^{1/3} (Eq. 17): c³.
     double ruptureCube = 0.0;
@@ -54,15 +56,19 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
         const int t = threads > 1 ? omp_get_thread_num() : 0;
         auto& events = threadEvents_[static_cast<std::size_t>(t)];
         auto& active = threadActive_[static_cast<std::size_t>(t)];
-        const std::size_t i0 = blockStart(n, t, threads), i1 = blockStart(n, t + 1, threads);
+        auto& tracked = threadTracked_[static_cast<std::size_t>(t)];
+        const std::size_t c0 = blockStart(nc, t, threads), c1 = blockStart(nc, t + 1, threads);
         // Written by index (at most one entry per pair), trimmed below.
-        if (active.size() < off[i1] - off[i0]) active.resize(off[i1] - off[i0]);
-        std::size_t na = 0;
+        if (active.size() < c1 - c0) active.resize(c1 - c0);
+        if (tracked.size() < c1 - c0) tracked.resize(c1 - c0);
+        std::size_t na = 0, nt = 0;
         events.clear();
-        for (std::size_t i = i0; i < i1; ++i) {
-            const Vec3 xi = x[i];
-            const double ri = r[i];
-            for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+        for (std::size_t c = c0; c < c1; ++c) {
+            {
+                const std::uint32_t k = cand[c];
+                const std::uint32_t i = rows[k];
+                const Vec3 xi = x[i];
+                const double ri = r[i];
                 const std::uint32_t j = nb[k];
                 neighbour::PairHistory& h = hist[k];
                 Vec3 d = xi - x[j];
@@ -117,7 +123,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                         kind = EventKind::formation;
                     }
                 }
-                if (event) events.push_back({k, static_cast<std::uint32_t>(i), j, kind});
+                if (event) events.push_back({k, i, j, kind});
                 if constexpr (Model::continuous) {
                     // The graph of exchanging pairs, frozen for the step: C the bridges after the
                     // events of the step, A the touching pairs.
@@ -127,8 +133,9 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                     if (exchanging) {
                         ActivePair& e = active[na++];
                         e.pair = k;
-                        e.i = static_cast<std::uint32_t>(i);
+                        e.i = i;
                         e.j = j;
+                        e.volume = h.hasBridge ? h.bridgeVolume : 0.0;
                         if constexpr (bridged) {
                             // Equal spheres (r_j/(r_i + r_j) = 1/2 exactly) share one value.
                             e.mobileI =
@@ -143,12 +150,21 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                 h.rateI = 0.0;
                 h.rateJ = 0.0;
                 h.transferContact = contact;
+                // Still carrying transfer state after this step's events: screened again next
+                // step whatever its distance.
+                bool keeps = contact;
+                if constexpr (bridged)
+                    keeps = keeps || (h.hasBridge ? !(event && kind == EventKind::rupture) : event);
+                tracked[nt] = k;
+                nt += keeps ? 1u : 0u;
             }
         }
         activeCount_[static_cast<std::size_t>(t)] = na;
+        trackedCount_[static_cast<std::size_t>(t)] = nt;
     }
     events_.clear();
     active_.clear();
+    tracked_.clear();
     for (int t = 0; t < threads; ++t) {
         const auto& e = threadEvents_[static_cast<std::size_t>(t)];
         events_.insert(events_.end(), e.begin(), e.end());
@@ -156,6 +172,44 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
         active_.insert(
             active_.end(), a.begin(),
             a.begin() + static_cast<std::ptrdiff_t>(activeCount_[static_cast<std::size_t>(t)]));
+        const auto& tr = threadTracked_[static_cast<std::size_t>(t)];
+        tracked_.insert(
+            tracked_.end(), tr.begin(),
+            tr.begin() + static_cast<std::ptrdiff_t>(trackedCount_[static_cast<std::size_t>(t)]));
+    }
+}
+
+void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
+                                      double neededRange) {
+    const std::size_t np = list.pairCount();
+    const auto hist = list.history();
+    // The near pairs cover every contact and every formation (films touch within
+    // h_i + h_j <= 2 max h) if their range is the model's; bridges and contacts of the last step
+    // are in tracked_.
+    const bool useNear = near != nullptr && near->range >= neededRange;
+    const bool sameList = trackedList_ == &list && trackedRevision_ == list.revision();
+    if (useNear && !sameList) {
+        // New list (rebuild, import) or first step: rates carried from the old list are
+        // cleared and the pairs carrying transfer state found once.
+        tracked_.clear();
+        for (std::size_t k = 0; k < np; ++k) {
+            neighbour::PairHistory& h = hist[k];
+            h.rateI = h.rateJ = 0.0;
+            if (h.hasBridge || h.transferContact) tracked_.push_back(static_cast<std::uint32_t>(k));
+        }
+    } else if (useNear) {
+        // Only the pairs that moved liquid in the last step have rates to clear.
+        for (const std::uint32_t k : rated_) hist[k].rateI = hist[k].rateJ = 0.0;
+    }
+    candidates_.clear();
+    if (useNear) {
+        candidates_.resize(near->slots.size() + tracked_.size());
+        const auto end = std::set_union(near->slots.begin(), near->slots.end(), tracked_.begin(),
+                                        tracked_.end(), candidates_.begin());
+        candidates_.resize(static_cast<std::size_t>(end - candidates_.begin()));
+    } else {
+        candidates_.resize(np);
+        for (std::size_t k = 0; k < np; ++k) candidates_[k] = static_cast<std::uint32_t>(k);
     }
 }
 
@@ -255,50 +309,26 @@ void LiquidTransfer::applyEvents(const Model& /*model*/, core::Particles& p,
 
 template <class Model>
 void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour::VerletList& list,
-                               double dt, int threads) {
+                               double dt) {
     constexpr bool bridged = Model::formsBridges;
     const std::size_t n = p.size();
     const std::size_t na = active_.size();
     stats_.activePairs = na;
     if (na == 0) return;
     const auto hist = list.history();
-    activeSlots_.resize(na);
-    for (std::size_t a = 0; a < na; ++a) activeSlots_[a] = active_[a].pair;
-    incidence_.build(list, activeSlots_, threads);
-    const neighbour::PairIncidence& inc = incidence_;
+    const ActivePair* __restrict act = active_.data();
 
-    bridge_.resize(na);
-    moveI_.assign(na, 0.0);
-    moveJ_.assign(na, 0.0);
+    // Bound on the largest diagonal rate; forward Euler keeps every volume non-negative for
+    // τ λ_max <= 1 (film of i loses at most τ λ L_i; a bridge at most 2 τ k V_b). The sums only
+    // grow, so their maximum is tracked as they are formed.
+    diagonal_.assign(n, 0.0);
     double maxDiagonal = 0.0;
-#pragma omp parallel num_threads(threads) if (threads > 1)
-    {
-#pragma omp for schedule(static)
-        for (std::size_t a = 0; a < na; ++a)
-            if constexpr (bridged) bridge_[a] = hist[active_[a].pair].bridgeVolume;
-                // Bound on the largest diagonal rate; forward Euler keeps every volume non-negative
-                // for τ λ_max <= 1 (film of i loses at most τ λ L_i; a bridge at most 2 τ k V_b).
-#pragma omp for schedule(static) reduction(max : maxDiagonal)
-        for (std::size_t q = 0; q < n; ++q) {
-            double sum = 0.0;
-            for (std::uint32_t a = inc.rowBegin(q); a < inc.rowEnd(q); ++a)
-                sum += bridged ? active_[a].mobileI : 1.0;
-            for (const std::uint32_t a : inc.column(q)) sum += bridged ? active_[a].mobileJ : 1.0;
-            maxDiagonal = std::max(maxDiagonal, sum);
-        }
+    for (std::size_t a = 0; a < na; ++a) {
+        const ActivePair& e = act[a];
+        const double si = diagonal_[e.i] += bridged ? e.mobileI : 1.0;
+        const double sj = diagonal_[e.j] += bridged ? e.mobileJ : 1.0;
+        maxDiagonal = std::max(maxDiagonal, std::max(si, sj));
     }
-    // Events of the step that continue as exchanges (C: a bridge that formed) start from the
-    // volumes they moved.
-    // Both lists are in list order: merge.
-    for (std::size_t e = 0, a = 0; e < events_.size(); ++e) {
-        while (a < na && active_[a].pair < events_[e].pair) ++a;
-        if (a < na && active_[a].pair == events_[e].pair) {
-            moveI_[a] = eventMoveI_[e];
-            moveJ_[a] = eventMoveJ_[e];
-            eventContinues_[e] = 1;
-        }
-    }
-
     double maxRate;
     if constexpr (bridged)
         maxRate = model.rateConstant() * std::max(2.0, maxDiagonal);
@@ -313,79 +343,87 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
     const double tau = dt / nsub;
     stats_.subSteps = nsub;
 
-    auto& film = p.liquid();
+    // Events of the step that continue as exchanges (C: a bridge that formed) start from the
+    // volumes they moved. Both lists are in list order: merge.
+    moveI_.assign(na, 0.0);
+    moveJ_.assign(na, 0.0);
+    for (std::size_t e = 0, a = 0; e < events_.size(); ++e) {
+        while (a < na && act[a].pair < events_[e].pair) ++a;
+        if (a < na && act[a].pair == events_[e].pair) {
+            moveI_[a] = eventMoveI_[e];
+            moveJ_[a] = eventMoveJ_[e];
+            eventContinues_[e] = 1;
+        }
+    }
+
+    double* __restrict film = p.liquid().data();
     filmStage_.resize(n);
+    double* __restrict stage = filmStage_.data();
+    bridge_.resize(na);
     bridgeStage_.resize(na);
     q1I_.resize(na);
     q1J_.resize(na);
-    q2I_.resize(na);
-    q2J_.resize(na);
-    // Rates of every active pair from one state (films, bridges).
-    auto stageRates = [&](const std::vector<double>& L, const std::vector<double>& vb,
-                          std::vector<double>& qI, std::vector<double>& qJ, std::size_t a) {
-        const ActivePair& e = active_[a];
+    double* __restrict vb = bridge_.data();
+    double* __restrict vbStage = bridgeStage_.data();
+    double* __restrict q1I = q1I_.data();
+    double* __restrict q1J = q1J_.data();
+    double* __restrict moveI = moveI_.data();
+    double* __restrict moveJ = moveJ_.data();
+    for (std::size_t a = 0; a < na; ++a) vb[a] = act[a].volume;
+    // Rates into i and j of active pair a from one state (films, bridge).
+    struct Rates {
+        double intoI, intoJ;
+    };
+    auto rates = [&](const double* L, double bridge, std::size_t a) {
+        const ActivePair& e = act[a];
         if constexpr (bridged) {
-            const auto q = model.rates(L[e.i], L[e.j], vb[a], e.mobileI, e.mobileJ);
-            qI[a] = q.intoI;
-            qJ[a] = q.intoJ;
+            const auto q = model.rates(L[e.i], L[e.j], bridge, e.mobileI, e.mobileJ);
+            return Rates{q.intoI, q.intoJ};
         } else {
+            (void)bridge;
             const double q = model.rate(L[e.i], L[e.j]);
-            qI[a] = q;
-            qJ[a] = -q;
+            return Rates{q, -q};
         }
     };
-    // L ← base + Σ over the particle's pairs of scale·dL, in the particle's fixed order.
-    auto gather = [&](const std::vector<double>& base, std::vector<double>& out,
-                      const std::vector<double>& dI, const std::vector<double>& dJ, double scale,
-                      std::size_t q) {
-        double v = base[q];
-        for (std::uint32_t a = inc.rowBegin(q); a < inc.rowEnd(q); ++a) v += scale * dI[a];
-        for (const std::uint32_t a : inc.column(q)) v += scale * dJ[a];
-        out[q] = v;
-    };
-
-#pragma omp parallel num_threads(threads) if (threads > 1)
-    {
-        for (int s = 0; s < nsub; ++s) {
-            // Stage 1: forward Euler from the current state.
-#pragma omp for schedule(static)
-            for (std::size_t a = 0; a < na; ++a) {
-                stageRates(film, bridge_, q1I_, q1J_, a);
-                if constexpr (bridged)
-                    bridgeStage_[a] = bridge_[a] - tau * (q1I_[a] + q1J_[a]);  // Eq. 23
-            }
-#pragma omp for schedule(static)
-            for (std::size_t q = 0; q < n; ++q) gather(film, filmStage_, q1I_, q1J_, tau, q);
-                // Stage 2 and the Heun average, written as per-pair increments so that the volume
-                // each pair moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2.
-#pragma omp for schedule(static)
-            for (std::size_t a = 0; a < na; ++a) {
-                stageRates(filmStage_, bridgeStage_, q2I_, q2J_, a);
-                const double dI = 0.5 * tau * (q1I_[a] + q2I_[a]);
-                const double dJ = 0.5 * tau * (q1J_[a] + q2J_[a]);
-                if constexpr (bridged) bridge_[a] -= dI + dJ;
-                moveI_[a] += dI;
-                moveJ_[a] += dJ;
-                q2I_[a] = dI;
-                q2J_[a] = dJ;
-            }
-#pragma omp for schedule(static)
-            for (std::size_t q = 0; q < n; ++q) gather(film, film, q2I_, q2J_, 1.0, q);
-        }
-        const double inv = 1.0 / dt;
-#pragma omp for schedule(static)
+    // Each sub-step is Heun's method; every film adds the changes of its pairs in list order
+    // (one serial pass per stage: the result does not depend on the thread count).
+    for (int s = 0; s < nsub; ++s) {
+        // Stage 1: forward Euler from the current state.
+        std::copy(film, film + n, stage);
         for (std::size_t a = 0; a < na; ++a) {
-            neighbour::PairHistory& h = hist[active_[a].pair];
-            if constexpr (bridged) h.bridgeVolume = bridge_[a];
-            h.rateI = moveI_[a] * inv;
-            h.rateJ = moveJ_[a] * inv;
+            const Rates q = rates(film, vb[a], a);
+            q1I[a] = q.intoI;
+            q1J[a] = q.intoJ;
+            if constexpr (bridged) vbStage[a] = vb[a] - tau * (q.intoI + q.intoJ);  // Eq. 23
+            stage[act[a].i] += tau * q.intoI;
+            stage[act[a].j] += tau * q.intoJ;
         }
+        // Stage 2 and the Heun average, as per-pair increments so that the volume each pair
+        // moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2.
+        for (std::size_t a = 0; a < na; ++a) {
+            const Rates q = rates(stage, bridged ? vbStage[a] : 0.0, a);
+            const double dI = 0.5 * tau * (q1I[a] + q.intoI);
+            const double dJ = 0.5 * tau * (q1J[a] + q.intoJ);
+            if constexpr (bridged) vb[a] -= dI + dJ;
+            moveI[a] += dI;
+            moveJ[a] += dJ;
+            film[act[a].i] += dI;
+            film[act[a].j] += dJ;
+        }
+    }
+    const double inv = 1.0 / dt;
+    for (std::size_t a = 0; a < na; ++a) {
+        neighbour::PairHistory& h = hist[act[a].pair];
+        if constexpr (bridged) h.bridgeVolume = vb[a];
+        h.rateI = moveI[a] * inv;
+        h.rateJ = moveJ[a] * inv;
     }
 }
 
 template <class Model>
 void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::LeesEdwardsBox& box,
-                           neighbour::VerletList& list, double dt) {
+                           neighbour::VerletList& list, double dt,
+                           const neighbour::NearPairs* near) {
     if (!(dt > 0.0)) throw std::invalid_argument("LiquidTransfer: time step must be positive");
     if (list.offsets().size() != p.size() + 1)
         throw std::logic_error("LiquidTransfer: neighbour list not built for these particles");
@@ -402,18 +440,22 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         const auto& r = p.radius();
         film0_.assign(film.begin(), film.end());
         thickness_.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
+        double maxThickness = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
             thickness_[i] = LiquidBridge::filmThickness(film0_[i], r[i]);
+            maxThickness = std::max(maxThickness, thickness_[i]);
+        }
         if (demand_.size() != n) {
             demand_.assign(n, 0.0);
             limit_.assign(n, 1.0);
             demanded_.assign(n, 0);
         }
+        chooseCandidates(list, near, Model::formsBridges ? 2.0 * maxThickness : 0.0);
         classify(model, p, box, list, threads);
         eventContinues_.assign(events_.size(), 0);
         if constexpr (Model::exchangesAtSeparation || Model::formsBridges)
             applyEvents(model, p, list);
-        if constexpr (Model::continuous) integrate(model, p, list, dt, threads);
+        if constexpr (Model::continuous) integrate(model, p, list, dt);
         // Rates of the events that did not continue as exchanges.
         const double inv = 1.0 / dt;
         for (std::size_t e = 0; e < events_.size(); ++e) {
@@ -422,13 +464,18 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
             h.rateI = eventMoveI_[e] * inv;
             h.rateJ = eventMoveJ_[e] * inv;
         }
+        rated_.clear();
+        for (const Event& e : events_) rated_.push_back(e.pair);
+        for (const ActivePair& a : active_) rated_.push_back(a.pair);
+        trackedList_ = &list;
+        trackedRevision_ = list.revision();
     }
 }
 
 void LiquidTransfer::apply(const LiquidModel& model, core::Particles& p,
                            const core::LeesEdwardsBox& box, neighbour::VerletList& list,
-                           double dt) {
-    std::visit([&](const auto& m) { apply(m, p, box, list, dt); }, model);
+                           double dt, const neighbour::NearPairs* near) {
+    std::visit([&](const auto& m) { apply(m, p, box, list, dt, near); }, model);
 }
 
 double LiquidTransfer::interactionRange(const LiquidModel& model, const core::Particles& p) {
@@ -436,14 +483,19 @@ double LiquidTransfer::interactionRange(const LiquidModel& model, const core::Pa
 }
 
 template void LiquidTransfer::apply(const NoLiquid&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double);
+                                    neighbour::VerletList&, double,
+                                    const neighbour::NearPairs*);
 template void LiquidTransfer::apply(const ModelA&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double);
+                                    neighbour::VerletList&, double,
+                                    const neighbour::NearPairs*);
 template void LiquidTransfer::apply(const ModelB1&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double);
+                                    neighbour::VerletList&, double,
+                                    const neighbour::NearPairs*);
 template void LiquidTransfer::apply(const ModelB2&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double);
+                                    neighbour::VerletList&, double,
+                                    const neighbour::NearPairs*);
 template void LiquidTransfer::apply(const ModelC&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double);
+                                    neighbour::VerletList&, double,
+                                    const neighbour::NearPairs*);
 
 }  // namespace pendular::transfer

@@ -2,11 +2,12 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/LeesEdwardsBox.hpp"
 #include "core/Particles.hpp"
-#include "neighbour/PairIncidence.hpp"
+#include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
 #include "transfer/LiquidModel.hpp"
 
@@ -41,10 +42,16 @@ namespace pendular::transfer {
 ///     (events included) / Δt [m³/s] (physics.md §6); PairHistory::transferContact = (δ > 0).
 /// Model `none` only clears the rates.
 ///
-/// Speed (docs/performance.md): one pass over all pairs classifies them (distances squared;
+/// Speed (docs/performance.md): one pass classifies the candidate pairs (distances squared;
 /// a square root only for pairs within film reach or holding a bridge, a cube root only for a
-/// stretched bridge) and clears the rates; events and the continuous exchange then run over
-/// compact lists of the pairs concerned. The passes run on list.threads() OpenMP threads
+/// stretched bridge) and clears their rates; events and the continuous exchange then run over
+/// compact lists of the pairs concerned. The candidates are every listed pair, unless the
+/// caller passes the pairs near contact (neighbour::NearPairs, from the force loop's screening:
+/// solver::DemSolver::nearPairs()) with at least the model's interaction range: then they are
+/// those plus the pairs that carried transfer state after the last step (bridges, contacts;
+/// found from the histories once per list revision and then kept up to date), and only the
+/// pairs that moved liquid in the last step have their rates cleared. Both choices give the
+/// same result, bit for bit. The passes run on list.threads() OpenMP threads
 /// (DemSolver sets it from run.threads); films are gathered per particle, never scattered, so
 /// the result is the same for every thread count (events, few per step, are applied serially).
 class LiquidTransfer {
@@ -65,13 +72,21 @@ public:
     };
 
     /// One step Δt [s] of a concrete model.
+    /// One step Δt [s] of a concrete model; near (optional) as in the class comment.
     template <class Model>
     void apply(const Model& model, core::Particles& particles, const core::LeesEdwardsBox& box,
-               neighbour::VerletList& list, double dt);
+               neighbour::VerletList& list, double dt,
+               const neighbour::NearPairs* near = nullptr);
 
     /// One step Δt [s] of whichever model the variant holds (one std::visit per step).
     void apply(const LiquidModel& model, core::Particles& particles,
-               const core::LeesEdwardsBox& box, neighbour::VerletList& list, double dt);
+               const core::LeesEdwardsBox& box, neighbour::VerletList& list, double dt,
+               const neighbour::NearPairs* near = nullptr);
+
+    /// Slots (ascending) of the pairs that hold a bridge or touch after the last apply(), for
+    /// the list it ran on: every bridge of that list is among them (e.g. for the dry layer,
+    /// boundary::FixedLayers::applyLiquid).
+    std::span<const std::uint32_t> trackedPairs() const { return tracked_; }
 
     /// Surface separation [m] up to which new pairs can start to interact, for
     /// DemSolver::setInteractionRange (A, B1: 0; B2, C: 2 max_i h_i). The Verlet list rebuilds
@@ -89,8 +104,12 @@ private:
     struct ActivePair {
         std::uint32_t pair, i, j;
         double mobileI, mobileJ;  // φ_mobile of i and j (model C)
+        double volume;            // V_b at the start of the step (0 for a new bridge)
     };
 
+    /// candidates_: near pairs ∪ tracked_, or every pair (see the class comment).
+    void chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
+                          double neededRange);
     template <class Model>
     void classify(const Model& model, const core::Particles& particles,
                   const core::LeesEdwardsBox& box, neighbour::VerletList& list, int threads);
@@ -98,7 +117,7 @@ private:
     void applyEvents(const Model& model, core::Particles& particles, neighbour::VerletList& list);
     template <class Model>
     void integrate(const Model& model, core::Particles& particles, neighbour::VerletList& list,
-                   double dt, int threads);
+                   double dt);
 
     Statistics stats_;
     // Per particle: films and film thicknesses at the start of the step; takings of the events.
@@ -108,33 +127,37 @@ private:
     // Per thread (row blocks of the classification), then concatenated in list order.
     std::vector<std::vector<Event>> threadEvents_;
     std::vector<std::vector<ActivePair>> threadActive_;
-    std::vector<std::size_t> activeCount_;
+    std::vector<std::vector<std::uint32_t>> threadTracked_;
+    std::vector<std::size_t> activeCount_, trackedCount_;
+    // Pairs screened this step; pairs carrying state (and the list they belong to); pairs whose
+    // rates the last step set.
+    std::vector<std::uint32_t> candidates_, tracked_, rated_;
+    const neighbour::VerletList* trackedList_ = nullptr;
+    std::uint64_t trackedRevision_ = 0;
     // Per event.
     std::vector<Event> events_;
     std::vector<double> takeI_, takeJ_, eventMoveI_, eventMoveJ_;
     std::vector<std::uint8_t> eventContinues_;  // the pair also exchanges continuously
-    // Per active pair (in list order), their slots, and each particle's active pairs.
+    // Per active pair (in list order); per particle.
     std::vector<ActivePair> active_;
-    std::vector<std::uint32_t> activeSlots_;
-    neighbour::PairIncidence incidence_;
-    std::vector<double> bridge_, bridgeStage_, q1I_, q1J_, q2I_, q2J_, moveI_, moveJ_;
-    std::vector<double> filmStage_;
+    std::vector<double> bridge_, bridgeStage_, q1I_, q1J_, moveI_, moveJ_;
+    std::vector<double> filmStage_, diagonal_;
 };
 
 extern template void LiquidTransfer::apply(const NoLiquid&, core::Particles&,
                                            const core::LeesEdwardsBox&, neighbour::VerletList&,
-                                           double);
+                                           double, const neighbour::NearPairs*);
 extern template void LiquidTransfer::apply(const ModelA&, core::Particles&,
                                            const core::LeesEdwardsBox&, neighbour::VerletList&,
-                                           double);
+                                           double, const neighbour::NearPairs*);
 extern template void LiquidTransfer::apply(const ModelB1&, core::Particles&,
                                            const core::LeesEdwardsBox&, neighbour::VerletList&,
-                                           double);
+                                           double, const neighbour::NearPairs*);
 extern template void LiquidTransfer::apply(const ModelB2&, core::Particles&,
                                            const core::LeesEdwardsBox&, neighbour::VerletList&,
-                                           double);
+                                           double, const neighbour::NearPairs*);
 extern template void LiquidTransfer::apply(const ModelC&, core::Particles&,
                                            const core::LeesEdwardsBox&, neighbour::VerletList&,
-                                           double);
+                                           double, const neighbour::NearPairs*);
 
 }  // namespace pendular::transfer

@@ -20,7 +20,9 @@ TEST(FixedLayers, LiquidResetsAreBooked) {
 
     const boundary::FixedLayers layers(1.0, 9.0);
     const double before = 0.3 + 0.2 + 0.05 + 0.04;
-    const auto b = layers.applyLiquid(p, list, 0.1);
+    std::vector<std::uint32_t> all(list.pairCount());
+    for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<std::uint32_t>(k);
+    const auto b = layers.applyLiquid(p, list, 0.1, all);
     EXPECT_DOUBLE_EQ(p.liquid()[0], 0.0);
     EXPECT_DOUBLE_EQ(p.liquid()[1], 0.2);
     EXPECT_DOUBLE_EQ(p.liquid()[2], 0.1);

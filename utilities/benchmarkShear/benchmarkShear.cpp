@@ -97,6 +97,7 @@ int main(int argc, char** argv) {
     int threads = 1;
     long steps = 0, warmup = -1;
     double skin = 0.2;
+    bool parts = false;
     desc.add_options()("help", "print this help")("cases", po::value(&list)->default_value(list),
                                                   "comma-separated case names")(
         "threads", po::value(&threads)->default_value(1), "OpenMP threads")(
@@ -104,7 +105,10 @@ int main(int argc, char** argv) {
         "timed steps per case (0: the case's default)")(
         "warmup", po::value(&warmup)->default_value(warmup),
         "untimed steps before timing (-1: a quarter of the timed steps)")(
-        "skin", po::value(&skin)->default_value(skin), "Verlet skin [d_p]");
+        "skin", po::value(&skin)->default_value(skin), "Verlet skin [d_p]")(
+        "parts", po::bool_switch(&parts),
+        "also print to stderr where the timed steps went (motion, list builds, pair loop, "
+        "liquid) and the number of list builds");
     po::variables_map vm;
     try {
         po::store(po::parse_command_line(argc, argv, desc), vm);
@@ -187,10 +191,22 @@ int main(int argc, char** argv) {
             const long timed = steps > 0 ? steps : c->steps;
             const long untimed = warmup >= 0 ? warmup : timed / 4;
             for (long s = 0; s < untimed; ++s) advance();
+            dem.resetTimings();
+            const std::size_t builds0 = dem.neighbours().buildCount();
             const auto t0 = std::chrono::steady_clock::now();
             for (long s = 0; s < timed; ++s) advance();
             const double sec =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (parts) {
+                const auto& tm = dem.timings();
+                const double perStep = 1e6 / static_cast<double>(timed);
+                std::cerr << c->name << " us/step: motion " << tm.motion * perStep
+                          << ", list builds " << tm.neighbours * perStep << ", pair loop "
+                          << tm.pairs * perStep << ", the rest (liquid) "
+                          << (sec - tm.motion - tm.neighbours - tm.pairs) * perStep
+                          << "; list builds " << dem.neighbours().buildCount() - builds0
+                          << " in " << timed << " steps\n";
+            }
             const std::size_t n = dem.particles().size();
             const long rss = peakRssBytes();
             std::cout << c->name << " " << n << " " << timed << " " << sec << " "
