@@ -451,6 +451,7 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
             demanded_.assign(n, 0);
         }
         chooseCandidates(list, near, Model::formsBridges ? 2.0 * maxThickness : 0.0);
+        stats_.screenedPairs = candidates_.size();
         classify(model, p, box, list, threads);
         eventContinues_.assign(events_.size(), 0);
         if constexpr (Model::exchangesAtSeparation || Model::formsBridges)

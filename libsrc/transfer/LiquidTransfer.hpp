@@ -64,6 +64,7 @@ public:
     /// What the last apply() did.
     struct Statistics {
         int subSteps = 0;                  ///< sub-steps of the continuous part (0: nothing active)
+        std::size_t screenedPairs = 0;     ///< pairs classified (candidates)
         std::size_t activePairs = 0;       ///< pairs exchanging continuously
         std::size_t exchanges = 0;         ///< B1 redistributions
         std::size_t formations = 0;        ///< bridges formed

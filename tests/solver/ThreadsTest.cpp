@@ -186,6 +186,66 @@ TEST(Threads, OneStepGivesTheSameForcesAndTransferRatesWithOneAndTwoThreads) {
         one.particles().size(), bridges, l1.statistics().activePairs, worstF, worstT);
 }
 
+TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
+    SKIP_IN_THREADS2_RUN();
+    // The transfer pass given the force loop's near pairs (plus the pairs it tracks) must give
+    // bit for bit what it gives screening every listed pair, through formations, ruptures and
+    // list rebuilds, on 1 and 2 threads.
+    transfer::LiquidTransfer prep;
+    const DemSolver base = preparedBed(prep);
+    const transfer::ModelC model = liquidModel();
+    DemSolver all = base, near1 = base, near2 = base;
+    near2.setThreads(2);
+    ASSERT_EQ(near2.threadCount(), 2);
+    near1.setNearPairsWanted(true);
+    near2.setNearPairsWanted(true);
+    transfer::LiquidTransfer tAll, tNear1, tNear2;
+    std::size_t formations = 0, ruptures = 0, screenedAll = 0, screenedNear = 0;
+    const std::size_t builds0 = all.neighbours().buildCount();
+    for (int k = 0; k < 300; ++k) {
+        for (DemSolver* s : {&all, &near1, &near2}) {
+            s->setInteractionRange(
+                std::max(s->interactionRange(), 1.25 * model.interactionRange(s->particles())));
+            s->step();
+        }
+        EXPECT_FALSE(all.nearPairs().has_value());
+        const auto n1 = near1.nearPairs(), n2 = near2.nearPairs();
+        ASSERT_TRUE(n1.has_value() && n2.has_value()) << "step " << k;
+        tAll.apply(model, all.particles(), all.box(), all.neighbours(), all.timeStep());
+        tNear1.apply(model, near1.particles(), near1.box(), near1.neighbours(), near1.timeStep(),
+                     &*n1);
+        tNear2.apply(model, near2.particles(), near2.box(), near2.neighbours(), near2.timeStep(),
+                     &*n2);
+        formations += tAll.statistics().formations;
+        ruptures += tAll.statistics().ruptures;
+        screenedAll += tAll.statistics().screenedPairs;
+        screenedNear += tNear1.statistics().screenedPairs;
+        ASSERT_EQ(all.particles().liquid(), near1.particles().liquid()) << "step " << k;
+        ASSERT_EQ(all.particles().liquid(), near2.particles().liquid()) << "step " << k;
+    }
+    EXPECT_GT(formations, 50u);
+    EXPECT_GT(ruptures, 50u);
+    EXPECT_GT(all.neighbours().buildCount(), builds0 + 2);
+    // The near path was taken (a dense bed has bridges on most listed pairs).
+    EXPECT_LT(screenedNear, screenedAll * 4 / 5);
+    const auto ha = all.neighbours().history(), h1 = near1.neighbours().history(),
+               h2 = near2.neighbours().history();
+    ASSERT_EQ(ha.size(), h1.size());
+    ASSERT_EQ(ha.size(), h2.size());
+    for (std::size_t k = 0; k < ha.size(); ++k) {
+        for (const auto* h : {&h1[k], &h2[k]}) {
+            ASSERT_EQ(ha[k].rateI, h->rateI) << "pair " << k;
+            ASSERT_EQ(ha[k].rateJ, h->rateJ) << "pair " << k;
+            ASSERT_EQ(ha[k].bridgeVolume, h->bridgeVolume) << "pair " << k;
+            ASSERT_EQ(ha[k].hasBridge, h->hasBridge) << "pair " << k;
+            ASSERT_EQ(ha[k].transferContact, h->transferContact) << "pair " << k;
+        }
+    }
+    std::printf("[ info     ] %zu formations, %zu ruptures; screened %.1f %% of the pairs\n",
+                formations, ruptures,
+                100.0 * static_cast<double>(screenedNear) / static_cast<double>(screenedAll));
+}
+
 TEST(Threads, RunIsBitIdenticalToItselfForAFixedThreadCount) {
     SKIP_IN_THREADS2_RUN();
     for (const int threads : {1, 2}) {
