@@ -147,9 +147,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                         }
                     }
                 }
-                h.rateI = 0.0;
-                h.rateJ = 0.0;
-                h.transferContact = contact;
+                if (h.transferContact != contact) h.transferContact = contact;
                 // Still carrying transfer state after this step's events: screened again next
                 // step whatever its distance.
                 bool keeps = contact;
@@ -188,16 +186,17 @@ void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbo
     // are in tracked_.
     const bool useNear = near != nullptr && near->range >= neededRange;
     const bool sameList = trackedList_ == &list && trackedRevision_ == list.revision();
-    if (useNear && !sameList) {
+    if (!sameList) {
         // New list (rebuild, import) or first step: rates carried from the old list are
         // cleared and the pairs carrying transfer state found once.
         tracked_.clear();
         for (std::size_t k = 0; k < np; ++k) {
             neighbour::PairHistory& h = hist[k];
             h.rateI = h.rateJ = 0.0;
-            if (h.hasBridge || h.transferContact) tracked_.push_back(static_cast<std::uint32_t>(k));
+            if (useNear && (h.hasBridge || h.transferContact))
+                tracked_.push_back(static_cast<std::uint32_t>(k));
         }
-    } else if (useNear) {
+    } else {
         // Only the pairs that moved liquid in the last step have rates to clear.
         for (const std::uint32_t k : rated_) hist[k].rateI = hist[k].rateJ = 0.0;
     }
