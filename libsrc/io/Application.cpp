@@ -1,6 +1,8 @@
 // The thin main() of every application: parse the command line, run, turn errors into a status.
 #include "io/Application.hpp"
 
+#include <malloc.h>
+
 #include <exception>
 #include <iostream>
 
@@ -9,6 +11,12 @@
 #include "io/Interrupted.hpp"
 
 namespace pendular::io {
+
+void returnFreedMemoryToSystem() {
+#ifdef M_MMAP_THRESHOLD
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+#endif
+}
 
 int runApplication(int argc, char** argv, const std::string& appName,
                    const std::string& description,
@@ -24,6 +32,7 @@ int runApplication(int argc, char** argv, const std::string& appName,
                    const boost::program_options::options_description& extra,
                    const std::function<void(const CommandLineOptions&,
                                             const boost::program_options::variables_map&)>& body) {
+    returnFreedMemoryToSystem();
     try {
         boost::program_options::variables_map values;
         const auto options =

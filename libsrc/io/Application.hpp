@@ -14,7 +14,7 @@ namespace pendular::io {
 /// one line. Exit status: 0 on success or after --help/--version; 2 for an InputError (bad
 /// command line or case, reported before any step runs); 1 for any other exception. Errors are
 /// printed to stderr as "<appName>: error: <message>". A run stopped by SIGINT/SIGTERM
-/// (io::Interrupted) exits with 128 + signal.
+/// (io::Interrupted) exits with 128 + signal. Calls returnFreedMemoryToSystem() first.
 int runApplication(int argc, char** argv, const std::string& appName,
                    const std::string& description,
                    const std::function<void(const CommandLineOptions&)>& body);
@@ -25,5 +25,12 @@ int runApplication(int argc, char** argv, const std::string& appName,
                    const boost::program_options::options_description& extra,
                    const std::function<void(const CommandLineOptions&,
                                             const boost::program_options::variables_map&)>& body);
+
+/// Makes the C library hand large freed blocks back to the system (a fixed mmap threshold of
+/// 256 KiB). glibc otherwise raises its threshold to the largest block freed so far, after which
+/// the buffers a neighbour-list build frees and allocates (tens of MB at 10⁵ particles) come
+/// from the heap and stay resident. Called by runApplication; for a main() of its own (e.g. the
+/// benchmark).
+void returnFreedMemoryToSystem();
 
 }  // namespace pendular::io

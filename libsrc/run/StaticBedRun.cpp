@@ -39,6 +39,7 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
         boxLength_ = 0.0;
     }
     seed_ = dict.getInt("run.seed", 1, Range::nonNegative());
+    threads_ = dict.getInt("run.threads", 1, Range::atLeast(1));
     stepsPerTransfer_ = dict.getReal("run.stepsPerTransferTime", 50.0, Range::atLeast(1.0));
     if (dict.contains("run.endTime")) endTime_ = dict.getReal("run.endTime", Range::positive());
     endTransferTimes_ = dict.getReal("run.endTransferTimes", 1000.0, Range::positive());
@@ -159,7 +160,7 @@ void StaticBedRun::execute() {
     const double seriesInterval = seriesInterval_.value_or(endTime / 200.0);
 
     solver::DemSolver dem(probe.particles(), core::LeesEdwardsBox(h, 0.0), contact,
-                          {dt, 0.2 * d, 0});
+                          {dt, 0.2 * d, 0, static_cast<int>(threads_)});
     dem.setFrozen(true);
 
     std::unique_ptr<LiquidTransport> liquid;
@@ -231,6 +232,7 @@ void StaticBedRun::execute() {
                               {"model", modelName},
                               {"inputs", inputs_},
                               {"N", n},
+                              {"threads", threads_},
                               {"phi", bedType_ == "random" ? volumeFraction_ : 0.0},
                               {"gammaStar", 0.0},
                               {"pcStar", 0.0},

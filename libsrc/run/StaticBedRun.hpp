@@ -39,7 +39,7 @@ public:
 private:
     std::filesystem::path caseDir_;
     std::string bedType_;
-    long chainLength_, seed_, bins_;
+    long chainLength_, seed_, bins_, threads_;
     double stepsPerTransfer_;
     double diameter_, density_, volumeFraction_, boxLength_, layerThickness_;
     std::optional<double> endTime_;

@@ -10,7 +10,6 @@
 // phi with Gamma = 1e-2, eps = 1e-3, the transfer pass run every step as the shearFlowLiquid
 // solver does (run::LiquidTransport: beforeStep, step, afterStep with wet/dry layers and the
 // liquid books); scaling cases dry-phi0.60-N1e3 ... N1e6 with H/d_p chosen for that N.
-#include <malloc.h>
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -27,6 +26,7 @@
 
 #include "boundary/FixedLayers.hpp"
 #include "core/Version.hpp"
+#include "io/Application.hpp"
 #include "io/CaseDictionary.hpp"
 #include "measure/AveragingRegion.hpp"
 #include "run/LiquidTransport.hpp"
@@ -141,12 +141,8 @@ int main(int argc, char** argv) {
         chosen.push_back(c);
     }
     omp_set_num_threads(threads);
-#ifdef M_MMAP_THRESHOLD
-    // glibc raises its mmap threshold to the size of the largest block freed so far, after
-    // which the list buffers that each build frees and allocates (tens of MB at 1e5 particles)
-    // come from the heap and stay resident; a fixed threshold returns them to the system.
-    mallopt(M_MMAP_THRESHOLD, 256 * 1024);
-#endif
+    // As the applications do (io::runApplication): freed list buffers leave the resident set.
+    io::returnFreedMemoryToSystem();
 
     try {
         for (const BenchCase* c : chosen) {
