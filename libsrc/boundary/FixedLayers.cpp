@@ -20,12 +20,17 @@ LayerBooking FixedLayers::applyLiquid(core::Particles& p, neighbour::VerletList&
     const auto& x = p.position();
     for (std::size_t i = 0; i < p.size(); ++i) {
         double target;
-        if (inTop(x[i].y())) target = topFilm;
-        else if (inBottom(x[i].y())) target = 0.0;
-        else continue;
+        if (inTop(x[i].y()))
+            target = topFilm;
+        else if (inBottom(x[i].y()))
+            target = 0.0;
+        else
+            continue;
         const double change = target - film[i];
-        if (change > 0.0) b.injected += change;
-        else b.removed -= change;
+        if (change > 0.0)
+            b.injected += change;
+        else
+            b.removed -= change;
         film[i] = target;
     }
     if (!dryBridges_) return b;
@@ -50,12 +55,18 @@ LayerBooking FixedLayers::applyTemperature(core::Particles& p, double heatCapaci
     const auto& x = p.position();
     for (std::size_t i = 0; i < p.size(); ++i) {
         double target;
-        if (inTop(x[i].y())) target = 1.0;
-        else if (inBottom(x[i].y())) target = 0.0;
-        else continue;
-        const double change = p.mass()[i] * heatCapacity * referenceTemperature * (target - theta[i]);
-        if (change > 0.0) b.injected += change;
-        else b.removed -= change;
+        if (inTop(x[i].y()))
+            target = 1.0;
+        else if (inBottom(x[i].y()))
+            target = 0.0;
+        else
+            continue;
+        const double change =
+            p.mass()[i] * heatCapacity * referenceTemperature * (target - theta[i]);
+        if (change > 0.0)
+            b.injected += change;
+        else
+            b.removed -= change;
         theta[i] = target;
     }
     return b;

@@ -1,12 +1,11 @@
 // The thin main() of every application: parse the command line, run, turn errors into a status.
 #pragma once
 
+#include <boost/program_options.hpp>
 #include <functional>
 #include <string>
 
 #include "io/CommandLineOptions.hpp"
-
-#include <boost/program_options.hpp>
 
 namespace pendular::io {
 

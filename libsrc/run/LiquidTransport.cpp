@@ -69,9 +69,10 @@ TransportSample LiquidTransport::sample(const solver::DemSolver& dem) {
     const auto& list = dem.neighbours();
     const auto hist = list.history();
     TransportSample t;
-    t.qCond = TransportMeasurement::conductiveFlux(p, dem.box(), list, s_.region, [&](std::size_t k) {
-        return std::pair<double, double>{hist[k].rateI, hist[k].rateJ};
-    });
+    t.qCond =
+        TransportMeasurement::conductiveFlux(p, dem.box(), list, s_.region, [&](std::size_t k) {
+            return std::pair<double, double>{hist[k].rateI, hist[k].rateJ};
+        });
     t.qConv = TransportMeasurement::convectiveFlux(p, p.liquid(), s_.region);
     const double scale = -s_.rateScale * s_.imposedGradient / s_.diameter;
     // No liquid (model none): nothing to scale with, the fluxes are zero.
@@ -93,10 +94,10 @@ TransportSample LiquidTransport::sample(const solver::DemSolver& dem) {
 
 nlohmann::json LiquidTransport::books(const solver::DemSolver& dem) const {
     const auto inv = transfer::LiquidInventory::of(dem.particles(), dem.neighbours());
-    return {{"initial", initial_},     {"injected", injected_},     {"removed", removed_},
-            {"films", inv.film},       {"bridges", inv.bridge},     {"bridgeCount", inv.bridges},
-            {"minFilm", inv.minFilm},  {"minBridge", inv.minBridge},
-            {"maxRelError", maxBalanceError_}};
+    return {
+        {"initial", initial_},    {"injected", injected_},      {"removed", removed_},
+        {"films", inv.film},      {"bridges", inv.bridge},      {"bridgeCount", inv.bridges},
+        {"minFilm", inv.minFilm}, {"minBridge", inv.minBridge}, {"maxRelError", maxBalanceError_}};
 }
 
 }  // namespace pendular::run

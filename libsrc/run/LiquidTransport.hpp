@@ -52,12 +52,16 @@ public:
     double injected() const { return injected_; }
     double removed() const { return removed_; }
     double initialLiquid() const { return initial_; }
-    const transfer::LiquidTransfer::Statistics& transferStatistics() const { return transfer_.statistics(); }
+    const transfer::LiquidTransfer::Statistics& transferStatistics() const {
+        return transfer_.statistics();
+    }
     /// Films and bridges of the current state as a JSON object (for summaries).
     nlohmann::json books(const solver::DemSolver& dem) const;
 
     /// The running books, for checkpoints.
-    TransportBooks runningBooks() const { return {initial_, injected_, removed_, maxBalanceError_}; }
+    TransportBooks runningBooks() const {
+        return {initial_, injected_, removed_, maxBalanceError_};
+    }
     /// Continues from saved books instead of initialise() (restart).
     void restoreBooks(const TransportBooks& b) {
         initial_ = b.initial;

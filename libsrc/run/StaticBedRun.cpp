@@ -10,11 +10,11 @@
 #include "contact/LinearSpringDashpot.hpp"
 #include "io/SeriesWriter.hpp"
 #include "io/SummaryWriter.hpp"
-#include "run/RunOutputs.hpp"
 #include "measure/BlockAverage.hpp"
 #include "run/HeatTransport.hpp"
 #include "run/LiquidTransport.hpp"
 #include "run/ProgressReporter.hpp"
+#include "run/RunOutputs.hpp"
 #include "setup/OrderedChain.hpp"
 #include "setup/RandomPacking.hpp"
 #include "solver/DemSolver.hpp"
@@ -58,23 +58,22 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
     if ((liquidName == "none") == (heatName == "none"))
         throw io::InputError(
             "constant/transferProperties: staticBed needs exactly one of liquid.model and "
-            "heat.model other than none (got liquid.model = " + liquidName +
-            ", heat.model = " + heatName + ")");
+            "heat.model other than none (got liquid.model = " +
+            liquidName + ", heat.model = " + heatName + ")");
     const Range layerRange{0.0, false, 0.5 * std::max(boxLength_, 2.0) - 0.5, false};
     if (liquidName != "none") {
         transfer::LiquidContext context{0.0, diameter_, 0.5 * diameter_};
         liquid_ = transfer::LiquidModelRegistry::create(dict, context);
         referenceTime_ = dict.getReal("liquid.referenceTime", Range::positive());
-        if (dict.contains("liquid.epsilon")) epsilon_ = dict.getReal("liquid.epsilon", Range::positive());
-        layerThickness_ = bedType_ == "random"
-                              ? dict.getReal("liquid.layerThickness", 1.0, layerRange)
-                              : 0.0;
+        if (dict.contains("liquid.epsilon"))
+            epsilon_ = dict.getReal("liquid.epsilon", Range::positive());
+        layerThickness_ =
+            bedType_ == "random" ? dict.getReal("liquid.layerThickness", 1.0, layerRange) : 0.0;
     } else {
         transfer::HeatContext context{0.0, diameter_, density_};
         heat_ = transfer::HeatModelRegistry::create(dict, context);
-        layerThickness_ = bedType_ == "random"
-                              ? dict.getReal("heat.layerThickness", 1.0, layerRange)
-                              : 0.0;
+        layerThickness_ =
+            bedType_ == "random" ? dict.getReal("heat.layerThickness", 1.0, layerRange) : 0.0;
     }
     // Coefficients of the models not chosen may stay in the case (sweeps switch models).
     for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
@@ -91,7 +90,8 @@ void StaticBedRun::execute() {
     std::optional<measure::AveragingRegion> region;
     double distance;  // between the held values
     if (bedType_ == "chain") {
-        auto chain = setup::OrderedChain::generate(static_cast<std::size_t>(chainLength_), d, density_);
+        auto chain =
+            setup::OrderedChain::generate(static_cast<std::size_t>(chainLength_), d, density_);
         h = chain.boxLength;
         const double y0 = chain.particles.position()[0].y();
         const double y1 = y0 + static_cast<double>(chainLength_ - 1) * chain.spacing;
@@ -102,8 +102,8 @@ void StaticBedRun::execute() {
         particles = std::move(chain.particles);
         std::cout << "staticBed: chain of " << chainLength_ << " particles\n";
     } else {
-        setup::RandomPackingSettings ps{volumeFraction_, d, boxLength_, density_,
-                                        static_cast<std::uint64_t>(seed_), 0.05};
+        setup::RandomPackingSettings ps{
+            volumeFraction_, d, boxLength_, density_, static_cast<std::uint64_t>(seed_), 0.05};
         std::cout << "staticBed: packing phi = " << volumeFraction_ << " ..." << std::flush;
         auto packing = setup::RandomPacking::generate(ps);
         h = packing.boxLength;
@@ -125,8 +125,10 @@ void StaticBedRun::execute() {
     double rateScale = 0.0;
     if (liquid_) {
         modelName = std::string(transfer::LiquidModelRegistry::nameOf(*liquid_));
-        if (const auto* a = std::get_if<transfer::ModelA>(&*liquid_)) rateScale = a->transferCoefficient();
-        else rateScale = 1.0 / referenceTime_;
+        if (const auto* a = std::get_if<transfer::ModelA>(&*liquid_))
+            rateScale = a->transferCoefficient();
+        else
+            rateScale = 1.0 / referenceTime_;
     } else {
         modelName = std::string(transfer::HeatModelRegistry::nameOf(*heat_));
     }
@@ -173,8 +175,8 @@ void StaticBedRun::execute() {
         liquid->initialise(dem);
     } else {
         heat = std::make_unique<HeatTransport>(
-            *heat_, HeatTransport::Settings{*layers, *region, distance,
-                                            static_cast<std::size_t>(bins_)});
+            *heat_,
+            HeatTransport::Settings{*layers, *region, distance, static_cast<std::size_t>(bins_)});
         heat->initialise(dem);
     }
 
@@ -207,16 +209,17 @@ void StaticBedRun::execute() {
     for (long long s = 1; s <= totalSteps; ++s) {
         if (liquid) liquid->beforeStep(dem);
         dem.step();
-        if (liquid) liquid->afterStep(dem);
-        else heat->afterStep(dem);
+        if (liquid)
+            liquid->afterStep(dem);
+        else
+            heat->afterStep(dem);
         progress.update(dem.time(), s);
-        if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps))
-            out.writeSnapshot(dem, lp0);
+        if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps)) out.writeSnapshot(dem, lp0);
         if (s % seriesSteps != 0 && s != totalSteps) continue;
         const TransportSample t = liquid ? liquid->sample(dem) : heat->sample(dem);
-        out.writeRow({dem.time(), t.qCond.x(), t.qCond.y(), t.qCond.z(), t.qConv.y(),
-                         t.qCondStar, t.qConvStar, t.qCondStarFitted, t.fittedGradient, t.Zc,
-                         t.Zb, t.balanceRelError});
+        out.writeRow({dem.time(), t.qCond.x(), t.qCond.y(), t.qCond.z(), t.qConv.y(), t.qCondStar,
+                      t.qConvStar, t.qCondStarFitted, t.fittedGradient, t.Zc, t.Zb,
+                      t.balanceRelError});
         if (dem.time() >= averageFrom - 1e-12 * endTime) {
             avg["qcondStar"].add(t.qCondStar);
             avg["qconvStar"].add(t.qConvStar);

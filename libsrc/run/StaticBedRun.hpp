@@ -2,10 +2,9 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "io/CaseDictionary.hpp"
 #include "transfer/HeatModel.hpp"
@@ -26,11 +25,11 @@ namespace pendular::run {
 /// particles.density, particles.volumeFraction (0.64, random bed), particles.boxLength (15);
 /// liquid.model with its keys (t_ref from liquid.referenceTime [s], required), or heat.model =
 /// conduction with heat.conductivity K [W/(m K)]; liquid.layerThickness / heat.layerThickness
-/// ℓ/d_p (1, random bed); run.stepsPerTransferTime (50, real >= 1; 50 t_ref/t_c gives the study's Δt = t_c/50): Δt = t_ref/that (heat: the fastest
-/// particle relaxation time m c_p/Σ C K δ over that); run.endTime [s] (default
-/// run.endTransferTimes (1000) transfer times), run.averageFromTime [s] (0.8 endTime), run.seed;
-/// write.seriesInterval [s] (endTime/200), write.vtkInterval [s] (0: none), write.progressInterval
-/// [s] (10), write.profileBins.
+/// ℓ/d_p (1, random bed); run.stepsPerTransferTime (50, real >= 1; 50 t_ref/t_c gives the study's
+/// Δt = t_c/50): Δt = t_ref/that (heat: the fastest particle relaxation time m c_p/Σ C K δ over
+/// that); run.endTime [s] (default run.endTransferTimes (1000) transfer times), run.averageFromTime
+/// [s] (0.8 endTime), run.seed; write.seriesInterval [s] (endTime/200), write.vtkInterval [s] (0:
+/// none), write.progressInterval [s] (10), write.profileBins.
 class StaticBedRun {
 public:
     StaticBedRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict);

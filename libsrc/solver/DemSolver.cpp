@@ -276,11 +276,15 @@ void DemSolver::pairLoop(PairStatistics* stats, int threads) {
 template <bool Kick>
 void DemSolver::pairRowsFor(bool stats, int tid, int threads) {
     if (stats) {
-        if (nearWanted_) pairRows<true, Kick, true>(tid, threads);
-        else pairRows<true, Kick, false>(tid, threads);
+        if (nearWanted_)
+            pairRows<true, Kick, true>(tid, threads);
+        else
+            pairRows<true, Kick, false>(tid, threads);
     } else {
-        if (nearWanted_) pairRows<false, Kick, true>(tid, threads);
-        else pairRows<false, Kick, false>(tid, threads);
+        if (nearWanted_)
+            pairRows<false, Kick, true>(tid, threads);
+        else
+            pairRows<false, Kick, false>(tid, threads);
     }
 }
 
@@ -319,8 +323,8 @@ struct ScreenInput {
     std::uint8_t* touched;      // copy of PairHistory::touched
     neighbour::PairHistory* hist;
     double length, halfLength, shift, imageVelocity;  // the Lees–Edwards box
-    std::uint32_t* near;        // with Near: slots of the pairs within range of contact
-    double range;               // the interaction range [m]
+    std::uint32_t* near;  // with Near: slots of the pairs within range of contact
+    double range;         // the interaction range [m]
 };
 
 /// Screens pairs [k0, k1) (at most ContactBatch::capacity): writes d, |d|², r_i + r_j and the
@@ -436,17 +440,17 @@ void DemSolver::pairRows(int tid, int threads) {
     const double dt = settings_.timeStep;
     const double h = 0.5 * dt;
     ScreenInput screen{particles_.position().data()->data(),
-                             particles_.radius().data(),
-                             nb,
-                             pairRow,
-                             touched_.data(),
-                             hist,
-                             box_.length(),
-                             0.5 * box_.length(),
-                             box_.offset(),
-                             box_.imageVelocity(),
-                             nullptr,
-                             range_};
+                       particles_.radius().data(),
+                       nb,
+                       pairRow,
+                       touched_.data(),
+                       hist,
+                       box_.length(),
+                       0.5 * box_.length(),
+                       box_.offset(),
+                       box_.imageVelocity(),
+                       nullptr,
+                       range_};
 
     const std::size_t i0 = rowStart_[static_cast<std::size_t>(tid)];
     const std::size_t i1 = rowStart_[static_cast<std::size_t>(tid) + 1];

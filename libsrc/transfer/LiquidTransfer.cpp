@@ -473,8 +473,8 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
 }
 
 void LiquidTransfer::apply(const LiquidModel& model, core::Particles& p,
-                           const core::LeesEdwardsBox& box, neighbour::VerletList& list,
-                           double dt, const neighbour::NearPairs* near) {
+                           const core::LeesEdwardsBox& box, neighbour::VerletList& list, double dt,
+                           const neighbour::NearPairs* near) {
     std::visit([&](const auto& m) { apply(m, p, box, list, dt, near); }, model);
 }
 
@@ -483,19 +483,14 @@ double LiquidTransfer::interactionRange(const LiquidModel& model, const core::Pa
 }
 
 template void LiquidTransfer::apply(const NoLiquid&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double,
-                                    const neighbour::NearPairs*);
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
 template void LiquidTransfer::apply(const ModelA&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double,
-                                    const neighbour::NearPairs*);
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
 template void LiquidTransfer::apply(const ModelB1&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double,
-                                    const neighbour::NearPairs*);
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
 template void LiquidTransfer::apply(const ModelB2&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double,
-                                    const neighbour::NearPairs*);
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
 template void LiquidTransfer::apply(const ModelC&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double,
-                                    const neighbour::NearPairs*);
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
 
 }  // namespace pendular::transfer

@@ -76,8 +76,7 @@ public:
     /// One step Δt [s] of a concrete model; near (optional) as in the class comment.
     template <class Model>
     void apply(const Model& model, core::Particles& particles, const core::LeesEdwardsBox& box,
-               neighbour::VerletList& list, double dt,
-               const neighbour::NearPairs* near = nullptr);
+               neighbour::VerletList& list, double dt, const neighbour::NearPairs* near = nullptr);
 
     /// One step Δt [s] of whichever model the variant holds (one std::visit per step).
     void apply(const LiquidModel& model, core::Particles& particles,

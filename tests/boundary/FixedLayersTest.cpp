@@ -1,7 +1,7 @@
 // Tests of the fixed layers: resets and their booking keep the liquid balance exact.
-#include "boundary/FixedLayers.hpp"
-
 #include <gtest/gtest.h>
+
+#include "boundary/FixedLayers.hpp"
 
 using namespace pendular;
 

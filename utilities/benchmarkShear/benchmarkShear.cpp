@@ -200,8 +200,8 @@ int main(int argc, char** argv) {
                           << ", list builds " << tm.neighbours * perStep << ", pair loop "
                           << tm.pairs * perStep << ", the rest (liquid) "
                           << (sec - tm.motion - tm.neighbours - tm.pairs) * perStep
-                          << "; list builds " << dem.neighbours().buildCount() - builds0
-                          << " in " << timed << " steps\n";
+                          << "; list builds " << dem.neighbours().buildCount() - builds0 << " in "
+                          << timed << " steps\n";
             }
             const std::size_t n = dem.particles().size();
             const long rss = peakRssBytes();
