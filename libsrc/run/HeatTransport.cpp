@@ -26,7 +26,12 @@ void HeatTransport::initialise(solver::DemSolver& dem) {
 }
 
 void HeatTransport::afterStep(solver::DemSolver& dem) {
-    transfer_.apply(model_, dem.particles(), dem.box(), dem.neighbours(), dem.timeStep());
+    const auto near = dem.nearPairs();
+    transfer_.apply(model_, dem.particles(), dem.box(), dem.neighbours(), dem.timeStep(),
+                    near ? &*near : nullptr);
+    // From the next step on the force loop lists the pairs near contact: the pass then need
+    // not screen every listed pair again.
+    dem.setNearPairsWanted(true);
     const auto b = s_.layers.applyTemperature(dem.particles(), heatCapacity_, referenceTemperature_);
     injected_ += b.injected;
     removed_ += b.removed;

@@ -19,7 +19,8 @@ std::size_t blockStart(std::size_t n, int t, int threads) {
 
 template <class Model>
 void HeatTransfer::apply(const Model& model, core::Particles& p, const core::LeesEdwardsBox& box,
-                         const neighbour::VerletList& list, double dt) {
+                         const neighbour::VerletList& list, double dt,
+                         const neighbour::NearPairs* near) {
     if (!(dt > 0.0)) throw std::invalid_argument("HeatTransfer: time step must be positive");
     if (list.offsets().size() != p.size() + 1)
         throw std::logic_error("HeatTransfer: neighbour list not built for these particles");
@@ -30,61 +31,56 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
         return;
     } else {
         const std::size_t n = p.size();
-        const auto off = list.offsets();
+        const auto rows = list.pairRows();
         const auto nb = list.neighbours();
         const Vec3* x = p.position().data();
         const double* r = p.radius().data();
-        const auto& m = p.mass();
+        const double* m = p.mass().data();
         const double cp = model.heatCapacity();
         const int threads =
             std::max(1, std::min<int>(list.threads(), static_cast<int>(n / 64) + 1));
+        // The pairs that can touch: those near contact if given (every touching pair is among
+        // them), else all.
+        const std::size_t nc = near ? near->slots.size() : np;
+        const std::uint32_t* cand = near ? near->slots.data() : nullptr;
 
-        // Freeze the contact graph (δ > 0, Eq. 1) and its conductances C K δ (Eq. 24); rows in
-        // blocks per thread, concatenated in list order.
+        // Freeze the contact graph (δ > 0, Eq. 1) and its conductances C K δ (Eq. 24); blocks
+        // of candidates per thread, concatenated in list order.
         threadActive_.resize(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads) if (threads > 1)
         {
             const int t = threads > 1 ? omp_get_thread_num() : 0;
             auto& active = threadActive_[static_cast<std::size_t>(t)];
             active.clear();
-            const std::size_t i1 = blockStart(n, t + 1, threads);
-            for (std::size_t i = blockStart(n, t, threads); i < i1; ++i) {
-                const Vec3 xi = x[i];
-                for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
-                    const std::uint32_t j = nb[k];
-                    Vec3 d = xi - x[j];
-                    box.minimumImage(d);
-                    const double sum = r[i] + r[j];
-                    const double d2 = d.squaredNorm();
-                    // Clearly apart: no square root.
-                    if (d2 > sum * sum * (1.0 + 1e-12)) continue;
-                    const double overlap = r[i] + r[j] - std::sqrt(d2);
-                    if (overlap > 0.0)
-                        active.push_back(
-                            {k, static_cast<std::uint32_t>(i), j, model.conductance(overlap)});
-                }
+            const std::size_t c1 = blockStart(nc, t + 1, threads);
+            for (std::size_t c = blockStart(nc, t, threads); c < c1; ++c) {
+                const auto k = cand ? cand[c] : static_cast<std::uint32_t>(c);
+                const std::uint32_t i = rows[k], j = nb[k];
+                Vec3 d = x[i] - x[j];
+                box.minimumImage(d);
+                const double sum = r[i] + r[j];
+                const double d2 = d.squaredNorm();
+                // Clearly apart: no square root.
+                if (d2 > sum * sum * (1.0 + 1e-12)) continue;
+                const double overlap = r[i] + r[j] - std::sqrt(d2);
+                if (overlap > 0.0) active.push_back({k, i, j, model.conductance(overlap)});
             }
         }
         active_.clear();
         for (const auto& a : threadActive_) active_.insert(active_.end(), a.begin(), a.end());
         if (active_.empty()) return;
         const std::size_t na = active_.size();
-        slots_.resize(na);
-        for (std::size_t a = 0; a < na; ++a) slots_[a] = active_[a].pair;
-        incidence_.build(list, slots_, threads);
-        const neighbour::PairIncidence& inc = incidence_;
+        const ActivePair* __restrict act = active_.data();
 
-        // Largest diagonal rate Σ_j g_ij/(m_i c_p); forward Euler stays in range below 1/τ.
+        // Largest diagonal rate Σ_j g_ij/(m_i c_p); forward Euler stays in range below 1/τ. The
+        // sums only grow: their maximum is tracked as they are formed.
+        diagonal_.assign(n, 0.0);
         double maxRate = 0.0;
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static) \
-    reduction(max                                                               \
-              : maxRate)
-        for (std::size_t q = 0; q < n; ++q) {
-            double sum = 0.0;
-            for (std::uint32_t a = inc.rowBegin(q); a < inc.rowEnd(q); ++a)
-                sum += active_[a].conductance;
-            for (const std::uint32_t a : inc.column(q)) sum += active_[a].conductance;
-            maxRate = std::max(maxRate, sum / (m[q] * cp));
+        for (std::size_t a = 0; a < na; ++a) {
+            const ActivePair& e = act[a];
+            const double si = diagonal_[e.i] += e.conductance;
+            const double sj = diagonal_[e.j] += e.conductance;
+            maxRate = std::max(maxRate, std::max(si / (m[e.i] * cp), sj / (m[e.j] * cp)));
         }
         const double wanted = std::ceil(dt * maxRate / stageLimit);
         if (!(wanted <= maxSubSteps))
@@ -95,52 +91,44 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
         const double tau = dt / nsub;
         subSteps_ = nsub;
 
-        auto& theta = p.temperature();
+        double* __restrict theta = p.temperature().data();
         stage_.resize(n);
+        double* __restrict stage = stage_.data();
         q1_.resize(na);
-        q2_.resize(na);
         moved_.assign(na, 0.0);
-        // θ ← base + Σ over the particle's contacts of the energy it receives / (m c_p), in a
-        // fixed order (its row, then its column); dE[a] is the energy into the pair's i.
-        auto gather = [&](const std::vector<double>& base, std::vector<double>& out,
-                          const std::vector<double>& e, std::size_t q) {
-            double v = base[q];
-            for (std::uint32_t a = inc.rowBegin(q); a < inc.rowEnd(q); ++a) v += e[a] / m[q];
-            for (const std::uint32_t a : inc.column(q)) v -= e[a] / m[q];
-            out[q] = v;
-        };
-#pragma omp parallel num_threads(threads) if (threads > 1)
-        {
-            for (int s = 0; s < nsub; ++s) {
-                // g (θ_j − θ_i) per pair [W/K · 1], from one state; e = energy / (c_p T_ref).
-#pragma omp for schedule(static)
-                for (std::size_t a = 0; a < na; ++a) {
-                    q1_[a] = active_[a].conductance * (theta[active_[a].j] - theta[active_[a].i]);
-                    q2_[a] = tau * q1_[a] / cp;
-                }
-#pragma omp for schedule(static)
-                for (std::size_t q = 0; q < n; ++q) gather(theta, stage_, q2_, q);
-#pragma omp for schedule(static)
-                for (std::size_t a = 0; a < na; ++a) {
-                    const double q2 =
-                        active_[a].conductance * (stage_[active_[a].j] - stage_[active_[a].i]);
-                    const double flow = 0.5 * tau * (q1_[a] + q2);  // [J/K], Heun average
-                    moved_[a] += flow;
-                    q2_[a] = flow / cp;
-                }
-#pragma omp for schedule(static)
-                for (std::size_t q = 0; q < n; ++q) gather(theta, theta, q2_, q);
+        double* __restrict q1 = q1_.data();
+        double* __restrict moved = moved_.data();
+        // Each sub-step is Heun's method; every temperature adds the energy of its contacts in
+        // list order (one serial pass per stage: the same result for every thread count).
+        for (int s = 0; s < nsub; ++s) {
+            // Stage 1: g (θ_j − θ_i) per pair [W/K · 1] from the current state.
+            std::copy(theta, theta + n, stage);
+            for (std::size_t a = 0; a < na; ++a) {
+                const ActivePair& e = act[a];
+                q1[a] = e.conductance * (theta[e.j] - theta[e.i]);
+                const double de = tau * q1[a] / cp;  // energy into i / (c_p T_ref)
+                stage[e.i] += de / m[e.i];
+                stage[e.j] -= de / m[e.j];
+            }
+            // Stage 2 and the Heun average.
+            for (std::size_t a = 0; a < na; ++a) {
+                const ActivePair& e = act[a];
+                const double q2 = e.conductance * (stage[e.j] - stage[e.i]);
+                const double flow = 0.5 * tau * (q1[a] + q2);  // [J/K]
+                moved[a] += flow;
+                theta[e.i] += flow / cp / m[e.i];
+                theta[e.j] -= flow / cp / m[e.j];
             }
         }
         const double scale = model.referenceTemperature() / dt;
-        for (std::size_t a = 0; a < na; ++a) rates_[active_[a].pair] = moved_[a] * scale;
+        for (std::size_t a = 0; a < na; ++a) rates_[act[a].pair] = moved[a] * scale;
     }
 }
 
 void HeatTransfer::apply(const HeatModel& model, core::Particles& p,
                          const core::LeesEdwardsBox& box, const neighbour::VerletList& list,
-                         double dt) {
-    std::visit([&](const auto& m) { apply(m, p, box, list, dt); }, model);
+                         double dt, const neighbour::NearPairs* near) {
+    std::visit([&](const auto& m) { apply(m, p, box, list, dt, near); }, model);
 }
 
 double HeatTransfer::thermalEnergy(const core::Particles& p, double heatCapacity,
@@ -158,9 +146,10 @@ double HeatTransfer::thermalEnergy(const core::Particles& p, double heatCapacity
 }
 
 template void HeatTransfer::apply(const NoHeat&, core::Particles&, const core::LeesEdwardsBox&,
-                                  const neighbour::VerletList&, double);
+                                  const neighbour::VerletList&, double,
+                                  const neighbour::NearPairs*);
 template void HeatTransfer::apply(const HeatConduction&, core::Particles&,
                                   const core::LeesEdwardsBox&, const neighbour::VerletList&,
-                                  double);
+                                  double, const neighbour::NearPairs*);
 
 }  // namespace pendular::transfer

@@ -7,7 +7,7 @@
 
 #include "core/LeesEdwardsBox.hpp"
 #include "core/Particles.hpp"
-#include "neighbour/PairIncidence.hpp"
+#include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
 #include "transfer/HeatModel.hpp"
 
@@ -23,9 +23,11 @@ namespace pendular::transfer {
 /// [1/s], each an SSP-RK2 (Heun) step, so temperatures stay within the range of their inputs
 /// and Σ_i m_i c_p θ_i T_ref is conserved to round-off (pair exchanges are antisymmetric).
 ///
-/// Runs on list.threads() OpenMP threads; each temperature gathers the changes of its contacts
-/// in a fixed order (its row of the list, then its column), so the result does not depend on
-/// the thread count.
+/// The contacts are found among all listed pairs, or among the pairs near contact if the caller
+/// passes them (neighbour::NearPairs from the force loop, solver::DemSolver::nearPairs(); any
+/// range >= 0 covers every contact): the same result, bit for bit. Finding them runs on
+/// list.threads() OpenMP threads; the exchange is one serial pass per stage in list order, so
+/// the result does not depend on the thread count.
 ///
 /// rates()[k] is the heat [W] that pair k of the list delivered to its lower-index particle i
 /// over the step (energy actually moved / Δt); the higher-index particle received −rates()[k].
@@ -41,11 +43,13 @@ public:
     /// One step Δt [s] of a concrete model.
     template <class Model>
     void apply(const Model& model, core::Particles& particles, const core::LeesEdwardsBox& box,
-               const neighbour::VerletList& list, double dt);
+               const neighbour::VerletList& list, double dt,
+               const neighbour::NearPairs* near = nullptr);
 
     /// One step Δt [s] of whichever model the variant holds (one std::visit per step).
     void apply(const HeatModel& model, core::Particles& particles, const core::LeesEdwardsBox& box,
-               const neighbour::VerletList& list, double dt);
+               const neighbour::VerletList& list, double dt,
+               const neighbour::NearPairs* near = nullptr);
 
     /// Q_i [W] per pair of the list (see the class comment).
     std::span<const double> rates() const { return rates_; }
@@ -66,16 +70,14 @@ private:
     int subSteps_ = 0;
     std::vector<std::vector<ActivePair>> threadActive_;
     std::vector<ActivePair> active_;
-    std::vector<std::uint32_t> slots_;
-    neighbour::PairIncidence incidence_;
-    std::vector<double> stage_, q1_, q2_, moved_;
+    std::vector<double> stage_, q1_, moved_, diagonal_;
 };
 
 extern template void HeatTransfer::apply(const NoHeat&, core::Particles&,
                                          const core::LeesEdwardsBox&, const neighbour::VerletList&,
-                                         double);
+                                         double, const neighbour::NearPairs*);
 extern template void HeatTransfer::apply(const HeatConduction&, core::Particles&,
                                          const core::LeesEdwardsBox&, const neighbour::VerletList&,
-                                         double);
+                                         double, const neighbour::NearPairs*);
 
 }  // namespace pendular::transfer

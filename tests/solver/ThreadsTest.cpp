@@ -190,60 +190,91 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
     SKIP_IN_THREADS2_RUN();
     // The transfer pass given the force loop's near pairs (plus the pairs it tracks) must give
     // bit for bit what it gives screening every listed pair, through formations, ruptures and
-    // list rebuilds, on 1 and 2 threads.
+    // list rebuilds, on 1 and on 2 threads (each against a solver on as many threads: forces,
+    // hence positions, differ between thread counts by round-off).
     transfer::LiquidTransfer prep;
     const DemSolver base = preparedBed(prep);
     const transfer::ModelC model = liquidModel();
-    DemSolver all = base, near1 = base, near2 = base;
-    near2.setThreads(2);
-    ASSERT_EQ(near2.threadCount(), 2);
-    near1.setNearPairsWanted(true);
-    near2.setNearPairsWanted(true);
-    transfer::LiquidTransfer tAll, tNear1, tNear2;
-    std::size_t formations = 0, ruptures = 0, screenedAll = 0, screenedNear = 0;
-    const std::size_t builds0 = all.neighbours().buildCount();
-    for (int k = 0; k < 300; ++k) {
-        for (DemSolver* s : {&all, &near1, &near2}) {
-            s->setInteractionRange(
-                std::max(s->interactionRange(), 1.25 * model.interactionRange(s->particles())));
-            s->step();
+    for (const int threads : {1, 2}) {
+        DemSolver all = base, near = base;
+        all.setThreads(threads);
+        near.setThreads(threads);
+        ASSERT_EQ(near.threadCount(), threads);
+        near.setNearPairsWanted(true);
+        transfer::LiquidTransfer tAll, tNear;
+        std::size_t formations = 0, ruptures = 0, screenedAll = 0, screenedNear = 0;
+        const std::size_t builds0 = all.neighbours().buildCount();
+        for (int k = 0; k < 300; ++k) {
+            for (DemSolver* s : {&all, &near}) {
+                s->setInteractionRange(std::max(
+                    s->interactionRange(), 1.25 * model.interactionRange(s->particles())));
+                s->step();
+            }
+            EXPECT_FALSE(all.nearPairs().has_value());
+            const auto np = near.nearPairs();
+            ASSERT_TRUE(np.has_value()) << "step " << k;
+            tAll.apply(model, all.particles(), all.box(), all.neighbours(), all.timeStep());
+            tNear.apply(model, near.particles(), near.box(), near.neighbours(), near.timeStep(),
+                        &*np);
+            formations += tAll.statistics().formations;
+            ruptures += tAll.statistics().ruptures;
+            screenedAll += tAll.statistics().screenedPairs;
+            screenedNear += tNear.statistics().screenedPairs;
+            ASSERT_EQ(all.particles().liquid(), near.particles().liquid()) << "step " << k;
         }
-        EXPECT_FALSE(all.nearPairs().has_value());
-        const auto n1 = near1.nearPairs(), n2 = near2.nearPairs();
-        ASSERT_TRUE(n1.has_value() && n2.has_value()) << "step " << k;
-        tAll.apply(model, all.particles(), all.box(), all.neighbours(), all.timeStep());
-        tNear1.apply(model, near1.particles(), near1.box(), near1.neighbours(), near1.timeStep(),
-                     &*n1);
-        tNear2.apply(model, near2.particles(), near2.box(), near2.neighbours(), near2.timeStep(),
-                     &*n2);
-        formations += tAll.statistics().formations;
-        ruptures += tAll.statistics().ruptures;
-        screenedAll += tAll.statistics().screenedPairs;
-        screenedNear += tNear1.statistics().screenedPairs;
-        ASSERT_EQ(all.particles().liquid(), near1.particles().liquid()) << "step " << k;
-        ASSERT_EQ(all.particles().liquid(), near2.particles().liquid()) << "step " << k;
-    }
-    EXPECT_GT(formations, 50u);
-    EXPECT_GT(ruptures, 50u);
-    EXPECT_GT(all.neighbours().buildCount(), builds0 + 2);
-    // The near path was taken (a dense bed has bridges on most listed pairs).
-    EXPECT_LT(screenedNear, screenedAll * 4 / 5);
-    const auto ha = all.neighbours().history(), h1 = near1.neighbours().history(),
-               h2 = near2.neighbours().history();
-    ASSERT_EQ(ha.size(), h1.size());
-    ASSERT_EQ(ha.size(), h2.size());
-    for (std::size_t k = 0; k < ha.size(); ++k) {
-        for (const auto* h : {&h1[k], &h2[k]}) {
-            ASSERT_EQ(ha[k].rateI, h->rateI) << "pair " << k;
-            ASSERT_EQ(ha[k].rateJ, h->rateJ) << "pair " << k;
-            ASSERT_EQ(ha[k].bridgeVolume, h->bridgeVolume) << "pair " << k;
-            ASSERT_EQ(ha[k].hasBridge, h->hasBridge) << "pair " << k;
-            ASSERT_EQ(ha[k].transferContact, h->transferContact) << "pair " << k;
+        EXPECT_GT(formations, 50u);
+        EXPECT_GT(ruptures, 50u);
+        EXPECT_GT(all.neighbours().buildCount(), builds0 + 2);
+        // The near path was taken (a dense bed has bridges on most listed pairs).
+        EXPECT_LT(screenedNear, screenedAll * 4 / 5);
+        const auto ha = all.neighbours().history(), hn = near.neighbours().history();
+        ASSERT_EQ(ha.size(), hn.size());
+        for (std::size_t k = 0; k < ha.size(); ++k) {
+            ASSERT_EQ(ha[k].rateI, hn[k].rateI) << "pair " << k;
+            ASSERT_EQ(ha[k].rateJ, hn[k].rateJ) << "pair " << k;
+            ASSERT_EQ(ha[k].bridgeVolume, hn[k].bridgeVolume) << "pair " << k;
+            ASSERT_EQ(ha[k].hasBridge, hn[k].hasBridge) << "pair " << k;
+            ASSERT_EQ(ha[k].transferContact, hn[k].transferContact) << "pair " << k;
         }
+        std::printf("[ info     ] %d thread(s): %zu formations, %zu ruptures; screened %.1f %% of "
+                    "the pairs\n",
+                    threads, formations, ruptures,
+                    100.0 * static_cast<double>(screenedNear) / static_cast<double>(screenedAll));
     }
-    std::printf("[ info     ] %zu formations, %zu ruptures; screened %.1f %% of the pairs\n",
-                formations, ruptures,
-                100.0 * static_cast<double>(screenedNear) / static_cast<double>(screenedAll));
+}
+
+TEST(Threads, HeatPassOnNearPairsEqualsScreeningEveryPair) {
+    SKIP_IN_THREADS2_RUN();
+    // Heat conduction given the force loop's near pairs (range 0: the contacts) gives bit for
+    // bit what it gives screening every listed pair, on 1 and on 2 threads.
+    transfer::LiquidTransfer prep;
+    const DemSolver base = preparedBed(prep);
+    const transfer::HeatConduction model({0.1, 1.0, 1000.0, 1.0});
+    for (const int threads : {1, 2}) {
+        DemSolver all = base, near = base;
+        for (DemSolver* s : {&all, &near}) {
+            s->setThreads(threads);
+            s->setInteractionRange(0.0);
+        }
+        near.setNearPairsWanted(true);
+        transfer::HeatTransfer tAll, tNear;
+        std::size_t rated = 0;
+        for (int k = 0; k < 200; ++k) {
+            for (DemSolver* s : {&all, &near}) s->step();
+            const auto np = near.nearPairs();
+            ASSERT_TRUE(np.has_value()) << "step " << k;
+            ASSERT_LT(np->slots.size(), near.neighbours().pairCount());
+            tAll.apply(model, all.particles(), all.box(), all.neighbours(), all.timeStep());
+            tNear.apply(model, near.particles(), near.box(), near.neighbours(), near.timeStep(),
+                        &*np);
+            ASSERT_EQ(all.particles().temperature(), near.particles().temperature()) << k;
+            ASSERT_TRUE(std::equal(tAll.rates().begin(), tAll.rates().end(),
+                                   tNear.rates().begin(), tNear.rates().end()))
+                << "step " << k;
+            for (const double q : tAll.rates()) rated += q != 0.0 ? 1 : 0;
+        }
+        EXPECT_GT(rated, 1000u) << threads << " thread(s)";
+    }
 }
 
 TEST(Threads, RunIsBitIdenticalToItselfForAFixedThreadCount) {
