@@ -33,13 +33,18 @@ int runApplication(int argc, char** argv, const std::string& appName,
                    const std::function<void(const CommandLineOptions&,
                                             const boost::program_options::variables_map&)>& body) {
     returnFreedMemoryToSystem();
-    try {
+    return runGuarded(appName, [&] {
         boost::program_options::variables_map values;
         const auto options =
             CommandLine::parse(argc, argv, appName, description, std::cout, extra, values);
-        if (!options) return 0;
-        body(*options, values);
+        if (options) body(*options, values);
         return 0;
+    });
+}
+
+int runGuarded(const std::string& appName, const std::function<int()>& body) {
+    try {
+        return body();
     } catch (const Interrupted& stop) {
         std::cerr << appName << ": " << stop.what() << '\n';
         return 128 + stop.signal();

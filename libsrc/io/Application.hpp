@@ -25,6 +25,11 @@ int runApplication(int argc, char** argv, const std::string& appName,
                    const std::function<void(const CommandLineOptions&,
                                             const boost::program_options::variables_map&)>& body);
 
+/// Runs body and turns what it throws into a message on stderr and an exit status, as
+/// runApplication does (2 for InputError, 128 + signal for Interrupted, 1 otherwise); returns
+/// body's status when it returns. For tools that parse their own command line.
+int runGuarded(const std::string& appName, const std::function<int()>& body);
+
 /// Makes the C library hand large freed blocks back to the system (a fixed mmap threshold of
 /// 256 KiB). glibc otherwise raises its threshold to the largest block freed so far, after which
 /// the buffers a neighbour-list build frees and allocates (tens of MB at 10⁵ particles) come

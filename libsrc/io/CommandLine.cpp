@@ -20,12 +20,9 @@ std::optional<CommandLineOptions> CommandLine::parse(int argc, char** argv,
     return parse(argc, argv, appName, description, out, po::options_description(), unused);
 }
 
-std::optional<CommandLineOptions> CommandLine::parse(int argc, char** argv,
-                                                     const std::string& appName,
-                                                     const std::string& description,
-                                                     std::ostream& out,
-                                                     const po::options_description& extra,
-                                                     po::variables_map& vm) {
+std::optional<CommandLineOptions> CommandLine::parse(
+    int argc, char** argv, const std::string& appName, const std::string& description,
+    std::ostream& out, const po::options_description& extra, po::variables_map& vm) {
     po::options_description options("Options");
     // clang-format off
     options.add_options()
@@ -39,23 +36,7 @@ std::optional<CommandLineOptions> CommandLine::parse(int argc, char** argv,
     // clang-format on
     if (!extra.options().empty()) options.add(extra);
 
-    try {
-        // No abbreviations: "--rest" must not silently mean "--restart" in a user's script.
-        const auto style =
-            po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
-        // An empty positional description makes any stray argument an error instead of being
-        // silently dropped (e.g. "myApp caseDir" where "--case caseDir" was meant).
-        const po::positional_options_description noPositional;
-        po::store(po::command_line_parser(argc, argv)
-                      .options(options)
-                      .positional(noPositional)
-                      .style(style)
-                      .run(),
-                  vm);
-        po::notify(vm);
-    } catch (const po::error& err) {
-        throw InputError(std::string(err.what()) + " (see " + appName + " --help)");
-    }
+    store(argc, argv, appName, options, vm);
 
     if (vm.count("help") != 0) {
         out << "Usage: " << appName << " [options]\n\n" << description << "\n\n" << options;
@@ -79,6 +60,32 @@ std::optional<CommandLineOptions> CommandLine::parse(int argc, char** argv,
         throw InputError("case directory '" + result.caseDir.string() + "' is not a directory");
     }
     return result;
+}
+
+void CommandLine::store(int argc, char** argv, const std::string& appName,
+                        const po::options_description& options, po::variables_map& vm) {
+    try {
+        const auto style =
+            po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+        // Stray words are caught to name them instead of being dropped.
+        po::options_description hidden;
+        hidden.add_options()("stray", po::value<std::vector<std::string>>());
+        po::options_description known;
+        known.add(options).add(hidden);
+        po::positional_options_description stray;
+        stray.add("stray", -1);
+        po::store(
+            po::command_line_parser(argc, argv).options(known).positional(stray).style(style).run(),
+            vm);
+        po::notify(vm);
+    } catch (const po::error& err) {
+        throw InputError(std::string(err.what()) + " (see " + appName + " --help)");
+    }
+    if (vm.count("stray") != 0) {
+        throw InputError("unexpected argument '" +
+                         vm["stray"].as<std::vector<std::string>>().front() +
+                         "' (options start with --; see " + appName + " --help)");
+    }
 }
 
 }  // namespace pendular::io

@@ -34,6 +34,14 @@ public:
         int argc, char** argv, const std::string& appName, const std::string& description,
         std::ostream& out, const boost::program_options::options_description& extra,
         boost::program_options::variables_map& extraValues);
+
+    /// Stores argv in vm as options allows, strictly: no abbreviated option names (a script's
+    /// "--rest" must not silently mean "--restart"), and a stray word (e.g. "app caseDir" where
+    /// "--case caseDir" was meant) is named in the error. Any parse error throws InputError
+    /// ending in "(see <appName> --help)". For tools with option lists of their own.
+    static void store(int argc, char** argv, const std::string& appName,
+                      const boost::program_options::options_description& options,
+                      boost::program_options::variables_map& vm);
 };
 
 }  // namespace pendular::io

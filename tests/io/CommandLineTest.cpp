@@ -103,6 +103,15 @@ TEST(CommandLineTest, AbbreviationsAreNotGuessed) { EXPECT_THROW(parse({"--rest"
 
 TEST(CommandLineTest, PositionalArgumentIsAnInputError) {
     EXPECT_THROW(parse({"myCase"}), InputError);
+    try {
+        parse({"--case", ".", "myCase"});
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        // The stray word is named, with a hint.
+        EXPECT_NE(std::string(e.what()).find("unexpected argument 'myCase'"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("see testApp --help"), std::string::npos);
+    }
 }
 
 TEST(CommandLineTest, MissingOptionValueIsAnInputError) {

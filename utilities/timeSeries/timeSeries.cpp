@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "core/Version.hpp"
+#include "io/Application.hpp"
+#include "io/CommandLine.hpp"
 #include "io/InputError.hpp"
 #include "io/SeriesReader.hpp"
 #include "measure/BlockAverage.hpp"
@@ -87,29 +89,7 @@ std::optional<Options> parse(int argc, char** argv) {
     // clang-format on
 
     po::variables_map vm;
-    try {
-        const auto style =
-            po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
-        // Stray words are caught to name them (e.g. "timeSeries caseDir" where "--case caseDir"
-        // was meant) instead of being dropped.
-        po::options_description hidden;
-        hidden.add_options()("stray", po::value<std::vector<std::string>>());
-        po::options_description known;
-        known.add(desc).add(hidden);
-        po::positional_options_description stray;
-        stray.add("stray", -1);
-        po::store(
-            po::command_line_parser(argc, argv).options(known).positional(stray).style(style).run(),
-            vm);
-        po::notify(vm);
-    } catch (const po::error& err) {
-        throw InputError(std::string(err.what()) + " (see " + appName + " --help)");
-    }
-    if (vm.count("stray") != 0) {
-        throw InputError("unexpected argument '" +
-                         vm["stray"].as<std::vector<std::string>>().front() +
-                         "' (options start with --; see " + appName + " --help)");
-    }
+    pendular::io::CommandLine::store(argc, argv, appName, desc, vm);
     if (vm.count("help") != 0) {
         std::cout
             << "Usage: timeSeries [--case DIR] [--from X] [--to Y] [--over COLUMN]\n"
@@ -270,15 +250,9 @@ void run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
+    return pendular::io::runGuarded(appName, [&] {
         const auto options = parse(argc, argv);
         if (options) run(*options);
         return 0;
-    } catch (const InputError& err) {
-        std::cerr << appName << ": error: " << err.what() << '\n';
-        return 2;
-    } catch (const std::exception& err) {
-        std::cerr << appName << ": error: " << err.what() << '\n';
-        return 1;
-    }
+    });
 }
