@@ -1,6 +1,6 @@
-# Tests of the utilities: timeSeries and plotSeries run end to end on small series, and the
-# io::SeriesReader they share.
+# Tests of the utilities: timeSeries and plotSeries run end to end on small series, the
+# io::SeriesReader they share, and the output format of benchmarkShear (no timings).
 pendular_add_test_binary(utilitiesTests
-  SOURCES PlotSeriesTest.cpp SeriesReaderTest.cpp TimeSeriesTest.cpp
+  SOURCES BenchmarkShearTest.cpp PlotSeriesTest.cpp SeriesReaderTest.cpp TimeSeriesTest.cpp
   LIBS pendularIO)
-add_dependencies(utilitiesTests timeSeries plotSeries)
+add_dependencies(utilitiesTests timeSeries plotSeries benchmarkShear)
