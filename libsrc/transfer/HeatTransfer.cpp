@@ -37,12 +37,11 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
         const double* r = p.radius().data();
         const double* m = p.mass().data();
         const double cp = model.heatCapacity();
-        const int threads =
-            std::max(1, std::min<int>(list.threads(), static_cast<int>(n / 64) + 1));
         // The pairs that can touch: those near contact if given (every touching pair is among
         // them), else all.
         const std::size_t nc = near ? near->slots.size() : np;
         const std::uint32_t* cand = near ? near->slots.data() : nullptr;
+        const int threads = passThreads_.forPairs(list.threads(), nc);
 
         // Freeze the contact graph (δ > 0, Eq. 1) and its conductances C K δ (Eq. 24); blocks
         // of candidates per thread, concatenated in list order.
@@ -149,7 +148,7 @@ template void HeatTransfer::apply(const NoHeat&, core::Particles&, const core::L
                                   const neighbour::VerletList&, double,
                                   const neighbour::NearPairs*);
 template void HeatTransfer::apply(const HeatConduction&, core::Particles&,
-                                  const core::LeesEdwardsBox&, const neighbour::VerletList&,
-                                  double, const neighbour::NearPairs*);
+                                  const core::LeesEdwardsBox&, const neighbour::VerletList&, double,
+                                  const neighbour::NearPairs*);
 
 }  // namespace pendular::transfer

@@ -10,6 +10,7 @@
 #include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
 #include "transfer/HeatModel.hpp"
+#include "transfer/PassThreads.hpp"
 
 namespace pendular::transfer {
 
@@ -26,8 +27,8 @@ namespace pendular::transfer {
 /// The contacts are found among all listed pairs, or among the pairs near contact if the caller
 /// passes them (neighbour::NearPairs from the force loop, solver::DemSolver::nearPairs(); any
 /// range >= 0 covers every contact): the same result, bit for bit. Finding them runs on
-/// list.threads() OpenMP threads; the exchange is one serial pass per stage in list order, so
-/// the result does not depend on the thread count.
+/// list.threads() OpenMP threads (one per PassThreads::minPairsPerThread candidates); the exchange
+/// is one serial pass per stage in list order, so the result does not depend on the thread count.
 ///
 /// rates()[k] is the heat [W] that pair k of the list delivered to its lower-index particle i
 /// over the step (energy actually moved / Δt); the higher-index particle received −rates()[k].
@@ -55,6 +56,8 @@ public:
     std::span<const double> rates() const { return rates_; }
     /// Sub-steps used by the last apply() (0: no contact).
     int subSteps() const { return subSteps_; }
+    /// Candidate pairs per thread of the contact search (PassThreads; default 20 000).
+    void setMinPairsPerThread(std::size_t pairs) { passThreads_.minPairsPerThread = pairs; }
 
     /// Σ_i m_i c_p θ_i T_ref [J] of the particles (compensated sum).
     static double thermalEnergy(const core::Particles& particles, double heatCapacity,
@@ -68,6 +71,7 @@ private:
 
     std::vector<double> rates_;
     int subSteps_ = 0;
+    PassThreads passThreads_;
     std::vector<std::vector<ActivePair>> threadActive_;
     std::vector<ActivePair> active_;
     std::vector<double> stage_, q1_, moved_, diagonal_;

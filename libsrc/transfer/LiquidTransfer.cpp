@@ -23,6 +23,7 @@ std::size_t blockStart(std::size_t n, int t, int threads) {
 /// Squared distances within this relative margin of a threshold are decided on the exact
 /// separation s_c = |d| − r_i − r_j, computed as the plain pair loop always did.
 constexpr double nearMargin = 1e-12;
+
 }  // namespace
 
 template <class Model>
@@ -433,8 +434,6 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         return;
     } else {
         const std::size_t n = p.size();
-        const int threads =
-            std::max(1, std::min<int>(list.threads(), static_cast<int>(n / 64) + 1));
         const auto& film = p.liquid();
         const auto& r = p.radius();
         film0_.assign(film.begin(), film.end());
@@ -451,6 +450,7 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         }
         chooseCandidates(list, near, Model::formsBridges ? 2.0 * maxThickness : 0.0);
         stats_.screenedPairs = candidates_.size();
+        const int threads = passThreads_.forPairs(list.threads(), candidates_.size());
         classify(model, p, box, list, threads);
         eventContinues_.assign(events_.size(), 0);
         if constexpr (Model::exchangesAtSeparation || Model::formsBridges)

@@ -10,6 +10,7 @@
 #include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
 #include "transfer/LiquidModel.hpp"
+#include "transfer/PassThreads.hpp"
 
 namespace pendular::transfer {
 
@@ -51,15 +52,18 @@ namespace pendular::transfer {
 /// those plus the pairs that carried transfer state after the last step (bridges, contacts;
 /// found from the histories once per list revision and then kept up to date), and only the
 /// pairs that moved liquid in the last step have their rates cleared. Both choices give the
-/// same result, bit for bit. The passes run on list.threads() OpenMP threads
-/// (DemSolver sets it from run.threads); films are gathered per particle, never scattered, so
-/// the result is the same for every thread count (events, few per step, are applied serially).
+/// same result, bit for bit. The classification runs on up to list.threads() OpenMP threads
+/// (DemSolver sets it from run.threads; one per PassThreads::minPairsPerThread candidates); the
+/// events and the exchange run serially in list order, so the result is the same for every thread
+/// count.
 class LiquidTransfer {
 public:
     /// Largest τ λ_max of a sub-step (half the forward-Euler positivity bound).
     static constexpr double stageLimit = 0.5;
     /// Sub-steps beyond this mean a mis-set case (Δt far too large for the transfer rate).
     static constexpr int maxSubSteps = 100000;
+    /// Candidate pairs per thread of the classification (PassThreads; default 20 000).
+    void setMinPairsPerThread(std::size_t pairs) { passThreads_.minPairsPerThread = pairs; }
 
     /// What the last apply() did.
     struct Statistics {
@@ -120,6 +124,7 @@ private:
                    double dt);
 
     Statistics stats_;
+    PassThreads passThreads_;
     // Per particle: films and film thicknesses at the start of the step; takings of the events.
     std::vector<double> film0_, thickness_, demand_, limit_;
     std::vector<std::uint8_t> demanded_;

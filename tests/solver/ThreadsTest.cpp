@@ -153,6 +153,7 @@ TEST(Threads, OneStepGivesTheSameForcesAndTransferRatesWithOneAndTwoThreads) {
     // round-off, and the positions (which the passes use) are identical.
     const transfer::ModelC model = liquidModel();
     transfer::LiquidTransfer l1, l2;
+    l2.setMinPairsPerThread(1);  // the parallel classification even for this small bed
     l1.apply(model, one.particles(), one.box(), one.neighbours(), one.timeStep());
     l2.apply(model, two.particles(), two.box(), two.neighbours(), two.timeStep());
     EXPECT_GT(l1.statistics().activePairs, 100u);
@@ -175,6 +176,7 @@ TEST(Threads, OneStepGivesTheSameForcesAndTransferRatesWithOneAndTwoThreads) {
 
     const transfer::HeatConduction heatModel({0.1, 1.0, 1000.0, 1.0});
     transfer::HeatTransfer q1, q2;
+    q2.setMinPairsPerThread(1);
     q1.apply(heatModel, one.particles(), one.box(), one.neighbours(), one.timeStep());
     q2.apply(heatModel, two.particles(), two.box(), two.neighbours(), two.timeStep());
     EXPECT_EQ(one.particles().temperature(), two.particles().temperature());
@@ -202,12 +204,15 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
         ASSERT_EQ(near.threadCount(), threads);
         near.setNearPairsWanted(true);
         transfer::LiquidTransfer tAll, tNear;
+        // The parallel classification even for this small bed.
+        tAll.setMinPairsPerThread(1);
+        tNear.setMinPairsPerThread(1);
         std::size_t formations = 0, ruptures = 0, screenedAll = 0, screenedNear = 0;
         const std::size_t builds0 = all.neighbours().buildCount();
         for (int k = 0; k < 300; ++k) {
             for (DemSolver* s : {&all, &near}) {
-                s->setInteractionRange(std::max(
-                    s->interactionRange(), 1.25 * model.interactionRange(s->particles())));
+                s->setInteractionRange(
+                    std::max(s->interactionRange(), 1.25 * model.interactionRange(s->particles())));
                 s->step();
             }
             EXPECT_FALSE(all.nearPairs().has_value());
@@ -236,10 +241,11 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
             ASSERT_EQ(ha[k].hasBridge, hn[k].hasBridge) << "pair " << k;
             ASSERT_EQ(ha[k].transferContact, hn[k].transferContact) << "pair " << k;
         }
-        std::printf("[ info     ] %d thread(s): %zu formations, %zu ruptures; screened %.1f %% of "
-                    "the pairs\n",
-                    threads, formations, ruptures,
-                    100.0 * static_cast<double>(screenedNear) / static_cast<double>(screenedAll));
+        std::printf(
+            "[ info     ] %d thread(s): %zu formations, %zu ruptures; screened %.1f %% of "
+            "the pairs\n",
+            threads, formations, ruptures,
+            100.0 * static_cast<double>(screenedNear) / static_cast<double>(screenedAll));
     }
 }
 
@@ -258,6 +264,8 @@ TEST(Threads, HeatPassOnNearPairsEqualsScreeningEveryPair) {
         }
         near.setNearPairsWanted(true);
         transfer::HeatTransfer tAll, tNear;
+        tAll.setMinPairsPerThread(1);
+        tNear.setMinPairsPerThread(1);
         std::size_t rated = 0;
         for (int k = 0; k < 200; ++k) {
             for (DemSolver* s : {&all, &near}) s->step();
@@ -268,8 +276,8 @@ TEST(Threads, HeatPassOnNearPairsEqualsScreeningEveryPair) {
             tNear.apply(model, near.particles(), near.box(), near.neighbours(), near.timeStep(),
                         &*np);
             ASSERT_EQ(all.particles().temperature(), near.particles().temperature()) << k;
-            ASSERT_TRUE(std::equal(tAll.rates().begin(), tAll.rates().end(),
-                                   tNear.rates().begin(), tNear.rates().end()))
+            ASSERT_TRUE(std::equal(tAll.rates().begin(), tAll.rates().end(), tNear.rates().begin(),
+                                   tNear.rates().end()))
                 << "step " << k;
             for (const double q : tAll.rates()) rated += q != 0.0 ? 1 : 0;
         }
