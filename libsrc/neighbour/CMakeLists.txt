@@ -1,2 +1,2 @@
 # Sources of libsrc/neighbour.
-target_sources(pendular PRIVATE PairIncidence.cpp VerletList.cpp)
+target_sources(pendular PRIVATE VerletList.cpp)

@@ -65,98 +65,93 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
         std::size_t na = 0, nt = 0;
         events.clear();
         for (std::size_t c = c0; c < c1; ++c) {
-            {
-                const std::uint32_t k = cand[c];
-                const std::uint32_t i = rows[k];
-                const Vec3 xi = x[i];
-                const double ri = r[i];
-                const std::uint32_t j = nb[k];
-                neighbour::PairHistory& h = hist[k];
-                Vec3 d = xi - x[j];
-                box.minimumImage(d);
-                const double d2 = d.squaredNorm();
-                const double rj = r[j];
-                // s_c = |d| − r_i − r_j (Eq. 18) is compared with 0 and with h_i + h_j through
-                // d²; only within round-off of a threshold, or for the rupture of a stretched
-                // bridge, is s_c itself computed (as the plain loop always did).
-                double s = 0.0;
-                bool haveS = false;
-                auto separation = [&] {
-                    if (!haveS) {
-                        s = std::sqrt(d2) - ri - rj;
-                        haveS = true;
-                    }
-                    return s;
-                };
-                // −1: |d| clearly below edge, +1: clearly above, 0: within round-off.
-                auto side = [&](double edge) {
-                    const double e2 = edge * edge;
-                    return d2 < e2 * (1.0 - nearMargin) ? -1
-                                                        : (d2 > e2 * (1.0 + nearMargin) ? 1 : 0);
-                };
-                const int c0 = side(ri + rj);
-                const bool contact = c0 == 0 ? separation() < 0.0 : c0 < 0;
-                bool event = false;
-                EventKind kind = EventKind::exchange;
-                if constexpr (Model::exchangesAtSeparation) {
-                    // B1: the first step without contact after a contact (Eqs. 12–13).
-                    event = h.transferContact && !contact;
-                } else if constexpr (bridged) {
-                    const double reach = th[i] + th[j];
-                    const int c1 = side(ri + rj + reach);
-                    const bool withinReach = c1 == 0 ? separation() <= reach : c1 < 0;
-                    if (h.hasBridge) {
-                        // Rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17, physics.md §4
-                        // Decision). s_r = c V_b^{1/3} needs a cube root: compare cubes, and
-                        // ask the model only when they are within round-off of each other.
-                        if (!withinReach) {
-                            const double sc = separation();
-                            const double s3 = sc * sc * sc, r3 = ruptureCube * h.bridgeVolume;
-                            if (s3 > r3 * (1.0 + 1e-9) ||
-                                (s3 >= r3 * (1.0 - 1e-9) &&
-                                 sc > model.ruptureDistance(h.bridgeVolume))) {
-                                event = true;
-                                kind = EventKind::rupture;
-                            }
-                        }
-                    } else if (withinReach) {
-                        event = true;
-                        kind = EventKind::formation;
-                    }
+            const std::uint32_t k = cand[c];
+            const std::uint32_t i = rows[k];
+            const Vec3 xi = x[i];
+            const double ri = r[i];
+            const std::uint32_t j = nb[k];
+            neighbour::PairHistory& h = hist[k];
+            Vec3 d = xi - x[j];
+            box.minimumImage(d);
+            const double d2 = d.squaredNorm();
+            const double rj = r[j];
+            // s_c = |d| − r_i − r_j (Eq. 18) is compared with 0 and with h_i + h_j through
+            // d²; only within round-off of a threshold, or for the rupture of a stretched
+            // bridge, is s_c itself computed (as the plain loop always did).
+            double s = 0.0;
+            bool haveS = false;
+            auto separation = [&] {
+                if (!haveS) {
+                    s = std::sqrt(d2) - ri - rj;
+                    haveS = true;
                 }
-                if (event) events.push_back({k, i, j, kind});
-                if constexpr (Model::continuous) {
-                    // The graph of exchanging pairs, frozen for the step: C the bridges after the
-                    // events of the step, A the touching pairs.
-                    bool exchanging = contact;
-                    if constexpr (bridged)
-                        exchanging = h.hasBridge ? !(event && kind == EventKind::rupture) : event;
-                    if (exchanging) {
-                        ActivePair& e = active[na++];
-                        e.pair = k;
-                        e.i = i;
-                        e.j = j;
-                        e.volume = h.hasBridge ? h.bridgeVolume : 0.0;
-                        if constexpr (bridged) {
-                            // Equal spheres (r_j/(r_i + r_j) = 1/2 exactly) share one value.
-                            e.mobileI =
-                                ri == rj ? equalMobile : LiquidBridge::mobileFraction(ri, rj);
-                            e.mobileJ =
-                                ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri);
-                        } else {
-                            e.mobileI = e.mobileJ = 0.0;
+                return s;
+            };
+            // −1: |d| clearly below edge, +1: clearly above, 0: within round-off.
+            auto side = [&](double edge) {
+                const double e2 = edge * edge;
+                return d2 < e2 * (1.0 - nearMargin) ? -1 : (d2 > e2 * (1.0 + nearMargin) ? 1 : 0);
+            };
+            const int c0 = side(ri + rj);
+            const bool contact = c0 == 0 ? separation() < 0.0 : c0 < 0;
+            bool event = false;
+            EventKind kind = EventKind::exchange;
+            if constexpr (Model::exchangesAtSeparation) {
+                // B1: the first step without contact after a contact (Eqs. 12–13).
+                event = h.transferContact && !contact;
+            } else if constexpr (bridged) {
+                const double reach = th[i] + th[j];
+                const int c1 = side(ri + rj + reach);
+                const bool withinReach = c1 == 0 ? separation() <= reach : c1 < 0;
+                if (h.hasBridge) {
+                    // Rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17, physics.md §4
+                    // Decision). s_r = c V_b^{1/3} needs a cube root: compare cubes, and
+                    // ask the model only when they are within round-off of each other.
+                    if (!withinReach) {
+                        const double sc = separation();
+                        const double s3 = sc * sc * sc, r3 = ruptureCube * h.bridgeVolume;
+                        if (s3 > r3 * (1.0 + 1e-9) ||
+                            (s3 >= r3 * (1.0 - 1e-9) &&
+                             sc > model.ruptureDistance(h.bridgeVolume))) {
+                            event = true;
+                            kind = EventKind::rupture;
                         }
                     }
+                } else if (withinReach) {
+                    event = true;
+                    kind = EventKind::formation;
                 }
-                if (h.transferContact != contact) h.transferContact = contact;
-                // Still carrying transfer state after this step's events: screened again next
-                // step whatever its distance.
-                bool keeps = contact;
-                if constexpr (bridged)
-                    keeps = keeps || (h.hasBridge ? !(event && kind == EventKind::rupture) : event);
-                tracked[nt] = k;
-                nt += keeps ? 1u : 0u;
             }
+            if (event) events.push_back({k, i, j, kind});
+            if constexpr (Model::continuous) {
+                // The graph of exchanging pairs, frozen for the step: C the bridges after the
+                // events of the step, A the touching pairs.
+                bool exchanging = contact;
+                if constexpr (bridged)
+                    exchanging = h.hasBridge ? !(event && kind == EventKind::rupture) : event;
+                if (exchanging) {
+                    ActivePair& e = active[na++];
+                    e.pair = k;
+                    e.i = i;
+                    e.j = j;
+                    e.volume = h.hasBridge ? h.bridgeVolume : 0.0;
+                    if constexpr (bridged) {
+                        // Equal spheres (r_j/(r_i + r_j) = 1/2 exactly) share one value.
+                        e.mobileI = ri == rj ? equalMobile : LiquidBridge::mobileFraction(ri, rj);
+                        e.mobileJ = ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri);
+                    } else {
+                        e.mobileI = e.mobileJ = 0.0;
+                    }
+                }
+            }
+            if (h.transferContact != contact) h.transferContact = contact;
+            // Still carrying transfer state after this step's events: screened again next
+            // step whatever its distance.
+            bool keeps = contact;
+            if constexpr (bridged)
+                keeps = keeps || (h.hasBridge ? !(event && kind == EventKind::rupture) : event);
+            tracked[nt] = k;
+            nt += keeps ? 1u : 0u;
         }
         activeCount_[static_cast<std::size_t>(t)] = na;
         trackedCount_[static_cast<std::size_t>(t)] = nt;
