@@ -11,12 +11,6 @@
 
 namespace pendular::transfer {
 
-namespace {
-std::size_t blockStart(std::size_t n, int t, int threads) {
-    return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
-}
-}  // namespace
-
 template <class Model>
 void HeatTransfer::apply(const Model& model, core::Particles& p, const core::LeesEdwardsBox& box,
                          const neighbour::VerletList& list, double dt,
@@ -45,14 +39,14 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
 
         // Freeze the contact graph (δ > 0, Eq. 1) and its conductances C K δ (Eq. 24); blocks
         // of candidates per thread, concatenated in list order.
-        threadActive_.resize(static_cast<std::size_t>(threads));
+        active_.prepare(nc, threads);
 #pragma omp parallel num_threads(threads) if (threads > 1)
         {
             const int t = threads > 1 ? omp_get_thread_num() : 0;
-            auto& active = threadActive_[static_cast<std::size_t>(t)];
-            active.clear();
-            const std::size_t c1 = blockStart(nc, t + 1, threads);
-            for (std::size_t c = blockStart(nc, t, threads); c < c1; ++c) {
+            ActivePair* active = active_.block(t);
+            std::size_t na = 0;
+            const std::size_t c1 = active_.first(t + 1);
+            for (std::size_t c = active_.first(t); c < c1; ++c) {
                 const auto k = cand ? cand[c] : static_cast<std::uint32_t>(c);
                 const std::uint32_t i = rows[k], j = nb[k];
                 Vec3 d = x[i] - x[j];
@@ -62,11 +56,11 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
                 // Clearly apart: no square root.
                 if (d2 > sum * sum * (1.0 + 1e-12)) continue;
                 const double overlap = r[i] + r[j] - std::sqrt(d2);
-                if (overlap > 0.0) active.push_back({k, i, j, model.conductance(overlap)});
+                if (overlap > 0.0) active[na++] = {k, i, j, model.conductance(overlap)};
             }
+            active_.setCount(t, na);
         }
-        active_.clear();
-        for (const auto& a : threadActive_) active_.insert(active_.end(), a.begin(), a.end());
+        active_.gather();
         if (active_.empty()) return;
         const std::size_t na = active_.size();
         const ActivePair* __restrict act = active_.data();

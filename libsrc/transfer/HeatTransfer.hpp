@@ -9,6 +9,7 @@
 #include "core/Particles.hpp"
 #include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
+#include "transfer/BlockOutput.hpp"
 #include "transfer/HeatModel.hpp"
 #include "transfer/PassThreads.hpp"
 
@@ -72,8 +73,7 @@ private:
     std::vector<double> rates_;
     int subSteps_ = 0;
     PassThreads passThreads_;
-    std::vector<std::vector<ActivePair>> threadActive_;
-    std::vector<ActivePair> active_;
+    BlockOutput<ActivePair> active_;  // touching pairs, in list order
     std::vector<double> stage_, q1_, moved_, diagonal_;
 };
 

@@ -15,11 +15,6 @@
 namespace pendular::transfer {
 
 namespace {
-/// First element of block t of threads equal blocks of n.
-std::size_t blockStart(std::size_t n, int t, int threads) {
-    return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
-}
-
 /// Squared distances within this relative margin of a threshold are decided on the exact
 /// separation s_c = |d| − r_i − r_j, computed as the plain pair loop always did.
 constexpr double nearMargin = 1e-12;
@@ -39,11 +34,9 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
     const Vec3* x = p.position().data();
     const double* r = p.radius().data();
     const double* th = thickness_.data();
-    threadEvents_.resize(static_cast<std::size_t>(threads));
-    threadActive_.resize(static_cast<std::size_t>(threads));
-    threadTracked_.resize(static_cast<std::size_t>(threads));
-    activeCount_.assign(static_cast<std::size_t>(threads), 0);
-    trackedCount_.assign(static_cast<std::size_t>(threads), 0);
+    events_.prepare(nc, threads);
+    active_.prepare(nc, threads);
+    tracked_.prepare(nc, threads);
     const double equalMobile = LiquidBridge::mobileFraction(1.0, 1.0);
     // s_r(V) = c V^{1/3} (Eq. 17): c³.
     double ruptureCube = 0.0;
@@ -55,15 +48,11 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const int t = threads > 1 ? omp_get_thread_num() : 0;
-        auto& events = threadEvents_[static_cast<std::size_t>(t)];
-        auto& active = threadActive_[static_cast<std::size_t>(t)];
-        auto& tracked = threadTracked_[static_cast<std::size_t>(t)];
-        const std::size_t c0 = blockStart(nc, t, threads), c1 = blockStart(nc, t + 1, threads);
-        // Written by index (at most one entry per pair), trimmed below.
-        if (active.size() < c1 - c0) active.resize(c1 - c0);
-        if (tracked.size() < c1 - c0) tracked.resize(c1 - c0);
-        std::size_t na = 0, nt = 0;
-        events.clear();
+        Event* events = events_.block(t);
+        ActivePair* active = active_.block(t);
+        std::uint32_t* tracked = tracked_.block(t);
+        const std::size_t c0 = events_.first(t), c1 = events_.first(t + 1);
+        std::size_t ne = 0, na = 0, nt = 0;
         for (std::size_t c = c0; c < c1; ++c) {
             const std::uint32_t k = cand[c];
             const std::uint32_t i = rows[k];
@@ -122,7 +111,8 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                     kind = EventKind::formation;
                 }
             }
-            if (event) events.push_back({k, i, j, kind});
+            events[ne] = {k, i, j, kind};
+            ne += event ? 1u : 0u;
             if constexpr (Model::continuous) {
                 // The graph of exchanging pairs, frozen for the step: C the bridges after the
                 // events of the step, A the touching pairs.
@@ -153,24 +143,13 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
             tracked[nt] = k;
             nt += keeps ? 1u : 0u;
         }
-        activeCount_[static_cast<std::size_t>(t)] = na;
-        trackedCount_[static_cast<std::size_t>(t)] = nt;
+        events_.setCount(t, ne);
+        active_.setCount(t, na);
+        tracked_.setCount(t, nt);
     }
-    events_.clear();
-    active_.clear();
-    tracked_.clear();
-    for (int t = 0; t < threads; ++t) {
-        const auto& e = threadEvents_[static_cast<std::size_t>(t)];
-        events_.insert(events_.end(), e.begin(), e.end());
-        const auto& a = threadActive_[static_cast<std::size_t>(t)];
-        active_.insert(
-            active_.end(), a.begin(),
-            a.begin() + static_cast<std::ptrdiff_t>(activeCount_[static_cast<std::size_t>(t)]));
-        const auto& tr = threadTracked_[static_cast<std::size_t>(t)];
-        tracked_.insert(
-            tracked_.end(), tr.begin(),
-            tr.begin() + static_cast<std::ptrdiff_t>(trackedCount_[static_cast<std::size_t>(t)]));
-    }
+    events_.gather();
+    active_.gather();
+    tracked_.gather();
 }
 
 void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
@@ -185,13 +164,17 @@ void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbo
     if (!sameList) {
         // New list (rebuild, import) or first step: rates carried from the old list are
         // cleared and the pairs carrying transfer state found once.
-        tracked_.clear();
+        tracked_.prepare(np, 1);
+        std::uint32_t* tracked = tracked_.block(0);
+        std::size_t nt = 0;
         for (std::size_t k = 0; k < np; ++k) {
             neighbour::PairHistory& h = hist[k];
             h.rateI = h.rateJ = 0.0;
-            if (useNear && (h.hasBridge || h.transferContact))
-                tracked_.push_back(static_cast<std::uint32_t>(k));
+            tracked[nt] = static_cast<std::uint32_t>(k);
+            nt += useNear && (h.hasBridge || h.transferContact) ? 1u : 0u;
         }
+        tracked_.setCount(0, nt);
+        tracked_.gather();
     } else {
         // Only the pairs that moved liquid in the last step have rates to clear.
         for (const std::uint32_t k : rated_) hist[k].rateI = hist[k].rateJ = 0.0;

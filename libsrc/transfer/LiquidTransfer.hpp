@@ -9,6 +9,7 @@
 #include "core/Particles.hpp"
 #include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
+#include "transfer/BlockOutput.hpp"
 #include "transfer/LiquidModel.hpp"
 #include "transfer/PassThreads.hpp"
 
@@ -90,7 +91,7 @@ public:
     /// Slots (ascending) of the pairs that hold a bridge or touch after the last apply(), for
     /// the list it ran on: every bridge of that list is among them (e.g. for the dry layer,
     /// boundary::FixedLayers::applyLiquid).
-    std::span<const std::uint32_t> trackedPairs() const { return tracked_; }
+    std::span<const std::uint32_t> trackedPairs() const { return tracked_.items(); }
 
     /// Surface separation [m] up to which new pairs can start to interact, for
     /// DemSolver::setInteractionRange (A, B1: 0; B2, C: 2 max_i h_i). The Verlet list rebuilds
@@ -129,22 +130,18 @@ private:
     std::vector<double> film0_, thickness_, demand_, limit_;
     std::vector<std::uint8_t> demanded_;
     std::vector<std::uint32_t> demandedList_;
-    // Per thread (row blocks of the classification), then concatenated in list order.
-    std::vector<std::vector<Event>> threadEvents_;
-    std::vector<std::vector<ActivePair>> threadActive_;
-    std::vector<std::vector<std::uint32_t>> threadTracked_;
-    std::vector<std::size_t> activeCount_, trackedCount_;
     // Pairs screened this step; pairs carrying state (and the list they belong to); pairs whose
     // rates the last step set.
-    std::vector<std::uint32_t> candidates_, tracked_, rated_;
+    std::vector<std::uint32_t> candidates_, rated_;
+    BlockOutput<std::uint32_t> tracked_;
     const neighbour::VerletList* trackedList_ = nullptr;
     std::uint64_t trackedRevision_ = 0;
-    // Per event.
-    std::vector<Event> events_;
+    // Per event (in list order, from the classification's thread blocks).
+    BlockOutput<Event> events_;
     std::vector<double> takeI_, takeJ_, eventMoveI_, eventMoveJ_;
     std::vector<std::uint8_t> eventContinues_;  // the pair also exchanges continuously
     // Per active pair (in list order); per particle.
-    std::vector<ActivePair> active_;
+    BlockOutput<ActivePair> active_;
     std::vector<double> bridge_, bridgeStage_, q1I_, q1J_, moveI_, moveJ_;
     std::vector<double> filmStage_, diagonal_;
 };
