@@ -190,7 +190,16 @@ int main(int argc, char** argv) {
             dem.resetTimings();
             const std::size_t builds0 = dem.neighbours().buildCount();
             const auto t0 = std::chrono::steady_clock::now();
-            for (long s = 0; s < timed; ++s) advance();
+            // Per-step means of the liquid pass's pair counts (for --parts).
+            double candidates = 0.0, exchanging = 0.0;
+            for (long s = 0; s < timed; ++s) {
+                advance();
+                if (liquid && parts) {
+                    const auto& st = liquid->transferStatistics();
+                    candidates += static_cast<double>(st.screenedPairs);
+                    exchanging += static_cast<double>(st.activePairs);
+                }
+            }
             const double sec =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             if (parts) {
@@ -201,7 +210,10 @@ int main(int argc, char** argv) {
                           << tm.pairs * perStep << ", the rest (liquid) "
                           << (sec - tm.motion - tm.neighbours - tm.pairs) * perStep
                           << "; list builds " << dem.neighbours().buildCount() - builds0 << " in "
-                          << timed << " steps\n";
+                          << timed << " steps; per step " << dem.neighbours().pairCount()
+                          << " listed pairs (last), liquid candidates "
+                          << candidates / static_cast<double>(timed) << ", exchanging "
+                          << exchanging / static_cast<double>(timed) << "\n";
             }
             const std::size_t n = dem.particles().size();
             const long rss = peakRssBytes();
