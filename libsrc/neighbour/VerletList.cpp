@@ -41,6 +41,18 @@ PairHistory seenFromOtherSide(const PairHistory& h) {
     return r;
 }
 
+/// v resized to n elements, its storage kept from call to call (so that its pages stay mapped)
+/// but within a margin of n: a buffer that grew at doubling steps or for a denser state would
+/// otherwise keep up to twice the memory the list needs.
+template <class T>
+void resizeKeeping(std::vector<T>& v, std::size_t n) {
+    if (v.capacity() < n || v.capacity() > n + n / 4 + 1024) {
+        std::vector<T>().swap(v);  // free before allocating: a lower peak
+        v.reserve(n + n / 16);
+    }
+    v.resize(n);
+}
+
 /// First row of block t of nthreads equal blocks of n rows.
 std::size_t blockStart(std::size_t n, int t, int nthreads) {
     return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nthreads);
@@ -87,11 +99,18 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
     const auto& r = p.radius();
     const auto& id = p.id();
 
-    // 1. Keep the histories that carry state in a compact copy, rows by old index (j ascending),
-    //    and release the old list: a build then needs about one list plus the contacts.
+    // 1. Keep the histories that carry state in a compact copy, rows by old index (j ascending);
+    //    the list's arrays then take the new rows: a build needs about one list plus the
+    //    contacts. The list's arrays and the copy keep their storage from build to build (within
+    //    a margin, resizeKeeping): allocated anew, every page faulted in again at every build,
+    //    three quarters of the build time on a virtual machine (docs/performance.md).
     const std::size_t oldN = offsets_.empty() ? 0 : offsets_.size() - 1;
-    std::vector<std::uint32_t> carryOff, carryNb;
-    std::vector<PairHistory> carryHist;
+    auto& carryOff = scratch_.carryOff;
+    auto& carryNb = scratch_.carryNb;
+    auto& carryHist = scratch_.carryHist;
+    carryOff.clear();
+    carryNb.clear();
+    carryHist.clear();
     if (oldN > 0) {
         // Count per old row, then copy; both over blocks of rows in parallel.
         carryOff.assign(oldN + 1, 0);
@@ -108,8 +127,8 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
 #pragma omp single
             {
                 for (std::size_t oi = 0; oi < oldN; ++oi) carryOff[oi + 1] += carryOff[oi];
-                carryNb.resize(carryOff[oldN]);
-                carryHist.resize(carryOff[oldN]);
+                resizeKeeping(carryNb, carryOff[oldN]);
+                resizeKeeping(carryHist, carryOff[oldN]);
             }
 #pragma omp for schedule(static)
             for (std::size_t oi = 0; oi < oldN; ++oi) {
@@ -124,18 +143,23 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
         }
     }
     const std::size_t pairsBefore = neighbours_.size();
-    std::vector<std::uint32_t>().swap(neighbours_);
-    std::vector<PairHistory>().swap(history_);
+    neighbours_.clear();
+    history_.clear();
+    // The small derived arrays are released for the build (a lower peak: 1 KiB per particle at
+    // 10^5) and made anew at its end.
     std::vector<std::uint32_t>().swap(rows_);
-    std::vector<std::uint8_t> matched(carryNb.size(), 0);
+    auto& matched = scratch_.matched;
+    matched.assign(carryNb.size(), 0);
 
     // Old index of each particle; the same index when the order did not change.
     const bool sameOrder = ids_.size() == n && std::equal(ids_.begin(), ids_.end(), id.begin());
-    std::vector<std::uint32_t> oldOfNew;
+    auto& oldOfNew = scratch_.oldOfNew;
+    oldOfNew.clear();
     if (!sameOrder && !carryNb.empty()) {
         std::int64_t maxId = -1;
         for (auto a : ids_) maxId = std::max(maxId, a);
-        std::vector<std::uint32_t> oldIndex(static_cast<std::size_t>(maxId + 1), none);
+        auto& oldIndex = scratch_.oldIndex;
+        oldIndex.assign(static_cast<std::size_t>(maxId + 1), none);
         for (std::size_t k = 0; k < ids_.size(); ++k)
             oldIndex[static_cast<std::size_t>(ids_[k])] = static_cast<std::uint32_t>(k);
         oldOfNew.resize(n);
@@ -159,13 +183,16 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
         oldN > 0 ? 1.1 * static_cast<double>(pairsBefore) / static_cast<double>(oldN) + 1.0 : 8.0;
     std::vector<Vec3>().swap(x0_);  // rewritten at the end; not needed meanwhile
     offsets_.assign(n + 1, 0);
-    std::vector<std::vector<std::uint32_t>> blockRows(static_cast<std::size_t>(nthreads));
+    auto& blockRows = scratch_.blockRows;
+    blockRows.resize(std::max(blockRows.size(), static_cast<std::size_t>(nthreads)));
+    auto& blockLength = scratch_.blockLength;
+    blockLength.assign(static_cast<std::size_t>(nthreads), 0);
 #pragma omp parallel num_threads(nthreads) if (nthreads > 1)
     {
         const int t = omp_get_thread_num();
         const std::size_t i0 = blockStart(n, t, nthreads), i1 = blockStart(n, t + 1, nthreads);
         auto& out = blockRows[static_cast<std::size_t>(t)];
-        out.resize(static_cast<std::size_t>(perParticle * static_cast<double>(i1 - i0)) + 64);
+        resizeKeeping(out, static_cast<std::size_t>(perParticle * static_cast<double>(i1 - i0)) + 64);
         std::size_t pos = 0;
         for (std::size_t i = i0; i < i1; ++i) {
             const std::size_t begin = pos;
@@ -224,15 +251,15 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
             }
             offsets_[i + 1] = static_cast<std::uint32_t>(pos - begin);
         }
-        out.resize(pos);
+        blockLength[static_cast<std::size_t>(t)] = pos;
     }
     for (std::size_t i = 0; i < n; ++i) {
         if (static_cast<std::uint64_t>(offsets_[i]) + offsets_[i + 1] >= none)
             throw std::length_error("VerletList: more than 2^32 pairs");
         offsets_[i + 1] += offsets_[i];
     }
-    neighbours_.resize(offsets_[n]);
-    history_.resize(offsets_[n]);
+    resizeKeeping(neighbours_, offsets_[n]);
+    resizeKeeping(history_, offsets_[n]);
     const std::span<const std::uint32_t> nb = neighbours_;
 
     // 4. Histories by particle id from the compact copy; then the rest of the new rows are
@@ -241,9 +268,10 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
     {
         const int t = omp_get_thread_num();
         const std::size_t i0 = blockStart(n, t, nthreads), i1 = blockStart(n, t + 1, nthreads);
-        auto& rows = blockRows[static_cast<std::size_t>(t)];
-        std::copy(rows.begin(), rows.end(), neighbours_.begin() + offsets_[i0]);
-        std::vector<std::uint32_t>().swap(rows);
+        const auto& rows = blockRows[static_cast<std::size_t>(t)];
+        std::copy(rows.begin(),
+                  rows.begin() + static_cast<std::ptrdiff_t>(blockLength[static_cast<std::size_t>(t)]),
+                  neighbours_.begin() + offsets_[i0]);
         for (std::size_t i = i0; i < i1; ++i) {
             if (carryNb.empty()) continue;
             const std::uint32_t oi = sameOrder ? static_cast<std::uint32_t>(i) : oldOfNew[i];
@@ -317,6 +345,12 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
         history_.swap(h2);
     }
 
+    // The smaller working arrays are released (held between builds they would raise the peak
+    // of a packing, which relaxes between its builds).
+    for (auto& rowsOfBlock : blockRows) std::vector<std::uint32_t>().swap(rowsOfBlock);
+    std::vector<std::uint8_t>().swap(matched);
+    std::vector<std::uint32_t>().swap(oldOfNew);
+    std::vector<std::uint32_t>().swap(scratch_.oldIndex);
     ids_ = id;
     x0_.resize(n);
 #pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)
