@@ -192,7 +192,8 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
         const int t = omp_get_thread_num();
         const std::size_t i0 = blockStart(n, t, nthreads), i1 = blockStart(n, t + 1, nthreads);
         auto& out = blockRows[static_cast<std::size_t>(t)];
-        resizeKeeping(out, static_cast<std::size_t>(perParticle * static_cast<double>(i1 - i0)) + 64);
+        resizeKeeping(out,
+                      static_cast<std::size_t>(perParticle * static_cast<double>(i1 - i0)) + 64);
         std::size_t pos = 0;
         for (std::size_t i = i0; i < i1; ++i) {
             const std::size_t begin = pos;
@@ -269,9 +270,10 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
         const int t = omp_get_thread_num();
         const std::size_t i0 = blockStart(n, t, nthreads), i1 = blockStart(n, t + 1, nthreads);
         const auto& rows = blockRows[static_cast<std::size_t>(t)];
-        std::copy(rows.begin(),
-                  rows.begin() + static_cast<std::ptrdiff_t>(blockLength[static_cast<std::size_t>(t)]),
-                  neighbours_.begin() + offsets_[i0]);
+        std::copy(
+            rows.begin(),
+            rows.begin() + static_cast<std::ptrdiff_t>(blockLength[static_cast<std::size_t>(t)]),
+            neighbours_.begin() + offsets_[i0]);
         for (std::size_t i = i0; i < i1; ++i) {
             if (carryNb.empty()) continue;
             const std::uint32_t oi = sameOrder ? static_cast<std::uint32_t>(i) : oldOfNew[i];

@@ -127,8 +127,8 @@ private:
     struct Scratch {
         std::vector<std::uint32_t> carryOff, carryNb;  // histories carrying state, by old row
         std::vector<PairHistory> carryHist;
-        std::vector<std::uint8_t> matched;             // carried history found a new pair
-        std::vector<std::uint32_t> oldIndex, oldOfNew;  // particle index maps
+        std::vector<std::uint8_t> matched;                  // carried history found a new pair
+        std::vector<std::uint32_t> oldIndex, oldOfNew;      // particle index maps
         std::vector<std::vector<std::uint32_t>> blockRows;  // rows found per thread
         std::vector<std::size_t> blockLength;
     } scratch_;

@@ -41,8 +41,8 @@ public:
         std::size_t end = 0;
         for (int t = 0; t < blocks_; ++t) {
             const std::size_t from = first(t), count = counts_[static_cast<std::size_t>(t)];
-            if (from != end) std::copy(items_.get() + from, items_.get() + from + count,
-                                       items_.get() + end);
+            if (from != end)
+                std::copy(items_.get() + from, items_.get() + from + count, items_.get() + end);
             end += count;
         }
         size_ = end;
