@@ -32,8 +32,8 @@ int runGuarded(const std::string& appName, const std::function<int()>& body);
 
 /// Makes the C library hand large freed blocks back to the system (a fixed mmap threshold of
 /// 256 KiB). glibc otherwise raises its threshold to the largest block freed so far, after which
-/// the buffers a neighbour-list build frees and allocates (tens of MB at 10⁵ particles) come
-/// from the heap and stay resident. Called by runApplication; for a main() of its own (e.g. the
+/// the working arrays a neighbour-list build allocates and frees (several MB at 10⁵ particles;
+/// the list's own arrays keep their storage) come from the heap and stay resident. Called by runApplication; for a main() of its own (e.g. the
 /// benchmark).
 void returnFreedMemoryToSystem();
 

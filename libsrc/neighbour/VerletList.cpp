@@ -48,7 +48,7 @@ template <class T>
 void resizeKeeping(std::vector<T>& v, std::size_t n) {
     if (v.capacity() < n || v.capacity() > n + n / 4 + 1024) {
         std::vector<T>().swap(v);  // free before allocating: a lower peak
-        v.reserve(n + n / 16);
+        v.reserve(n + n / 64);
     }
     v.resize(n);
 }

@@ -33,7 +33,9 @@ namespace pendular::neighbour {
 /// Builds run on setThreads() OpenMP threads (rows are independent); the list and the carried
 /// history do not depend on the thread count. Only pair histories that carry state
 /// (PairHistory::carriesState) are kept through a build, in a compact copy, so the peak memory
-/// of a build is about one list plus the contacts, not two lists.
+/// of a build is about one list plus the contacts, not two lists. The list's arrays and that
+/// copy keep their storage from build to build (a build faults no pages in once the largest
+/// list has been seen); the smaller working arrays are released after each build.
 class VerletList {
 public:
     /// Everything the list needs to continue bit-identically (checkpoint/restart): the rows,
