@@ -60,6 +60,9 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
             const double ri = r[i];
             const std::uint32_t j = nb[k];
             neighbour::PairHistory& h = hist[k];
+            // Its line is read here anyway: the rates of every candidate are cleared here, and
+            // set again below for the pairs that move liquid.
+            h.rateI = h.rateJ = 0.0;
             Vec3 d = xi - x[j];
             box.minimumImage(d);
             const double d2 = d.squaredNorm();
@@ -176,7 +179,8 @@ void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbo
         tracked_.setCount(0, nt);
         tracked_.gather();
     } else {
-        // Only the pairs that moved liquid in the last step have rates to clear.
+        // The pairs that moved liquid in the last step are candidates again (classify clears
+        // their rates), except some of its events (ruptures, B1 exchanges): clear those.
         for (const std::uint32_t k : rated_) hist[k].rateI = hist[k].rateJ = 0.0;
     }
     candidates_.clear();
@@ -442,9 +446,9 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
             h.rateI = eventMoveI_[e] * inv;
             h.rateJ = eventMoveJ_[e] * inv;
         }
+        // Every exchanging pair is tracked, so a candidate of the next step.
         rated_.clear();
         for (const Event& e : events_) rated_.push_back(e.pair);
-        for (const ActivePair& a : active_) rated_.push_back(a.pair);
         trackedList_ = &list;
         trackedRevision_ = list.revision();
     }

@@ -51,8 +51,9 @@ namespace pendular::transfer {
 /// caller passes the pairs near contact (neighbour::NearPairs, from the force loop's screening:
 /// solver::DemSolver::nearPairs()) with at least the model's interaction range: then they are
 /// those plus the pairs that carried transfer state after the last step (bridges, contacts;
-/// found from the histories once per list revision and then kept up to date), and only the
-/// pairs that moved liquid in the last step have their rates cleared. Both choices give the
+/// found from the histories once per list revision and then kept up to date); the
+/// classification clears the rates of the candidates, and the pass clears those of the last
+/// step's events (a rupture or a B1 exchange need not be a candidate again). Both choices give the
 /// same result, bit for bit. The classification runs on up to list.threads() OpenMP threads
 /// (DemSolver sets it from run.threads; one per PassThreads::minPairsPerThread candidates); the
 /// events and the exchange run serially in list order, so the result is the same for every thread
@@ -130,8 +131,8 @@ private:
     std::vector<double> film0_, thickness_, demand_, limit_;
     std::vector<std::uint8_t> demanded_;
     std::vector<std::uint32_t> demandedList_;
-    // Pairs screened this step; pairs carrying state (and the list they belong to); pairs whose
-    // rates the last step set.
+    // Pairs screened this step; pairs of the last step's events (their rates were set, and
+    // they need not be candidates again); pairs carrying state (and the list they belong to).
     std::vector<std::uint32_t> candidates_, rated_;
     BlockOutput<std::uint32_t> tracked_;
     const neighbour::VerletList* trackedList_ = nullptr;
