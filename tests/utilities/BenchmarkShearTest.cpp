@@ -65,5 +65,16 @@ TEST(BenchmarkShear, BadThreadCountIsAnError) {
     EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
 }
 
+TEST(BenchmarkShear, OptionsAreParsedStrictly) {
+    // "--thread" must not silently mean "--threads"; a stray word is named.
+    const auto abbreviated = runUtility("benchmarkShear", "--thread 2 --cases dry-phi0.50");
+    EXPECT_EQ(abbreviated.status, 2) << abbreviated.output;
+    EXPECT_NE(abbreviated.output.find("benchmarkShear --help"), std::string::npos)
+        << abbreviated.output;
+    const auto stray = runUtility("benchmarkShear", "dry-phi0.50");
+    EXPECT_EQ(stray.status, 2) << stray.output;
+    EXPECT_NE(stray.output.find("'dry-phi0.50'"), std::string::npos) << stray.output;
+}
+
 }  // namespace
 }  // namespace pendular::utilities::test

@@ -28,6 +28,7 @@
 #include "core/Version.hpp"
 #include "io/Application.hpp"
 #include "io/CaseDictionary.hpp"
+#include "io/CommandLine.hpp"
 #include "measure/AveragingRegion.hpp"
 #include "run/LiquidTransport.hpp"
 #include "run/ParticleParameters.hpp"
@@ -111,7 +112,8 @@ int main(int argc, char** argv) {
         "liquid) and the number of list builds");
     po::variables_map vm;
     try {
-        po::store(po::parse_command_line(argc, argv, desc), vm);
+        // Strict, as the applications: no abbreviated options, a stray word named.
+        io::CommandLine::store(argc, argv, "benchmarkShear", desc, vm);
         po::notify(vm);
     } catch (const std::exception& e) {
         std::cerr << "benchmarkShear: error: " << e.what() << "\n";
