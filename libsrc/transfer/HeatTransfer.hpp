@@ -57,7 +57,7 @@ public:
     std::span<const double> rates() const { return rates_; }
     /// Sub-steps used by the last apply() (0: no contact).
     int subSteps() const { return subSteps_; }
-    /// Candidate pairs per thread of the contact search (PassThreads; default 20 000).
+    /// Candidate pairs per thread of the contact search (PassThreads; default 5 000).
     void setMinPairsPerThread(std::size_t pairs) { passThreads_.minPairsPerThread = pairs; }
 
     /// Σ_i m_i c_p θ_i T_ref [J] of the particles (compensated sum).

@@ -64,7 +64,7 @@ public:
     static constexpr double stageLimit = 0.5;
     /// Sub-steps beyond this mean a mis-set case (Δt far too large for the transfer rate).
     static constexpr int maxSubSteps = 100000;
-    /// Candidate pairs per thread of the classification (PassThreads; default 20 000).
+    /// Candidate pairs per thread of the classification (PassThreads; default 5 000).
     void setMinPairsPerThread(std::size_t pairs) { passThreads_.minPairsPerThread = pairs; }
 
     /// What the last apply() did.
