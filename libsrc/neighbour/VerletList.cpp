@@ -105,9 +105,9 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
     //    a margin, resizeKeeping): allocated anew, every page faulted in again at every build,
     //    three quarters of the build time on a virtual machine (docs/performance.md).
     const std::size_t oldN = offsets_.empty() ? 0 : offsets_.size() - 1;
-    auto& carryOff = scratch_.carryOff;
-    auto& carryNb = scratch_.carryNb;
-    auto& carryHist = scratch_.carryHist;
+    auto& carryOff = carry_.offsets;
+    auto& carryNb = carry_.neighbours;
+    auto& carryHist = carry_.history;
     carryOff.clear();
     carryNb.clear();
     carryHist.clear();
@@ -145,21 +145,19 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
     const std::size_t pairsBefore = neighbours_.size();
     neighbours_.clear();
     history_.clear();
-    // The small derived arrays are released for the build (a lower peak: 1 KiB per particle at
-    // 10^5) and made anew at its end.
+    // The row index is released for the build and made anew at its end, like the smaller
+    // working arrays below (held between builds they raised the peak of a random packing,
+    // which relaxes between its builds, above 1 KiB per particle at 10^5).
     std::vector<std::uint32_t>().swap(rows_);
-    auto& matched = scratch_.matched;
-    matched.assign(carryNb.size(), 0);
+    std::vector<std::uint8_t> matched(carryNb.size(), 0);
 
     // Old index of each particle; the same index when the order did not change.
     const bool sameOrder = ids_.size() == n && std::equal(ids_.begin(), ids_.end(), id.begin());
-    auto& oldOfNew = scratch_.oldOfNew;
-    oldOfNew.clear();
+    std::vector<std::uint32_t> oldOfNew;
     if (!sameOrder && !carryNb.empty()) {
         std::int64_t maxId = -1;
         for (auto a : ids_) maxId = std::max(maxId, a);
-        auto& oldIndex = scratch_.oldIndex;
-        oldIndex.assign(static_cast<std::size_t>(maxId + 1), none);
+        std::vector<std::uint32_t> oldIndex(static_cast<std::size_t>(maxId + 1), none);
         for (std::size_t k = 0; k < ids_.size(); ++k)
             oldIndex[static_cast<std::size_t>(ids_[k])] = static_cast<std::uint32_t>(k);
         oldOfNew.resize(n);
@@ -183,17 +181,13 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
         oldN > 0 ? 1.1 * static_cast<double>(pairsBefore) / static_cast<double>(oldN) + 1.0 : 8.0;
     std::vector<Vec3>().swap(x0_);  // rewritten at the end; not needed meanwhile
     offsets_.assign(n + 1, 0);
-    auto& blockRows = scratch_.blockRows;
-    blockRows.resize(std::max(blockRows.size(), static_cast<std::size_t>(nthreads)));
-    auto& blockLength = scratch_.blockLength;
-    blockLength.assign(static_cast<std::size_t>(nthreads), 0);
+    std::vector<std::vector<std::uint32_t>> blockRows(static_cast<std::size_t>(nthreads));
 #pragma omp parallel num_threads(nthreads) if (nthreads > 1)
     {
         const int t = omp_get_thread_num();
         const std::size_t i0 = blockStart(n, t, nthreads), i1 = blockStart(n, t + 1, nthreads);
         auto& out = blockRows[static_cast<std::size_t>(t)];
-        resizeKeeping(out,
-                      static_cast<std::size_t>(perParticle * static_cast<double>(i1 - i0)) + 64);
+        out.resize(static_cast<std::size_t>(perParticle * static_cast<double>(i1 - i0)) + 64);
         std::size_t pos = 0;
         for (std::size_t i = i0; i < i1; ++i) {
             const std::size_t begin = pos;
@@ -252,7 +246,7 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
             }
             offsets_[i + 1] = static_cast<std::uint32_t>(pos - begin);
         }
-        blockLength[static_cast<std::size_t>(t)] = pos;
+        out.resize(pos);
     }
     for (std::size_t i = 0; i < n; ++i) {
         if (static_cast<std::uint64_t>(offsets_[i]) + offsets_[i + 1] >= none)
@@ -269,11 +263,9 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
     {
         const int t = omp_get_thread_num();
         const std::size_t i0 = blockStart(n, t, nthreads), i1 = blockStart(n, t + 1, nthreads);
-        const auto& rows = blockRows[static_cast<std::size_t>(t)];
-        std::copy(
-            rows.begin(),
-            rows.begin() + static_cast<std::ptrdiff_t>(blockLength[static_cast<std::size_t>(t)]),
-            neighbours_.begin() + offsets_[i0]);
+        auto& rows = blockRows[static_cast<std::size_t>(t)];
+        std::copy(rows.begin(), rows.end(), neighbours_.begin() + offsets_[i0]);
+        std::vector<std::uint32_t>().swap(rows);
         for (std::size_t i = i0; i < i1; ++i) {
             if (carryNb.empty()) continue;
             const std::uint32_t oi = sameOrder ? static_cast<std::uint32_t>(i) : oldOfNew[i];
@@ -347,12 +339,6 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
         history_.swap(h2);
     }
 
-    // The smaller working arrays are released (held between builds they would raise the peak
-    // of a packing, which relaxes between its builds).
-    for (auto& rowsOfBlock : blockRows) std::vector<std::uint32_t>().swap(rowsOfBlock);
-    std::vector<std::uint8_t>().swap(matched);
-    std::vector<std::uint32_t>().swap(oldOfNew);
-    std::vector<std::uint32_t>().swap(scratch_.oldIndex);
     ids_ = id;
     x0_.resize(n);
 #pragma omp parallel for num_threads(nthreads) if (nthreads > 1) schedule(static)

@@ -124,16 +124,12 @@ private:
     std::vector<PairHistory> history_;
     std::vector<std::int64_t> ids_;    // particle ids at the last build, by index
     std::vector<std::uint32_t> rows_;  // derived from offsets_ at every build and import
-    /// Working arrays of build(); the carried copy keeps its storage between builds, the
-    /// smaller ones are released (see build()).
-    struct Scratch {
-        std::vector<std::uint32_t> carryOff, carryNb;  // histories carrying state, by old row
-        std::vector<PairHistory> carryHist;
-        std::vector<std::uint8_t> matched;                  // carried history found a new pair
-        std::vector<std::uint32_t> oldIndex, oldOfNew;      // particle index maps
-        std::vector<std::vector<std::uint32_t>> blockRows;  // rows found per thread
-        std::vector<std::size_t> blockLength;
-    } scratch_;
+    /// The histories carrying state, by old row, copied at the start of build(); kept between
+    /// builds so that their pages stay mapped (see build()).
+    struct Carried {
+        std::vector<std::uint32_t> offsets, neighbours;
+        std::vector<PairHistory> history;
+    } carry_;
     void deriveIndexes();
 };
 
