@@ -33,8 +33,8 @@ int runGuarded(const std::string& appName, const std::function<int()>& body);
 /// Makes the C library hand large freed blocks back to the system (a fixed mmap threshold of
 /// 256 KiB). glibc otherwise raises its threshold to the largest block freed so far, after which
 /// the working arrays a neighbour-list build allocates and frees (several MB at 10⁵ particles;
-/// the list's own arrays keep their storage) come from the heap and stay resident. Called by runApplication; for a main() of its own (e.g. the
-/// benchmark).
+/// the list's own arrays keep their storage) come from the heap and stay resident. Called by
+/// runApplication; for a main() of its own (e.g. the benchmark).
 void returnFreedMemoryToSystem();
 
 }  // namespace pendular::io

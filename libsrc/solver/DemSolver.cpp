@@ -104,8 +104,6 @@ void DemSolver::syncWithList(int threads) {
         bufferT_[static_cast<std::size_t>(t)].assign(len, Vec3::Zero());
     }
     threadStats_.assign(static_cast<std::size_t>(threads), PairStatistics{});
-    nearSlots_.resize(static_cast<std::size_t>(threads));
-    nearCount_.assign(static_cast<std::size_t>(threads), 0);
     // Particles that pairs of an earlier block reach: their forces are complete only after the
     // buffers are added. With spatially sorted particles they are a few cell layers per block.
     foreign_.assign(n, 0);
@@ -195,6 +193,7 @@ void DemSolver::step() {
     vPred_.resize(n);
     wPred_.resize(n);
     syncWithList(threads);  // nothing to do unless the list or the thread count changed
+    prepareNearPairs(threads);
     threadMax_.resize(static_cast<std::size_t>(threads));
 
     // One parallel region for the motion and, unless the list must be rebuilt, the pair loop.
@@ -226,7 +225,7 @@ void DemSolver::step() {
         pairLoop<true>(stats ? &stats_ : nullptr, threads);
     } else {
         if (stats) combineStatistics(&stats_, threads);
-        if (nearWanted_) finishNearPairs(threads);
+        if (nearWanted_) finishNearPairs();
     }
     const double t3 = omp_get_wtime();
     timings_.motion += t1 - t0;
@@ -264,13 +263,14 @@ void DemSolver::evaluateForces(PairStatistics* stats) {
 template <bool Kick>
 void DemSolver::pairLoop(PairStatistics* stats, int threads) {
     syncWithList(threads);
+    prepareNearPairs(threads);
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const int tid = threads > 1 ? omp_get_thread_num() : 0;
         pairRowsFor<Kick>(stats != nullptr, tid, threads);
     }
     if (stats) combineStatistics(stats, threads);
-    if (nearWanted_) finishNearPairs(threads);
+    if (nearWanted_) finishNearPairs();
 }
 
 template <bool Kick>
@@ -288,28 +288,28 @@ void DemSolver::pairRowsFor(bool stats, int tid, int threads) {
     }
 }
 
-void DemSolver::finishNearPairs(int threads) {
-    if (threads > 1) {
-        nearJoined_.clear();
-        for (int t = 0; t < threads; ++t) {
-            const auto& slots = nearSlots_[static_cast<std::size_t>(t)];
-            nearJoined_.insert(nearJoined_.end(), slots.begin(),
-                               slots.begin() + static_cast<std::ptrdiff_t>(
-                                                   nearCount_[static_cast<std::size_t>(t)]));
-        }
-    }
+void DemSolver::prepareNearPairs(int threads) {
+    if (!nearWanted_) return;
+    // Each thread writes from the first pair of its block (at most every pair is near).
+    const auto off = list_.offsets();
+    nearFirsts_.resize(static_cast<std::size_t>(threads) + 1);
+    for (int t = 0; t <= threads; ++t)
+        nearFirsts_[static_cast<std::size_t>(t)] = off[rowStart_[static_cast<std::size_t>(t)]];
+    near_.prepare(nearFirsts_);
+}
+
+void DemSolver::finishNearPairs() {
+    near_.gather();
     nearStep_ = steps_;
     nearRevision_ = list_.revision();
     nearRange_ = range_;
-    nearThreads_ = threads;
 }
 
 std::optional<neighbour::NearPairs> DemSolver::nearPairs() const {
     if (!nearWanted_ || nearStep_ != steps_ || nearRevision_ != list_.revision() ||
         nearRange_ != range_)
         return std::nullopt;
-    if (nearThreads_ > 1) return neighbour::NearPairs{nearJoined_, nearRange_};
-    return neighbour::NearPairs{{nearSlots_[0].data(), nearCount_[0]}, nearRange_};
+    return neighbour::NearPairs{near_.items(), nearRange_};
 }
 
 namespace {
@@ -455,13 +455,7 @@ void DemSolver::pairRows(int tid, int threads) {
     const std::size_t i0 = rowStart_[static_cast<std::size_t>(tid)];
     const std::size_t i1 = rowStart_[static_cast<std::size_t>(tid) + 1];
     std::size_t nearCount = 0;
-    if constexpr (Near) {
-        // Each thread sizes its own list (at most every pair of its block is near).
-        auto& slots = nearSlots_[static_cast<std::size_t>(tid)];
-        const std::size_t need = off[i1] - off[i0];
-        if (slots.size() < need) slots.resize(need);
-        screen.near = slots.data();
-    }
+    if constexpr (Near) screen.near = near_.block(tid);
     // Forces on particles beyond this thread's block go to its buffers.
     Vec3* __restrict bf = bufferF_[static_cast<std::size_t>(tid)].data();
     Vec3* __restrict bt = bufferT_[static_cast<std::size_t>(tid)].data();
@@ -537,7 +531,7 @@ void DemSolver::pairRows(int tid, int threads) {
         }
     }
     if constexpr (Stats) threadStats_[static_cast<std::size_t>(tid)] = local;
-    if constexpr (Near) nearCount_[static_cast<std::size_t>(tid)] = nearCount;
+    if constexpr (Near) near_.setCount(tid, nearCount);
     if (threads > 1) {
 #pragma omp barrier
         // Add what the earlier blocks put into their buffers, in block order, for the particles

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "contact/LinearSpringDashpot.hpp"
+#include "core/BlockOutput.hpp"
 #include "core/LeesEdwardsBox.hpp"
 #include "core/Particles.hpp"
 #include "neighbour/NearPairs.hpp"
@@ -167,14 +168,16 @@ private:
     void pairLoop(PairStatistics* stats, int threads);
     /// One thread's block of rows of the pair loop, then its share of the buffer reduction
     /// (a barrier inside when threads > 1: call from within the parallel region). With Near,
-    /// also the thread's near pairs (nearSlots_).
+    /// also the thread's near pairs (near_).
     template <bool Stats, bool Kick, bool Near>
     void pairRows(int tid, int threads);
     /// pairRows for the run-time choice of statistics and near pairs.
     template <bool Kick>
     void pairRowsFor(bool stats, int tid, int threads);
-    /// After a pair loop with near pairs: joins the threads' lists and marks them current.
-    void finishNearPairs(int threads);
+    /// Before a pair loop with near pairs: one output block per thread's pairs.
+    void prepareNearPairs(int threads);
+    /// After a pair loop with near pairs: joins the threads' blocks and marks them current.
+    void finishNearPairs();
     /// Re-derives the arrays kept aligned with the list (contact flags, thread blocks).
     void syncWithList(int threads);
 
@@ -209,16 +212,14 @@ private:
     // Per thread: the batch of touching pairs and their slots in the list.
     std::vector<ContactBatch> batches_;
     std::vector<std::vector<std::uint32_t>> batchSlots_;
-    // Near pairs (setNearPairsWanted): per thread in its block, joined in block order, and the
-    // step, list revision and range they belong to.
+    // Near pairs (setNearPairsWanted): written by each thread in its block of pairs, joined in
+    // block order, and the step, list revision and range they belong to.
     bool nearWanted_ = false;
-    std::vector<std::vector<std::uint32_t>> nearSlots_;
-    std::vector<std::size_t> nearCount_;
-    std::vector<std::uint32_t> nearJoined_;
+    core::BlockOutput<std::uint32_t> near_;
+    std::vector<std::size_t> nearFirsts_;
     std::int64_t nearStep_ = -1;
     std::uint64_t nearRevision_ = 0;
     double nearRange_ = 0.0;
-    int nearThreads_ = 1;
 };
 
 }  // namespace pendular::solver

@@ -5,11 +5,11 @@
 #include <span>
 #include <vector>
 
+#include "core/BlockOutput.hpp"
 #include "core/LeesEdwardsBox.hpp"
 #include "core/Particles.hpp"
 #include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
-#include "transfer/BlockOutput.hpp"
 #include "transfer/HeatModel.hpp"
 #include "transfer/PassThreads.hpp"
 
@@ -73,7 +73,7 @@ private:
     std::vector<double> rates_;
     int subSteps_ = 0;
     PassThreads passThreads_;
-    BlockOutput<ActivePair> active_;  // touching pairs, in list order
+    core::BlockOutput<ActivePair> active_;  // touching pairs, in list order
     std::vector<double> stage_, q1_, moved_, diagonal_;
 };
 

@@ -5,11 +5,11 @@
 #include <span>
 #include <vector>
 
+#include "core/BlockOutput.hpp"
 #include "core/LeesEdwardsBox.hpp"
 #include "core/Particles.hpp"
 #include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
-#include "transfer/BlockOutput.hpp"
 #include "transfer/LiquidModel.hpp"
 #include "transfer/PassThreads.hpp"
 
@@ -134,15 +134,15 @@ private:
     // Pairs screened this step; pairs of the last step's events (their rates were set, and
     // they need not be candidates again); pairs carrying state (and the list they belong to).
     std::vector<std::uint32_t> candidates_, rated_;
-    BlockOutput<std::uint32_t> tracked_;
+    core::BlockOutput<std::uint32_t> tracked_;
     const neighbour::VerletList* trackedList_ = nullptr;
     std::uint64_t trackedRevision_ = 0;
     // Per event (in list order, from the classification's thread blocks).
-    BlockOutput<Event> events_;
+    core::BlockOutput<Event> events_;
     std::vector<double> takeI_, takeJ_, eventMoveI_, eventMoveJ_;
     std::vector<std::uint8_t> eventContinues_;  // the pair also exchanges continuously
     // Per active pair (in list order); per particle.
-    BlockOutput<ActivePair> active_;
+    core::BlockOutput<ActivePair> active_;
     std::vector<double> bridge_, bridgeStage_, q1I_, q1J_, moveI_, moveJ_;
     std::vector<double> filmStage_, diagonal_;
 };

@@ -1,7 +1,6 @@
 # Tests of transfer.
 pendular_add_test_binary(transferTests
   SOURCES
-    BlockOutputTest.cpp
     HeatModelRegistryTest.cpp
     HeatTransferTest.cpp
     LiquidBridgeTest.cpp

@@ -1,12 +1,12 @@
-// Per-thread block outputs gathered in input order (transfer::BlockOutput).
+// Per-thread block outputs gathered in input order (core::BlockOutput).
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <vector>
 
-#include "transfer/BlockOutput.hpp"
+#include "core/BlockOutput.hpp"
 
-namespace pendular::transfer {
+namespace pendular::core {
 namespace {
 
 /// Keeps the even inputs of 0..n−1, block by block as a pass on `blocks` threads would.
@@ -67,5 +67,29 @@ TEST(BlockOutput, OneBlockWritesInPlace) {
     EXPECT_TRUE(out.empty()) << "prepare forgets the last items";
 }
 
+TEST(BlockOutput, BlocksMayStartAtGivenInputs) {
+    // Blocks of 3, 0 and 5 inputs (as the force loop's blocks of rows hold unequal pair counts).
+    BlockOutput<std::uint32_t> out;
+    const std::vector<std::size_t> firsts = {0, 3, 3, 8};
+    out.prepare(firsts);
+    for (int t = 0; t < 3; ++t) {
+        std::size_t count = 0;
+        for (std::size_t c = out.first(t); c < out.first(t + 1); ++c)
+            out.block(t)[count++] = static_cast<std::uint32_t>(10 * c);
+        out.setCount(t, count);
+    }
+    out.gather();
+    EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.end()),
+              (std::vector<std::uint32_t>{0, 10, 20, 30, 40, 50, 60, 70}));
+}
+
+TEST(BlockOutput, CopyHoldsTheGatheredItems) {
+    BlockOutput<std::uint32_t> out;
+    const auto items = evens(out, 9, 2);
+    const BlockOutput<std::uint32_t> copy = out;
+    EXPECT_EQ(std::vector<std::uint32_t>(copy.begin(), copy.end()), items);
+    EXPECT_NE(copy.data(), out.data());
+}
+
 }  // namespace
-}  // namespace pendular::transfer
+}  // namespace pendular::core
