@@ -116,12 +116,14 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
             }
             events[ne] = {k, i, j, kind};
             ne += event ? 1u : 0u;
+            // B2, C: a bridge after this step's events (one held and not ruptured, or formed).
+            [[maybe_unused]] bool bridgeAfter = false;
+            if constexpr (bridged)
+                bridgeAfter = h.hasBridge ? !(event && kind == EventKind::rupture) : event;
             if constexpr (Model::continuous) {
                 // The graph of exchanging pairs, frozen for the step: C the bridges after the
                 // events of the step, A the touching pairs.
-                bool exchanging = contact;
-                if constexpr (bridged)
-                    exchanging = h.hasBridge ? !(event && kind == EventKind::rupture) : event;
+                const bool exchanging = bridged ? bridgeAfter : contact;
                 if (exchanging) {
                     ActivePair& e = active[na++];
                     e.pair = k;
@@ -140,9 +142,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
             if (h.transferContact != contact) h.transferContact = contact;
             // Still carrying transfer state after this step's events: screened again next
             // step whatever its distance.
-            bool keeps = contact;
-            if constexpr (bridged)
-                keeps = keeps || (h.hasBridge ? !(event && kind == EventKind::rupture) : event);
+            const bool keeps = contact || bridgeAfter;
             tracked[nt] = k;
             nt += keeps ? 1u : 0u;
         }
