@@ -29,6 +29,7 @@
 #include "io/Application.hpp"
 #include "io/CaseDictionary.hpp"
 #include "io/CommandLine.hpp"
+#include "io/InputError.hpp"
 #include "measure/AveragingRegion.hpp"
 #include "run/LiquidTransport.hpp"
 #include "run/ParticleParameters.hpp"
@@ -110,43 +111,35 @@ int main(int argc, char** argv) {
         "parts", po::bool_switch(&parts),
         "also print to stderr where the timed steps went (motion, list builds, pair loop, "
         "liquid) and the number of list builds");
-    po::variables_map vm;
-    try {
+    // Errors as the applications report them (io::runGuarded): 2 for bad input, 1 otherwise.
+    return io::runGuarded("benchmarkShear", [&] {
+        po::variables_map vm;
         // Strict, as the applications: no abbreviated options, a stray word named.
         io::CommandLine::store(argc, argv, "benchmarkShear", desc, vm);
-        po::notify(vm);
-    } catch (const std::exception& e) {
-        std::cerr << "benchmarkShear: error: " << e.what() << "\n";
-        return 2;
-    }
-    if (vm.count("help")) {
-        std::cout << desc << "\nCases (default timed steps):\n";
-        for (const auto& c : cases()) std::cout << "  " << c.name << " (" << c.steps << ")\n";
-        std::cout << "Output: <case> <N> <steps> <seconds> <particle-steps/s> <peak-RSS-bytes> "
-                     "<peak-RSS-bytes/N>\n";
-        return 0;
-    }
-    if (threads < 1 || !(skin > 0.0)) {
-        std::cerr << "benchmarkShear: error: --threads must be >= 1 and --skin > 0\n";
-        return 2;
-    }
-    std::vector<const BenchCase*> chosen;
-    std::stringstream ss(list);
-    for (std::string s; std::getline(ss, s, ',');) {
-        const BenchCase* c = findCase(s);
-        if (!c) {
-            std::cerr << "benchmarkShear: error: unknown case '" << s << "' (allowed:";
-            for (const auto& k : cases()) std::cerr << " " << k.name;
-            std::cerr << ")\n";
-            return 2;
+        if (vm.count("help")) {
+            std::cout << desc << "\nCases (default timed steps):\n";
+            for (const auto& c : cases()) std::cout << "  " << c.name << " (" << c.steps << ")\n";
+            std::cout << "Output: <case> <N> <steps> <seconds> <particle-steps/s> <peak-RSS-bytes> "
+                         "<peak-RSS-bytes/N>\n";
+            return 0;
         }
-        chosen.push_back(c);
-    }
-    omp_set_num_threads(threads);
-    // As the applications do (io::runApplication): freed list buffers leave the resident set.
-    io::returnFreedMemoryToSystem();
+        if (threads < 1 || !(skin > 0.0))
+            throw io::InputError("--threads must be >= 1 and --skin > 0");
+        std::vector<const BenchCase*> chosen;
+        std::stringstream ss(list);
+        for (std::string s; std::getline(ss, s, ',');) {
+            const BenchCase* c = findCase(s);
+            if (!c) {
+                std::string allowed;
+                for (const auto& k : cases()) allowed += " " + k.name;
+                throw io::InputError("unknown case '" + s + "' (allowed:" + allowed + ")");
+            }
+            chosen.push_back(c);
+        }
+        omp_set_num_threads(threads);
+        // As the applications do (io::runApplication): freed list buffers leave the resident set.
+        io::returnFreedMemoryToSystem();
 
-    try {
         for (const BenchCase* c : chosen) {
             resetPeakRss();
             std::vector<std::string> overrides = {
@@ -223,9 +216,6 @@ int main(int argc, char** argv) {
                       << static_cast<double>(n) * static_cast<double>(timed) / sec << " " << rss
                       << " " << static_cast<double>(rss) / static_cast<double>(n) << std::endl;
         }
-    } catch (const std::exception& e) {
-        std::cerr << "benchmarkShear: error: " << e.what() << "\n";
-        return 1;
-    }
-    return 0;
+        return 0;
+    });
 }
