@@ -325,7 +325,16 @@ struct ScreenInput {
     double length, halfLength, shift, imageVelocity;  // the Lees–Edwards box
     std::uint32_t* near;  // with Near: slots of the pairs within range of contact
     double range;         // the interaction range [m]
+    // With Prefetch: what the gather and scatter of a pair read and write, and the pair count.
+    const Vec3 *vp, *wp, *f, *t;
+    const double* im;
+    std::uint32_t pairs;
 };
+
+/// With Prefetch, the screening of pair k asks for the cache lines of pair k + prefetchAhead
+/// (docs/performance.md, "Prefetching"): far enough for a memory access to complete before
+/// the pair is screened, gathered and scattered (64 pairs take about 1 µs).
+constexpr std::uint32_t prefetchAhead = 64;
 
 /// Screens pairs [k0, k1) (at most ContactBatch::capacity): writes d, |d|², r_i + r_j and the
 /// image velocity of every pair at batch slot m and advances m only for a touching pair, so
@@ -334,7 +343,7 @@ struct ScreenInput {
 /// the list slot of touching pair q. With Near, also appends the slots of the pairs with
 /// |d| <= (r_i + r_j + range)(1 + 5e-10) at in.near[nearCount] (the same way, without a
 /// branch). Kept out of line: with few live pointers the loop keeps them in registers.
-template <bool Near>
+template <bool Near, bool Prefetch>
 [[gnu::noinline]] std::size_t screenPairs(const ScreenInput& in, std::uint32_t k0, std::uint32_t k1,
                                           ContactBatch& batch, std::uint32_t* __restrict slot,
                                           std::size_t& nearCount) {
@@ -351,6 +360,22 @@ template <bool Near>
     std::size_t m = 0, nn = nearCount;
     for (std::uint32_t k = k0; k < k1; ++k) {
         const std::size_t a = rows[k], b = nb[k];
+        if constexpr (Prefetch) {
+            // Particle j of a later pair: its position, radius, predicted velocities, mass and
+            // force/torque (written in the scatter), and that pair's history. Particle i's are
+            // sequential in the list and left to the hardware prefetcher.
+            if (k + prefetchAhead < in.pairs) [[likely]] {
+                const std::uint32_t kp = k + prefetchAhead, bp = nb[kp];
+                __builtin_prefetch(&x[3 * bp]);
+                __builtin_prefetch(&r[bp]);
+                __builtin_prefetch(&in.vp[bp]);
+                __builtin_prefetch(&in.wp[bp]);
+                __builtin_prefetch(&in.im[bp]);
+                __builtin_prefetch(&in.f[bp], 1);
+                __builtin_prefetch(&in.t[bp], 1);
+                __builtin_prefetch(&in.hist[kp], 1);
+            }
+        }
         double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
                dz = x[3 * a + 2] - x[3 * b + 2];
         // LeesEdwardsBox::minimumImage without branches (the same operations: ±1 and 0 factors
@@ -450,11 +475,18 @@ void DemSolver::pairRows(int tid, int threads) {
                        box_.offset(),
                        box_.imageVelocity(),
                        nullptr,
-                       range_};
+                       range_,
+                       vp,
+                       wp,
+                       f,
+                       t,
+                       im,
+                       static_cast<std::uint32_t>(list_.pairCount())};
 
     const std::size_t i0 = rowStart_[static_cast<std::size_t>(tid)];
     const std::size_t i1 = rowStart_[static_cast<std::size_t>(tid) + 1];
     std::size_t nearCount = 0;
+    const bool prefetch = particles_.size() >= settings_.minParticlesToPrefetch;
     if constexpr (Near) screen.near = near_.block(tid);
     // Forces on particles beyond this thread's block go to its buffers.
     Vec3* __restrict bf = bufferF_[static_cast<std::size_t>(tid)].data();
@@ -469,7 +501,9 @@ void DemSolver::pairRows(int tid, int threads) {
         // Batches of consecutive pairs; a row may span two batches.
         const std::uint32_t k1 =
             std::min<std::uint32_t>(kEnd, k + static_cast<std::uint32_t>(B::capacity));
-        const std::size_t m = screenPairs<Near>(screen, k, k1, batch, slotOf, nearCount);
+        const std::size_t m =
+            prefetch ? screenPairs<Near, true>(screen, k, k1, batch, slotOf, nearCount)
+                     : screenPairs<Near, false>(screen, k, k1, batch, slotOf, nearCount);
         gatherContacts(m, batch, slotOf, pairRow, nb, vp, wp, particles_.radius().data(), im, hist);
         batch.evaluate(m, dt);
         // Scatter in list order: the force on i of its pairs in this batch is summed first.

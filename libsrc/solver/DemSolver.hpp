@@ -43,6 +43,10 @@ struct DemSettings {
     /// A system of N particles uses at most N / minParticlesPerThread threads (at least one):
     /// below that the fork, join and barriers of a step cost more than they save.
     int minParticlesPerThread = 256;
+    /// A system of at least this many particles prefetches in the pair loop what a pair will
+    /// read and write a few pairs ahead. Below that its arrays stay in the caches and the
+    /// prefetch instructions only cost time (docs/performance.md, "Prefetching").
+    std::size_t minParticlesToPrefetch = 30000;
 };
 
 /// Owns the particles, the Lees–Edwards box, the contact model and the Verlet list, and

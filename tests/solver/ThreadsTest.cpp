@@ -42,7 +42,8 @@ constexpr double kGamma = 10.0;  // shear rate [1/s]
 
 /// φ = 0.6 in a Lees–Edwards box of H = 8 d (587 spheres on a jittered bcc lattice of 7³
 /// cells), γ = 10 1/s, γ* = 0.15, e_n = 0.9, μ = 0.3, Δt = t_c/50, sorting every 5 builds.
-DemSolver shearBed(int threads) {
+/// With prefetch, the pair loop prefetches although the bed is small.
+DemSolver shearBed(int threads, bool prefetch = false) {
     const double h = 8.0 * kD;
     const int cells = 7;
     const double a = h / cells;
@@ -71,8 +72,10 @@ DemSolver shearBed(int threads) {
     const contact::LinearSpringDashpot model({kn, 0.9, 1.0, 0.3});
     const double meff = 0.5 * p.mass()[0];
     const double tc = contact::ContactParameters::contactTime(meff, kn, model.normalDamping(meff));
-    DemSolver s(std::move(p), core::LeesEdwardsBox(h, kGamma), model,
-                DemSettings{tc / 50.0, 0.2 * kD, 5, threads, 32});
+    DemSettings settings{tc / 50.0, 0.2 * kD, 5, threads, 32};
+    EXPECT_GT(settings.minParticlesToPrefetch, n);  // the bed is small enough not to prefetch
+    if (prefetch) settings.minParticlesToPrefetch = 0;
+    DemSolver s(std::move(p), core::LeesEdwardsBox(h, kGamma), model, settings);
     s.computeForces();
     return s;
 }
@@ -285,6 +288,20 @@ TEST(Threads, HeatPassOnNearPairsEqualsScreeningEveryPair) {
     }
 }
 
+/// The particles of a and b (ids, positions, velocities, spins, forces) are equal bit for bit.
+void expectBitIdentical(const DemSolver& a, const DemSolver& b) {
+    const std::size_t n = a.particles().size();
+    ASSERT_EQ(a.particles().id(), b.particles().id());
+    EXPECT_EQ(0, std::memcmp(a.particles().position().data(), b.particles().position().data(),
+                             sizeof(Vec3) * n));
+    EXPECT_EQ(0, std::memcmp(a.particles().velocity().data(), b.particles().velocity().data(),
+                             sizeof(Vec3) * n));
+    EXPECT_EQ(0, std::memcmp(a.particles().angularVelocity().data(),
+                             b.particles().angularVelocity().data(), sizeof(Vec3) * n));
+    EXPECT_EQ(0, std::memcmp(a.particles().force().data(), b.particles().force().data(),
+                             sizeof(Vec3) * n));
+}
+
 TEST(Threads, RunIsBitIdenticalToItselfForAFixedThreadCount) {
     SKIP_IN_THREADS2_RUN();
     for (const int threads : {1, 2}) {
@@ -294,16 +311,22 @@ TEST(Threads, RunIsBitIdenticalToItselfForAFixedThreadCount) {
             b.step();
         }
         EXPECT_GT(a.neighbours().buildCount(), 5u);  // rebuilt and reordered on the way
-        const std::size_t n = a.particles().size();
-        ASSERT_EQ(a.particles().id(), b.particles().id());
-        EXPECT_EQ(0, std::memcmp(a.particles().position().data(), b.particles().position().data(),
-                                 sizeof(Vec3) * n));
-        EXPECT_EQ(0, std::memcmp(a.particles().velocity().data(), b.particles().velocity().data(),
-                                 sizeof(Vec3) * n));
-        EXPECT_EQ(0, std::memcmp(a.particles().angularVelocity().data(),
-                                 b.particles().angularVelocity().data(), sizeof(Vec3) * n));
-        EXPECT_EQ(0, std::memcmp(a.particles().force().data(), b.particles().force().data(),
-                                 sizeof(Vec3) * n));
+        expectBitIdentical(a, b);
+    }
+}
+
+TEST(Threads, PrefetchingDoesNotChangeARun) {
+    SKIP_IN_THREADS2_RUN();
+    // Large systems prefetch in the pair loop (DemSettings::minParticlesToPrefetch); the
+    // results must be those of the loop without, bit for bit.
+    for (const int threads : {1, 2}) {
+        DemSolver a = shearBed(threads), b = shearBed(threads, true);
+        for (int k = 0; k < 600; ++k) {
+            a.step();
+            b.step();
+        }
+        EXPECT_GT(a.neighbours().buildCount(), 5u);
+        expectBitIdentical(a, b);
     }
 }
 
@@ -364,12 +387,7 @@ TEST(Threads, SolverContinuesBitIdenticallyFromAnExportedState) {
             a.step();
             b.step();
         }
-        const std::size_t n = a.particles().size();
-        ASSERT_EQ(a.particles().id(), b.particles().id());
-        EXPECT_EQ(0, std::memcmp(a.particles().position().data(), b.particles().position().data(),
-                                 sizeof(Vec3) * n));
-        EXPECT_EQ(0, std::memcmp(a.particles().velocity().data(), b.particles().velocity().data(),
-                                 sizeof(Vec3) * n));
+        expectBitIdentical(a, b);
         EXPECT_EQ(a.neighbours().buildCount(), b.neighbours().buildCount());
         EXPECT_EQ(a.stepCount(), b.stepCount());
     }
