@@ -31,23 +31,27 @@ public:
     /// Turns d = x_i − x_j into the minimum Lees–Edwards image separation, and subtracts the
     /// image's extra x velocity from dvx = (v_i − v_j)_x. Requires |d| < H in each component,
     /// which holds for positions inside the box.
-    void minimumImage(Vec3& d, double& dvx) const {
-        if (d.y() > halfH_) {
-            d.y() -= h_;
-            d.x() -= offset_;
+    void minimumImage(Vec3& d, double& dvx) const { minimumImage(d.x(), d.y(), d.z(), dvx); }
+
+    /// The same on the components (for loops that keep them in registers: a Vec3 written by
+    /// its components and read whole stalls the load on the stores).
+    void minimumImage(double& dx, double& dy, double& dz, double& dvx) const {
+        if (dy > halfH_) {
+            dy -= h_;
+            dx -= offset_;
             dvx -= gamma_ * h_;
-        } else if (d.y() < -halfH_) {
-            d.y() += h_;
-            d.x() += offset_;
+        } else if (dy < -halfH_) {
+            dy += h_;
+            dx += offset_;
             dvx += gamma_ * h_;
         }
-        // After the shift |d.x| < 2H.
-        if (d.x() > halfH_) d.x() -= h_;
-        else if (d.x() < -halfH_) d.x() += h_;
-        if (d.x() > halfH_) d.x() -= h_;
-        else if (d.x() < -halfH_) d.x() += h_;
-        if (d.z() > halfH_) d.z() -= h_;
-        else if (d.z() < -halfH_) d.z() += h_;
+        // After the shift |dx| < 2H.
+        if (dx > halfH_) dx -= h_;
+        else if (dx < -halfH_) dx += h_;
+        if (dx > halfH_) dx -= h_;
+        else if (dx < -halfH_) dx += h_;
+        if (dz > halfH_) dz -= h_;
+        else if (dz < -halfH_) dz += h_;
     }
 
     /// Minimum image without velocity.
