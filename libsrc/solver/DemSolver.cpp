@@ -10,6 +10,13 @@
 
 namespace pendular::solver {
 
+namespace {
+/// First particle of block t of threads equal blocks of n (the motion pass).
+std::size_t blockStart(std::size_t n, int t, int threads) {
+    return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+}
+}  // namespace
+
 DemSolver::DemSolver(core::Particles particles, core::LeesEdwardsBox box,
                      contact::LinearSpringDashpot contactModel, const DemSettings& settings)
     : particles_(std::move(particles)),
@@ -109,13 +116,6 @@ void DemSolver::syncWithList(int threads) {
     foreignList_.clear();
     for (std::size_t i = 0; i < n; ++i)
         if (foreign_[i]) foreignList_.push_back(static_cast<std::uint32_t>(i));
-    // Each thread adds the buffers for the foreign particles of its own block, so that every
-    // particle's force, torque and velocities are written by one core only (its block's).
-    foreignStart_.resize(static_cast<std::size_t>(threads) + 1);
-    for (std::size_t t = 0; t <= static_cast<std::size_t>(threads); ++t)
-        foreignStart_[t] = static_cast<std::size_t>(
-            std::lower_bound(foreignList_.begin(), foreignList_.end(), rowStart_[t]) -
-            foreignList_.begin());
     while (batches_.size() < static_cast<std::size_t>(threads)) batches_.emplace_back(contact_);
     batchSlots_.resize(static_cast<std::size_t>(threads));
     for (auto& slots : batchSlots_) slots.resize(ContactBatch::capacity);
@@ -204,8 +204,7 @@ void DemSolver::step() {
     {
         const int tid = threads > 1 ? omp_get_thread_num() : 0;
         threadMax_[static_cast<std::size_t>(tid)] =
-            moveBlock(rowStart_[static_cast<std::size_t>(tid)],
-                      rowStart_[static_cast<std::size_t>(tid) + 1]);
+            moveBlock(blockStart(n, tid, threads), blockStart(n, tid + 1, threads));
         if (threads > 1) {
 #pragma omp barrier
         }
@@ -330,7 +329,6 @@ struct ScreenInput {
     const Vec3 *vp, *wp, *f, *t;
     const double* im;
     std::uint32_t pairs;
-    std::uint32_t ownEnd;  // end of this thread's block of rows
 };
 
 /// With Prefetch, the screening of pair k asks for the cache lines of pair k + prefetchAhead
@@ -373,11 +371,8 @@ template <bool Near, bool Prefetch>
                 __builtin_prefetch(&in.vp[bp]);
                 __builtin_prefetch(&in.wp[bp]);
                 __builtin_prefetch(&in.im[bp]);
-                // Forces on particles of another thread's block go to this thread's buffers:
-                // asking for those lines to write would take them from the other core.
-                const std::uint32_t bw = bp < in.ownEnd ? bp : static_cast<std::uint32_t>(a);
-                __builtin_prefetch(&in.f[bw], 1);
-                __builtin_prefetch(&in.t[bw], 1);
+                __builtin_prefetch(&in.f[bp], 1);
+                __builtin_prefetch(&in.t[bp], 1);
                 __builtin_prefetch(&in.hist[kp], 1);
             }
         }
@@ -486,8 +481,7 @@ void DemSolver::pairRows(int tid, int threads) {
                        f,
                        t,
                        im,
-                       static_cast<std::uint32_t>(list_.pairCount()),
-                       static_cast<std::uint32_t>(rowStart_[static_cast<std::size_t>(tid) + 1])};
+                       static_cast<std::uint32_t>(list_.pairCount())};
 
     const std::size_t i0 = rowStart_[static_cast<std::size_t>(tid)];
     const std::size_t i1 = rowStart_[static_cast<std::size_t>(tid) + 1];
@@ -575,9 +569,12 @@ void DemSolver::pairRows(int tid, int threads) {
     if (threads > 1) {
 #pragma omp barrier
         // Add what the earlier blocks put into their buffers, in block order, for the particles
-        // of this thread's block that they reach.
-        const std::size_t q0 = foreignStart_[static_cast<std::size_t>(tid)];
-        const std::size_t q1 = foreignStart_[static_cast<std::size_t>(tid) + 1];
+        // they reach; these are shared out among all threads.
+        const std::size_t nf = foreignList_.size();
+        const std::size_t q0 =
+            nf * static_cast<std::size_t>(tid) / static_cast<std::size_t>(threads);
+        const std::size_t q1 =
+            nf * static_cast<std::size_t>(tid + 1) / static_cast<std::size_t>(threads);
         for (std::size_t q = q0; q < q1; ++q) {
             const std::size_t a = foreignList_[q];
             for (int s = 0; s + 1 < threads && rowStart_[static_cast<std::size_t>(s) + 1] <= a;

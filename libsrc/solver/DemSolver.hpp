@@ -64,9 +64,8 @@ struct DemSettings {
 /// LinearSpringDashpot) and adds the forces in list order. With T > 1 threads (one parallel
 /// region per step) the rows of the list are split into T contiguous blocks of about equal
 /// pair count; thread t adds the force on j directly when j is in its own block and into its
-/// own buffer otherwise; after a barrier each thread adds those buffers, in block order, for the
-/// particles of its block reached from earlier blocks. Thread t also moves the particles of its
-/// block, so a particle's force, torque and velocities are written by one core only. So a run is bit-identical to itself for a fixed thread count, and
+/// own buffer otherwise; after a barrier the particles reached from earlier blocks add those
+/// buffers in block order. So a run is bit-identical to itself for a fixed thread count, and
 /// differs between thread counts only by the order of the force sums.
 ///
 /// State for a bit-identical continuation (checkpoint/restart): the particles (all arrays,
@@ -205,15 +204,12 @@ private:
     std::vector<std::uint8_t> touched_;
     std::uint64_t syncedRevision_ = ~std::uint64_t{0};
     int syncedThreads_ = 0;
-    // Thread t owns rows [rowStart_[t], rowStart_[t+1]) and moves those particles; forces on
-    // particles beyond its block go to its buffers (indices relative to rowStart_[t+1]).
+    // Thread t owns rows [rowStart_[t], rowStart_[t+1]); forces on particles beyond its block
+    // go to its buffers (indices relative to rowStart_[t+1]).
     std::vector<std::size_t> rowStart_;
     // Particles reached by pairs of an earlier block (flag by index, and their list).
     std::vector<std::uint8_t> foreign_;
     std::vector<std::uint32_t> foreignList_;
-    // Thread t reduces the buffers for foreignList_[foreignStart_[t] .. foreignStart_[t+1]),
-    // the particles of its own block.
-    std::vector<std::size_t> foreignStart_;
     std::vector<std::vector<Vec3>> bufferF_, bufferT_;
     std::vector<PairStatistics> threadStats_;
     std::vector<double> threadMax_;  // max |a_i|² of each thread's block
