@@ -329,6 +329,7 @@ struct ScreenInput {
     const Vec3 *vp, *wp, *f, *t;
     const double* im;
     std::uint32_t pairs;
+    std::uint32_t ownEnd;  // end of this thread's block of rows
 };
 
 /// With Prefetch, the screening of pair k asks for the cache lines of pair k + prefetchAhead
@@ -371,8 +372,11 @@ template <bool Near, bool Prefetch>
                 __builtin_prefetch(&in.vp[bp]);
                 __builtin_prefetch(&in.wp[bp]);
                 __builtin_prefetch(&in.im[bp]);
-                __builtin_prefetch(&in.f[bp], 1);
-                __builtin_prefetch(&in.t[bp], 1);
+                // Forces on particles of another thread's block go to this thread's buffers:
+                // asking for those lines to write would take them from the other core.
+                const std::uint32_t bw = bp < in.ownEnd ? bp : static_cast<std::uint32_t>(a);
+                __builtin_prefetch(&in.f[bw], 1);
+                __builtin_prefetch(&in.t[bw], 1);
                 __builtin_prefetch(&in.hist[kp], 1);
             }
         }
@@ -481,7 +485,8 @@ void DemSolver::pairRows(int tid, int threads) {
                        f,
                        t,
                        im,
-                       static_cast<std::uint32_t>(list_.pairCount())};
+                       static_cast<std::uint32_t>(list_.pairCount()),
+                       static_cast<std::uint32_t>(rowStart_[static_cast<std::size_t>(tid) + 1])};
 
     const std::size_t i0 = rowStart_[static_cast<std::size_t>(tid)];
     const std::size_t i1 = rowStart_[static_cast<std::size_t>(tid) + 1];
