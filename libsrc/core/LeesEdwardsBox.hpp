@@ -54,6 +54,13 @@ public:
         else if (dz < -halfH_) dz += h_;
     }
 
+    /// |d|² of the minimum image d of a − b (computed on components, in registers).
+    double squaredDistance(const Vec3& a, const Vec3& b) const {
+        double dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z(), unused = 0.0;
+        minimumImage(dx, dy, dz, unused);
+        return dx * dx + dy * dy + dz * dz;
+    }
+
     /// Minimum image without velocity.
     void minimumImage(Vec3& d) const {
         double dvx = 0.0;

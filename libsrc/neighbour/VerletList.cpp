@@ -196,11 +196,9 @@ void VerletList::build(const core::Particles& p, const core::LeesEdwardsBox& box
             // Every candidate is tested and written; the cursor advances only for a listed
             // pair (j > i and within reach): no branch on either test, which are unpredictable.
             auto consider = [&](std::uint32_t j) {
-                Vec3 d = xi - x[j];
-                box.minimumImage(d);
                 const double rc = ri + r[j];
                 out[pos] = j;
-                pos += (j > i) & (d.squaredNorm() < rc * rc) ? 1 : 0;
+                pos += (j > i) & (box.squaredDistance(xi, x[j]) < rc * rc) ? 1 : 0;
             };
             auto room = [&](std::size_t count) {
                 if (out.size() < pos + count) out.resize(2 * (pos + count));

@@ -49,10 +49,8 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
             for (std::size_t c = active_.first(t); c < c1; ++c) {
                 const auto k = cand ? cand[c] : static_cast<std::uint32_t>(c);
                 const std::uint32_t i = rows[k], j = nb[k];
-                Vec3 d = x[i] - x[j];
-                box.minimumImage(d);
                 const double sum = r[i] + r[j];
-                const double d2 = d.squaredNorm();
+                const double d2 = box.squaredDistance(x[i], x[j]);
                 // Clearly apart: no square root.
                 if (d2 > sum * sum * (1.0 + 1e-12)) continue;
                 const double overlap = r[i] + r[j] - std::sqrt(d2);

@@ -63,9 +63,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
             // Its line is read here anyway: the rates of every candidate are cleared here, and
             // set again below for the pairs that move liquid.
             h.rateI = h.rateJ = 0.0;
-            Vec3 d = xi - x[j];
-            box.minimumImage(d);
-            const double d2 = d.squaredNorm();
+            const double d2 = box.squaredDistance(xi, x[j]);
             const double rj = r[j];
             // s_c = |d| − r_i − r_j (Eq. 18) is compared with 0 and with h_i + h_j through
             // d²; only within round-off of a threshold, or for the rupture of a stretched
