@@ -96,13 +96,6 @@ void DemSolver::syncWithList(int threads) {
         rowStart_[static_cast<std::size_t>(t)] = std::max(
             rowStart_[static_cast<std::size_t>(t) - 1], static_cast<std::size_t>(it - off.begin()));
     }
-    bufferF_.resize(static_cast<std::size_t>(threads));
-    bufferT_.resize(static_cast<std::size_t>(threads));
-    for (int t = 0; t < threads; ++t) {
-        const std::size_t len = n - rowStart_[static_cast<std::size_t>(t) + 1];
-        bufferF_[static_cast<std::size_t>(t)].assign(len, Vec3::Zero());
-        bufferT_[static_cast<std::size_t>(t)].assign(len, Vec3::Zero());
-    }
     threadStats_.assign(static_cast<std::size_t>(threads), PairStatistics{});
     // Particles that pairs of an earlier block reach: their forces are complete only after the
     // buffers are added. With spatially sorted particles they are a few cell layers per block.
@@ -116,6 +109,22 @@ void DemSolver::syncWithList(int threads) {
     foreignList_.clear();
     for (std::size_t i = 0; i < n; ++i)
         if (foreign_[i]) foreignList_.push_back(static_cast<std::uint32_t>(i));
+    // Buffer t spans the particles after block t, but only the foreign ones are used: those
+    // entries are zeroed, the others never written. (Vec3 leaves its elements uninitialised, and
+    // a new buffer is a fresh allocation: pages never written do not add to the resident set,
+    // about 2.4 MB at N = 10⁵ on 2 threads.)
+    bufferF_.resize(static_cast<std::size_t>(threads));
+    bufferT_.resize(static_cast<std::size_t>(threads));
+    for (std::size_t t = 0; t < static_cast<std::size_t>(threads); ++t) {
+        const std::size_t end = rowStart_[t + 1];
+        for (auto* buffer : {&bufferF_[t], &bufferT_[t]}) {
+            if (buffer->capacity() < n - end) std::vector<Vec3>().swap(*buffer);
+            buffer->resize(n - end);
+            for (auto it = std::lower_bound(foreignList_.begin(), foreignList_.end(), end);
+                 it != foreignList_.end(); ++it)
+                (*buffer)[*it - end].setZero();
+        }
+    }
     while (batches_.size() < static_cast<std::size_t>(threads)) batches_.emplace_back(contact_);
     batchSlots_.resize(static_cast<std::size_t>(threads));
     for (auto& slots : batchSlots_) slots.resize(ContactBatch::capacity);
