@@ -61,7 +61,9 @@ struct DemSettings {
 /// in batches of 128 consecutive pairs: it screens them without a branch on contact (a byte
 /// per pair mirrors PairHistory::touched, so non-touching pairs never read their history),
 /// evaluates the touching ones in SIMD lanes (ContactBatch, the equations of
-/// LinearSpringDashpot) and adds the forces in list order. With T > 1 threads (one parallel
+/// LinearSpringDashpot) and adds the forces in list order. In large systems
+/// (DemSettings::minParticlesToPrefetch) the screening also prefetches what the pair 64 places
+/// ahead will read and write. With T > 1 threads (one parallel
 /// region per step) the rows of the list are split into T contiguous blocks of about equal
 /// pair count; thread t adds the force on j directly when j is in its own block and into its
 /// own buffer otherwise; after a barrier the particles reached from earlier blocks add those
