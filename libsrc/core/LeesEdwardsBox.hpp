@@ -54,11 +54,16 @@ public:
         else if (dz < -halfH_) dz += h_;
     }
 
-    /// |d|² of the minimum image d of a − b (computed on components, in registers).
-    double squaredDistance(const Vec3& a, const Vec3& b) const {
-        double dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z(), unused = 0.0;
+    /// |d|² of the minimum image of d = (dx, dy, dz) (on components, in registers).
+    double minimumImageSquaredNorm(double dx, double dy, double dz) const {
+        double unused = 0.0;
         minimumImage(dx, dy, dz, unused);
         return dx * dx + dy * dy + dz * dz;
+    }
+
+    /// |d|² of the minimum image d of a − b.
+    double squaredDistance(const Vec3& a, const Vec3& b) const {
+        return minimumImageSquaredNorm(a.x() - b.x(), a.y() - b.y(), a.z() - b.z());
     }
 
     /// Minimum image without velocity.

@@ -80,11 +80,9 @@ public:
     double displacementSquared(std::size_t i, const Vec3& x, const core::LeesEdwardsBox& box,
                                double time) const {
         const Vec3& x0 = x0_[i];
-        // On components (see LeesEdwardsBox::squaredDistance).
-        double ax = x.x() - x0.x(), ay = x.y() - x0.y(), az = x.z() - x0.z(), unused = 0.0;
-        ax -= box.shearRate() * (x0.y() - 0.5 * box.length()) * (time - builtTime_);
-        box.minimumImage(ax, ay, az, unused);
-        return ax * ax + ay * ay + az * az;
+        const double ax = (x.x() - x0.x()) - box.shearRate() * (x0.y() - 0.5 * box.length()) *
+                                                   (time - builtTime_);
+        return box.minimumImageSquaredNorm(ax, x.y() - x0.y(), x.z() - x0.z());
     }
 
     std::span<const std::uint32_t> offsets() const { return offsets_; }

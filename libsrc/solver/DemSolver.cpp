@@ -117,12 +117,11 @@ void DemSolver::syncWithList(int threads) {
     bufferT_.resize(static_cast<std::size_t>(threads));
     for (std::size_t t = 0; t < static_cast<std::size_t>(threads); ++t) {
         const std::size_t end = rowStart_[t + 1];
+        const auto first = std::lower_bound(foreignList_.begin(), foreignList_.end(), end);
         for (auto* buffer : {&bufferF_[t], &bufferT_[t]}) {
             if (buffer->capacity() < n - end) std::vector<Vec3>().swap(*buffer);
             buffer->resize(n - end);
-            for (auto it = std::lower_bound(foreignList_.begin(), foreignList_.end(), end);
-                 it != foreignList_.end(); ++it)
-                (*buffer)[*it - end].setZero();
+            for (auto it = first; it != foreignList_.end(); ++it) (*buffer)[*it - end].setZero();
         }
     }
     while (batches_.size() < static_cast<std::size_t>(threads)) batches_.emplace_back(contact_);
@@ -337,8 +336,8 @@ struct ScreenInput {
     // With Prefetch: what the gather and scatter of a pair read and write, and the pair count.
     const Vec3 *vp, *wp, *f, *t;
     const double* im;
-    std::uint32_t pairs;
-    std::uint32_t ownEnd;  // end of this thread's block of rows
+    std::uint32_t pairEnd;  // end of this thread's pairs
+    std::uint32_t ownEnd;   // end of this thread's block of rows
 };
 
 /// With Prefetch, the screening of pair k asks for the cache lines of pair k + prefetchAhead
@@ -374,7 +373,8 @@ template <bool Near, bool Prefetch>
             // Particle j of a later pair: its position, radius, predicted velocities, mass and
             // force/torque (written in the scatter), and that pair's history. Particle i's are
             // sequential in the list and left to the hardware prefetcher.
-            if (k + prefetchAhead < in.pairs) [[likely]] {
+            // Not beyond this thread's pairs (their histories are the other thread's lines).
+            if (k + prefetchAhead < in.pairEnd) [[likely]] {
                 const std::uint32_t kp = k + prefetchAhead, bp = nb[kp];
                 __builtin_prefetch(&x[3 * bp]);
                 __builtin_prefetch(&r[bp]);
@@ -494,7 +494,7 @@ void DemSolver::pairRows(int tid, int threads) {
                        f,
                        t,
                        im,
-                       static_cast<std::uint32_t>(list_.pairCount()),
+                       off[rowStart_[static_cast<std::size_t>(tid) + 1]],
                        static_cast<std::uint32_t>(rowStart_[static_cast<std::size_t>(tid) + 1])};
 
     const std::size_t i0 = rowStart_[static_cast<std::size_t>(tid)];
