@@ -392,18 +392,13 @@ template <bool Near, bool Prefetch>
         double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
                dz = x[3 * a + 2] - x[3 * b + 2];
         // LeesEdwardsBox::minimumImage without branches (the same operations: ±1 and 0 factors
-        // make the shifts exact). The factors come from integer compares: GCC turns a select
-        // between double constants into branches, which mispredict at the box's faces.
-        auto face = [halfLength](double c) {
-            return static_cast<double>(static_cast<int>(c > halfLength) -
-                                       static_cast<int>(c < -halfLength));
-        };
-        const double sy = face(dy);
+        // make the shifts exact).
+        const double sy = dy > halfLength ? 1.0 : (dy < -halfLength ? -1.0 : 0.0);
         dy -= sy * length;
         dx -= sy * shift;
-        dx -= face(dx) * length;
-        dx -= face(dx) * length;
-        dz -= face(dz) * length;
+        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
+        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
+        dz -= dz > halfLength ? length : (dz < -halfLength ? -length : 0.0);
         const double sum = r[a] + r[b];
         const double dd = dx * dx + dy * dy + dz * dz;
         batch[B::dx][m] = dx;
