@@ -1,5 +1,6 @@
 // A batch of touching pairs in structure-of-arrays form, evaluated with SIMD lanes.
-// Compiled with -fno-math-errno (libsrc/solver/CMakeLists.txt) so that sqrt vectorises.
+// Compiled with -fno-math-errno and -fno-trapping-math (libsrc/solver/CMakeLists.txt) so that
+// sqrt vectorises and the lanes' selects are if-converted without AVX-512 masks.
 #include "solver/ContactBatch.hpp"
 
 #include <cmath>
