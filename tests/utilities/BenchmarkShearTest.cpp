@@ -27,14 +27,24 @@ TEST(BenchmarkShear, PrintsOneLinePerCaseWithItsFields) {
     std::istringstream out(r.output);
     std::vector<std::vector<std::string>> rows;
     bool parts = false;
+    int roundTrips = 0;
     for (std::string line; std::getline(out, line);) {
         if (line.find("us/step") != std::string::npos) {
             parts = true;
             continue;
         }
+        // With threads: "<case> thread round trip: <t> ns before, <t> ns after" (or "not
+        // measured" where the threads could not meet in time).
+        if (line.find(" thread round trip: ") != std::string::npos) {
+            EXPECT_NE(line.find(" before, "), std::string::npos) << line;
+            EXPECT_NE(line.find(" after"), std::string::npos) << line;
+            ++roundTrips;
+            continue;
+        }
         rows.push_back(words(line));
     }
     EXPECT_TRUE(parts) << r.output;
+    EXPECT_EQ(roundTrips, 2) << r.output;
     ASSERT_EQ(rows.size(), 2u) << r.output;
     EXPECT_EQ(rows[0][0], "dry-phi0.50");
     EXPECT_EQ(rows[1][0], "C-phi0.50-eps1e-3");

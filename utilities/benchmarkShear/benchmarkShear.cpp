@@ -6,6 +6,10 @@
 // dt = t_c/50, skin 0.2 d_p (--skin). Peak RSS is that of the process while the case ran (packing
 // included): it is reset before each case where Linux allows (/proc/self/clear_refs).
 //
+// With --threads >= 2 it also prints to stderr, per case, the round trip of a cache line between
+// OpenMP threads 0 and 1 before and after the case: on a virtual machine the vCPUs may sit on
+// near or far cores, which decides the 2-thread figures.
+//
 // Cases (see --help): dry-phi0.50, dry-phi0.64 (H/d_p = 15); liquid models C and B2 at the same
 // phi with Gamma = 1e-2, eps = 1e-3, the transfer pass run every step as the shearFlowLiquid
 // solver does (run::LiquidTransport: beforeStep, step, afterStep with wet/dry layers and the
@@ -13,6 +17,7 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <atomic>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cmath>
@@ -86,6 +91,64 @@ void resetPeakRss() {
     if (clear) clear << "5";
 }
 
+/// Mean time [ns] for OpenMP threads 0 and 1 to hand a cache line to each other and back
+/// (ping-pong on one atomic), or a negative value if 100 ms did not suffice (e.g. both threads
+/// on one CPU). On a virtual machine this moves by 5× when the hypervisor places the vCPUs on
+/// near or far cores, and the 2-thread figures with it (docs/performance.md, fifth round).
+double threadRoundTripNs() {
+    constexpr int trips = 5000;
+    alignas(64) std::atomic<int> flag{0};
+    std::atomic<bool> late{false};
+    double ns = -1.0;
+    const auto start = std::chrono::steady_clock::now();
+    auto waitFor = [&](int value) {
+        for (unsigned spins = 1; flag.load(std::memory_order_acquire) != value; ++spins) {
+            if (late.load(std::memory_order_relaxed)) return false;
+            if (spins % 4096 == 0 &&
+                std::chrono::steady_clock::now() - start > std::chrono::milliseconds(100)) {
+                late.store(true, std::memory_order_relaxed);
+                return false;
+            }
+        }
+        return true;
+    };
+#pragma omp parallel num_threads(2)
+    {
+        const bool first = omp_get_thread_num() == 0;
+        if (omp_get_num_threads() == 2) {
+            for (int t = 0; t < trips; ++t) {
+                if (first) {
+                    flag.store(2 * t + 1, std::memory_order_release);
+                    if (!waitFor(2 * t + 2)) break;
+                } else {
+                    if (!waitFor(2 * t + 1)) break;
+                    flag.store(2 * t + 2, std::memory_order_release);
+                }
+            }
+            if (first && !late.load())
+                ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() -
+                                                              start)
+                         .count() /
+                     trips;
+        }
+    }
+    return ns;
+}
+
+/// threadRoundTripNs() once the threads are awake (the first call includes waking them).
+double warmThreadRoundTripNs() {
+    threadRoundTripNs();
+    return threadRoundTripNs();
+}
+
+/// "72 ns", or "not measured" (see threadRoundTripNs).
+std::string roundTripText(double ns) {
+    if (!(ns > 0.0)) return "not measured";
+    std::ostringstream os;
+    os << std::lround(ns) << " ns";
+    return os.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -141,6 +204,9 @@ int main(int argc, char** argv) {
         io::returnFreedMemoryToSystem();
 
         for (const BenchCase* c : chosen) {
+            // With threads, how far apart the cores are (it decides the 2-thread figures on a
+            // virtual machine): measured before and after the case.
+            const double tripBefore = threads > 1 ? warmThreadRoundTripNs() : 0.0;
             resetPeakRss();
             std::vector<std::string> overrides = {
                 "shear.gammaStar=1e-2", "contact.restitution=0.9", "contact.friction=0.1",
@@ -210,6 +276,9 @@ int main(int argc, char** argv) {
                           << candidates / static_cast<double>(timed) << ", exchanging "
                           << exchanging / static_cast<double>(timed) << "\n";
             }
+            if (threads > 1)
+                std::cerr << c->name << " thread round trip: " << roundTripText(tripBefore)
+                          << " before, " << roundTripText(warmThreadRoundTripNs()) << " after\n";
             const std::size_t n = dem.particles().size();
             const long rss = peakRssBytes();
             std::cout << c->name << " " << n << " " << timed << " " << sec << " "
