@@ -93,10 +93,11 @@ void resetPeakRss() {
 
 /// Mean time [ns] for OpenMP threads 0 and 1 to hand a cache line to each other and back
 /// (ping-pong on one atomic), or a negative value if 100 ms did not suffice (e.g. both threads
-/// on one CPU). On a virtual machine this moves by 5× when the hypervisor places the vCPUs on
-/// near or far cores, and the 2-thread figures with it (docs/performance.md, fifth round).
+/// on one CPU). The first trips, which include waking the threads, are not timed. On a virtual
+/// machine this moves by 5× when the hypervisor places the vCPUs on near or far cores, and the
+/// 2-thread figures with it (docs/performance.md, fifth round).
 double threadRoundTripNs() {
-    constexpr int trips = 5000;
+    constexpr int untimed = 1000, trips = 5000;
     alignas(64) std::atomic<int> flag{0};
     std::atomic<bool> late{false};
     double ns = -1.0;
@@ -113,32 +114,26 @@ double threadRoundTripNs() {
         return true;
     };
 #pragma omp parallel num_threads(2)
-    {
-        const bool first = omp_get_thread_num() == 0;
-        if (omp_get_num_threads() == 2) {
-            for (int t = 0; t < trips; ++t) {
-                if (first) {
-                    flag.store(2 * t + 1, std::memory_order_release);
-                    if (!waitFor(2 * t + 2)) break;
-                } else {
-                    if (!waitFor(2 * t + 1)) break;
-                    flag.store(2 * t + 2, std::memory_order_release);
-                }
+    if (omp_get_num_threads() == 2) {
+        if (omp_get_thread_num() == 0) {
+            auto timed = start;
+            int t = 0;
+            for (; t < untimed + trips; ++t) {
+                if (t == untimed) timed = std::chrono::steady_clock::now();
+                flag.store(2 * t + 1, std::memory_order_release);
+                if (!waitFor(2 * t + 2)) break;
             }
-            if (first && !late.load())
+            if (t == untimed + trips)
                 ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() -
-                                                              start)
+                                                              timed)
                          .count() /
                      trips;
+        } else {
+            for (int t = 0; t < untimed + trips && waitFor(2 * t + 1); ++t)
+                flag.store(2 * t + 2, std::memory_order_release);
         }
     }
     return ns;
-}
-
-/// threadRoundTripNs() once the threads are awake (the first call includes waking them).
-double warmThreadRoundTripNs() {
-    threadRoundTripNs();
-    return threadRoundTripNs();
 }
 
 /// "72 ns", or "not measured" (see threadRoundTripNs).
@@ -206,7 +201,7 @@ int main(int argc, char** argv) {
         for (const BenchCase* c : chosen) {
             // With threads, how far apart the cores are (it decides the 2-thread figures on a
             // virtual machine): measured before and after the case.
-            const double tripBefore = threads > 1 ? warmThreadRoundTripNs() : 0.0;
+            const double tripBefore = threads > 1 ? threadRoundTripNs() : 0.0;
             resetPeakRss();
             std::vector<std::string> overrides = {
                 "shear.gammaStar=1e-2", "contact.restitution=0.9", "contact.friction=0.1",
@@ -278,7 +273,7 @@ int main(int argc, char** argv) {
             }
             if (threads > 1)
                 std::cerr << c->name << " thread round trip: " << roundTripText(tripBefore)
-                          << " before, " << roundTripText(warmThreadRoundTripNs()) << " after\n";
+                          << " before, " << roundTripText(threadRoundTripNs()) << " after\n";
             const std::size_t n = dem.particles().size();
             const long rss = peakRssBytes();
             std::cout << c->name << " " << n << " " << timed << " " << sec << " "
