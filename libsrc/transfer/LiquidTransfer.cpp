@@ -24,7 +24,7 @@ constexpr double nearMargin = 1e-12;
 template <class Model>
 void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                               const core::LeesEdwardsBox& box, neighbour::VerletList& list,
-                              int threads) {
+                              int threads, bool uniform) {
     constexpr bool bridged = Model::formsBridges;
     const std::size_t nc = candidates_.size();
     const std::uint32_t* cand = candidates_.data();
@@ -36,6 +36,8 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
     const double* th = thickness_.data();
     events_.prepare(nc, threads);
     active_.prepare(nc, threads);
+    activeVolume_.prepare(nc, threads);
+    if (bridged && !uniform) activeMobile_.prepare(nc, threads);
     tracked_.prepare(nc, threads);
     const double equalMobile = LiquidBridge::mobileFraction(1.0, 1.0);
     // s_r(V) = c V^{1/3} (Eq. 17): c³.
@@ -50,6 +52,8 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
         const int t = threads > 1 ? omp_get_thread_num() : 0;
         Event* events = events_.block(t);
         ActivePair* active = active_.block(t);
+        double* activeVolume = activeVolume_.block(t);
+        Mobile* activeMobile = bridged && !uniform ? activeMobile_.block(t) : nullptr;
         std::uint32_t* tracked = tracked_.block(t);
         const std::size_t c0 = events_.first(t), c1 = events_.first(t + 1);
         std::size_t ne = 0, na = 0, nt = 0;
@@ -123,18 +127,15 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                 // events of the step, A the touching pairs.
                 const bool exchanging = bridged ? bridgeAfter : contact;
                 if (exchanging) {
-                    ActivePair& e = active[na++];
-                    e.pair = k;
-                    e.i = i;
-                    e.j = j;
-                    e.volume = h.hasBridge ? h.bridgeVolume : 0.0;
-                    if constexpr (bridged) {
+                    active[na] = {k, i, j};
+                    activeVolume[na] = h.hasBridge ? h.bridgeVolume : 0.0;
+                    if (bridged && !uniform) {
                         // Equal spheres (r_j/(r_i + r_j) = 1/2 exactly) share one value.
-                        e.mobileI = ri == rj ? equalMobile : LiquidBridge::mobileFraction(ri, rj);
-                        e.mobileJ = ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri);
-                    } else {
-                        e.mobileI = e.mobileJ = 0.0;
+                        activeMobile[na] = {
+                            ri == rj ? equalMobile : LiquidBridge::mobileFraction(ri, rj),
+                            ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri)};
                     }
+                    ++na;
                 }
             }
             if (h.transferContact != contact) h.transferContact = contact;
@@ -146,10 +147,14 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
         }
         events_.setCount(t, ne);
         active_.setCount(t, na);
+        activeVolume_.setCount(t, na);
+        if (bridged && !uniform) activeMobile_.setCount(t, na);
         tracked_.setCount(t, nt);
     }
     events_.gather();
     active_.gather();
+    activeVolume_.gather();
+    if (bridged && !uniform) activeMobile_.gather();
     tracked_.gather();
 }
 
@@ -287,7 +292,41 @@ void LiquidTransfer::applyEvents(const Model& /*model*/, core::Particles& p,
     }
 }
 
-template <class Model>
+template <class Model, bool Uniform>
+double LiquidTransfer::maxDiagonal(std::size_t n) {
+    constexpr bool bridged = Model::formsBridges;
+    const std::size_t na = active_.size();
+    const ActivePair* __restrict act = active_.data();
+    if constexpr (bridged && !Uniform) {
+        // The sums only grow, so their maximum is tracked as they are formed.
+        const Mobile* __restrict mob = activeMobile_.data();
+        diagonal_.assign(n, 0.0);
+        double maxSum = 0.0;
+        for (std::size_t a = 0; a < na; ++a) {
+            const double si = diagonal_[act[a].i] += mob[a].i;
+            const double sj = diagonal_[act[a].j] += mob[a].j;
+            maxSum = std::max(maxSum, std::max(si, sj));
+        }
+        return maxSum;
+    } else {
+        // Every term is the same (A: 1, C with equal spheres: φ_mobile of equal spheres): the
+        // largest sum is that of the particle with most active pairs, added up term by term
+        // as the sums of unequal terms are (the same value, bit for bit).
+        pairCount_.assign(n, 0);
+        std::uint32_t maxCount = 0;
+        for (std::size_t a = 0; a < na; ++a) {
+            const std::uint32_t ci = ++pairCount_[act[a].i];
+            const std::uint32_t cj = ++pairCount_[act[a].j];
+            maxCount = std::max(maxCount, std::max(ci, cj));
+        }
+        const double term = bridged ? LiquidBridge::mobileFraction(1.0, 1.0) : 1.0;
+        double maxSum = 0.0;
+        for (std::uint32_t c = 0; c < maxCount; ++c) maxSum += term;
+        return maxSum;
+    }
+}
+
+template <class Model, bool Uniform>
 void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour::VerletList& list,
                                double dt) {
     constexpr bool bridged = Model::formsBridges;
@@ -297,23 +336,16 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
     if (na == 0) return;
     const auto hist = list.history();
     const ActivePair* __restrict act = active_.data();
+    const Mobile* __restrict mob = bridged && !Uniform ? activeMobile_.data() : nullptr;
 
     // Bound on the largest diagonal rate; forward Euler keeps every volume non-negative for
-    // τ λ_max <= 1 (film of i loses at most τ λ L_i; a bridge at most 2 τ k V_b). The sums only
-    // grow, so their maximum is tracked as they are formed.
-    diagonal_.assign(n, 0.0);
-    double maxDiagonal = 0.0;
-    for (std::size_t a = 0; a < na; ++a) {
-        const ActivePair& e = act[a];
-        const double si = diagonal_[e.i] += bridged ? e.mobileI : 1.0;
-        const double sj = diagonal_[e.j] += bridged ? e.mobileJ : 1.0;
-        maxDiagonal = std::max(maxDiagonal, std::max(si, sj));
-    }
+    // τ λ_max <= 1 (film of i loses at most τ λ L_i; a bridge at most 2 τ k V_b).
+    const double maxSum = maxDiagonal<Model, Uniform>(n);
     double maxRate;
     if constexpr (bridged)
-        maxRate = model.rateConstant() * std::max(2.0, maxDiagonal);
+        maxRate = model.rateConstant() * std::max(2.0, maxSum);
     else
-        maxRate = model.transferCoefficient() * maxDiagonal;
+        maxRate = model.transferCoefficient() * maxSum;
     const double wanted = std::ceil(dt * maxRate / stageLimit);
     if (!(wanted <= maxSubSteps))
         throw std::runtime_error("LiquidTransfer: the transfer would need " +
@@ -324,12 +356,15 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
     stats_.subSteps = nsub;
 
     // Events of the step that continue as exchanges (C: a bridge that formed) start from the
-    // volumes they moved. Both lists are in list order: merge.
+    // volumes they moved. Both lists are in list order; events are few.
     moveI_.assign(na, 0.0);
     moveJ_.assign(na, 0.0);
-    for (std::size_t e = 0, a = 0; e < events_.size(); ++e) {
-        while (a < na && act[a].pair < events_[e].pair) ++a;
-        if (a < na && act[a].pair == events_[e].pair) {
+    for (std::size_t e = 0; e < events_.size(); ++e) {
+        const std::uint32_t pair = events_[e].pair;
+        const ActivePair* it = std::lower_bound(
+            act, act + na, pair, [](const ActivePair& x, std::uint32_t k) { return x.pair < k; });
+        if (it != act + na && it->pair == pair) {
+            const auto a = static_cast<std::size_t>(it - act);
             moveI_[a] = eventMoveI_[e];
             moveJ_[a] = eventMoveJ_[e];
             eventContinues_[e] = 1;
@@ -339,17 +374,16 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
     double* __restrict film = p.liquid().data();
     filmStage_.resize(n);
     double* __restrict stage = filmStage_.data();
-    bridge_.resize(na);
     bridgeStage_.resize(na);
     q1I_.resize(na);
     q1J_.resize(na);
-    double* __restrict vb = bridge_.data();
+    double* __restrict vb = activeVolume_.data();
     double* __restrict vbStage = bridgeStage_.data();
     double* __restrict q1I = q1I_.data();
     double* __restrict q1J = q1J_.data();
     double* __restrict moveI = moveI_.data();
     double* __restrict moveJ = moveJ_.data();
-    for (std::size_t a = 0; a < na; ++a) vb[a] = act[a].volume;
+    const double equalMobile = LiquidBridge::mobileFraction(1.0, 1.0);
     // Rates into i and j of active pair a from one state (films, bridge).
     struct Rates {
         double intoI, intoJ;
@@ -357,7 +391,9 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
     auto rates = [&](const double* L, double bridge, std::size_t a) {
         const ActivePair& e = act[a];
         if constexpr (bridged) {
-            const auto q = model.rates(L[e.i], L[e.j], bridge, e.mobileI, e.mobileJ);
+            const double mi = Uniform ? equalMobile : mob[a].i;
+            const double mj = Uniform ? equalMobile : mob[a].j;
+            const auto q = model.rates(L[e.i], L[e.j], bridge, mi, mj);
             return Rates{q.intoI, q.intoJ};
         } else {
             (void)bridge;
@@ -365,6 +401,7 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
             return Rates{q, -q};
         }
     };
+    const double inv = 1.0 / dt;
     // Each sub-step is Heun's method; every film adds the changes of its pairs in list order
     // (one serial pass per stage: the result does not depend on the thread count).
     for (int s = 0; s < nsub; ++s) {
@@ -379,7 +416,9 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
             stage[act[a].j] += tau * q.intoJ;
         }
         // Stage 2 and the Heun average, as per-pair increments so that the volume each pair
-        // moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2.
+        // moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2. The last sub-step
+        // writes the pair's bridge and its rates (volume moved / Δt) into its history.
+        const bool last = s + 1 == nsub;
         for (std::size_t a = 0; a < na; ++a) {
             const Rates q = rates(stage, bridged ? vbStage[a] : 0.0, a);
             const double dI = 0.5 * tau * (q1I[a] + q.intoI);
@@ -389,14 +428,13 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
             moveJ[a] += dJ;
             film[act[a].i] += dI;
             film[act[a].j] += dJ;
+            if (last) {
+                neighbour::PairHistory& h = hist[act[a].pair];
+                if constexpr (bridged) h.bridgeVolume = vb[a];
+                h.rateI = moveI[a] * inv;
+                h.rateJ = moveJ[a] * inv;
+            }
         }
-    }
-    const double inv = 1.0 / dt;
-    for (std::size_t a = 0; a < na; ++a) {
-        neighbour::PairHistory& h = hist[act[a].pair];
-        if constexpr (bridged) h.bridgeVolume = vb[a];
-        h.rateI = moveI[a] * inv;
-        h.rateJ = moveJ[a] * inv;
     }
 }
 
@@ -419,9 +457,11 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         film0_.assign(film.begin(), film.end());
         thickness_.resize(n);
         double maxThickness = 0.0;
+        bool uniform = true;
         for (std::size_t i = 0; i < n; ++i) {
             thickness_[i] = LiquidBridge::filmThickness(film0_[i], r[i]);
             maxThickness = std::max(maxThickness, thickness_[i]);
+            uniform &= r[i] == r[0];
         }
         if (demand_.size() != n) {
             demand_.assign(n, 0.0);
@@ -431,11 +471,16 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         chooseCandidates(list, near, Model::formsBridges ? 2.0 * maxThickness : 0.0);
         stats_.screenedPairs = candidates_.size();
         const int threads = passThreads_.forPairs(list.threads(), candidates_.size());
-        classify(model, p, box, list, threads);
+        classify(model, p, box, list, threads, uniform);
         eventContinues_.assign(events_.size(), 0);
         if constexpr (Model::exchangesAtSeparation || Model::formsBridges)
             applyEvents(model, p, list);
-        if constexpr (Model::continuous) integrate(model, p, list, dt);
+        if constexpr (Model::continuous) {
+            if (uniform)
+                integrate<Model, true>(model, p, list, dt);
+            else
+                integrate<Model, false>(model, p, list, dt);
+        }
         // Rates of the events that did not continue as exchanges.
         const double inv = 1.0 / dt;
         for (std::size_t e = 0; e < events_.size(); ++e) {

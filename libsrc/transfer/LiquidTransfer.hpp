@@ -109,21 +109,27 @@ private:
     };
     struct ActivePair {
         std::uint32_t pair, i, j;
-        double mobileI, mobileJ;  // φ_mobile of i and j (model C)
-        double volume;            // V_b at the start of the step (0 for a new bridge)
+    };
+    struct Mobile {
+        double i, j;  // φ_mobile of i and j of an active pair (model C, unequal spheres)
     };
 
     /// candidates_: near pairs ∪ tracked_, or every pair (see the class comment).
     void chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
                           double neededRange);
+    /// Uniform: all particles have the same radius (every φ_mobile is that of equal spheres).
     template <class Model>
     void classify(const Model& model, const core::Particles& particles,
-                  const core::LeesEdwardsBox& box, neighbour::VerletList& list, int threads);
+                  const core::LeesEdwardsBox& box, neighbour::VerletList& list, int threads,
+                  bool uniform);
     template <class Model>
     void applyEvents(const Model& model, core::Particles& particles, neighbour::VerletList& list);
-    template <class Model>
+    template <class Model, bool Uniform>
     void integrate(const Model& model, core::Particles& particles, neighbour::VerletList& list,
                    double dt);
+    /// Largest Σ_j φ_mobile,ij (C) or Z_i (A) over the particles of the active pairs.
+    template <class Model, bool Uniform>
+    double maxDiagonal(std::size_t particles);
 
     Statistics stats_;
     PassThreads passThreads_;
@@ -141,10 +147,15 @@ private:
     core::BlockOutput<Event> events_;
     std::vector<double> takeI_, takeJ_, eventMoveI_, eventMoveJ_;
     std::vector<std::uint8_t> eventContinues_;  // the pair also exchanges continuously
-    // Per active pair (in list order); per particle.
+    // Per active pair (in list order): pair, V_b at the start of the step (0 for a new bridge;
+    // integrate() advances it in place), φ_mobile unless the radii are uniform. Per particle:
+    // stage films, diagonal sums or counts.
     core::BlockOutput<ActivePair> active_;
-    std::vector<double> bridge_, bridgeStage_, q1I_, q1J_, moveI_, moveJ_;
+    core::BlockOutput<double> activeVolume_;
+    core::BlockOutput<Mobile> activeMobile_;
+    std::vector<double> bridgeStage_, q1I_, q1J_, moveI_, moveJ_;
     std::vector<double> filmStage_, diagonal_;
+    std::vector<std::uint32_t> pairCount_;
 };
 
 extern template void LiquidTransfer::apply(const NoLiquid&, core::Particles&,
