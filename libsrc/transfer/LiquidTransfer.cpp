@@ -39,6 +39,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
     activeVolume_.prepare(nc, threads);
     if (bridged && !uniform) activeMobile_.prepare(nc, threads);
     tracked_.prepare(nc, threads);
+    distance2_.resize(nc);
     const double equalMobile = LiquidBridge::mobileFraction(1.0, 1.0);
     // s_r(V) = c V^{1/3} (Eq. 17): c³.
     double ruptureCube = 0.0;
@@ -57,17 +58,21 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
         std::uint32_t* tracked = tracked_.block(t);
         const std::size_t c0 = events_.first(t), c1 = events_.first(t + 1);
         std::size_t ne = 0, na = 0, nt = 0;
+        double* __restrict dist2 = distance2_.data();
+        for (std::size_t c = c0; c < c1; ++c) {
+            const std::uint32_t k = cand[c];
+            dist2[c] = box.squaredDistance(x[rows[k]], x[nb[k]]);
+        }
         for (std::size_t c = c0; c < c1; ++c) {
             const std::uint32_t k = cand[c];
             const std::uint32_t i = rows[k];
-            const Vec3 xi = x[i];
             const double ri = r[i];
             const std::uint32_t j = nb[k];
             neighbour::PairHistory& h = hist[k];
             // Its line is read here anyway: the rates of every candidate are cleared here, and
             // set again below for the pairs that move liquid.
             h.rateI = h.rateJ = 0.0;
-            const double d2 = box.squaredDistance(xi, x[j]);
+            const double d2 = dist2[c];
             const double rj = r[j];
             // s_c = |d| − r_i − r_j (Eq. 18) is compared with 0 and with h_i + h_j through
             // d²; only within round-off of a threshold, or for the rupture of a stretched

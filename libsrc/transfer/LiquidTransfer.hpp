@@ -156,6 +156,7 @@ private:
     std::vector<double> bridgeStage_, q1I_, q1J_, moveI_, moveJ_;
     std::vector<double> filmStage_, diagonal_;
     std::vector<std::uint32_t> pairCount_;
+    std::vector<double> distance2_;
 };
 
 extern template void LiquidTransfer::apply(const NoLiquid&, core::Particles&,
