@@ -44,9 +44,10 @@ namespace pendular::transfer {
 ///     (events included) / Δt [m³/s] (physics.md §6); PairHistory::transferContact = (δ > 0).
 /// Model `none` only clears the rates.
 ///
-/// Speed (docs/performance.md): one pass classifies the candidate pairs (distances squared;
-/// a square root only for pairs within film reach or holding a bridge, a cube root only for a
-/// stretched bridge) and clears their rates; events and the continuous exchange then run over
+/// Speed (docs/performance.md): one pass classifies the candidate pairs (distances squared,
+/// in a loop of their own before the decisions; a square root only within round-off of a
+/// threshold or for a stretched bridge, a cube root only when its rupture is within round-off)
+/// and clears their rates; events and the continuous exchange then run over
 /// compact lists of the pairs concerned. The candidates are every listed pair, unless the
 /// caller passes the pairs near contact (neighbour::NearPairs, from the force loop's screening:
 /// solver::DemSolver::nearPairs()) with at least the model's interaction range: then they are
@@ -156,7 +157,7 @@ private:
     std::vector<double> bridgeStage_, q1I_, q1J_, moveI_, moveJ_;
     std::vector<double> filmStage_, diagonal_;
     std::vector<std::uint32_t> pairCount_;
-    std::vector<double> distance2_;
+    std::vector<double> distance2_;  // per candidate: |d|² (classify's first loop)
 };
 
 extern template void LiquidTransfer::apply(const NoLiquid&, core::Particles&,
