@@ -69,9 +69,6 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
             const double ri = r[i];
             const std::uint32_t j = nb[k];
             neighbour::PairHistory& h = hist[k];
-            // Its line is read here anyway: the rates of every candidate are cleared here, and
-            // set again below for the pairs that move liquid.
-            h.rateI = h.rateJ = 0.0;
             const double d2 = dist2[c];
             const double rj = r[j];
             // s_c = |d| − r_i − r_j (Eq. 18) is compared with 0 and with h_i + h_j through
@@ -121,8 +118,8 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                     kind = EventKind::formation;
                 }
             }
-            events[ne] = {k, i, j, kind};
-            ne += event ? 1u : 0u;
+            if (event) [[unlikely]]
+                events[ne++] = {k, i, j, kind};
             // B2, C: a bridge after this step's events (one held and not ruptured, or formed).
             [[maybe_unused]] bool bridgeAfter = false;
             if constexpr (bridged)
@@ -141,7 +138,11 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                             ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri)};
                     }
                     ++na;
+                } else {
+                    h.rateI = h.rateJ = 0.0;  // the exchange writes those of active pairs
                 }
+            } else {
+                h.rateI = h.rateJ = 0.0;  // events set theirs again (apply)
             }
             if (h.transferContact != contact) h.transferContact = contact;
             // Still carrying transfer state after this step's events: screened again next

@@ -53,7 +53,8 @@ namespace pendular::transfer {
 /// solver::DemSolver::nearPairs()) with at least the model's interaction range: then they are
 /// those plus the pairs that carried transfer state after the last step (bridges, contacts;
 /// found from the histories once per list revision and then kept up to date); the
-/// classification clears the rates of the candidates, and the pass clears those of the last
+/// classification clears the rates of the candidates (the exchange overwrites those of the
+/// pairs exchanging continuously, so these are not cleared), and the pass clears those of the last
 /// step's events (a rupture or a B1 exchange need not be a candidate again). Both choices give the
 /// same result, bit for bit. The classification runs on up to list.threads() OpenMP threads
 /// (DemSolver sets it from run.threads; one per PassThreads::minPairsPerThread candidates); the
