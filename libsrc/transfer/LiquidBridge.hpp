@@ -31,6 +31,8 @@ public:
         return 1.0 - std::sqrt(1.0 - q * q);
     }
 
+    /// φ_mobile of two equal spheres, 1 − sqrt(3)/2 (what mobileFraction(r, r) gives).
+    static double equalSphereMobileFraction() { return mobileFraction(1.0, 1.0); }
     /// Liquid particle i contributes to a bridge, V_b,i = L_i φ_mobile,i / 2 (Eq. 13).
     static double contribution(double film, double mobileFraction) {
         return 0.5 * film * mobileFraction;

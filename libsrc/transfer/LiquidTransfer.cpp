@@ -40,7 +40,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
     if (bridged && !uniform) activeMobile_.prepare(nc, threads);
     tracked_.prepare(nc, threads);
     distance2_.resize(nc);
-    const double equalMobile = LiquidBridge::mobileFraction(1.0, 1.0);
+    const double equalMobile = LiquidBridge::equalSphereMobileFraction();
     // s_r(V) = c V^{1/3} (Eq. 17): c³.
     double ruptureCube = 0.0;
     if constexpr (bridged) {
@@ -325,7 +325,7 @@ double LiquidTransfer::maxDiagonal(std::size_t n) {
             const std::uint32_t cj = ++pairCount_[act[a].j];
             maxCount = std::max(maxCount, std::max(ci, cj));
         }
-        const double term = bridged ? LiquidBridge::mobileFraction(1.0, 1.0) : 1.0;
+        const double term = bridged ? LiquidBridge::equalSphereMobileFraction() : 1.0;
         double maxSum = 0.0;
         for (std::uint32_t c = 0; c < maxCount; ++c) maxSum += term;
         return maxSum;
@@ -389,7 +389,7 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
     double* __restrict q1J = q1J_.data();
     double* __restrict moveI = moveI_.data();
     double* __restrict moveJ = moveJ_.data();
-    const double equalMobile = LiquidBridge::mobileFraction(1.0, 1.0);
+    const double equalMobile = LiquidBridge::equalSphereMobileFraction();
     // Rates into i and j of active pair a from one state (films, bridge).
     struct Rates {
         double intoI, intoJ;
