@@ -2,6 +2,9 @@
 // asserted: they are noisy on shared machines).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -60,6 +63,91 @@ TEST(BenchmarkShear, PrintsOneLinePerCaseWithItsFields) {
         EXPECT_GT(std::stod(w[5]), 0.0);
         EXPECT_NEAR(std::stod(w[6]), std::stod(w[5]) / n, 1e-3 * std::stod(w[6]));
     }
+}
+
+TEST(BenchmarkShear, WritesTheDryStateForLammps) {
+    // --lammps DIR: the state after the warm-up as a LAMMPS data file, and gran/hooke/history
+    // coefficients that are the same contact law: e_n = 0.9 and Δt = t_c/50 follow from them in
+    // closed form (damped oscillator of m_eff = m/2, F = −k_n δ − m_eff γ_n v_n). A liquid case
+    // writes nothing and says so.
+    const TempCase dir;
+    const auto r = runUtility("benchmarkShear", "--cases dry-phi0.50,C-phi0.50-eps1e-3 --steps 8 "
+                                                "--warmup 4 --lammps " + dir.quoted("lmp"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("C-phi0.50-eps1e-3: no LAMMPS files"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "lmp" / "C-phi0.50-eps1e-3.data"));
+    const std::size_t n = std::stoul(words(r.output.substr(r.output.find("dry-phi0.50 ")))[1]);
+
+    std::map<std::string, std::string> vars;
+    std::istringstream varText(TempCase::read(dir.path() / "lmp" / "dry-phi0.50.vars"));
+    for (std::string line; std::getline(varText, line);) {
+        const auto w = words(line);
+        ASSERT_EQ(w.size(), 4u) << line;
+        EXPECT_EQ(w[0], "variable");
+        vars[w[1]] = w[3];
+    }
+    EXPECT_EQ(vars["data"], "dry-phi0.50.data");
+    EXPECT_EQ(vars["steps"], "8");
+    const double d = 1e-3, rho = 1000.0;
+    const double meff = 0.5 * rho * std::numbers::pi * d * d * d / 6.0;
+    const double kn = std::stod(vars["kn"]), gn = std::stod(vars["gn"]);
+    const double omega0 = std::sqrt(kn / meff), zeta = 0.5 * gn / omega0;
+    EXPECT_NEAR(std::exp(-std::numbers::pi * zeta / std::sqrt(1.0 - zeta * zeta)), 0.9, 1e-12);
+    const double tc = std::numbers::pi / (omega0 * std::sqrt(1.0 - zeta * zeta));
+    EXPECT_NEAR(std::stod(vars["dt"]), tc / 50.0, 1e-12 * tc);
+    EXPECT_EQ(std::stod(vars["kt"]), kn);  // contact.stiffnessRatio = 1
+    EXPECT_EQ(std::stod(vars["gt"]), gn);
+    EXPECT_EQ(std::stod(vars["mu"]), 0.1);
+    EXPECT_NEAR(std::stod(vars["skin"]), 0.2 * d, 1e-15);
+
+    // Header, box with the Lees–Edwards offset as tilt, N atoms and N velocities.
+    std::istringstream data(TempCase::read(dir.path() / "lmp" / "dry-phi0.50.data"));
+    std::string line;
+    double h = 0.0, tilt = 1.0;
+    std::size_t atoms = 0, velocities = 0;
+    std::string section;
+    while (std::getline(data, line)) {
+        const auto w = words(line);
+        if (w.empty()) continue;
+        if (w.size() == 2 && w[1] == "atoms") {
+            EXPECT_EQ(std::stoul(w[0]), n);
+        }
+        if (w.size() == 4 && w[2] == "ylo") h = std::stod(w[1]);
+        if (w.size() == 6 && w[3] == "xy") tilt = std::stod(w[0]);
+        if (w[0] == "Atoms" || w[0] == "Velocities") {
+            section = w[0];
+            continue;
+        }
+        if (section == "Atoms") {
+            ASSERT_EQ(w.size(), 7u) << line;  // id type diameter density x y z
+            EXPECT_EQ(std::stoul(w[0]), ++atoms);
+            EXPECT_EQ(std::stod(w[2]), d);
+            EXPECT_EQ(std::stod(w[3]), rho);
+            for (int c = 4; c < 7; ++c) {
+                EXPECT_GE(std::stod(w[c]), 0.0) << line;
+                EXPECT_LT(std::stod(w[c]), h) << line;
+            }
+        } else if (section == "Velocities") {
+            ASSERT_EQ(w.size(), 7u) << line;  // id v w
+            EXPECT_EQ(std::stoul(w[0]), ++velocities);
+        }
+    }
+    EXPECT_NEAR(h, 15.0 * d, 0.01 * d);
+    EXPECT_GE(tilt, -0.5 * h);
+    EXPECT_LT(tilt, 0.5 * h);
+    EXPECT_NE(tilt, 0.0);  // the warm-up sheared the box
+    EXPECT_EQ(atoms, n);
+    EXPECT_EQ(velocities, n);
+}
+
+TEST(BenchmarkShear, LammpsDirectoryThatCannotBeMadeIsAnError) {
+    const TempCase dir;
+    dir.write("file", "not a directory");
+    const auto r = runUtility("benchmarkShear", "--cases dry-phi0.50 --lammps " +
+                                                    dir.quoted("file/sub"));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--lammps: cannot create directory"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("dry-phi0.50 "), std::string::npos) << r.output;  // nothing ran
 }
 
 TEST(BenchmarkShear, UnknownCaseListsTheKnownOnes) {

@@ -14,6 +14,11 @@
 // phi with Gamma = 1e-2, eps = 1e-3, the transfer pass run every step as the shearFlowLiquid
 // solver does (run::LiquidTransport: beforeStep, step, afterStep with wet/dry layers and the
 // liquid books); scaling cases dry-phi0.60-N1e3 ... N1e6 with H/d_p chosen for that N.
+//
+// With --lammps DIR each case's state after the warm-up is also written as a LAMMPS data file
+// DIR/<case>.data with the matching parameters in DIR/<case>.vars, so that
+// utilities/benchmarkShear/lammpsShear.in runs the same particles with LAMMPS
+// (docs/performance.md "LAMMPS on the same host").
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -21,11 +26,14 @@
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -144,6 +152,53 @@ std::string roundTripText(double ns) {
     return os.str();
 }
 
+
+/// The dry state of a case as a LAMMPS data file (atom_style sphere, triclinic box whose tilt
+/// is the Lees–Edwards offset in [−H/2, H/2), lab-frame velocities) and the pair coefficients
+/// of gran/hooke/history with the same contact law (γ_n = η_n/m_eff; k_t, γ_t by the stiffness
+/// ratio) as LAMMPS variables, for the comparison in docs/performance.md.
+void writeLammps(const std::filesystem::path& dir, const std::string& name,
+                 const pendular::solver::DemSolver& dem,
+                 const pendular::run::ParticleParameters& params, double skin, long steps) {
+    const auto& p = dem.particles();
+    const auto& box = dem.box();
+    const double h = box.length();
+    double tilt = box.offset();
+    if (tilt >= 0.5 * h) tilt -= h;
+    std::ofstream data(dir / (name + ".data"));
+    data << std::setprecision(17);
+    data << "pendular benchmarkShear " << name << " after the warm-up\n\n"
+         << p.size() << " atoms\n1 atom types\n\n"
+         << "0 " << h << " xlo xhi\n0 " << h << " ylo yhi\n0 " << h << " zlo zhi\n"
+         << tilt << " 0 0 xy xz yz\n\nAtoms # sphere\n\n";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto& x = p.position()[i];
+        data << i + 1 << " 1 " << 2.0 * p.radius()[i] << " " << p.density()[i] << " " << x.x()
+             << " " << x.y() << " " << x.z() << "\n";
+    }
+    data << "\nVelocities\n\n";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto& v = p.velocity()[i];
+        const auto& w = p.angularVelocity()[i];
+        data << i + 1 << " " << v.x() << " " << v.y() << " " << v.z() << " " << w.x() << " "
+             << w.y() << " " << w.z() << "\n";
+    }
+    if (!data) throw std::runtime_error("cannot write " + (dir / (name + ".data")).string());
+    const double gn = params.etan / params.effectiveMass();
+    std::ofstream vars(dir / (name + ".vars"));
+    vars << std::setprecision(17) << "variable data string " << name << ".data\n"
+         << "variable kn equal " << params.kn << "\n"
+         << "variable kt equal " << params.stiffnessRatio * params.kn << "\n"
+         << "variable gn equal " << gn << "\n"
+         << "variable gt equal " << params.stiffnessRatio * gn << "\n"
+         << "variable mu equal " << params.friction << "\n"
+         << "variable dt equal " << params.timeStep << "\n"
+         << "variable shear equal " << params.shearRate << "\n"
+         << "variable skin equal " << skin * params.diameter << "\n"
+         << "variable steps equal " << steps << "\n";
+    if (!vars) throw std::runtime_error("cannot write " + (dir / (name + ".vars")).string());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -158,6 +213,7 @@ int main(int argc, char** argv) {
     long steps = 0, warmup = -1;
     double skin = 0.2;
     bool parts = false;
+    std::string lammpsDir;
     desc.add_options()("help", "print this help")("cases", po::value(&list)->default_value(list),
                                                   "comma-separated case names")(
         "threads", po::value(&threads)->default_value(1), "OpenMP threads")(
@@ -168,7 +224,10 @@ int main(int argc, char** argv) {
         "skin", po::value(&skin)->default_value(skin), "Verlet skin [d_p]")(
         "parts", po::bool_switch(&parts),
         "also print to stderr where the timed steps went (motion, list builds, pair loop, "
-        "liquid) and the number of list builds");
+        "liquid) and the number of list builds")(
+        "lammps", po::value(&lammpsDir),
+        "also write each dry case's state after the warm-up as DIR/<case>.data and .vars for "
+        "utilities/benchmarkShear/lammpsShear.in");
     // Errors as the applications report them (io::runGuarded): 2 for bad input, 1 otherwise.
     return io::runGuarded("benchmarkShear", [&] {
         po::variables_map vm;
@@ -193,6 +252,14 @@ int main(int argc, char** argv) {
                 throw io::InputError("unknown case '" + s + "' (allowed:" + allowed + ")");
             }
             chosen.push_back(c);
+        }
+        if (!lammpsDir.empty()) {
+            // Before any case runs: a directory that cannot be made is bad input.
+            std::error_code error;
+            std::filesystem::create_directories(lammpsDir, error);
+            if (error || !std::filesystem::is_directory(lammpsDir))
+                throw io::InputError("--lammps: cannot create directory '" + lammpsDir + "'" +
+                                     (error ? " (" + error.message() + ")" : ""));
         }
         omp_set_num_threads(threads);
         // As the applications do (io::runApplication): freed list buffers leave the resident set.
@@ -243,6 +310,12 @@ int main(int argc, char** argv) {
             const long timed = steps > 0 ? steps : c->steps;
             const long untimed = warmup >= 0 ? warmup : timed / 4;
             for (long s = 0; s < untimed; ++s) advance();
+            if (!lammpsDir.empty()) {
+                if (liquid)
+                    std::cerr << c->name << ": no LAMMPS files (LAMMPS has no liquid bridges)\n";
+                else
+                    writeLammps(lammpsDir, c->name, dem, params, skin, timed);
+            }
             dem.resetTimings();
             const std::size_t builds0 = dem.neighbours().buildCount();
             const auto t0 = std::chrono::steady_clock::now();
