@@ -37,6 +37,8 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
     seed_ = dict.getInt("run.seed", 1, Range::nonNegative());
     threads_ = dict.getInt("run.threads", 1, Range::atLeast(1));
     skin_ = dict.getReal("run.neighbourSkin", 0.2, Range::open(0.0, 1.0));
+    innerSkin_ = dict.getReal("run.innerSkin", ShearSetup::defaultInnerSkin,
+                              {0.0, true, skin_, false});
     seriesInterval_ = dict.getReal("write.seriesInterval", 0.01, Range::positive());
     vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
     checkpointInterval_ = dict.getReal("write.checkpointInterval", 0.0, Range::nonNegative());
@@ -104,7 +106,7 @@ void ShearFlowRun::execute() {
 
     // Everything is read (and a bad checkpoint refused) before any file is written.
     ShearSetup setup{volumeFraction_, boxLength_, static_cast<std::uint64_t>(seed_), skin_,
-                     static_cast<int>(threads_)};
+                     static_cast<int>(threads_), innerSkin_};
     std::optional<io::CheckpointFile> checkpoint;
     if (restart_) checkpoint = io::CheckpointFile::open(checkpointPath);
     std::cout << appName() << ": ";

@@ -50,7 +50,7 @@ private:
     std::filesystem::path caseDir_;
     Transport transport_;
     ParticleParameters params_;
-    double volumeFraction_, boxLength_, endStrain_, averageFrom_, skin_, seriesInterval_;
+    double volumeFraction_, boxLength_, endStrain_, averageFrom_, skin_, innerSkin_, seriesInterval_;
     double progressInterval_, layerThickness_, vtkInterval_, checkpointInterval_;
     bool restart_;
     long seed_, threads_, bins_;

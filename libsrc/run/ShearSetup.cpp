@@ -38,7 +38,9 @@ solver::DemSolver ShearSetup::build(const ParticleParameters& params, std::ostre
 }
 
 solver::DemSettings ShearSetup::settings(const ParticleParameters& params) const {
-    return {params.timeStep, skinInDiameters * params.diameter, 20, threads};
+    solver::DemSettings s{params.timeStep, skinInDiameters * params.diameter, 20, threads};
+    s.innerSkin = innerSkinInDiameters * params.diameter;
+    return s;
 }
 
 }  // namespace pendular::run

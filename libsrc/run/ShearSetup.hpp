@@ -19,6 +19,9 @@ struct ShearSetup {
     std::uint64_t seed = 1;
     double skinInDiameters = 0.2;
     int threads = 1;
+    /// DemSettings::innerSkin in d_p (run.innerSkin; 0: off).
+    double innerSkinInDiameters = defaultInnerSkin;
+    static constexpr double defaultInnerSkin = 0.03;  // docs/performance.md, seventh round
 
     /// Integration settings of the run (Δt = t_c/N_tc, skin, sorting, threads).
     solver::DemSettings settings(const ParticleParameters& params) const;

@@ -27,6 +27,8 @@ DemSolver::DemSolver(core::Particles particles, core::LeesEdwardsBox box,
     if (!(settings.timeStep > 0.0))
         throw std::invalid_argument("DemSolver: time step must be positive");
     if (settings.threads < 1) throw std::invalid_argument("DemSolver: threads must be >= 1");
+    if (!(settings.innerSkin >= 0.0))
+        throw std::invalid_argument("DemSolver: inner skin must be >= 0");
     auto& x = particles_.position();
     auto& v = particles_.velocity();
     for (std::size_t i = 0; i < particles_.size(); ++i) box_.wrap(x[i], v[i]);
@@ -35,6 +37,12 @@ DemSolver::DemSolver(core::Particles particles, core::LeesEdwardsBox box,
 void DemSolver::setThreads(int threads) {
     if (threads < 1) throw std::invalid_argument("DemSolver: threads must be >= 1");
     settings_.threads = threads;
+}
+
+void DemSolver::setInnerSkin(double innerSkin) {
+    if (!(innerSkin >= 0.0)) throw std::invalid_argument("DemSolver: inner skin must be >= 0");
+    settings_.innerSkin = innerSkin;
+    innerRevision_ = ~std::uint64_t{0};  // select again at the next step
 }
 
 int DemSolver::threadCount() const {
@@ -131,7 +139,7 @@ void DemSolver::syncWithList(int threads) {
     syncedThreads_ = threads;
 }
 
-double DemSolver::moveBlock(std::size_t i0, std::size_t i1) {
+double DemSolver::moveBlock(std::size_t i0, std::size_t i1, double& maxInnerOut) {
     const std::size_t n = particles_.size();
     const double dt = settings_.timeStep;
     const double h = 0.5 * dt;
@@ -145,10 +153,11 @@ double DemSolver::moveBlock(std::size_t i0, std::size_t i1) {
     Vec3* __restrict vp = vPred_.data();
     Vec3* __restrict wp = wPred_.data();
     const bool test = list_.offsets().size() == n + 1;
+    const bool innerTest = innerOn() && innerX0_.size() == n;
     const core::LeesEdwardsBox box = box_;
     const double now = time_;
     const double length = box.length();
-    double maxA2 = 0.0;
+    double maxA2 = 0.0, maxInner = 0.0;
     for (std::size_t i = i0; i < i1; ++i) {
         const Vec3 fi = f[i], ti = t[i];
         const double hm = h * im[i], hi = h * ii[i];
@@ -171,7 +180,15 @@ double DemSolver::moveBlock(std::size_t i0, std::size_t i1) {
         f[i].setZero();
         t[i].setZero();
         if (test) maxA2 = std::max(maxA2, list_.displacementSquared(i, xi, box, now));
+        if (innerTest) {
+            const Vec3& x0 = innerX0_[i];
+            const double ax = (xi.x() - x0.x()) -
+                              box.shearRate() * (x0.y() - 0.5 * length) * (now - innerTime_);
+            maxInner = std::max(maxInner,
+                                box.minimumImageSquaredNorm(ax, xi.y() - x0.y(), xi.z() - x0.z()));
+        }
     }
+    maxInnerOut = maxInner;
     return maxA2;
 }
 
@@ -203,16 +220,22 @@ void DemSolver::step() {
     syncWithList(threads);  // nothing to do unless the list or the thread count changed
     prepareNearPairs(threads);
     threadMax_.resize(static_cast<std::size_t>(threads));
+    threadMaxInner_.resize(static_cast<std::size_t>(threads));
 
     // One parallel region for the motion and, unless the list must be rebuilt, the pair loop.
     const double t0 = omp_get_wtime();
     double t1 = t0;
-    bool rebuild = false;
+    bool rebuild = false, selected = false;
+    if (innerOn()) {
+        innerX0_.resize(n);
+        inner_.resize(static_cast<std::size_t>(threads));
+    }
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const int tid = threads > 1 ? omp_get_thread_num() : 0;
         threadMax_[static_cast<std::size_t>(tid)] =
-            moveBlock(blockStart(n, tid, threads), blockStart(n, tid + 1, threads));
+            moveBlock(blockStart(n, tid, threads), blockStart(n, tid + 1, threads),
+                      threadMaxInner_[static_cast<std::size_t>(tid)]);
         if (threads > 1) {
 #pragma omp barrier
         }
@@ -224,7 +247,13 @@ void DemSolver::step() {
             rebuild = again;
             t1 = omp_get_wtime();
         }
-        if (!again) pairRowsFor<true>(stats, tid, threads);
+        if (!again) {
+            double maxInner = 0.0;
+            for (const double a : threadMaxInner_) maxInner = std::max(maxInner, a);
+            const bool select = innerOn() && innerNeedsSelection(maxInner);
+            if (tid == 0) selected = select;
+            pairRowsFor<true>(stats, tid, threads, select);
+        }
     }
     double t2 = t1;
     if (rebuild) {
@@ -232,6 +261,7 @@ void DemSolver::step() {
         t2 = omp_get_wtime();
         pairLoop<true>(stats ? &stats_ : nullptr, threads);
     } else {
+        if (selected) innerSelected();
         if (stats) combineStatistics(&stats_, threads);
         if (nearWanted_) finishNearPairs();
     }
@@ -272,28 +302,51 @@ template <bool Kick>
 void DemSolver::pairLoop(PairStatistics* stats, int threads) {
     syncWithList(threads);
     prepareNearPairs(threads);
+    const bool select = innerOn();
+    if (select) {
+        innerX0_.resize(particles_.size());
+        inner_.resize(static_cast<std::size_t>(threads));
+    }
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const int tid = threads > 1 ? omp_get_thread_num() : 0;
-        pairRowsFor<Kick>(stats != nullptr, tid, threads);
+        pairRowsFor<Kick>(stats != nullptr, tid, threads, select);
     }
+    if (select) innerSelected();
     if (stats) combineStatistics(stats, threads);
     if (nearWanted_) finishNearPairs();
 }
 
 template <bool Kick>
-void DemSolver::pairRowsFor(bool stats, int tid, int threads) {
+void DemSolver::pairRowsFor(bool stats, int tid, int threads, bool select) {
     if (stats) {
         if (nearWanted_)
-            pairRows<true, Kick, true>(tid, threads);
+            pairRows<true, Kick, true>(tid, threads, select);
         else
-            pairRows<true, Kick, false>(tid, threads);
+            pairRows<true, Kick, false>(tid, threads, select);
     } else {
         if (nearWanted_)
-            pairRows<false, Kick, true>(tid, threads);
+            pairRows<false, Kick, true>(tid, threads, select);
         else
-            pairRows<false, Kick, false>(tid, threads);
+            pairRows<false, Kick, false>(tid, threads, select);
     }
+}
+
+bool DemSolver::innerNeedsSelection(double maxInnerSquared) const {
+    if (innerRevision_ != list_.revision() || innerRange_ != range_ ||
+        innerThreads_ != syncedThreads_)
+        return true;
+    const double affine = std::abs(box_.shearRate()) * innerCut_ * (time_ - innerTime_);
+    return 2.0 * std::sqrt(maxInnerSquared) + affine > settings_.innerSkin;
+}
+
+void DemSolver::innerSelected() {
+    innerRevision_ = list_.revision();
+    innerRange_ = range_;
+    innerTime_ = time_;
+    innerCut_ = 2.0 * particles_.maxRadius() + range_ + settings_.innerSkin;
+    innerThreads_ = syncedThreads_;
+    ++innerSelections_;
 }
 
 void DemSolver::prepareNearPairs(int threads) {
@@ -336,7 +389,7 @@ struct ScreenInput {
     // With Prefetch: what the gather and scatter of a pair read and write, and the pair count.
     const Vec3 *vp, *wp, *f, *t;
     const double* im;
-    std::uint32_t pairEnd;  // end of this thread's pairs
+    std::uint32_t pairEnd;  // end of this thread's screened pairs (index into the slots)
     std::uint32_t ownEnd;   // end of this thread's block of rows
 };
 
@@ -353,9 +406,10 @@ constexpr std::uint32_t prefetchAhead = 64;
 /// |d| <= (r_i + r_j + range)(1 + 5e-10) at in.near[nearCount] (the same way, without a
 /// branch). Kept out of line: with few live pointers the loop keeps them in registers.
 template <bool Near, bool Prefetch>
-[[gnu::noinline]] std::size_t screenPairs(const ScreenInput& in, std::uint32_t k0, std::uint32_t k1,
-                                          ContactBatch& batch, std::uint32_t* __restrict slot,
-                                          std::size_t& nearCount) {
+[[gnu::noinline]] std::size_t screenPairs(const ScreenInput& in,
+                                          const std::uint32_t* __restrict slots, std::size_t q0,
+                                          std::size_t q1, ContactBatch& batch,
+                                          std::uint32_t* __restrict slot, std::size_t& nearCount) {
     using B = ContactBatch;
     const double* __restrict x = in.x;
     const double* __restrict r = in.r;
@@ -367,15 +421,18 @@ template <bool Near, bool Prefetch>
     std::uint32_t* __restrict near = in.near;
     const double range = in.range;
     std::size_t m = 0, nn = nearCount;
-    for (std::uint32_t k = k0; k < k1; ++k) {
+    for (std::size_t q = q0; q < q1; ++q) {
+        const std::uint32_t k = slots ? slots[q] : static_cast<std::uint32_t>(q);
         const std::size_t a = rows[k], b = nb[k];
         if constexpr (Prefetch) {
             // Particle j of a later pair: its position, radius, predicted velocities, mass and
             // force/torque (written in the scatter), and that pair's history. Particle i's are
             // sequential in the list and left to the hardware prefetcher.
             // Not beyond this thread's pairs (their histories are the other thread's lines).
-            if (k + prefetchAhead < in.pairEnd) [[likely]] {
-                const std::uint32_t kp = k + prefetchAhead, bp = nb[kp];
+            if (q + prefetchAhead < in.pairEnd) [[likely]] {
+                const std::uint32_t kp = slots ? slots[q + prefetchAhead]
+                                               : static_cast<std::uint32_t>(q + prefetchAhead);
+                const std::uint32_t bp = nb[kp];
                 __builtin_prefetch(&x[3 * bp]);
                 __builtin_prefetch(&r[bp]);
                 __builtin_prefetch(&in.vp[bp]);
@@ -425,6 +482,44 @@ template <bool Near, bool Prefetch>
     return m;
 }
 
+/// The inner pairs of slots [k0, k1): those with |d| < r_i + r_j + cut (the screening's
+/// minimum image), into out (ascending). A pair left out cannot touch; one that touched at the
+/// last step (it cannot have moved that far in a step, but nothing else would reset it) is
+/// reset as the screening resets a pair that stopped touching.
+[[gnu::noinline]] void selectInner(const ScreenInput& in, std::uint32_t k0, std::uint32_t k1,
+                                   double cut, std::vector<std::uint32_t>& out) {
+    const double* __restrict x = in.x;
+    const double* __restrict r = in.r;
+    const std::uint32_t* __restrict nb = in.nb;
+    const std::uint32_t* __restrict rows = in.rows;
+    const double length = in.length, halfLength = in.halfLength, shift = in.shift;
+    if (out.capacity() < k1 - k0) out.reserve(k1 - k0);
+    out.resize(k1 - k0);
+    std::uint32_t* __restrict o = out.data();
+    std::size_t m = 0;
+    for (std::uint32_t k = k0; k < k1; ++k) {
+        const std::size_t a = rows[k], b = nb[k];
+        double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
+               dz = x[3 * a + 2] - x[3 * b + 2];
+        const double sy = dy > halfLength ? 1.0 : (dy < -halfLength ? -1.0 : 0.0);
+        dy -= sy * length;
+        dx -= sy * shift;
+        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
+        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
+        dz -= dz > halfLength ? length : (dz < -halfLength ? -length : 0.0);
+        const double reach = r[a] + r[b] + cut;
+        const bool inside = dx * dx + dy * dy + dz * dz < reach * reach;
+        o[m] = k;
+        m += inside ? 1u : 0u;
+        if (!inside && in.touched[k]) [[unlikely]] {
+            in.touched[k] = 0;
+            in.hist[k].touched = false;
+            in.hist[k].springT.setZero();
+        }
+    }
+    out.resize(m);
+}
+
 /// Gathers velocities, spins, radii, effective masses and springs of touching pairs 0..m−1.
 [[gnu::noinline]] void gatherContacts(std::size_t m, ContactBatch& batch,
                                       const std::uint32_t* __restrict slot,
@@ -460,7 +555,7 @@ template <bool Near, bool Prefetch>
 }  // namespace
 
 template <bool Stats, bool Kick, bool Near>
-void DemSolver::pairRows(int tid, int threads) {
+void DemSolver::pairRows(int tid, int threads, bool select) {
     using B = ContactBatch;
     const Vec3* __restrict vp = vPred_.data();
     const Vec3* __restrict wp = wPred_.data();
@@ -508,26 +603,45 @@ void DemSolver::pairRows(int tid, int threads) {
     ContactBatch& batch = batches_[static_cast<std::size_t>(tid)];
     std::uint32_t* __restrict slotOf = batchSlots_[static_cast<std::size_t>(tid)].data();
 
+    // The pairs screened: every pair of the block, or its inner pairs (selected first when
+    // the particles may have moved too far since the last selection).
+    const std::uint32_t kBegin = off[i0], kEnd = off[i1];
+    const std::uint32_t* slots = nullptr;
+    std::size_t qBegin = kBegin, qEnd = kEnd;
+    if (innerOn()) {
+        auto& inner = inner_[static_cast<std::size_t>(tid)];
+        if (select) {
+            selectInner(screen, kBegin, kEnd, range_ + settings_.innerSkin, inner);
+            const Vec3* x = particles_.position().data();
+            std::copy(x + i0, x + i1, innerX0_.begin() + static_cast<std::ptrdiff_t>(i0));
+        }
+        slots = inner.data();
+        qBegin = 0;
+        qEnd = inner.size();
+    }
+    screen.pairEnd = static_cast<std::uint32_t>(qEnd);
+
     PairStatistics local;
     std::size_t rowDone = i0;  // rows before this one have been kicked
-    const std::uint32_t kEnd = off[i1];
-    for (std::uint32_t k = off[i0]; k < kEnd;) {
-        // Batches of consecutive pairs; a row may span two batches.
-        const std::uint32_t k1 =
-            std::min<std::uint32_t>(kEnd, k + static_cast<std::uint32_t>(B::capacity));
+    // The row whose own pairs are being summed (i1: none), and their sums so far: a row's sum
+    // runs over its pairs in list order whatever the batches, so that it does not depend on
+    // which pairs are screened.
+    std::size_t row = i1;
+    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    for (std::size_t q = qBegin; q < qEnd;) {
+        // Batches of consecutive pairs; a row may span several batches.
+        const std::size_t q1 = std::min(qEnd, q + B::capacity);
         const std::size_t m =
-            prefetch ? screenPairs<Near, true>(screen, k, k1, batch, slotOf, nearCount)
-                     : screenPairs<Near, false>(screen, k, k1, batch, slotOf, nearCount);
+            prefetch ? screenPairs<Near, true>(screen, slots, q, q1, batch, slotOf, nearCount)
+                     : screenPairs<Near, false>(screen, slots, q, q1, batch, slotOf, nearCount);
         gatherContacts(m, batch, slotOf, pairRow, nb, vp, wp, particles_.radius().data(), im, hist);
         batch.evaluate(m, dt);
-        // Scatter in list order: the force on i of its pairs in this batch is summed first.
-        std::size_t row = i1;
-        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-        for (std::size_t q = 0; q < m; ++q) {
-            const std::uint32_t a = pairRow[slotOf[q]], b = nb[slotOf[q]];
-            neighbour::PairHistory& hk = hist[slotOf[q]];
+        // Scatter in list order: the force on i of its pairs is summed first.
+        for (std::size_t c = 0; c < m; ++c) {
+            const std::uint32_t a = pairRow[slotOf[c]], b = nb[slotOf[c]];
+            neighbour::PairHistory& hk = hist[slotOf[c]];
             hk.touched = true;
-            hk.springT = Vec3(batch[B::sx][q], batch[B::sy][q], batch[B::sz][q]);
+            hk.springT = Vec3(batch[B::sx][c], batch[B::sy][c], batch[B::sz][c]);
             if (a != row) {
                 if (row != i1) {
                     f[row] += fi;
@@ -537,10 +651,10 @@ void DemSolver::pairRows(int tid, int threads) {
                 fi.setZero();
                 ti.setZero();
             }
-            const Vec3 fq(batch[B::fx][q], batch[B::fy][q], batch[B::fz][q]);
-            const Vec3 tj(batch[B::tjx][q], batch[B::tjy][q], batch[B::tjz][q]);
+            const Vec3 fq(batch[B::fx][c], batch[B::fy][c], batch[B::fz][c]);
+            const Vec3 tj(batch[B::tjx][c], batch[B::tjy][c], batch[B::tjz][c]);
             fi += fq;
-            ti += Vec3(batch[B::tix][q], batch[B::tiy][q], batch[B::tiz][q]);
+            ti += Vec3(batch[B::tix][c], batch[B::tiy][c], batch[B::tiz][c]);
             if (b < i1) {
                 f[b] -= fq;
                 t[b] += tj;
@@ -550,26 +664,36 @@ void DemSolver::pairRows(int tid, int threads) {
             }
             if constexpr (Stats) {
                 local.virial +=
-                    Vec3(batch[B::dx][q], batch[B::dy][q], batch[B::dz][q]) * fq.transpose();
+                    Vec3(batch[B::dx][c], batch[B::dy][c], batch[B::dz][c]) * fq.transpose();
                 ++local.contacts;
-                local.maxOverlap = std::max(local.maxOverlap, batch[B::overlap][q]);
+                local.maxOverlap = std::max(local.maxOverlap, batch[B::overlap][c]);
             }
         }
-        if (row != i1) {
+        q = q1;
+        // Every pair before slot kDone is done.
+        const std::uint32_t kDone =
+            q < qEnd ? (slots ? slots[q] : static_cast<std::uint32_t>(q)) : kEnd;
+        if (row != i1 && off[row + 1] <= kDone) {
             f[row] += fi;
             t[row] += ti;
+            row = i1;
+            fi.setZero();
+            ti.setZero();
         }
-        k = k1;
         // Rows before these only add to higher rows, so the force of a row whose pairs are all
         // done is complete, unless a pair of an earlier block reaches it (that waits for the
         // buffers).
         if constexpr (Kick) {
-            for (; rowDone < i1 && off[rowDone + 1] <= k1; ++rowDone) {
+            for (; rowDone < i1 && off[rowDone + 1] <= kDone; ++rowDone) {
                 if (foreign[rowDone]) continue;
                 v[rowDone] += (h * im[rowDone]) * f[rowDone];
                 w[rowDone] += (h * ii[rowDone]) * t[rowDone];
             }
         }
+    }
+    if (row != i1) {
+        f[row] += fi;
+        t[row] += ti;
     }
     if constexpr (Kick) {
         for (; rowDone < i1; ++rowDone) {  // rows without pairs after the last batch

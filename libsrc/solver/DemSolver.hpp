@@ -47,6 +47,10 @@ struct DemSettings {
     /// read and write a few pairs ahead. Below that its arrays stay in the caches and the
     /// prefetch instructions only cost time (docs/performance.md, "Prefetching").
     std::size_t minParticlesToPrefetch = 30000;
+    /// Skin [m] of the inner list: the pair loop screens only the listed pairs within
+    /// r_i + r_j + range + innerSkin, re-selected from the Verlet list whenever particles could
+    /// have come closer than that (the list's test with innerSkin); 0 or >= skin: every pair.
+    double innerSkin = 0.0;
 };
 
 /// Owns the particles, the Lees–Edwards box, the contact model and the Verlet list, and
@@ -61,7 +65,13 @@ struct DemSettings {
 /// in batches of 128 consecutive pairs: it screens them without a branch on contact (a byte
 /// per pair mirrors PairHistory::touched, so non-touching pairs never read their history),
 /// evaluates the touching ones in SIMD lanes (ContactBatch, the equations of
-/// LinearSpringDashpot) and adds the forces in list order. In large systems
+/// LinearSpringDashpot) and adds the forces in list order, each row's own pairs summed in one
+/// running sum whatever the batches. With DemSettings::innerSkin it screens only the listed
+/// pairs within r_i + r_j + range + innerSkin, selected again from the list whenever the
+/// list's rebuild test with innerSkin fails (2 max|a_i| + γ r_cut (t − t_s) > innerSkin, a_i
+/// the displacement since the selection at t_s), so no other pair can touch or come within
+/// range meanwhile: the same contacts in the same order, hence the same run bit for bit, with
+/// a quarter (φ = 0.64) to two thirds (φ = 0.5) fewer pairs screened per step. In large systems
 /// (DemSettings::minParticlesToPrefetch) the screening also prefetches what the pair 64 places
 /// ahead will read and write. With T > 1 threads (one parallel
 /// region per step) the rows of the list are split into T contiguous blocks of about equal
@@ -105,6 +115,10 @@ public:
     void setThreads(int threads);
     /// Threads the next step will use (DemSettings::threads, fewer for a small system).
     int threadCount() const;
+    /// DemSettings::innerSkin [m], >= 0 (the run's results do not depend on it).
+    void setInnerSkin(double innerSkin);
+    /// Selections of inner pairs so far (0 when the inner list is off).
+    std::size_t innerSelectionCount() const { return innerSelections_; }
 
     /// Ensures the list is valid for the current positions; rebuilds (and sorts) when needed.
     void updateNeighbours();
@@ -164,7 +178,7 @@ private:
     /// First half kick, drift, wrap, prediction of the end-of-step velocities and zeroing of
     /// forces in one pass over particles [i0, i1); returns their max |a_i|² for the rebuild
     /// test. Called by each thread for its block.
-    double moveBlock(std::size_t i0, std::size_t i1);
+    double moveBlock(std::size_t i0, std::size_t i1, double& maxInner);
     /// Sums the per-thread statistics in thread order.
     void combineStatistics(PairStatistics* stats, int threads) const;
     /// Forces without moving: prediction = current velocities.
@@ -175,11 +189,17 @@ private:
     /// One thread's block of rows of the pair loop, then its share of the buffer reduction
     /// (a barrier inside when threads > 1: call from within the parallel region). With Near,
     /// also the thread's near pairs (near_).
+    /// With select, the thread first selects its inner pairs (inner_) from its block.
     template <bool Stats, bool Kick, bool Near>
-    void pairRows(int tid, int threads);
+    void pairRows(int tid, int threads, bool select);
     /// pairRows for the run-time choice of statistics and near pairs.
     template <bool Kick>
-    void pairRowsFor(bool stats, int tid, int threads);
+    void pairRowsFor(bool stats, int tid, int threads, bool select);
+    /// Whether the inner pairs must be selected again (list, range or threads changed, or
+    /// particles moved up to innerSkin/2 since; maxInnerSquared: max_i |a_i|² since then).
+    bool innerNeedsSelection(double maxInnerSquared) const;
+    /// After a pair loop that selected the inner pairs: what they were selected for.
+    void innerSelected();
     /// Before a pair loop with near pairs: one output block per thread's pairs.
     void prepareNearPairs(int threads);
     /// After a pair loop with near pairs: joins the threads' blocks and marks them current.
@@ -215,6 +235,18 @@ private:
     std::vector<std::vector<Vec3>> bufferF_, bufferT_;
     std::vector<PairStatistics> threadStats_;
     std::vector<double> threadMax_;  // max |a_i|² of each thread's block
+    // Inner list (DemSettings::innerSkin): per thread the slots of its block within the inner
+    // cut-off, the positions and time it was selected at, and the list revision and range.
+    std::vector<std::vector<std::uint32_t>> inner_;
+    std::vector<Vec3> innerX0_;
+    double innerTime_ = 0.0;
+    double innerCut_ = 0.0;
+    std::uint64_t innerRevision_ = ~std::uint64_t{0};
+    double innerRange_ = -1.0;
+    int innerThreads_ = 0;
+    std::size_t innerSelections_ = 0;
+    std::vector<double> threadMaxInner_;
+    bool innerOn() const { return settings_.innerSkin > 0.0 && settings_.innerSkin < settings_.skin; }
     // Per thread: the batch of touching pairs and their slots in the list.
     std::vector<ContactBatch> batches_;
     std::vector<std::vector<std::uint32_t>> batchSlots_;

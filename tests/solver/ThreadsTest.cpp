@@ -206,6 +206,9 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
         near.setThreads(threads);
         ASSERT_EQ(near.threadCount(), threads);
         near.setNearPairsWanted(true);
+        // And screening only the inner pairs (DemSettings::innerSkin), which must not change a
+        // thing either.
+        near.setInnerSkin(0.02 * kD);
         transfer::LiquidTransfer tAll, tNear;
         // The parallel classification even for this small bed.
         tAll.setMinPairsPerThread(1);
@@ -233,6 +236,7 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
         EXPECT_GT(formations, 50u);
         EXPECT_GT(ruptures, 50u);
         EXPECT_GT(all.neighbours().buildCount(), builds0 + 2);
+        EXPECT_GT(near.innerSelectionCount(), near.neighbours().buildCount() - builds0 + 5);
         // The near path was taken (a dense bed has bridges on most listed pairs).
         EXPECT_LT(screenedNear, screenedAll * 4 / 5);
         const auto ha = all.neighbours().history(), hn = near.neighbours().history();
@@ -327,6 +331,31 @@ TEST(Threads, PrefetchingDoesNotChangeARun) {
         }
         EXPECT_GT(a.neighbours().buildCount(), 5u);
         expectBitIdentical(a, b);
+    }
+}
+
+TEST(Threads, InnerListDoesNotChangeARun) {
+    SKIP_IN_THREADS2_RUN();
+    // Screening only the listed pairs within the inner skin (selected again whenever particles
+    // may have moved half of it, DemSettings::innerSkin) must give the run that screens every
+    // listed pair, bit for bit: the same contacts in the same order, each row's forces summed
+    // in list order whatever the batches. Also with prefetching, and with an inner skin so thin
+    // that the pairs are selected again at nearly every step.
+    for (const int threads : {1, 2}) {
+        DemSolver a = shearBed(threads), b = shearBed(threads), c = shearBed(threads, true),
+                  d = shearBed(threads);
+        b.setInnerSkin(0.02 * kD);
+        c.setInnerSkin(0.05 * kD);
+        d.setInnerSkin(0.002 * kD);
+        for (int k = 0; k < 600; ++k)
+            for (DemSolver* s : {&a, &b, &c, &d}) s->step();
+        EXPECT_GT(a.neighbours().buildCount(), 5u);
+        EXPECT_EQ(a.innerSelectionCount(), 0u);
+        // Selected between the list's builds, and more often for a thinner skin.
+        EXPECT_GT(c.innerSelectionCount(), c.neighbours().buildCount() + 10);
+        EXPECT_GT(b.innerSelectionCount(), c.innerSelectionCount());
+        EXPECT_GT(d.innerSelectionCount(), 300u);
+        for (const DemSolver* s : {&b, &c, &d}) expectBitIdentical(a, *s);
     }
 }
 

@@ -3,8 +3,9 @@
 // Prints one line per case:
 //   <case> <N> <steps> <seconds> <particle-steps/s> <peak-RSS-bytes> <peak-RSS-bytes/N>
 // measured after a warm-up. All cases: gamma* = 1e-2, e_n = 0.9, mu = 0.1, k_t = k_n,
-// dt = t_c/50, skin 0.2 d_p (--skin). Peak RSS is that of the process while the case ran (packing
-// included): it is reset before each case where Linux allows (/proc/self/clear_refs).
+// dt = t_c/50, skin 0.2 d_p (--skin), inner skin 0.03 d_p (--inner-skin). Peak RSS is that of
+// the process while the case ran (packing included): it is reset before each case where Linux
+// allows (/proc/self/clear_refs).
 //
 // With --threads >= 2 it also prints to stderr, per case, the round trip of a cache line between
 // OpenMP threads 0 and 1 before and after the case: on a virtual machine the vCPUs may sit on
@@ -212,6 +213,7 @@ int main(int argc, char** argv) {
     int threads = 1;
     long steps = 0, warmup = -1;
     double skin = 0.2;
+    double innerSkin = run::ShearSetup::defaultInnerSkin;
     bool parts = false;
     std::string lammpsDir;
     desc.add_options()("help", "print this help")("cases", po::value(&list)->default_value(list),
@@ -222,6 +224,8 @@ int main(int argc, char** argv) {
         "warmup", po::value(&warmup)->default_value(warmup),
         "untimed steps before timing (-1: a quarter of the timed steps)")(
         "skin", po::value(&skin)->default_value(skin), "Verlet skin [d_p]")(
+        "inner-skin", po::value(&innerSkin)->default_value(innerSkin),
+        "skin of the pairs screened every step [d_p] (run.innerSkin; 0: all listed pairs)")(
         "parts", po::bool_switch(&parts),
         "also print to stderr where the timed steps went (motion, list builds, pair loop, "
         "liquid) and the number of list builds")(
@@ -242,6 +246,8 @@ int main(int argc, char** argv) {
         }
         if (threads < 1 || !(skin > 0.0))
             throw io::InputError("--threads must be >= 1 and --skin > 0");
+        if (!(innerSkin >= 0.0 && innerSkin < skin))
+            throw io::InputError("--inner-skin must be >= 0 and below --skin");
         std::vector<const BenchCase*> chosen;
         std::stringstream ss(list);
         for (std::string s; std::getline(ss, s, ',');) {
@@ -281,7 +287,7 @@ int main(int argc, char** argv) {
             const auto dict = io::CaseDictionary::fromOverrides(overrides);
             const auto params = run::ParticleParameters::read(
                 dict, run::ParticleParameters::Stiffness::fromGammaStar, 50);
-            run::ShearSetup setup{c->volumeFraction, c->boxLength, 1, skin, threads};
+            run::ShearSetup setup{c->volumeFraction, c->boxLength, 1, skin, threads, innerSkin};
             solver::DemSolver dem = setup.build(params, nullptr);
 
             // The liquid side exactly as shearFlowLiquid couples it (layers of 1 d_p).
@@ -318,6 +324,7 @@ int main(int argc, char** argv) {
             }
             dem.resetTimings();
             const std::size_t builds0 = dem.neighbours().buildCount();
+            const std::size_t selections0 = dem.innerSelectionCount();
             const auto t0 = std::chrono::steady_clock::now();
             // Per-step means of the liquid pass's pair counts (for --parts).
             double candidates = 0.0, exchanging = 0.0;
@@ -339,7 +346,9 @@ int main(int argc, char** argv) {
                           << tm.pairs * perStep << ", the rest (liquid) "
                           << (sec - tm.motion - tm.neighbours - tm.pairs) * perStep
                           << "; list builds " << dem.neighbours().buildCount() - builds0 << " in "
-                          << timed << " steps; per step " << dem.neighbours().pairCount()
+                          << timed << " steps, inner pairs selected "
+                          << dem.innerSelectionCount() - selections0
+                          << " times; per step " << dem.neighbours().pairCount()
                           << " listed pairs (last), liquid candidates "
                           << candidates / static_cast<double>(timed) << ", exchanging "
                           << exchanging / static_cast<double>(timed) << "\n";
