@@ -55,6 +55,8 @@ public:
     T* block(int t) { return items_.get() + first(t); }
     /// Block t wrote this many items.
     void setCount(int t, std::size_t count) { counts_[static_cast<std::size_t>(t)] = count; }
+    /// Items block t wrote (before gather()).
+    std::size_t count(int t) const { return counts_[static_cast<std::size_t>(t)]; }
     /// Moves the blocks' items together, in block order.
     void gather() {
         std::size_t end = 0;

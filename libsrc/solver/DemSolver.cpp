@@ -181,7 +181,7 @@ double DemSolver::moveBlock(std::size_t i0, std::size_t i1, double& maxInnerOut)
         t[i].setZero();
         if (test) maxA2 = std::max(maxA2, list_.displacementSquared(i, xi, box, now));
         if (innerTest) {
-            const Vec3& x0 = innerX0_[i];
+            const Vec3 x0 = innerX0_[i].cast<double>();
             const double ax = (xi.x() - x0.x()) -
                               box.shearRate() * (x0.y() - 0.5 * length) * (now - innerTime_);
             maxInner = std::max(maxInner,
@@ -226,10 +226,7 @@ void DemSolver::step() {
     const double t0 = omp_get_wtime();
     double t1 = t0;
     bool rebuild = false, selected = false;
-    if (innerOn()) {
-        innerX0_.resize(n);
-        inner_.resize(static_cast<std::size_t>(threads));
-    }
+    prepareInner(threads);
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const int tid = threads > 1 ? omp_get_thread_num() : 0;
@@ -303,10 +300,7 @@ void DemSolver::pairLoop(PairStatistics* stats, int threads) {
     syncWithList(threads);
     prepareNearPairs(threads);
     const bool select = innerOn();
-    if (select) {
-        innerX0_.resize(particles_.size());
-        inner_.resize(static_cast<std::size_t>(threads));
-    }
+    prepareInner(threads);
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const int tid = threads > 1 ? omp_get_thread_num() : 0;
@@ -336,8 +330,26 @@ bool DemSolver::innerNeedsSelection(double maxInnerSquared) const {
     if (innerRevision_ != list_.revision() || innerRange_ != range_ ||
         innerThreads_ != syncedThreads_)
         return true;
-    const double affine = std::abs(box_.shearRate()) * innerCut_ * (time_ - innerTime_);
-    return 2.0 * std::sqrt(maxInnerSquared) + affine > settings_.innerSkin;
+    const double elapsed = time_ - innerTime_;
+    const double affine = std::abs(box_.shearRate()) * innerCut_ * elapsed;
+    // The reference positions are floats: each component within 2^-24 H of the position (a
+    // coordinate in [0, H)), which moves the displacement by at most √3 2^-24 H (1 + γ Δt)
+    // (the affine part uses the reference's y); twice that for the arithmetic.
+    const double rounding = 2.0 * std::sqrt(3.0) * std::ldexp(box_.length(), -24) *
+                            (1.0 + std::abs(box_.shearRate()) * elapsed);
+    return 2.0 * (std::sqrt(maxInnerSquared) + rounding) + affine > settings_.innerSkin;
+}
+
+void DemSolver::prepareInner(int threads) {
+    if (!innerOn() || (innerRevision_ == list_.revision() && innerThreads_ == threads)) return;
+    // The next loop selects (the list or the blocks changed): each block writes from its first
+    // pair, so the storage spans the list but only what is selected is ever written.
+    const auto off = list_.offsets();
+    std::vector<std::size_t> firsts(static_cast<std::size_t>(threads) + 1);
+    for (int t = 0; t <= threads; ++t)
+        firsts[static_cast<std::size_t>(t)] = off[rowStart_[static_cast<std::size_t>(t)]];
+    inner_.prepare(firsts);
+    innerX0_.resize(particles_.size());
 }
 
 void DemSolver::innerSelected() {
@@ -392,6 +404,20 @@ struct ScreenInput {
     std::uint32_t pairEnd;  // end of this thread's screened pairs (index into the slots)
     std::uint32_t ownEnd;   // end of this thread's block of rows
 };
+
+/// LeesEdwardsBox::minimumImage of d = (dx, dy, dz) without branches (the same operations:
+/// ±1 and 0 factors make the shifts exact). Returns the y image factor (+1: the image below).
+[[gnu::always_inline]] inline double minimumImage(double& dx, double& dy, double& dz,
+                                                  double length, double halfLength,
+                                                  double shift) {
+    const double sy = dy > halfLength ? 1.0 : (dy < -halfLength ? -1.0 : 0.0);
+    dy -= sy * length;
+    dx -= sy * shift;
+    dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
+    dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
+    dz -= dz > halfLength ? length : (dz < -halfLength ? -length : 0.0);
+    return sy;
+}
 
 /// With Prefetch, the screening of pair k asks for the cache lines of pair k + prefetchAhead
 /// (docs/performance.md, "Prefetching"): far enough for a memory access to complete before
@@ -448,14 +474,7 @@ template <bool Near, bool Prefetch>
         }
         double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
                dz = x[3 * a + 2] - x[3 * b + 2];
-        // LeesEdwardsBox::minimumImage without branches (the same operations: ±1 and 0 factors
-        // make the shifts exact).
-        const double sy = dy > halfLength ? 1.0 : (dy < -halfLength ? -1.0 : 0.0);
-        dy -= sy * length;
-        dx -= sy * shift;
-        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
-        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
-        dz -= dz > halfLength ? length : (dz < -halfLength ? -length : 0.0);
+        const double sy = minimumImage(dx, dy, dz, length, halfLength, shift);
         const double sum = r[a] + r[b];
         const double dd = dx * dx + dy * dy + dz * dz;
         batch[B::dx][m] = dx;
@@ -483,30 +502,23 @@ template <bool Near, bool Prefetch>
 }
 
 /// The inner pairs of slots [k0, k1): those with |d| < r_i + r_j + cut (the screening's
-/// minimum image), into out (ascending). A pair left out cannot touch; one that touched at the
+/// minimum image), written to o (ascending; room for k1 − k0) and counted. A pair left out cannot touch; one that touched at the
 /// last step (it cannot have moved that far in a step, but nothing else would reset it) is
 /// reset as the screening resets a pair that stopped touching.
-[[gnu::noinline]] void selectInner(const ScreenInput& in, std::uint32_t k0, std::uint32_t k1,
-                                   double cut, std::vector<std::uint32_t>& out) {
+[[gnu::noinline]] std::size_t selectInner(const ScreenInput& in, std::uint32_t k0,
+                                          std::uint32_t k1, double cut,
+                                          std::uint32_t* __restrict o) {
     const double* __restrict x = in.x;
     const double* __restrict r = in.r;
     const std::uint32_t* __restrict nb = in.nb;
     const std::uint32_t* __restrict rows = in.rows;
     const double length = in.length, halfLength = in.halfLength, shift = in.shift;
-    if (out.capacity() < k1 - k0) out.reserve(k1 - k0);
-    out.resize(k1 - k0);
-    std::uint32_t* __restrict o = out.data();
     std::size_t m = 0;
     for (std::uint32_t k = k0; k < k1; ++k) {
         const std::size_t a = rows[k], b = nb[k];
         double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
                dz = x[3 * a + 2] - x[3 * b + 2];
-        const double sy = dy > halfLength ? 1.0 : (dy < -halfLength ? -1.0 : 0.0);
-        dy -= sy * length;
-        dx -= sy * shift;
-        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
-        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
-        dz -= dz > halfLength ? length : (dz < -halfLength ? -length : 0.0);
+        minimumImage(dx, dy, dz, length, halfLength, shift);
         const double reach = r[a] + r[b] + cut;
         const bool inside = dx * dx + dy * dy + dz * dz < reach * reach;
         o[m] = k;
@@ -517,7 +529,7 @@ template <bool Near, bool Prefetch>
             in.hist[k].springT.setZero();
         }
     }
-    out.resize(m);
+    return m;
 }
 
 /// Gathers velocities, spins, radii, effective masses and springs of touching pairs 0..m−1.
@@ -609,15 +621,15 @@ void DemSolver::pairRows(int tid, int threads, bool select) {
     const std::uint32_t* slots = nullptr;
     std::size_t qBegin = kBegin, qEnd = kEnd;
     if (innerOn()) {
-        auto& inner = inner_[static_cast<std::size_t>(tid)];
         if (select) {
-            selectInner(screen, kBegin, kEnd, range_ + settings_.innerSkin, inner);
+            inner_.setCount(tid, selectInner(screen, kBegin, kEnd, range_ + settings_.innerSkin,
+                                             inner_.block(tid)));
             const Vec3* x = particles_.position().data();
-            std::copy(x + i0, x + i1, innerX0_.begin() + static_cast<std::ptrdiff_t>(i0));
+            for (std::size_t i = i0; i < i1; ++i) innerX0_[i] = x[i].cast<float>();
         }
-        slots = inner.data();
+        slots = inner_.block(tid);
         qBegin = 0;
-        qEnd = inner.size();
+        qEnd = inner_.count(tid);
     }
     screen.pairEnd = static_cast<std::uint32_t>(qEnd);
 

@@ -200,6 +200,8 @@ private:
     bool innerNeedsSelection(double maxInnerSquared) const;
     /// After a pair loop that selected the inner pairs: what they were selected for.
     void innerSelected();
+    /// Before a pair loop: room for the inner pairs when the list or the threads changed.
+    void prepareInner(int threads);
     /// Before a pair loop with near pairs: one output block per thread's pairs.
     void prepareNearPairs(int threads);
     /// After a pair loop with near pairs: joins the threads' blocks and marks them current.
@@ -235,10 +237,13 @@ private:
     std::vector<std::vector<Vec3>> bufferF_, bufferT_;
     std::vector<PairStatistics> threadStats_;
     std::vector<double> threadMax_;  // max |a_i|² of each thread's block
-    // Inner list (DemSettings::innerSkin): per thread the slots of its block within the inner
-    // cut-off, the positions and time it was selected at, and the list revision and range.
-    std::vector<std::vector<std::uint32_t>> inner_;
-    std::vector<Vec3> innerX0_;
+    // Inner list (DemSettings::innerSkin): per thread block the slots within the inner cut-off
+    // (blocks as near_'s; not gathered), the positions and time they were selected at, and the
+    // list revision, range and thread count.
+    core::BlockOutput<std::uint32_t> inner_;
+    // Positions at the selection in single precision (12 bytes per particle instead of 24: the
+    // memory target at 10⁵ particles); innerNeedsSelection allows for their rounding.
+    std::vector<Eigen::Vector3f> innerX0_;
     double innerTime_ = 0.0;
     double innerCut_ = 0.0;
     std::uint64_t innerRevision_ = ~std::uint64_t{0};
