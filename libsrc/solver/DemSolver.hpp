@@ -71,10 +71,10 @@ struct DemSettings {
 /// list's rebuild test with innerSkin fails (2 max|a_i| + γ r_cut (t − t_s) > innerSkin, a_i
 /// the displacement since the selection at t_s), so no other pair can touch or come within
 /// range meanwhile: the same contacts in the same order, hence the same run bit for bit, with
-/// a quarter (φ = 0.64) to two thirds (φ = 0.5) fewer pairs screened per step. In large systems
-/// (DemSettings::minParticlesToPrefetch) the screening also prefetches what the pair 64 places
-/// ahead will read and write. With T > 1 threads (one parallel
-/// region per step) the rows of the list are split into T contiguous blocks of about equal
+/// about 30 % (φ = 0.64) to 55 % (φ = 0.5) fewer pairs screened per step at 0.03 d_p. In
+/// large systems (DemSettings::minParticlesToPrefetch) the screening also prefetches what the
+/// pair 64 places ahead will read and write. With T > 1 threads (one parallel region per step)
+/// the rows of the list are split into T contiguous blocks of about equal
 /// pair count; thread t adds the force on j directly when j is in its own block and into its
 /// own buffer otherwise; after a barrier the particles reached from earlier blocks add those
 /// buffers in block order. So a run is bit-identical to itself for a fixed thread count, and
