@@ -367,8 +367,7 @@ bool VerletList::needsRebuild(const core::Particles& p, const core::LeesEdwardsB
 bool VerletList::needsRebuild(double maxDisplacementSquared, const core::LeesEdwardsBox& box,
                               double time, double range, std::size_t count) const {
     if (offsets_.size() != count + 1 || range > builtRange_) return true;
-    const double affine = std::abs(box.shearRate()) * builtCut_ * (time - builtTime_);
-    return 2.0 * std::sqrt(maxDisplacementSquared) + affine > skin_;
+    return skinUsedUp(std::sqrt(maxDisplacementSquared), box, builtCut_, time - builtTime_, skin_);
 }
 
 std::vector<std::size_t> VerletList::cellOrder(const core::Particles& p,

@@ -1,6 +1,7 @@
 // Half Verlet list built from linked cells, with a Lees–Edwards-aware rebuild test.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -79,10 +80,22 @@ public:
     /// |a_i|² of the class comment for particle i (index of the last build) now at x.
     double displacementSquared(std::size_t i, const Vec3& x, const core::LeesEdwardsBox& box,
                                double time) const {
-        const Vec3& x0 = x0_[i];
-        const double ax = (x.x() - x0.x()) - box.shearRate() * (x0.y() - 0.5 * box.length()) *
-                                                   (time - builtTime_);
+        return displacementSquared(x, x0_[i], box, time - builtTime_);
+    }
+    /// |a|² of the class comment for a particle now at x that was at x0 `elapsed` ago (for
+    /// other references with the same test, e.g. DemSolver's inner pairs).
+    static double displacementSquared(const Vec3& x, const Vec3& x0,
+                                      const core::LeesEdwardsBox& box, double elapsed) {
+        const double ax =
+            (x.x() - x0.x()) - box.shearRate() * (x0.y() - 0.5 * box.length()) * elapsed;
         return box.minimumImageSquaredNorm(ax, x.y() - x0.y(), x.z() - x0.z());
+    }
+    /// The rebuild test of the class comment: whether a pair farther apart than cut − skin
+    /// (cut: the largest r_i + r_j + range + skin) may have come closer than that after
+    /// `elapsed`, with maxDisplacement = max_i |a_i|.
+    static bool skinUsedUp(double maxDisplacement, const core::LeesEdwardsBox& box, double cut,
+                           double elapsed, double skin) {
+        return 2.0 * maxDisplacement + std::abs(box.shearRate()) * cut * elapsed > skin;
     }
 
     std::span<const std::uint32_t> offsets() const { return offsets_; }

@@ -157,6 +157,7 @@ double DemSolver::moveBlock(std::size_t i0, std::size_t i1, double& maxInnerOut)
     const core::LeesEdwardsBox box = box_;
     const double now = time_;
     const double length = box.length();
+    const double sinceInner = now - innerTime_;
     double maxA2 = 0.0, maxInner = 0.0;
     for (std::size_t i = i0; i < i1; ++i) {
         const Vec3 fi = f[i], ti = t[i];
@@ -180,13 +181,9 @@ double DemSolver::moveBlock(std::size_t i0, std::size_t i1, double& maxInnerOut)
         f[i].setZero();
         t[i].setZero();
         if (test) maxA2 = std::max(maxA2, list_.displacementSquared(i, xi, box, now));
-        if (innerTest) {
-            const Vec3 x0 = innerX0_[i].cast<double>();
-            const double ax = (xi.x() - x0.x()) -
-                              box.shearRate() * (x0.y() - 0.5 * length) * (now - innerTime_);
-            maxInner = std::max(maxInner,
-                                box.minimumImageSquaredNorm(ax, xi.y() - x0.y(), xi.z() - x0.z()));
-        }
+        if (innerTest)
+            maxInner = std::max(maxInner, neighbour::VerletList::displacementSquared(
+                                              xi, innerX0_[i].cast<double>(), box, sinceInner));
     }
     maxInnerOut = maxInner;
     return maxA2;
@@ -331,13 +328,13 @@ bool DemSolver::innerNeedsSelection(double maxInnerSquared) const {
         innerThreads_ != syncedThreads_)
         return true;
     const double elapsed = time_ - innerTime_;
-    const double affine = std::abs(box_.shearRate()) * innerCut_ * elapsed;
     // The reference positions are floats: each component within 2^-24 H of the position (a
     // coordinate in [0, H)), which moves the displacement by at most √3 2^-24 H (1 + γ Δt)
     // (the affine part uses the reference's y); twice that for the arithmetic.
     const double rounding = 2.0 * std::sqrt(3.0) * std::ldexp(box_.length(), -24) *
                             (1.0 + std::abs(box_.shearRate()) * elapsed);
-    return 2.0 * (std::sqrt(maxInnerSquared) + rounding) + affine > settings_.innerSkin;
+    return neighbour::VerletList::skinUsedUp(std::sqrt(maxInnerSquared) + rounding, box_,
+                                             innerCut_, elapsed, settings_.innerSkin);
 }
 
 void DemSolver::prepareInner(int threads) {
@@ -502,9 +499,10 @@ template <bool Near, bool Prefetch>
 }
 
 /// The inner pairs of slots [k0, k1): those with |d| < r_i + r_j + cut (the screening's
-/// minimum image), written to o (ascending; room for k1 − k0) and counted. A pair left out cannot touch; one that touched at the
-/// last step (it cannot have moved that far in a step, but nothing else would reset it) is
-/// reset as the screening resets a pair that stopped touching.
+/// minimum image), written to o (ascending; room for k1 − k0) and counted. A pair left out
+/// cannot touch; one that touched at the last step (it cannot have moved that far in a step,
+/// but nothing else would reset it) is reset as the screening resets a pair that stopped
+/// touching.
 [[gnu::noinline]] std::size_t selectInner(const ScreenInput& in, std::uint32_t k0,
                                           std::uint32_t k1, double cut,
                                           std::uint32_t* __restrict o) {
