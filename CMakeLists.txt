@@ -11,6 +11,15 @@ endif()
 
 option(PENDULAR_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(PENDULAR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PENDULAR_CCACHE "Compile through ccache when it is installed (faster rebuilds)" ON)
+
+if(PENDULAR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(PENDULAR_CCACHE_PROGRAM ccache)
+  if(PENDULAR_CCACHE_PROGRAM)
+    set(CMAKE_C_COMPILER_LAUNCHER ${PENDULAR_CCACHE_PROGRAM})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${PENDULAR_CCACHE_PROGRAM})
+  endif()
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
