@@ -1,6 +1,9 @@
 // shearFlowLiquid: liquid transport through a sheared bed of wet particles (Lees–Edwards box).
+#include <iostream>
+
 #include "io/Application.hpp"
 #include "io/CaseDictionary.hpp"
+#include "run/CaseRunner.hpp"
 #include "run/ShearFlowRun.hpp"
 
 int main(int argc, char** argv) {
@@ -8,11 +11,12 @@ int main(int argc, char** argv) {
     return io::runApplication(
         argc, argv, "shearFlowLiquid",
         "Shears a random packing in a Lees-Edwards box and measures stress, coordination and "
-        "liquid fluxes (physics.md sections 2-6).",
-        [](const io::CommandLineOptions& options) {
+        "liquid fluxes.",
+        {.restart = true, .dryRun = true}, [](const io::CommandLineOptions& options) {
             const auto dict = io::CaseDictionary::read(options.caseDir, options.overrides);
             run::ShearFlowRun run(options.caseDir, dict, run::ShearFlowRun::Transport::liquid,
                                   options.restart);
-            run.execute();
+            run::CaseRunner::run(options, "shearFlowLiquid", [&] { return run.plan(); }, [&] { run.execute(); },
+                                 std::cout);
         });
 }

@@ -28,6 +28,18 @@ int runApplication(int argc, char** argv, const std::string& appName,
 }
 
 int runApplication(int argc, char** argv, const std::string& appName,
+                   const std::string& description, const CommandLineFeatures& features,
+                   const std::function<void(const CommandLineOptions&)>& body) {
+    returnFreedMemoryToSystem();
+    return runGuarded(appName, [&] {
+        const auto options = CommandLine::parse(argc, argv, appName, description, std::cout,
+                                                features);
+        if (options) body(*options);
+        return 0;
+    });
+}
+
+int runApplication(int argc, char** argv, const std::string& appName,
                    const std::string& description,
                    const boost::program_options::options_description& extra,
                    const std::function<void(const CommandLineOptions&,

@@ -18,6 +18,11 @@ int runApplication(int argc, char** argv, const std::string& appName,
                    const std::string& description,
                    const std::function<void(const CommandLineOptions&)>& body);
 
+/// The same with the optional common options of features (--restart, --dry-run).
+int runApplication(int argc, char** argv, const std::string& appName,
+                   const std::string& description, const CommandLineFeatures& features,
+                   const std::function<void(const CommandLineOptions&)>& body);
+
 /// The same for a tool with options of its own (see CommandLine::parse).
 int runApplication(int argc, char** argv, const std::string& appName,
                    const std::string& description,

@@ -3,6 +3,7 @@ target_sources(pendularIO PRIVATE
   Application.cpp
   AtomicFile.cpp
   CaseDictionary.cpp
+  CaseLock.cpp
   CheckpointFile.cpp
   CheckpointLayout.cpp
   CheckpointWriter.cpp

@@ -161,6 +161,7 @@ CaseDictionary CaseDictionary::read(const std::filesystem::path& caseDir,
     }
 
     CaseDictionary dict;
+    dict.caseDir_ = caseDir;
     for (const auto fileView : caseFiles) {
         const std::string file(fileView);
         const auto path = caseDir / file;
@@ -270,32 +271,45 @@ long CaseDictionary::parseIntEntry(const std::string& key, const Entry& e,
     return *v;
 }
 
+void CaseDictionary::recordUse(const std::string& key, const Entry* e,
+                               std::string canonical) const {
+    usedValues_[key] = UsedValue{std::move(canonical), e ? e->origin : std::string("default")};
+}
+
 double CaseDictionary::getReal(const std::string& key, const Range& range) const {
     const Entry* e = find(key);
     if (!e) {
         throw InputError(fileOfSection(sectionOf(key)) + ": missing required key " + key +
                          allowedSuffix(range));
     }
-    return parseRealEntry(key, *e, range);
+    const double v = parseRealEntry(key, *e, range);
+    recordUse(key, e, formatNumber(v));
+    return v;
 }
 
 double CaseDictionary::getReal(const std::string& key, double defaultValue,
                                const Range& range) const {
     checkDefault(key, defaultValue, range);
     const Entry* e = find(key);
-    return e ? parseRealEntry(key, *e, range) : defaultValue;
+    const double v = e ? parseRealEntry(key, *e, range) : defaultValue;
+    recordUse(key, e, formatNumber(v));
+    return v;
 }
 
 std::optional<double> CaseDictionary::findReal(const std::string& key, const Range& range) const {
     const Entry* e = find(key);
     if (!e) return std::nullopt;
-    return parseRealEntry(key, *e, range);
+    const double v = parseRealEntry(key, *e, range);
+    recordUse(key, e, formatNumber(v));
+    return v;
 }
 
 long CaseDictionary::getInt(const std::string& key, long defaultValue, const Range& range) const {
     checkDefault(key, static_cast<double>(defaultValue), range);
     const Entry* e = find(key);
-    return e ? parseIntEntry(key, *e, range) : defaultValue;
+    const long v = e ? parseIntEntry(key, *e, range) : defaultValue;
+    recordUse(key, e, std::to_string(v));
+    return v;
 }
 
 long CaseDictionary::getInt(const std::string& key, const Range& range) const {
@@ -304,18 +318,25 @@ long CaseDictionary::getInt(const std::string& key, const Range& range) const {
         throw InputError(fileOfSection(sectionOf(key)) + ": missing required key " + key +
                          allowedSuffix(range));
     }
-    return parseIntEntry(key, *e, range);
+    const long v = parseIntEntry(key, *e, range);
+    recordUse(key, e, std::to_string(v));
+    return v;
 }
 
 bool CaseDictionary::getBool(const std::string& key, bool defaultValue) const {
     const Entry* e = find(key);
-    if (!e) return defaultValue;
-    const auto v = parseBool(e->value);
-    if (!v) {
-        fail(key, *e,
-             quoted(e->value) + " is not a boolean (allowed: true, false, yes, no, on, off, 1, 0)");
+    bool v = defaultValue;
+    if (e) {
+        const auto parsed = parseBool(e->value);
+        if (!parsed) {
+            fail(key, *e,
+                 quoted(e->value) +
+                     " is not a boolean (allowed: true, false, yes, no, on, off, 1, 0)");
+        }
+        v = *parsed;
     }
-    return *v;
+    recordUse(key, e, v ? "true" : "false");
+    return v;
 }
 
 std::string CaseDictionary::getWord(const std::string& key, const std::string& defaultValue,
@@ -325,17 +346,20 @@ std::string CaseDictionary::getWord(const std::string& key, const std::string& d
                                " is not one of its allowed words (" + join(allowed) + ")");
     }
     const Entry* e = find(key);
-    if (!e) return defaultValue;
-    if (std::find(allowed.begin(), allowed.end(), e->value) == allowed.end()) {
+    if (e && std::find(allowed.begin(), allowed.end(), e->value) == allowed.end()) {
         fail(key, *e, quoted(e->value) + " is not valid (allowed: " + join(allowed) + ")");
     }
-    return e->value;
+    const std::string v = e ? e->value : defaultValue;
+    recordUse(key, e, v);
+    return v;
 }
 
 std::string CaseDictionary::getString(const std::string& key,
                                       const std::string& defaultValue) const {
     const Entry* e = find(key);
-    return e ? e->value : defaultValue;
+    const std::string v = e ? e->value : defaultValue;
+    recordUse(key, e, v);
+    return v;
 }
 
 bool CaseDictionary::contains(const std::string& key) const {
@@ -350,10 +374,15 @@ void CaseDictionary::markUsed(const std::string& key) const {
     used_.insert(key);
 }
 
-void CaseDictionary::checkAllUsed() const {
+void CaseDictionary::checkAllUsed(const std::map<std::string, std::string>& sectionHints) const {
     for (const auto& [key, entry] : entries_) {
         if (used_.count(key) != 0) continue;
         const auto section = splitKey(key).first;
+        const auto hint = sectionHints.find(section);
+        if (hint != sectionHints.end()) {
+            throw InputError(entry.origin + ": " + key + " is not used by this application (" +
+                             hint->second + ")");
+        }
         std::string message = entry.origin + ": unknown key " + key;
         const auto known = knownKeys_.find(section);
         if (known == knownKeys_.end() || known->second.empty()) {
@@ -369,6 +398,43 @@ void CaseDictionary::checkAllUsed() const {
 std::map<std::string, std::string> CaseDictionary::entries() const {
     std::map<std::string, std::string> out;
     for (const auto& [key, entry] : entries_) out.emplace(key, entry.value);
+    return out;
+}
+
+void CaseDictionary::require(const std::string& key, const std::string& what) const {
+    if (entries_.count(key) != 0) return;
+    const std::string file = fileOfSection(sectionOf(key));
+    std::string message = file + ": missing required key " + key + " (" + what + ")";
+    std::error_code ec;
+    if (!caseDir_.empty() && !std::filesystem::exists(caseDir_ / file, ec)) {
+        const auto dir = (caseDir_ / file).parent_path();
+        std::vector<std::string> present;
+        for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+            present.push_back(e.path().filename().string());
+        std::sort(present.begin(), present.end());
+        message += "; " + file + " does not exist in " + caseDir_.string();
+        if (!present.empty()) {
+            message += " (" + std::filesystem::path(file).parent_path().string() +
+                       "/ holds: " + join(present) + ")";
+        }
+    }
+    throw InputError(message);
+}
+
+void CaseDictionary::reject(const std::string& key, const std::string& why) const {
+    const auto used = usedValues_.find(key);
+    if (used == usedValues_.end())
+        throw std::logic_error("CaseDictionary::reject: key " + key + " was not read");
+    const std::string origin =
+        used->second.origin == "default" ? fileOfSection(sectionOf(key)) + " (default)"
+                                         : used->second.origin;
+    throw InputError(origin + ": " + key + " = " + used->second.value + " " + why);
+}
+
+std::vector<std::string> CaseDictionary::unreadKeys() const {
+    std::vector<std::string> out;
+    for (const auto& [key, entry] : entries_)
+        if (usedValues_.count(key) == 0) out.push_back(key);
     return out;
 }
 

@@ -68,11 +68,37 @@ public:
     /// Marks a key as known without reading it (keys kept for other tools).
     void markUsed(const std::string& key) const;
 
-    /// Throws InputError for the first key that was present but never read.
-    void checkAllUsed() const;
+    /// Throws InputError for the first key that was present but never read. sectionHints maps
+    /// a section to a sentence saying where its keys belong (e.g. "[heat] is read by
+    /// shearFlowHeat"), used instead of the list of valid keys for keys of that section.
+    void checkAllUsed(const std::map<std::string, std::string>& sectionHints = {}) const;
+
+    /// Throws InputError if key is not given: "missing required key <key> (<what>)". When the
+    /// key's file does not exist the message says so and lists the files that are there, so
+    /// that a misnamed file is found (no silent defaults for a choice such as the model).
+    void require(const std::string& key, const std::string& what) const;
 
     /// Every key and value as given (after overrides), for the run summary.
     std::map<std::string, std::string> entries() const;
+
+    /// A value an application read: canonical text (numbers in shortest round-trip form, so
+    /// 0.5 and 5e-1 are the same value) and where it came from.
+    struct UsedValue {
+        std::string value;
+        std::string origin;  ///< the file, "--set", or "default"
+        bool operator==(const UsedValue&) const = default;
+    };
+    /// Every key a typed getter has read, with the value used, defaults included: what defines
+    /// the run (stored in checkpoints, compared on --restart, listed in summary.json).
+    const std::map<std::string, UsedValue>& usedValues() const { return usedValues_; }
+    /// Throws InputError "<origin>: key = value <why>" for a value that passed its range check
+    /// but makes no sense with the rest of the case (origin: the file, --set, or "default").
+    /// The key must have been read.
+    [[noreturn]] void reject(const std::string& key, const std::string& why) const;
+
+    /// Keys that are given but were only marked as known (markUsed), not read: coefficients of
+    /// models the case does not use.
+    std::vector<std::string> unreadKeys() const;
 
     /// The file (relative to the case) that a section's keys belong in; throws
     /// std::invalid_argument for a section that is not in the table.
@@ -90,8 +116,12 @@ private:
     long parseIntEntry(const std::string& key, const Entry& e, const Range& range) const;
     [[noreturn]] void fail(const std::string& key, const Entry& e, const std::string& why) const;
 
+    void recordUse(const std::string& key, const Entry* e, std::string canonical) const;
+
+    std::filesystem::path caseDir_;  // empty for fromOverrides()
     std::map<std::string, Entry> entries_;
     mutable std::set<std::string> used_;
+    mutable std::map<std::string, UsedValue> usedValues_;
     mutable std::map<std::string, std::set<std::string>> knownKeys_;  // section -> keys read
 };
 

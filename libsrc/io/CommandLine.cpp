@@ -15,22 +15,37 @@ namespace po = boost::program_options;
 std::optional<CommandLineOptions> CommandLine::parse(int argc, char** argv,
                                                      const std::string& appName,
                                                      const std::string& description,
-                                                     std::ostream& out) {
+                                                     std::ostream& out,
+                                                     const CommandLineFeatures& features) {
     po::variables_map unused;
-    return parse(argc, argv, appName, description, out, po::options_description(), unused);
+    return parse(argc, argv, appName, description, out, po::options_description(), unused,
+                 features);
 }
 
 std::optional<CommandLineOptions> CommandLine::parse(
     int argc, char** argv, const std::string& appName, const std::string& description,
-    std::ostream& out, const po::options_description& extra, po::variables_map& vm) {
+    std::ostream& out, const po::options_description& extra, po::variables_map& vm,
+    const CommandLineFeatures& features) {
     po::options_description options("Options");
     // clang-format off
     options.add_options()
         ("case", po::value<std::string>()->default_value(".")->value_name("DIR"),
          "case directory (system/, constant/)")
         ("set", po::value<std::vector<std::string>>()->composing()->value_name("section.key=value"),
-         "override a case-file key, e.g. --set particles.volumeFraction=0.3 (repeatable)")
-        ("restart", po::bool_switch(), "continue from checkpoint/state.h5")
+         "override a case-file key, e.g. --set particles.volumeFraction=0.3 (repeatable)");
+    if (features.restart) {
+        options.add_options()
+            ("restart", po::bool_switch(),
+             "continue from checkpoint/state.h5 (only run control may differ from the run that "
+             "wrote it)");
+    }
+    if (features.dryRun) {
+        options.add_options()
+            ("dry-run", po::bool_switch(),
+             "read and check the case, print the derived parameters and the expected cost, "
+             "write nothing");
+    }
+    options.add_options()
         ("help", "print this help and exit")
         ("version", "print the version and exit");
     // clang-format on
@@ -50,7 +65,8 @@ std::optional<CommandLineOptions> CommandLine::parse(
     CommandLineOptions result;
     result.caseDir = vm["case"].as<std::string>();
     if (vm.count("set") != 0) result.overrides = vm["set"].as<std::vector<std::string>>();
-    result.restart = vm["restart"].as<bool>();
+    result.restart = features.restart && vm["restart"].as<bool>();
+    result.dryRun = features.dryRun && vm["dry-run"].as<bool>();
 
     std::error_code ec;
     if (!std::filesystem::exists(result.caseDir, ec)) {

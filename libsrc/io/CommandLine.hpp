@@ -14,7 +14,8 @@ namespace pendular::io {
 ///
 ///   --case DIR                    case directory (default ".")
 ///   --set section.key=value       override a case-file key (repeatable; a later one wins)
-///   --restart                     continue from the checkpoint
+///   --restart                     continue from the checkpoint (CommandLineFeatures::restart)
+///   --dry-run                     check the case and describe the run (CommandLineFeatures::dryRun)
 ///   --help                        print usage and the option list, then stop
 ///   --version                     print "<app> (pendular <version>)", then stop
 ///
@@ -27,13 +28,15 @@ public:
     static std::optional<CommandLineOptions> parse(int argc, char** argv,
                                                    const std::string& appName,
                                                    const std::string& description,
-                                                   std::ostream& out);
+                                                   std::ostream& out,
+                                                   const CommandLineFeatures& features = {});
     /// The same with tool-specific options (utilities): extra is added to the option list and
     /// its values are stored in extraValues.
     static std::optional<CommandLineOptions> parse(
         int argc, char** argv, const std::string& appName, const std::string& description,
         std::ostream& out, const boost::program_options::options_description& extra,
-        boost::program_options::variables_map& extraValues);
+        boost::program_options::variables_map& extraValues,
+        const CommandLineFeatures& features = {});
 
     /// Stores argv in vm as options allows, strictly: no abbreviated option names (a script's
     /// "--rest" must not silently mean "--restart"), and a stray word (e.g. "app caseDir" where

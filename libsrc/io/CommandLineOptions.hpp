@@ -1,5 +1,5 @@
 // What every application takes from its command line: the case directory, --set overrides,
-// --restart.
+// --restart, --dry-run.
 #pragma once
 
 #include <filesystem>
@@ -17,6 +17,15 @@ struct CommandLineOptions {
     std::vector<std::string> overrides;
     /// --restart: continue from checkpoint/state.h5.
     bool restart = false;
+    /// --dry-run: read and check the case, print what the run would do, write nothing.
+    bool dryRun = false;
+};
+
+/// The optional common options an application offers (others are refused as unknown and are
+/// not listed in --help).
+struct CommandLineFeatures {
+    bool restart = false;  ///< --restart: the application writes checkpoints
+    bool dryRun = false;   ///< --dry-run: the application can describe a run without running it
 };
 
 }  // namespace pendular::io

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "contact/ContactParameters.hpp"
+#include "run/ResourceCheck.hpp"
 #include "run/RunOutputs.hpp"
 #include "io/SummaryWriter.hpp"
 #include "solver/DemSolver.hpp"
@@ -21,19 +22,41 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
     : caseDir_(caseDir) {
     velocity_ = dict.getReal("collision.velocity", 1.0, Range::positive());
     transverse_ = dict.getReal("collision.transverseVelocity", 0.0, Range::any());
-    gap_ = dict.getReal("collision.gap", 0.01, Range::nonNegative());
+    gap_ = dict.getReal("collision.gap", 0.01, Range::closed(0.0, maxGap));
     const double impact = std::hypot(velocity_, transverse_);
     params_ = ParticleParameters::read(dict, ParticleParameters::Stiffness::fromStiffnessOrModulus,
                                        64, impact);
     const double approach = gap_ * params_.diameter / velocity_;
     endTime_ = dict.getReal("run.endTime", approach + 3.0 * params_.contactTime, Range::positive());
     vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
+    dict.require("liquid.model", "none, A, B1, B2 or C; none collides dry spheres");
     transfer::LiquidContext context{0.0, params_.diameter, 0.5 * params_.diameter,
                                     params_.contactTime};
     liquid_ = transfer::LiquidModelRegistry::create(dict, context);
     for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
-    inputs_ = dict.entries();
-    dict.checkAllUsed();
+    dict.checkAllUsed({{"heat", "binaryCollision moves no heat"}});
+    // One series row per step: the outputs must fit on the disk.
+    const double steps = std::ceil(endTime_ / params_.timeStep);
+    ResourceCheck::checkOutput(dict, caseDir_, steps * 9.0 * ResourceCheck::bytesPerSeriesCell,
+                               "run.endTime", "postProcessing/series.csv and series.h5 (a row per step)");
+    inputs_.emplace(dict);
+}
+
+RunPlan BinaryCollisionRun::plan() const {
+    RunPlan p;
+    p.application = "binaryCollision";
+    p.model = std::string(transfer::LiquidModelRegistry::nameOf(*liquid_));
+    p.add("N", 2.0, "", "spheres");
+    p.add("kn", params_.kn, "N/m");
+    p.add("contactTime", params_.contactTime, "s", "t_c, Eqs. 5-6");
+    p.add("dt", params_.timeStep, "s", "t_c/N_tc");
+    if (const auto* c = std::get_if<transfer::ModelC>(&*liquid_))
+        p.add("referenceTime", c->coefficients().referenceTime, "s", "t_ref");
+    p.totalSteps = std::ceil(endTime_ / params_.timeStep);
+    p.particleSteps = 2.0 * p.totalSteps;
+    // A pair costs its per-step overhead and a series row; about 10⁶ particle-steps/s.
+    p.particleStepsPerSecond = 1e6;
+    return p;
 }
 
 void BinaryCollisionRun::execute() {
@@ -143,7 +166,9 @@ void BinaryCollisionRun::execute() {
     const double meff = params_.effectiveMass();
     nlohmann::json summary = {
         {"application", "binaryCollision"},
-        {"inputs", inputs_},
+        {"inputs", inputs_->summaryEntries()},
+        {"defaultedInputs", inputs_->defaultedKeys()},
+        {"unusedInputs", inputs_->unusedKeys()},
         {"parameters", params_.toJson()},
         {"restitutionMeasured", -vnAfter / vnBefore},
         {"restitutionTarget", params_.restitution},

@@ -7,6 +7,8 @@
 #include <optional>
 
 #include "run/ParticleParameters.hpp"
+#include "run/RunInputs.hpp"
+#include "run/RunPlan.hpp"
 #include "transfer/LiquidModel.hpp"
 
 namespace pendular::run {
@@ -33,14 +35,20 @@ class BinaryCollisionRun {
 public:
     /// Reads and validates the whole case; nothing is written.
     BinaryCollisionRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict);
+    /// Derived parameters and expected cost (printed by --dry-run).
+    RunPlan plan() const;
     void execute();
+
+    /// Largest collision.gap [d_p]: the spheres start inside the 20 d_p box, apart by less than
+    /// a quarter of it so that the minimum image is the pair itself.
+    static constexpr double maxGap = 5.0;
 
 private:
     std::filesystem::path caseDir_;
     ParticleParameters params_;
     double velocity_, transverse_, gap_, endTime_, vtkInterval_;
     std::optional<transfer::LiquidModel> liquid_;
-    nlohmann::json inputs_;
+    std::optional<RunInputs> inputs_;
 };
 
 }  // namespace pendular::run

@@ -2,6 +2,7 @@
 #include "run/ParticleParameters.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "contact/ContactParameters.hpp"
@@ -25,9 +26,18 @@ ParticleParameters ParticleParameters::read(const io::CaseDictionary& dict, Stif
     p.stepsPerContactTime =
         dict.getInt("run.stepsPerContactTime", defaultStepsPerContactTime, Range::atLeast(10));
 
+    checkRestitutionResolved(dict, p.restitution, p.stepsPerContactTime);
+
     const double meff = 0.5 * p.density * std::numbers::pi * std::pow(p.diameter, 3) / 6.0;
     if (stiffness == Stiffness::fromGammaStar) {
         p.gammaStar = dict.getReal("shear.gammaStar", Range::positive());
+        if (p.gammaStar > maxGammaStar) {
+            dict.reject("shear.gammaStar",
+                        "is beyond what the linear spring-dashpot contact describes: a collision "
+                        "at the shear velocity gamma d_p overlaps by about 0.5 gamma* d_p, and "
+                        "measured overlaps reach 0.6 d_p at gamma* = 1 and d_p (centres passing) "
+                        "near 10 (allowed: 0 < gamma* <= 10; the study's range ends at 1)");
+        }
         p.shearRate = dict.getReal("shear.shearRate", 10.0, Range::positive());
         p.kn = ContactParameters::stiffnessFromShearRate(p.density, p.diameter, p.shearRate,
                                                          p.gammaStar);
@@ -40,7 +50,12 @@ ParticleParameters ParticleParameters::read(const io::CaseDictionary& dict, Stif
                                                 defaultCharacteristicVelocity, Range::positive());
         if (dict.contains("contact.stiffness")) {
             p.kn = dict.getReal("contact.stiffness", Range::positive());
-            dict.markUsed("contact.youngsModulus");
+            if (dict.contains("contact.youngsModulus")) {
+                dict.getReal("contact.youngsModulus", Range::positive());
+                dict.reject("contact.youngsModulus",
+                            "is given together with contact.stiffness, which would overrule it; "
+                            "give only one of the two");
+            }
         } else {
             // Eqs. 8–9 solved for k_n with the user's Young's modulus.
             const double y = dict.getReal("contact.youngsModulus", 5e6, Range::positive());
@@ -57,6 +72,36 @@ ParticleParameters ParticleParameters::read(const io::CaseDictionary& dict, Stif
         p.kn, 0.5 * p.diameter, meff, p.characteristicVelocity);
     p.youngsModulus = ContactParameters::youngsModulus(p.effectiveYoungsModulus, p.poissonRatio);
     return p;
+}
+
+void ParticleParameters::checkRestitutionResolved(const io::CaseDictionary& dict,
+                                                  double restitution, long steps) {
+    const double beta = ContactParameters::dampingFactor(restitution);
+    const double n = static_cast<double>(steps);
+    const double perStep = dampingPerStep(restitution, steps);
+    if (perStep <= maxDampingPerStep) return;
+    // Smallest e_n resolved at this N_tc: beta/sqrt(1 - beta²/4) = c with c = limit N_tc/pi.
+    const double c = maxDampingPerStep * n / std::numbers::pi;
+    const double beta2 = c * c / (1.0 + 0.25 * c * c);
+    const double minRestitution = std::exp(-std::numbers::pi / std::sqrt(4.0 / beta2 - 1.0));
+    const double minSteps =
+        std::ceil(std::numbers::pi * beta / (maxDampingPerStep * std::sqrt(1.0 - 0.25 * beta * beta)));
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "is not resolved at run.stepsPerContactTime = %ld: one step of the dashpot "
+                  "changes the relative velocity by eta_n dt/m_eff = %.3g, and the measured "
+                  "restitution misses Eqs. 5-7 by up to that fraction (allowed: eta_n dt/m_eff "
+                  "<= %.2g, i.e. e_n >= %.3g at this N_tc, or N_tc >= %.0f for this e_n)",
+                  steps, perStep, maxDampingPerStep, minRestitution, minSteps);
+    dict.reject("contact.restitution", buf);
+}
+
+double ParticleParameters::dampingPerStep(double restitution, long steps) {
+    const double beta = ContactParameters::dampingFactor(restitution);
+    // η_n Δt/m_eff = β ω₀ Δt with ω₀Δt = π/(N_tc sqrt(1 − β²/4)) (Eqs. 5–6, 10).
+    const double s = std::sqrt(std::max(0.0, 1.0 - 0.25 * beta * beta));
+    if (!(s > 0.0)) return INFINITY;
+    return beta * std::numbers::pi / (static_cast<double>(steps) * s);
 }
 
 double ParticleParameters::mass() const {

@@ -19,7 +19,9 @@ namespace pendular::run {
 /// impact velocity of a collision); the stiffness from one of shear.gammaStar (with
 /// shear.shearRate γ [1/s], 10), contact.stiffness k_n [N/m] or contact.youngsModulus Y [Pa]
 /// (which of them a solver accepts is its choice); run.stepsPerContactTime N_tc (integer >= 10,
-/// so that Δt <= t_c/10).
+/// so that Δt <= t_c/10). Combinations that pass these ranges but make no sense are refused as
+/// well: γ* > maxGammaStar, an e_n that N_tc does not resolve (maxDampingPerStep), and
+/// contact.stiffness given together with contact.youngsModulus.
 struct ParticleParameters {
     double diameter;
     double density;
@@ -45,6 +47,21 @@ struct ParticleParameters {
     static ParticleParameters read(const io::CaseDictionary& dict, Stiffness stiffness,
                                    long defaultStepsPerContactTime,
                                    double defaultCharacteristicVelocity = 0.0);
+
+    /// Largest γ* accepted: beyond it the overlaps of a collision at the shear velocity reach
+    /// the particle size and the spring–dashpot derivation (Eqs. 8–10, 26) no longer holds.
+    static constexpr double maxGammaStar = 10.0;
+    /// Largest η_n Δt/m_eff accepted. A step of the dashpot changes the relative velocity by
+    /// this fraction, and the restitution of a discrete collision misses Eq. 7 by up to as much
+    /// (the tensile dashpot force acts for part of the step after the overlap ends; measured
+    /// with binaryCollision: worst case over the contact phase 2.9 % at e_n = 0.5, N_tc = 50,
+    /// where η_n Δt/m_eff = 0.028). 0.1 resolves e_n >= 0.082 at N_tc = 50, >= 0.041 at 64.
+    static constexpr double maxDampingPerStep = 0.1;
+    /// η_n Δt/m_eff for e_n at N_tc steps per contact time (independent of k_n and m).
+    static double dampingPerStep(double restitution, long stepsPerContactTime);
+    /// Throws io::InputError naming contact.restitution if e_n is not resolved at N_tc.
+    static void checkRestitutionResolved(const io::CaseDictionary& dict, double restitution,
+                                         long stepsPerContactTime);
 
     double mass() const;
     double effectiveMass() const { return 0.5 * mass(); }

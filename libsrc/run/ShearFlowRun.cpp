@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -12,6 +13,8 @@
 #include "io/SummaryWriter.hpp"
 #include "io/Interrupted.hpp"
 #include "run/RunOutputs.hpp"
+#include "run/CostModel.hpp"
+#include "run/ResourceCheck.hpp"
 #include "run/StateCheckpoint.hpp"
 #include "run/StopRequest.hpp"
 #include "measure/BlockAverage.hpp"
@@ -19,11 +22,23 @@
 #include "run/ProgressReporter.hpp"
 #include "run/ShearSetup.hpp"
 #include "transfer/HeatModelRegistry.hpp"
+#include "setup/RandomPacking.hpp"
 #include "transfer/LiquidModelRegistry.hpp"
 
 namespace pendular::run {
 
 using core::Range;
+
+namespace {
+
+/// Steps of an output interval given in strain (0: never).
+long long stepsOf(double interval, double strainPerStep) {
+    return interval > 0.0 ? std::max<long long>(
+                                1, static_cast<long long>(std::llround(interval / strainPerStep)))
+                          : 0;
+}
+
+}  // namespace
 
 ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
                            Transport transport, bool restart)
@@ -45,28 +60,144 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
     progressInterval_ = dict.getReal("write.progressInterval", 10.0, Range::nonNegative());
     bins_ = dict.getInt("write.profileBins", 15, Range::atLeast(3));
     const Range layerRange{0.0, false, 0.5 * boxLength_ - 0.5, false};
+    std::map<std::string, std::string> otherSection;
     if (transport_ == Transport::liquid) {
+        dict.require("liquid.model", "none, A, B1, B2 or C; none shears the bed dry");
         transfer::LiquidContext context{params_.shearRate, params_.diameter, 0.5 * params_.diameter};
         liquid_ = transfer::LiquidModelRegistry::create(dict, context);
         layerThickness_ = dict.getReal("liquid.layerThickness", 1.0, layerRange);
         if (dict.contains("liquid.Gamma")) gamma_ = dict.getReal("liquid.Gamma", Range::positive());
         if (dict.contains("liquid.epsilon"))
             epsilon_ = dict.getReal("liquid.epsilon", Range::positive());
+        // Coefficients of the liquid models not chosen may stay (sweeps switch models).
+        for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
+        otherSection["heat"] = "[heat] is read by shearFlowHeat and staticBed";
     } else {
+        dict.require("heat.model", "none or conduction");
         transfer::HeatContext context{params_.shearRate, params_.diameter, params_.density};
         heat_ = transfer::HeatModelRegistry::create(dict, context);
         layerThickness_ = dict.getReal("heat.layerThickness", 1.0, layerRange);
         if (dict.contains("heat.Pe")) peclet_ = dict.getReal("heat.Pe", Range::positive());
+        for (const auto key : transfer::HeatModelRegistry::keys()) dict.markUsed(std::string(key));
+        otherSection["liquid"] = "[liquid] is read by shearFlowLiquid and staticBed";
     }
-    // Coefficients of the models not chosen may stay in the case (sweeps switch models).
-    for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
-    for (const auto key : transfer::HeatModelRegistry::keys()) dict.markUsed(std::string(key));
-    inputs_ = dict.entries();
-    dict.checkAllUsed();
+    dict.checkAllUsed(otherSection);
+
+    const auto checkpointPath = caseDir_ / "checkpoint" / "state.h5";
+    double particles = setup::RandomPacking::particleCount(volumeFraction_, boxLength_);
+    if (restart_) {
+        checkpoint_ = io::CheckpointFile::open(checkpointPath);
+        particles = static_cast<double>(checkpoint_->rows("particles/id"));
+    }
+    checkCase(dict, particles);
+    inputs_.emplace(dict);
+    if (checkpoint_) {
+        bool averaging = false;
+        for (const auto& [key, a] : StateCheckpoint::loadAverages(*checkpoint_))
+            averaging = averaging || a.count() > 0;
+        inputs_->checkRestart(
+            *checkpoint_, appName(),
+            {checkpoint_->doubleAttribute("solver/time") * params_.shearRate, averaging});
+    }
+    makePlan(particles);
 }
 
-std::string ShearFlowRun::appName() const {
-    return transport_ == Transport::liquid ? "shearFlowLiquid" : "shearFlowHeat";
+void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
+    const double d = params_.diameter;
+    strainPerStep_ = params_.shearRate * params_.timeStep;
+    const double minStepsPerStrain = 4.0 / skin_;
+    if (1.0 / strainPerStep_ < minStepsPerStrain) {
+        const double minSteps = std::ceil(static_cast<double>(params_.stepsPerContactTime) *
+                                          minStepsPerStrain * strainPerStep_);
+        char buf[400];
+        std::snprintf(buf, sizeof buf,
+                      "at run.stepsPerContactTime = %ld gives %.3g steps per unit strain: "
+                      "neighbours at the mean shear then move gamma d_p dt = %.3g d_p per "
+                      "step, more than a quarter of the neighbour skin (%.3g d_p), so pairs "
+                      "could meet between list builds unseen (allowed: at least 4 d_p/skin = "
+                      "%.3g steps per unit strain; raise run.stepsPerContactTime to >= %.0f or "
+                      "lower gamma*)",
+                      params_.stepsPerContactTime, 1.0 / strainPerStep_, strainPerStep_, skin_,
+                      minStepsPerStrain, minSteps);
+        dict.reject("shear.gammaStar", buf);
+    }
+    totalSteps_ = static_cast<long long>(std::ceil(endStrain_ / strainPerStep_ - 1e-9));
+    seriesSteps_ = stepsOf(seriesInterval_, strainPerStep_);
+    vtkSteps_ = stepsOf(vtkInterval_, strainPerStep_);
+    checkpointSteps_ = stepsOf(checkpointInterval_, strainPerStep_);
+
+    // Samples in the averaging window: the rows on the interval from averageFrom on, and the
+    // row of the last step when that is off the interval.
+    const auto firstStep =
+        static_cast<long long>(std::ceil((averageFrom_ - 1e-12) / strainPerStep_ - 1e-9));
+    const long long regular =
+        totalSteps_ / seriesSteps_ - std::max(0LL, firstStep - 1) / seriesSteps_;
+    const long long samples = regular + (totalSteps_ % seriesSteps_ != 0 ? 1 : 0);
+    if (samples < 2) {
+        dict.reject("run.averageFromStrain",
+                    "leaves " + std::to_string(samples) +
+                        " sample(s) before run.endStrain = " + std::to_string(endStrain_) +
+                        " at write.seriesInterval = " + std::to_string(seriesInterval_) +
+                        "; an average needs at least 2 (its error estimate wants 16 or more): "
+                        "lower run.averageFromStrain or write.seriesInterval, or raise "
+                        "run.endStrain");
+    }
+    const double h = boxLength_;
+    const double region = particles * std::max(0.0, h - 2.0 * layerThickness_) / h;
+    if (static_cast<double>(bins_) > region) {
+        dict.reject("write.profileBins",
+                    "is more than the " + std::to_string(static_cast<long long>(region)) +
+                        " particles of the averaging region: the binned profile that the "
+                        "fitted gradient comes from would have empty bins (allowed: at most "
+                        "one bin per particle of the region)");
+    }
+    ResourceCheck::checkParticles(dict, particles, "particles.boxLength");
+    const double rows = static_cast<double>(totalSteps_) / static_cast<double>(seriesSteps_) + 2.0;
+    ResourceCheck::checkOutput(dict, caseDir_,
+                               rows * static_cast<double>(columns().size()) *
+                                   ResourceCheck::bytesPerSeriesCell,
+                               "write.seriesInterval", "postProcessing/series.csv and series.h5");
+    if (vtkSteps_ > 0) {
+        const double frames = static_cast<double>(totalSteps_) / static_cast<double>(vtkSteps_) + 2.0;
+        ResourceCheck::checkOutput(dict, caseDir_,
+                                   frames * particles * ResourceCheck::bytesPerSnapshotParticle,
+                                   "write.vtkInterval", "VTK snapshots");
+    }
+    (void)d;
+}
+
+void ShearFlowRun::makePlan(double particles) {
+    plan_.application = appName();
+    std::string transport = "none";
+    if (liquid_) transport = std::string(transfer::LiquidModelRegistry::nameOf(*liquid_));
+    if (heat_) transport = std::string(transfer::HeatModelRegistry::nameOf(*heat_));
+    plan_.model = transport;
+    plan_.add("N", particles, "", "particles");
+    plan_.add("kn", params_.kn, "N/m", "Eq. 26");
+    plan_.add("contactTime", params_.contactTime, "s", "t_c, Eqs. 5-6");
+    plan_.add("dt", params_.timeStep, "s", "t_c/N_tc");
+    if (liquid_) {
+        if (const auto* a = std::get_if<transfer::ModelA>(&*liquid_))
+            plan_.add("transferCoefficient", a->transferCoefficient(), "1/s", "h_c = gamma/Gamma");
+        if (const auto* c = std::get_if<transfer::ModelC>(&*liquid_))
+            plan_.add("referenceTime", c->coefficients().referenceTime, "s", "t_ref = Gamma/gamma");
+    }
+    if (heat_) {
+        if (const auto* c = std::get_if<transfer::HeatConduction>(&*heat_))
+            plan_.add("conductivity", c->coefficients().conductivity, "W/(m K)", "K from Pe, Eq. 34");
+    }
+    plan_.add("stepsPerUnitStrain", 1.0 / strainPerStep_);
+    const long long done = checkpoint_ ? checkpoint_->int64Attribute("solver/step") : 0;
+    if (checkpoint_) plan_.add("restartStep", static_cast<double>(done), "", "from the checkpoint");
+    plan_.totalSteps = static_cast<double>(totalSteps_);
+    plan_.particleSteps = static_cast<double>(totalSteps_ - done) * particles;
+    plan_.particleStepsPerSecond = CostModel::particleStepsPerSecond(
+        volumeFraction_, transport == "conduction" ? "conduction" : transport,
+        static_cast<int>(threads_));
+}
+
+std::string ShearFlowRun::appName(Transport transport) {
+    return transport == Transport::liquid ? "shearFlowLiquid" : "shearFlowHeat";
 }
 
 std::vector<RunOutputs::Column> ShearFlowRun::columns() const {
@@ -107,14 +238,12 @@ void ShearFlowRun::execute() {
     // Everything is read (and a bad checkpoint refused) before any file is written.
     ShearSetup setup{volumeFraction_, boxLength_, static_cast<std::uint64_t>(seed_), skin_,
                      static_cast<int>(threads_), innerSkin_};
-    std::optional<io::CheckpointFile> checkpoint;
-    if (restart_) checkpoint = io::CheckpointFile::open(checkpointPath);
     std::cout << appName() << ": ";
     solver::DemSolver dem =
-        checkpoint ? StateCheckpoint::loadSolver(*checkpoint, params_.contactModel(), gamma,
-                                                 setup.settings(params_))
-                   : setup.build(params_, &std::cout);
-    if (checkpoint)
+        checkpoint_ ? StateCheckpoint::loadSolver(*checkpoint_, params_.contactModel(), gamma,
+                                                  setup.settings(params_))
+                    : setup.build(params_, &std::cout);
+    if (checkpoint_)
         std::cout << "restart from " << checkpointPath.string() << " at strain " << dem.strain()
                   << " (step " << dem.stepCount() << ")" << std::endl;
     const std::size_t n = dem.particles().size();
@@ -132,37 +261,30 @@ void ShearFlowRun::execute() {
         liquid = std::make_unique<LiquidTransport>(
             *liquid_, LiquidTransport::Settings{layers, region, lp0 / (h - 2.0 * ell), gamma, d,
                                                 static_cast<std::size_t>(bins_)});
-        if (checkpoint) liquid->restoreBooks(StateCheckpoint::loadBooks(*checkpoint, "liquid"));
+        if (checkpoint_) liquid->restoreBooks(StateCheckpoint::loadBooks(*checkpoint_, "liquid"));
         else liquid->initialise(dem);
     } else {
         modelName = std::string(transfer::HeatModelRegistry::nameOf(*heat_));
         heat = std::make_unique<HeatTransport>(
             *heat_, HeatTransport::Settings{layers, region, h - 2.0 * ell,
                                             static_cast<std::size_t>(bins_)});
-        if (checkpoint) heat->restoreBooks(StateCheckpoint::loadBooks(*checkpoint, "heat"));
+        if (checkpoint_) heat->restoreBooks(StateCheckpoint::loadBooks(*checkpoint_, "heat"));
         else heat->initialise(dem);
     }
     std::map<std::string, measure::BlockAverage> avg;
-    if (checkpoint) avg = StateCheckpoint::loadAverages(*checkpoint);
-    RunOutputs out = checkpoint ? RunOutputs(caseDir_, columns(), *checkpoint)
-                                : RunOutputs(caseDir_, columns());
+    if (checkpoint_) avg = StateCheckpoint::loadAverages(*checkpoint_);
+    RunOutputs out = checkpoint_ ? RunOutputs(caseDir_, columns(), *checkpoint_)
+                                 : RunOutputs(caseDir_, columns());
+    checkpoint_.reset();  // everything is restored; the file may now be replaced
 
-    const double strainPerStep = gamma * params_.timeStep;
-    auto stepsOf = [&](double interval) {
-        return interval > 0.0 ? std::max<long long>(
-                                    1, static_cast<long long>(std::llround(interval / strainPerStep)))
-                              : 0;
-    };
-    const auto totalSteps = static_cast<long long>(std::ceil(endStrain_ / strainPerStep - 1e-9));
-    const long long seriesSteps = stepsOf(seriesInterval_);
-    const long long vtkSteps = stepsOf(vtkInterval_);
-    const long long checkpointSteps = stepsOf(checkpointInterval_);
+    const long long totalSteps = totalSteps_;
     const double scale = d / params_.kn;
     const double lp0 = liquid ? liquid->referenceFilm() : 0.0;
 
     auto writeCheckpoint = [&] {
         io::CheckpointWriter w(checkpointPath);
         w.putStringAttribute("application", appName());
+        inputs_->save(w, appName());
         StateCheckpoint::saveSolver(w, dem);
         if (liquid) StateCheckpoint::saveBooks(w, "liquid", liquid->runningBooks());
         else StateCheckpoint::saveBooks(w, "heat", heat->runningBooks());
@@ -170,44 +292,52 @@ void ShearFlowRun::execute() {
         out.save(w);
         w.commit();
     };
+    // One series row of the current state, added to the averages once they have started.
+    auto sampleRow = [&] {
+        const auto& st = dem.statistics();
+        const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
+        const TransportSample t = liquid ? liquid->sample(dem) : heat->sample(dem);
+        const double pc = stress.contactPressure() * scale;
+        const double sxy = stress.total()(0, 1) * scale;
+        const double temp = stress.granularTemperature / (gamma * gamma * d * d);
+        out.writeRow({dem.time(), dem.strain(), t.qCond.x(), t.qCond.y(), t.qCond.z(),
+                      t.qConv.x(), t.qConv.y(), t.qConv.z(), t.qCondStar, t.qConvStar,
+                      t.qCondStarFitted, t.qConvStarFitted, t.fittedGradient, t.Zc, t.Zb, pc,
+                      stress.kineticPressure() * scale, sxy, temp, t.balanceRelError,
+                      st.maxOverlap / d});
+        if (dem.strain() >= averageFrom_ - 1e-12) {
+            avg["qcondStar"].add(t.qCondStar);
+            avg["qconvStar"].add(t.qConvStar);
+            avg["qcondStarFitted"].add(t.qCondStarFitted);
+            avg["qconvStarFitted"].add(t.qConvStarFitted);
+            avg["Zc"].add(t.Zc);
+            avg["Zb"].add(t.Zb);
+            avg["pcStar"].add(pc);
+            avg["sigmaxyStar"].add(sxy);
+            avg["granularTemperature"].add(temp);
+        }
+    };
 
-    if (!checkpoint && vtkSteps > 0) out.writeSnapshot(dem, lp0);
+    if (dem.stepCount() == 0 && vtkSteps_ > 0) out.writeSnapshot(dem, lp0);
     ProgressReporter progress(std::cout, "strain", endStrain_, progressInterval_, n);
     for (long long s = dem.stepCount() + 1; s <= totalSteps; ++s) {
-        const bool sample = s % seriesSteps == 0 || s == totalSteps;
-        if (sample) dem.requestStatistics();
+        const bool regular = s % seriesSteps_ == 0;
+        const bool last = s == totalSteps;
+        if (regular || last) dem.requestStatistics();
         if (liquid) liquid->beforeStep(dem);
         dem.step();
         if (liquid) liquid->afterStep(dem);
         else heat->afterStep(dem);
         progress.update(dem.strain(), s);
-        if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps)) out.writeSnapshot(dem, lp0);
-        if (sample) {
-            const auto& st = dem.statistics();
-            const auto stress =
-                measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
-            const TransportSample t = liquid ? liquid->sample(dem) : heat->sample(dem);
-            const double pc = stress.contactPressure() * scale;
-            const double sxy = stress.total()(0, 1) * scale;
-            const double temp = stress.granularTemperature / (gamma * gamma * d * d);
-            out.writeRow({dem.time(), dem.strain(), t.qCond.x(), t.qCond.y(), t.qCond.z(),
-                          t.qConv.x(), t.qConv.y(), t.qConv.z(), t.qCondStar, t.qConvStar,
-                          t.qCondStarFitted, t.qConvStarFitted, t.fittedGradient, t.Zc, t.Zb, pc,
-                          stress.kineticPressure() * scale, sxy, temp, t.balanceRelError,
-                          st.maxOverlap / d});
-            if (dem.strain() >= averageFrom_ - 1e-12) {
-                avg["qcondStar"].add(t.qCondStar);
-                avg["qconvStar"].add(t.qConvStar);
-                avg["qcondStarFitted"].add(t.qCondStarFitted);
-                avg["qconvStarFitted"].add(t.qConvStarFitted);
-                avg["Zc"].add(t.Zc);
-                avg["Zb"].add(t.Zb);
-                avg["pcStar"].add(pc);
-                avg["sigmaxyStar"].add(sxy);
-                avg["granularTemperature"].add(temp);
-            }
+        if (vtkSteps_ > 0 && s % vtkSteps_ == 0) out.writeSnapshot(dem, lp0);
+        if (regular) sampleRow();
+        if ((checkpointSteps_ > 0 && s % checkpointSteps_ == 0) || last) writeCheckpoint();
+        if (last) {
+            // Off-interval outputs of the end, written after (and not counted in) the
+            // checkpoint: a continuation to a larger end strain drops them (class comment).
+            if (vtkSteps_ > 0 && s % vtkSteps_ != 0) out.writeSnapshot(dem, lp0);
+            if (!regular) sampleRow();
         }
-        if ((checkpointSteps > 0 && s % checkpointSteps == 0) || s == totalSteps) writeCheckpoint();
         if (StopRequest::requested() && s < totalSteps) {
             writeCheckpoint();
             throw io::Interrupted("stopped by signal " + std::to_string(StopRequest::signal()) +
@@ -221,7 +351,9 @@ void ShearFlowRun::execute() {
 
     nlohmann::json summary = {{"application", appName()},
                               {"model", modelName},
-                              {"inputs", inputs_},
+                              {"inputs", inputs_->summaryEntries()},
+                              {"defaultedInputs", inputs_->defaultedKeys()},
+                              {"unusedInputs", inputs_->unusedKeys()},
                               {"parameters", params_.toJson()},
                               {"N", n},
                               {"phi", volumeFraction_},

@@ -7,10 +7,13 @@
 #include <string>
 
 #include "io/CaseDictionary.hpp"
+#include "io/CheckpointFile.hpp"
 #include "run/HeatTransport.hpp"
 #include "run/LiquidTransport.hpp"
 #include "run/ParticleParameters.hpp"
+#include "run/RunInputs.hpp"
 #include "run/RunOutputs.hpp"
+#include "run/RunPlan.hpp"
 
 namespace pendular::run {
 
@@ -34,18 +37,38 @@ namespace pendular::run {
 /// [s] (10), write.profileBins (15); liquid: the model keys of transfer::LiquidModelRegistry and
 /// liquid.layerThickness ℓ/d_p (1); heat: transfer::HeatModelRegistry and heat.layerThickness.
 /// Writes postProcessing/series.csv, series.h5 and summary.json.
+///
+/// The constructor refuses, besides single bad values, combinations that would run but compute
+/// nonsense: fewer than 4 d_p/skin steps per unit strain (neighbours at the mean shear would
+/// move more than a quarter of the Verlet skin per step), an averaging window with fewer than
+/// two samples, more profile bins than particles in the region, a bed or outputs that do not
+/// fit this machine (ResourceCheck), a [heat] section given to shearFlowLiquid or [liquid] to
+/// shearFlowHeat, and a missing transport model (liquid.model / heat.model is required; `none`
+/// runs dry). With restart it opens the checkpoint and refuses one of another run (RunInputs).
+///
+/// End of the run: the last step always writes a series row, a snapshot (if snapshots are on)
+/// and the checkpoint. The row and snapshot at the end that are off the write intervals come
+/// after the checkpoint and are not counted in it, so a --restart with a larger run.endStrain
+/// drops them again and continues exactly as a run that went straight to the new end.
 class ShearFlowRun {
 public:
     enum class Transport { liquid, heat };
 
-    /// Reads and validates the whole case; nothing is written.
+    /// Reads and validates the whole case (and, with restart, the checkpoint); nothing is
+    /// written.
     ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
                  Transport transport, bool restart = false);
+    /// Derived parameters and expected cost (printed by --dry-run).
+    const RunPlan& plan() const { return plan_; }
     void execute();
 
+    static std::string appName(Transport transport);
+
 private:
-    std::string appName() const;
+    std::string appName() const { return appName(transport_); }
     std::vector<RunOutputs::Column> columns() const;
+    void checkCase(const io::CaseDictionary& dict, double particles);
+    void makePlan(double particles);
 
     std::filesystem::path caseDir_;
     Transport transport_;
@@ -57,7 +80,11 @@ private:
     std::optional<transfer::LiquidModel> liquid_;
     std::optional<transfer::HeatModel> heat_;
     double gamma_ = 0.0, epsilon_ = 0.0, peclet_ = 0.0;
-    nlohmann::json inputs_;
+    double strainPerStep_ = 0.0;
+    long long totalSteps_ = 0, seriesSteps_ = 0, vtkSteps_ = 0, checkpointSteps_ = 0;
+    std::optional<io::CheckpointFile> checkpoint_;
+    std::optional<RunInputs> inputs_;
+    RunPlan plan_;
 };
 
 }  // namespace pendular::run

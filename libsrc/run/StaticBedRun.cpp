@@ -13,7 +13,9 @@
 #include "measure/BlockAverage.hpp"
 #include "run/HeatTransport.hpp"
 #include "run/LiquidTransport.hpp"
+#include "run/CostModel.hpp"
 #include "run/ProgressReporter.hpp"
+#include "run/ResourceCheck.hpp"
 #include "run/RunOutputs.hpp"
 #include "setup/OrderedChain.hpp"
 #include "setup/RandomPacking.hpp"
@@ -26,7 +28,7 @@ namespace pendular::run {
 using core::Range;
 
 StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict)
-    : caseDir_(caseDir) {
+    : caseDir_(caseDir), dict_(&dict) {
     bedType_ = dict.getWord("bed.type", "random", {"random", "chain"});
     chainLength_ = dict.getInt("bed.chainLength", 20, Range::atLeast(2));
     diameter_ = dict.getReal("particles.diameter", 1e-3, Range::positive());
@@ -43,6 +45,11 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
     stepsPerTransfer_ = dict.getReal("run.stepsPerTransferTime", 50.0, Range::atLeast(1.0));
     if (dict.contains("run.endTime")) endTime_ = dict.getReal("run.endTime", Range::positive());
     endTransferTimes_ = dict.getReal("run.endTransferTimes", 1000.0, Range::positive());
+    if (endTime_ && dict.contains("run.endTransferTimes")) {
+        dict.reject("run.endTransferTimes",
+                    "is given together with run.endTime, which would overrule it; give only "
+                    "one of the two");
+    }
     if (dict.contains("run.averageFromTime"))
         averageFrom_ = dict.getReal("run.averageFromTime", Range::nonNegative());
     if (dict.contains("write.seriesInterval"))
@@ -51,6 +58,10 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
     vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
     bins_ = dict.getInt("write.profileBins", 15, Range::atLeast(3));
 
+    if (!dict.contains("liquid.model") && !dict.contains("heat.model")) {
+        dict.require("liquid.model", "or heat.model: the model that moves liquid (A, B1, B2, C) "
+                                     "or heat (conduction) through the bed");
+    }
     const std::string liquidName =
         dict.getWord("liquid.model", "none", transfer::LiquidModelRegistry::names());
     const std::string heatName =
@@ -75,14 +86,37 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
         layerThickness_ =
             bedType_ == "random" ? dict.getReal("heat.layerThickness", 1.0, layerRange) : 0.0;
     }
-    // Coefficients of the models not chosen may stay in the case (sweeps switch models).
-    for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
-    for (const auto key : transfer::HeatModelRegistry::keys()) dict.markUsed(std::string(key));
-    inputs_ = dict.entries();
-    dict.checkAllUsed();
+    // Coefficients of the models not chosen may stay in the case (sweeps switch models); the
+    // other transport's section may hold only its model, none.
+    std::map<std::string, std::string> otherSection;
+    if (liquid_) {
+        for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
+        otherSection["heat"] = "this bed moves liquid; [heat] keys apply with heat.model = conduction";
+    } else {
+        for (const auto key : transfer::HeatModelRegistry::keys()) dict.markUsed(std::string(key));
+        otherSection["liquid"] = "this bed conducts heat; [liquid] keys apply with a liquid.model";
+    }
+    dict.checkAllUsed(otherSection);
+    const double particles =
+        bedType_ == "chain" ? static_cast<double>(chainLength_)
+                            : setup::RandomPacking::particleCount(volumeFraction_, boxLength_);
+    ResourceCheck::checkParticles(dict, particles,
+                                  bedType_ == "chain" ? "bed.chainLength" : "particles.boxLength");
+    if (bedType_ == "random") {
+        const double h = boxLength_;
+        const double region = particles * std::max(0.0, h - 2.0 * layerThickness_) / h;
+        if (static_cast<double>(bins_) > region) {
+            dict.reject("write.profileBins",
+                        "is more than the " + std::to_string(static_cast<long long>(region)) +
+                            " particles of the averaging region (allowed: at most one bin per "
+                            "particle of the region)");
+        }
+    }
+    inputs_.emplace(dict);
 }
 
-void StaticBedRun::execute() {
+void StaticBedRun::prepare() {
+    if (bed_) return;
     const double d = diameter_;
     core::Particles particles;
     double h;
@@ -121,16 +155,12 @@ void StaticBedRun::execute() {
     const double mass = density_ * std::numbers::pi * d * d * d / 6.0;
     contact::LinearSpringDashpot contact({1.0, 1.0, 1.0, 0.0});
     double timeScale = referenceTime_;
-    std::string modelName;
     double rateScale = 0.0;
     if (liquid_) {
-        modelName = std::string(transfer::LiquidModelRegistry::nameOf(*liquid_));
         if (const auto* a = std::get_if<transfer::ModelA>(&*liquid_))
             rateScale = a->transferCoefficient();
         else
             rateScale = 1.0 / referenceTime_;
-    } else {
-        modelName = std::string(transfer::HeatModelRegistry::nameOf(*heat_));
     }
     solver::DemSolver probe(particles, core::LeesEdwardsBox(h, 0.0), contact, {1.0, 0.2 * d, 0});
     probe.setFrozen(true);
@@ -160,8 +190,78 @@ void StaticBedRun::execute() {
     const double endTime = endTime_.value_or(endTransferTimes_ * timeScale);
     const double averageFrom = averageFrom_.value_or(0.8 * endTime);
     const double seriesInterval = seriesInterval_.value_or(endTime / 200.0);
+    const auto totalSteps = static_cast<long long>(std::ceil(endTime / dt - 1e-9));
+    const auto seriesSteps =
+        std::max<long long>(1, static_cast<long long>(std::llround(seriesInterval / dt)));
+    const long long vtkSteps =
+        vtkInterval_ > 0.0
+            ? std::max<long long>(1, static_cast<long long>(std::llround(vtkInterval_ / dt)))
+            : 0;
+    // Outputs within the free disk space (12 series columns).
+    const double rows = static_cast<double>(totalSteps) / static_cast<double>(seriesSteps) + 2.0;
+    ResourceCheck::checkOutput(*dict_, caseDir_, rows * 12.0 * ResourceCheck::bytesPerSeriesCell,
+                               seriesInterval_ ? "write.seriesInterval"
+                                               : (endTime_ ? "run.endTime" : "run.endTransferTimes"),
+                               "postProcessing/series.csv and series.h5");
+    if (vtkSteps > 0) {
+        const double frames = static_cast<double>(totalSteps) / static_cast<double>(vtkSteps) + 2.0;
+        ResourceCheck::checkOutput(
+            *dict_, caseDir_,
+            frames * static_cast<double>(n) * ResourceCheck::bytesPerSnapshotParticle,
+            "write.vtkInterval", "VTK snapshots");
+    }
+    bed_.emplace(Bed{probe.particles(), h, *layers, *region, distance, rateScale, dt, endTime,
+                     averageFrom, seriesInterval, totalSteps, seriesSteps, vtkSteps});
+}
 
-    solver::DemSolver dem(probe.particles(), core::LeesEdwardsBox(h, 0.0), contact,
+RunPlan StaticBedRun::plan() {
+    prepare();
+    RunPlan p;
+    p.application = "staticBed";
+    p.model = liquid_ ? std::string(transfer::LiquidModelRegistry::nameOf(*liquid_))
+                      : std::string(transfer::HeatModelRegistry::nameOf(*heat_));
+    const double n = static_cast<double>(bed_->particles.size());
+    p.add("N", n, "", bedType_ == "chain" ? "chain" : "random packing");
+    if (liquid_) {
+        if (const auto* a = std::get_if<transfer::ModelA>(&*liquid_))
+            p.add("transferCoefficient", a->transferCoefficient(), "1/s", "h_c");
+        p.add("referenceTime", referenceTime_, "s", "t_ref (liquid.referenceTime)");
+    } else {
+        p.add("conductivity", std::get<transfer::HeatConduction>(*heat_).coefficients().conductivity,
+              "W/(m K)", "K");
+    }
+    p.add("dt", bed_->dt, "s", "transfer time / run.stepsPerTransferTime");
+    p.add("endTime", bed_->endTime, "s");
+    p.totalSteps = static_cast<double>(bed_->totalSteps);
+    p.particleSteps = p.totalSteps * n;
+    p.particleStepsPerSecond =
+        CostModel::particleStepsPerSecond(bedType_ == "chain" ? 0.3 : volumeFraction_, p.model,
+                                          static_cast<int>(threads_), true);
+    return p;
+}
+
+void StaticBedRun::execute() {
+    prepare();
+    const double d = diameter_;
+    Bed& bed = *bed_;
+    const std::size_t n = bed.particles.size();
+    const double h = bed.boxLength;
+    const double dt = bed.dt;
+    const double endTime = bed.endTime;
+    const double averageFrom = bed.averageFrom;
+    const double rateScale = bed.rateScale;
+    const double distance = bed.distance;
+    const auto totalSteps = bed.totalSteps;
+    const auto seriesSteps = bed.seriesSteps;
+    const auto vtkSteps = bed.vtkSteps;
+    const std::optional<boundary::FixedLayers> layers = bed.layers;
+    const std::optional<measure::AveragingRegion> region = bed.region;
+    const contact::LinearSpringDashpot contact({1.0, 1.0, 1.0, 0.0});
+    const std::string modelName = liquid_
+                                      ? std::string(transfer::LiquidModelRegistry::nameOf(*liquid_))
+                                      : std::string(transfer::HeatModelRegistry::nameOf(*heat_));
+
+    solver::DemSolver dem(std::move(bed.particles), core::LeesEdwardsBox(h, 0.0), contact,
                           {dt, 0.2 * d, 0, static_cast<int>(threads_)});
     dem.setFrozen(true);
 
@@ -180,9 +280,6 @@ void StaticBedRun::execute() {
         heat->initialise(dem);
     }
 
-    const auto totalSteps = static_cast<long long>(std::ceil(endTime / dt - 1e-9));
-    const auto seriesSteps =
-        std::max<long long>(1, static_cast<long long>(std::llround(seriesInterval / dt)));
     const std::string balanceKey = liquid ? "liquidBalanceRelError" : "heatBalanceRelError";
     const std::string q = liquid ? "m/s" : "W/m^2";
     RunOutputs out(caseDir_,
@@ -201,10 +298,6 @@ void StaticBedRun::execute() {
     std::map<std::string, measure::BlockAverage> avg;
     ProgressReporter progress(std::cout, "time", endTime, progressInterval_, n);
     const double lp0 = liquid ? liquid->referenceFilm() : 0.0;
-    const long long vtkSteps =
-        vtkInterval_ > 0.0
-            ? std::max<long long>(1, static_cast<long long>(std::llround(vtkInterval_ / dt)))
-            : 0;
     if (vtkSteps > 0) out.writeSnapshot(dem, lp0);
     for (long long s = 1; s <= totalSteps; ++s) {
         if (liquid) liquid->beforeStep(dem);
@@ -233,7 +326,9 @@ void StaticBedRun::execute() {
     nlohmann::json summary = {{"application", "staticBed"},
                               {"bed", bedType_},
                               {"model", modelName},
-                              {"inputs", inputs_},
+                              {"inputs", inputs_->summaryEntries()},
+                              {"defaultedInputs", inputs_->defaultedKeys()},
+                              {"unusedInputs", inputs_->unusedKeys()},
                               {"N", n},
                               {"threads", threads_},
                               {"phi", bedType_ == "random" ? volumeFraction_ : 0.0},

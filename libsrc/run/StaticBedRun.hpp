@@ -6,7 +6,12 @@
 #include <optional>
 #include <string>
 
+#include "boundary/FixedLayers.hpp"
+#include "core/Particles.hpp"
 #include "io/CaseDictionary.hpp"
+#include "measure/AveragingRegion.hpp"
+#include "run/RunInputs.hpp"
+#include "run/RunPlan.hpp"
 #include "transfer/HeatModel.hpp"
 #include "transfer/LiquidModel.hpp"
 
@@ -29,13 +34,33 @@ namespace pendular::run {
 /// Δt = t_c/50): Δt = t_ref/that (heat: the fastest particle relaxation time m c_p/Σ C K δ over
 /// that); run.endTime [s] (default run.endTransferTimes (1000) transfer times), run.averageFromTime
 /// [s] (0.8 endTime), run.seed; write.seriesInterval [s] (endTime/200), write.vtkInterval [s] (0:
-/// none), write.progressInterval [s] (10), write.profileBins.
+/// none), write.progressInterval [s] (10), write.profileBins. run.endTime and
+/// run.endTransferTimes exclude each other; the keys of the transport not chosen ([heat] with a
+/// liquid model, [liquid] with heat) are errors, and exactly one of liquid.model and heat.model
+/// must be given.
 class StaticBedRun {
 public:
+    /// Reads and validates the case; nothing is written and no bed is built.
     StaticBedRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict);
+    /// Derived parameters and expected cost (builds the bed: the time step of heat conduction
+    /// follows from its contacts).
+    RunPlan plan();
     void execute();
 
 private:
+    /// The frozen bed and what follows from it: built once, by plan() or execute().
+    struct Bed {
+        core::Particles particles;
+        double boxLength;
+        boundary::FixedLayers layers;
+        measure::AveragingRegion region;
+        double distance;  ///< between the held values [m]
+        double rateScale;
+        double dt, endTime, averageFrom, seriesInterval;
+        long long totalSteps, seriesSteps, vtkSteps;
+    };
+    void prepare();
+
     std::filesystem::path caseDir_;
     std::string bedType_;
     long chainLength_, seed_, bins_, threads_;
@@ -48,7 +73,9 @@ private:
     std::optional<transfer::LiquidModel> liquid_;
     std::optional<transfer::HeatModel> heat_;
     double referenceTime_ = 0.0, epsilon_ = 0.0;
-    nlohmann::json inputs_;
+    std::optional<RunInputs> inputs_;
+    const io::CaseDictionary* dict_;  ///< for messages of prepare(); valid until execute()
+    std::optional<Bed> bed_;
 };
 
 }  // namespace pendular::run

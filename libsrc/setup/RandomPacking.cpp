@@ -188,13 +188,17 @@ void validate(const RandomPackingSettings& s) {
 
 }  // namespace
 
+double RandomPacking::particleCount(double volumeFraction, double boxLengthInDiameters) {
+    const double h0 = boxLengthInDiameters;
+    return std::round(volumeFraction * h0 * h0 * h0 / (std::numbers::pi / 6.0));
+}
+
 RandomPackingResult RandomPacking::generate(const RandomPackingSettings& settings) {
     validate(settings);
     const double phi = settings.volumeFraction;
     const double d = settings.diameter;
     const double sphere = std::numbers::pi / 6.0;  // volume of a sphere of unit diameter
-    const double h0 = settings.boxLengthInDiameters;
-    const double count = std::round(phi * h0 * h0 * h0 / sphere);
+    const double count = particleCount(phi, settings.boxLengthInDiameters);
     if (count < 2.0)
         throw std::invalid_argument("RandomPacking: fewer than two particles fit the box");
     if (count > 1e8) throw std::invalid_argument("RandomPacking: too many particles");

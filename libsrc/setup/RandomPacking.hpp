@@ -57,6 +57,8 @@ struct RandomPackingResult {
 class RandomPacking {
 public:
     static RandomPackingResult generate(const RandomPackingSettings& settings);
+    /// N = round(φ (H0/d)³ / (π/6)) that generate() will place (before any check of it).
+    static double particleCount(double volumeFraction, double boxLengthInDiameters);
 };
 
 }  // namespace pendular::setup

@@ -3,6 +3,7 @@ pendular_add_test_binary(ioTests
   SOURCES
     ApplicationTest.cpp
     CaseDictionaryTest.cpp
+    CaseLockTest.cpp
     CheckpointFileTest.cpp
     CheckpointWriterTest.cpp
     CommandLineTest.cpp

@@ -33,14 +33,19 @@ private:
     std::vector<char*> pointers_;
 };
 
-std::optional<CommandLineOptions> parse(std::vector<std::string> args, std::ostream& out) {
+// A solver's command line: --restart and --dry-run offered.
+constexpr CommandLineFeatures solver{.restart = true, .dryRun = true};
+
+std::optional<CommandLineOptions> parse(std::vector<std::string> args, std::ostream& out,
+                                        const CommandLineFeatures& features = solver) {
     Argv a(std::move(args));
-    return CommandLine::parse(a.argc(), a.argv(), "testApp", "Runs a test.", out);
+    return CommandLine::parse(a.argc(), a.argv(), "testApp", "Runs a test.", out, features);
 }
 
-std::optional<CommandLineOptions> parse(std::vector<std::string> args) {
+std::optional<CommandLineOptions> parse(std::vector<std::string> args,
+                                        const CommandLineFeatures& features = solver) {
     std::ostringstream out;
-    auto result = parse(std::move(args), out);
+    auto result = parse(std::move(args), out, features);
     EXPECT_EQ(out.str(), "") << "nothing is printed unless --help or --version is given";
     return result;
 }
@@ -51,6 +56,33 @@ TEST(CommandLineTest, Defaults) {
     EXPECT_EQ(options->caseDir, std::filesystem::path("."));
     EXPECT_TRUE(options->overrides.empty());
     EXPECT_FALSE(options->restart);
+    EXPECT_FALSE(options->dryRun);
+}
+
+TEST(CommandLineTest, DryRun) {
+    const auto options = parse({"--dry-run"});
+    ASSERT_TRUE(options.has_value());
+    EXPECT_TRUE(options->dryRun);
+    EXPECT_FALSE(options->restart);
+}
+
+// Applications that do not checkpoint neither list nor accept --restart (and likewise
+// --dry-run where it is not offered).
+TEST(CommandLineTest, RestartAndDryRunOnlyWhereOffered) {
+    for (const auto& [option, features] :
+         std::vector<std::pair<std::string, CommandLineFeatures>>{
+             {"--restart", {.restart = false, .dryRun = true}},
+             {"--dry-run", {.restart = true, .dryRun = false}}}) {
+        std::ostringstream help;
+        EXPECT_FALSE(parse({"--help"}, help, features).has_value());
+        EXPECT_THAT(help.str(), ::testing::Not(HasSubstr(option)));
+        try {
+            parse({option}, features);
+            FAIL() << option << " accepted where it is not offered";
+        } catch (const InputError& e) {
+            EXPECT_THAT(e.what(), HasSubstr(option));
+        }
+    }
 }
 
 TEST(CommandLineTest, CaseSetAndRestart) {
@@ -71,7 +103,8 @@ TEST(CommandLineTest, HelpPrintsUsageAndStops) {
     const auto text = out.str();
     EXPECT_THAT(text, HasSubstr("Usage: testApp [options]"));
     EXPECT_THAT(text, HasSubstr("Runs a test."));
-    for (const char* option : {"--case", "--set", "--restart", "--help", "--version"}) {
+    for (const char* option :
+         {"--case", "--set", "--restart", "--dry-run", "--help", "--version"}) {
         EXPECT_THAT(text, HasSubstr(option));
     }
 }

@@ -1,0 +1,8 @@
+# Tests of run: the drivers between a case and the physics (inputs, restart rules, bounds, plans).
+pendular_add_test_binary(runTests
+  SOURCES
+    ParticleParametersTest.cpp
+    RunInputsTest.cpp
+    RunPlanTest.cpp
+  LIBS pendularIO GTest::gmock)
+target_include_directories(runTests PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
