@@ -31,6 +31,11 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+# OpenMPI for sweeps across ranks (regimeMap under mpirun); without it regimeMap runs locally.
+option(PENDULAR_MPI "Build regimeMap with MPI (mpirun -np K regimeMap)" ON)
+if(PENDULAR_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
 find_package(benchmark QUIET)
 
 # One interface target carries the warning set (conventions.md).

@@ -44,11 +44,20 @@ int runApplication(int argc, char** argv, const std::string& appName,
                    const boost::program_options::options_description& extra,
                    const std::function<void(const CommandLineOptions&,
                                             const boost::program_options::variables_map&)>& body) {
+    return runApplication(argc, argv, appName, description, extra, CommandLineFeatures{}, body);
+}
+
+int runApplication(int argc, char** argv, const std::string& appName,
+                   const std::string& description,
+                   const boost::program_options::options_description& extra,
+                   const CommandLineFeatures& features,
+                   const std::function<void(const CommandLineOptions&,
+                                            const boost::program_options::variables_map&)>& body) {
     returnFreedMemoryToSystem();
     return runGuarded(appName, [&] {
         boost::program_options::variables_map values;
-        const auto options =
-            CommandLine::parse(argc, argv, appName, description, std::cout, extra, values);
+        const auto options = CommandLine::parse(argc, argv, appName, description, std::cout,
+                                                extra, values, features);
         if (options) body(*options, values);
         return 0;
     });

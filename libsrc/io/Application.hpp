@@ -30,6 +30,14 @@ int runApplication(int argc, char** argv, const std::string& appName,
                    const std::function<void(const CommandLineOptions&,
                                             const boost::program_options::variables_map&)>& body);
 
+/// The same with tool-specific options and optional common ones.
+int runApplication(int argc, char** argv, const std::string& appName,
+                   const std::string& description,
+                   const boost::program_options::options_description& extra,
+                   const CommandLineFeatures& features,
+                   const std::function<void(const CommandLineOptions&,
+                                            const boost::program_options::variables_map&)>& body);
+
 /// Runs body and turns what it throws into a message on stderr and an exit status, as
 /// runApplication does (2 for InputError, 128 + signal for Interrupted, 1 otherwise); returns
 /// body's status when it returns. For tools that parse their own command line.

@@ -18,6 +18,7 @@ target_sources(pendularIO PRIVATE
   SeriesReader.cpp
   SeriesWriter.cpp
   SummaryWriter.cpp
+  TableWriter.cpp
   VtkWriter.cpp
 )
 # VTK XML writers for VtkWriter (private: the headers of io do not expose VTK).

@@ -364,6 +364,7 @@ void ShearFlowRun::execute() {
                               {"averageFromStrain", averageFrom_},
                               {"samples", avg["Zc"].count()},
                               {"steps", totalSteps},
+                              {"particleSteps", static_cast<double>(totalSteps) * static_cast<double>(n)},
                               {"threads", threads_},
                               {"neighbourBuilds", dem.neighbours().buildCount()},
                               {"wallTime", progress.elapsedSeconds()},

@@ -338,6 +338,7 @@ void StaticBedRun::execute() {
                               {"endTime", dem.time()},
                               {"averageFromTime", averageFrom},
                               {"steps", totalSteps},
+                              {"particleSteps", static_cast<double>(totalSteps) * static_cast<double>(n)},
                               {"samples", avg["Zc"].count()},
                               {"wallTime", progress.elapsedSeconds()},
                               {"particleStepsPerSecond", progress.rate(totalSteps)}};

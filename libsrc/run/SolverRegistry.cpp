@@ -1,0 +1,52 @@
+// The solvers by application name, for running a case in-process (regime-map sweeps).
+#include "run/SolverRegistry.hpp"
+
+#include "io/InputError.hpp"
+#include "run/ShearFlowRun.hpp"
+#include "run/StaticBedRun.hpp"
+
+namespace pendular::run {
+
+namespace {
+
+template <ShearFlowRun::Transport T>
+RunPlan shearFlow(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
+                  bool restart, bool execute) {
+    ShearFlowRun run(caseDir, dict, T, restart);
+    if (execute) run.execute();
+    return run.plan();
+}
+
+RunPlan staticBed(const std::filesystem::path& caseDir, const io::CaseDictionary& dict, bool,
+                  bool execute) {
+    StaticBedRun run(caseDir, dict);
+    if (!execute) return run.plan();
+    run.execute();
+    return {};
+}
+
+constexpr SolverRegistry::Registration table[] = {
+    {"shearFlowLiquid", &shearFlow<ShearFlowRun::Transport::liquid>, true},
+    {"shearFlowHeat", &shearFlow<ShearFlowRun::Transport::heat>, true},
+    {"staticBed", &staticBed, false},
+};
+
+}  // namespace
+
+std::span<const SolverRegistry::Registration> SolverRegistry::entries() { return table; }
+
+std::vector<std::string> SolverRegistry::names() {
+    std::vector<std::string> out;
+    for (const auto& r : table) out.emplace_back(r.name);
+    return out;
+}
+
+const SolverRegistry::Registration& SolverRegistry::find(const std::string& name) {
+    for (const auto& r : table)
+        if (r.name == name) return r;
+    std::string list;
+    for (const auto& n : names()) list += (list.empty() ? "" : ", ") + n;
+    throw io::InputError("unknown solver '" + name + "' (allowed: " + list + ")");
+}
+
+}  // namespace pendular::run

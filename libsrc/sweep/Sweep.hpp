@@ -1,0 +1,84 @@
+// A parameter sweep (regimeMap): its points, their state, the schedule and the results table.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "sweep/SweepDict.hpp"
+#include "sweep/SweepPoint.hpp"
+#include "sweep/WorkerPool.hpp"
+
+namespace pendular::sweep {
+
+/// A sweep case: system/sweepDict (SweepDict) beside an ordinary base case. The constructor
+/// reads the description, builds the grid and checks every point as its solver would (the
+/// base case with the point's values), so that bad sweep input stops before any point runs;
+/// it also estimates each point's cost (run::RunPlan) and reads the state of points that an
+/// earlier run of the sweep left under points/. Nothing is written until run().
+///
+/// run() writes each point's case directory, hands the points to the pool's slots largest
+/// estimated cost first, and after every point that ends rewrites postProcessing/sweep.csv and
+/// sweep.h5 (TableWriter: atomically) and the point's points/<name>/sweepStatus.json. Rerunning
+/// a sweep skips the points that are done, and the failed ones unless retryFailed; a point that
+/// was running (the sweep was killed or stopped) continues from its checkpoint. A point whose
+/// case files no longer match what the sweep would write (the base case or its values changed)
+/// but that has outputs is an error: its results would not be those of the sweep.
+///
+/// Shear points run to a steady state (run.endStrain = auto) unless sweep.steadyState = false
+/// or the sweep varies run.endStrain; they write a checkpoint every unit of strain unless the
+/// base case sets write.checkpointInterval, so a killed sweep loses at most that much of each
+/// running point.
+class Sweep {
+public:
+    struct Options {
+        std::filesystem::path caseDir = ".";
+        std::filesystem::path dictFile;  ///< default <case>/system/sweepDict
+        bool retryFailed = false;
+        double progressInterval = 10.0;  ///< [s] between progress lines
+    };
+
+    enum class State { pending, running, done, failed };
+    struct Point {
+        SweepPoint point;
+        std::vector<std::string> overrides;  ///< values and the sweep's settings
+        double estimatedSeconds = 0.0;
+        State state = State::pending;
+        std::string message;
+        double wallTime = 0.0;  ///< of the attempts of this sweep run
+        bool hasCheckpoint = false;
+    };
+
+    explicit Sweep(const Options& options);
+
+    const SweepDict& dict() const { return dict_; }
+    const std::vector<Point>& points() const { return points_; }
+    /// Points that run() would run (not done, and not failed unless retryFailed).
+    std::size_t pointsToRun() const;
+
+    /// Prints the points and their estimated cost (regimeMap --dry-run).
+    void describe(std::ostream& out) const;
+
+    /// Runs the sweep on the pool; progress goes to out. Returns the number of failed points.
+    /// Throws io::Interrupted after a SIGINT/SIGTERM (the running points checkpoint and stop).
+    int run(WorkerPool& pool, std::ostream& out);
+
+    /// Writes postProcessing/sweep.csv and sweep.h5 from the points' states and summaries.
+    void writeTable() const;
+
+    static std::filesystem::path statusFile(const std::filesystem::path& pointDir);
+
+private:
+    void readEarlierState(Point& p) const;
+    void writePointCase(const Point& p) const;
+    void writeStatus(const Point& p) const;
+    void progress(std::ostream& out, double elapsed, double speedRatio, int slots) const;
+
+    Options options_;
+    SweepDict dict_;
+    bool restartable_ = false;
+    std::vector<Point> points_;
+};
+
+}  // namespace pendular::sweep

@@ -1,0 +1,40 @@
+// The description of a parameter sweep: system/sweepDict of a sweep case.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace pendular::sweep {
+
+/// system/sweepDict (INI syntax like the other case files):
+///
+///     [sweep]
+///     solver = shearFlowLiquid      # shearFlowLiquid | shearFlowHeat | staticBed
+///     steadyState = true            # shear solvers: every point runs with run.endStrain = auto
+///     exclude = particles.volumeFraction=0.3 shear.gammaStar=1e-4   # repeatable
+///
+///     [values]
+///     particles.volumeFraction = 0.3 0.5 0.64    # any case key: the values to take
+///     shear.gammaStar = 1e-4 1e-2 1
+///
+/// The grid is the product of the value lists in the order the keys appear, without the
+/// combinations an `exclude` line names (every key=value of the line must match; a line may name
+/// any subset of the varied keys). Everything else of a point comes from the sweep case's own
+/// system/ and constant/ files, the base case. Problems are io::InputError naming the file and
+/// key: a missing or unknown solver, no [values], an empty list, a value given twice, an exclude
+/// naming a key that is not varied or a value not in its list, an unknown section or key.
+struct SweepDict {
+    std::filesystem::path file;  ///< where it was read from (for messages)
+    std::string solver;
+    bool steadyState = true;
+    /// The varied keys with their values (as written), in the order of the file.
+    std::vector<std::pair<std::string, std::vector<std::string>>> values;
+    std::vector<std::map<std::string, std::string>> excludes;
+
+    /// Reads and checks the file (default system/sweepDict of caseDir).
+    static SweepDict read(const std::filesystem::path& file);
+};
+
+}  // namespace pendular::sweep

@@ -1,0 +1,98 @@
+// One point of a sweep: its values, its name and its own case directory under points/.
+#include "sweep/SweepPoint.hpp"
+
+#include <map>
+
+#include "io/CaseDictionary.hpp"
+
+namespace pendular::sweep {
+
+namespace {
+
+/// Short names of the keys most sweeps vary; others go by the last part of their key.
+std::string shortName(const std::string& key) {
+    if (key == "particles.volumeFraction") return "phi";
+    if (key == "liquid.epsilon") return "eps";
+    if (key == "liquid.model" || key == "heat.model") return "";
+    const auto dot = key.rfind('.');
+    return key.substr(dot + 1);
+}
+
+std::string safe(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                        c == '.' || c == '-' || c == '+';
+        out += ok ? c : '-';
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<SweepPoint> SweepPoint::grid(const SweepDict& dict) {
+    std::vector<SweepPoint> points;
+    std::vector<std::size_t> index(dict.values.size(), 0);
+    while (true) {
+        SweepPoint p;
+        for (std::size_t k = 0; k < dict.values.size(); ++k) {
+            const auto& [key, list] = dict.values[k];
+            p.values.emplace_back(key, list[index[k]]);
+            const std::string part = shortName(key) + safe(list[index[k]]);
+            p.name += (p.name.empty() ? "" : "_") + part;
+        }
+        bool excluded = false;
+        for (const auto& ex : dict.excludes) {
+            bool all = true;
+            for (const auto& [key, value] : ex) {
+                for (const auto& [k, v] : p.values)
+                    if (k == key && v != value) all = false;
+            }
+            excluded = excluded || all;
+        }
+        if (!excluded) points.push_back(std::move(p));
+        // Next combination, the last key fastest.
+        std::size_t k = dict.values.size();
+        while (k > 0) {
+            --k;
+            if (++index[k] < dict.values[k].second.size()) break;
+            index[k] = 0;
+            if (k == 0) return points;
+        }
+        if (dict.values.empty()) return points;
+    }
+}
+
+std::vector<std::string> SweepPoint::overrides() const {
+    std::vector<std::string> out;
+    for (const auto& [key, value] : values) out.push_back(key + "=" + value);
+    return out;
+}
+
+std::filesystem::path SweepPoint::directory(const std::filesystem::path& sweepCase) const {
+    return sweepCase / "points" / name;
+}
+
+std::vector<std::pair<std::string, std::string>> SweepPoint::caseFiles(
+    const std::filesystem::path& baseCase, const std::vector<std::string>& overrides) {
+    const auto dict = io::CaseDictionary::read(baseCase, overrides);
+    // file -> section -> key = value
+    std::map<std::string, std::map<std::string, std::vector<std::pair<std::string, std::string>>>> files;
+    for (const auto& [key, value] : dict.entries()) {
+        const auto dot = key.find('.');
+        const std::string section = key.substr(0, dot);
+        files[io::CaseDictionary::fileOfSection(section)][section].emplace_back(key.substr(dot + 1), value);
+    }
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& [file, sections] : files) {
+        std::string text = "# Written by regimeMap: the sweep's base case with this point's values.\n";
+        for (const auto& [section, entries] : sections) {
+            text += "\n[" + section + "]\n";
+            for (const auto& [key, value] : entries) text += key + " = " + value + "\n";
+        }
+        out.emplace_back(file, text);
+    }
+    return out;
+}
+
+}  // namespace pendular::sweep
