@@ -365,7 +365,6 @@ void ShearFlowRun::execute() {
                               {"samples", avg["Zc"].count()},
                               {"steps", totalSteps},
                               {"particleSteps", static_cast<double>(totalSteps) * static_cast<double>(n)},
-                              {"particleSteps", static_cast<double>(totalSteps) * static_cast<double>(n)},
                               {"threads", threads_},
                               {"neighbourBuilds", dem.neighbours().buildCount()},
                               {"wallTime", progress.elapsedSeconds()},

@@ -339,7 +339,6 @@ void StaticBedRun::execute() {
                               {"averageFromTime", averageFrom},
                               {"steps", totalSteps},
                               {"particleSteps", static_cast<double>(totalSteps) * static_cast<double>(n)},
-                              {"particleSteps", static_cast<double>(totalSteps) * static_cast<double>(n)},
                               {"samples", avg["Zc"].count()},
                               {"wallTime", progress.elapsedSeconds()},
                               {"particleStepsPerSecond", progress.rate(totalSteps)}};
