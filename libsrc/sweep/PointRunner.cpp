@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -42,6 +43,11 @@ pid_t PointRunner::start(const std::string& solver, const std::filesystem::path&
     if (pid < 0) throw std::runtime_error(std::string("cannot start a point: fork: ") + std::strerror(errno));
     if (pid > 0) return pid;
 
+    // A point does not outlive its sweep: if the sweep is killed (even with SIGKILL), the point
+    // gets SIGTERM, writes its checkpoint and stops, and a rerun continues it.
+    const pid_t parent = getppid();
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(128 + SIGTERM);
     // The child: output to the point's log, default signal handling, run, exit.
     const auto log = logFile(pointDir, solver);
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | (restart ? O_APPEND : O_TRUNC), 0644);
@@ -84,10 +90,12 @@ PointOutcome PointRunner::outcome(int waitStatus, const std::filesystem::path& p
         // The last "<solver>: error: ..." line of the log says why.
         std::ifstream in(logFile(pointDir, solver));
         const std::string prefix = solver + ": error: ";
-        for (std::string line; std::getline(in, line);)
-            if (line.rfind(prefix, 0) == 0) o.message = line.substr(prefix.size());
-        if (o.message.empty()) o.message = "exit status " + std::to_string(code);
-        o.message += " (exit status " + std::to_string(code) + ")";
+        for (std::string line; std::getline(in, line);) {
+            const auto at = line.rfind(prefix);  // may follow a progress text on the same line
+            if (at != std::string::npos) o.message = line.substr(at + prefix.size());
+        }
+        o.message += (o.message.empty() ? "" : " ") + std::string("(exit status ") +
+                     std::to_string(code) + ")";
         return o;
     }
     if (WIFSIGNALED(waitStatus)) {

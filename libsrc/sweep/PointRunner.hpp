@@ -22,7 +22,8 @@ struct PointOutcome {
 /// command line parsed), writing its output to `<point>/log.<solver>` (appended on a restart).
 /// The child shares nothing with the sweep but the files, so a point that crashes, runs out of
 /// memory or is killed ends only itself: its exit is decoded into a PointOutcome and the sweep
-/// goes on. The parent must not have started OpenMP threads or MPI communication the child
+/// goes on. A point whose sweep dies (even by SIGKILL) gets SIGTERM: it writes its checkpoint
+/// and stops, so a rerun continues it. The parent must not have started OpenMP threads or MPI communication the child
 /// would use (the sweep only reads cases and waits).
 class PointRunner {
 public:

@@ -1,0 +1,206 @@
+// End-to-end: regimeMap sweeps. The table equals the points' own summaries (serially, with
+// --jobs and under mpirun), a killed sweep continues where it stopped, a failing point is
+// recorded while the others finish, and bad sweep input stops before any point runs.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include "RunApplication.hpp"
+#include "io/SeriesReader.hpp"
+
+extern char** environ;
+
+using pendular::io::SeriesReader;
+using pendular::test::CaseCopy;
+using pendular::test::runApplication;
+using pendular::test::runCommand;
+
+namespace {
+
+std::string readFile(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+/// A sweep case from the modelC tutorial: tiny boxes, short fixed-strain points.
+void makeSweep(const CaseCopy& c, const std::string& values, const std::string& extra = "") {
+    std::ofstream(c.path() / "system" / "sweepDict")
+        << "[sweep]\nsolver = shearFlowLiquid\nsteadyState = false\n" << extra << "\n[values]\n" << values;
+    std::ofstream(c.path() / "system" / "controlDict")
+        << "[run]\nendStrain = 0.3\naverageFromStrain = 0.1\n[write]\nprogressInterval = 0\n";
+    std::string pp = readFile(c.path() / "constant" / "particleProperties");
+    pp.replace(pp.find("boxLength = 15"), 14, "boxLength = 5");
+    std::ofstream(c.path() / "constant" / "particleProperties") << pp;
+}
+
+/// The table without the columns that measure the machine (wall time, speed).
+std::vector<std::vector<std::string>> comparableTable(const std::filesystem::path& csv) {
+    const SeriesReader t(csv);
+    std::vector<std::vector<std::string>> out;
+    for (const auto& name : t.columnNames()) {
+        if (name == "wallTime" || name == "particleStepsPerSecond") continue;
+        out.push_back(t.text(name));
+    }
+    return out;
+}
+
+void expectTableMatchesSummaries(const std::filesystem::path& caseDir, std::size_t points) {
+    const SeriesReader t(caseDir / "postProcessing" / "sweep.csv");
+    ASSERT_EQ(t.rows(), points);
+    const auto names = t.text("point");
+    const auto status = t.text("status");
+    for (const std::string key : {"qcondStar", "qcondStarError", "Zc", "Zb", "phi", "gammaStar"}) {
+        const auto column = t.numbers(key);
+        for (std::size_t r = 0; r < t.rows(); ++r) {
+            EXPECT_EQ(status[r], "done") << names[r];
+            std::ifstream in(caseDir / "points" / names[r] / "postProcessing" / "summary.json");
+            const auto s = nlohmann::json::parse(in);
+            EXPECT_EQ(column[r], s[key].get<double>()) << names[r] << " " << key;
+        }
+    }
+}
+
+const std::string threePoints = "particles.volumeFraction = 0.3 0.5\nshear.gammaStar = 0.01 0.1\n";
+const std::string excludeOne = "exclude = particles.volumeFraction=0.3 shear.gammaStar=0.1\n";
+
+}  // namespace
+
+TEST(RegimeMap, ThreePointsSeriallyGiveATableOfTheirSummaries) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    makeSweep(c, threePoints, excludeOne);
+    const auto r = runApplication("regimeMap", c.path(), "");
+    ASSERT_EQ(r.status, 0) << r.output;
+    expectTableMatchesSummaries(c.path(), 3);
+    EXPECT_TRUE(std::filesystem::exists(c.path() / "postProcessing" / "sweep.h5"));
+    // Each point is an ordinary case: it reruns alone.
+    const auto alone = runApplication("shearFlowLiquid", c.path() / "points" / "phi0.5_gammaStar0.1", "--dry-run");
+    EXPECT_EQ(alone.status, 0) << alone.output;
+    // A rerun finds everything done and runs nothing.
+    const auto summary = readFile(c.path() / "points" / "phi0.5_gammaStar0.1" / "postProcessing" / "summary.json");
+    const auto again = runApplication("regimeMap", c.path(), "");
+    EXPECT_EQ(again.status, 0) << again.output;
+    EXPECT_TRUE(contains(again.output, "0 to run")) << again.output;
+    EXPECT_EQ(readFile(c.path() / "points" / "phi0.5_gammaStar0.1" / "postProcessing" / "summary.json"), summary);
+
+    // --jobs 2 and mpirun -np 2 give the same table.
+    CaseCopy jobs("shearFlowLiquid/modelC");
+    makeSweep(jobs, threePoints, excludeOne);
+    ASSERT_EQ(runApplication("regimeMap", jobs.path(), "--jobs 2").status, 0);
+    EXPECT_EQ(comparableTable(jobs.path() / "postProcessing" / "sweep.csv"),
+              comparableTable(c.path() / "postProcessing" / "sweep.csv"));
+    if (runCommand("command -v mpirun").status != 0) GTEST_SKIP() << "no mpirun";
+    CaseCopy mpi("shearFlowLiquid/modelC");
+    makeSweep(mpi, threePoints, excludeOne);
+    const auto m = runCommand("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
+                              std::string(PENDULAR_BIN_DIR) + "/regimeMap --case " + mpi.path().string());
+    ASSERT_EQ(m.status, 0) << m.output;
+    EXPECT_TRUE(contains(m.output, "2 MPI ranks")) << m.output;
+    expectTableMatchesSummaries(mpi.path(), 3);
+    EXPECT_EQ(comparableTable(mpi.path() / "postProcessing" / "sweep.csv"),
+              comparableTable(c.path() / "postProcessing" / "sweep.csv"));
+}
+
+TEST(RegimeMap, AKilledSweepContinuesWhereItStopped) {
+    // Two short points and a long one (largest first: the long one starts, and with two jobs
+    // the short ones finish while it runs).
+    const std::string values = "particles.volumeFraction = 0.3 0.5\nrun.endStrain = 0.3 40\n";
+    const std::string exclude = "exclude = particles.volumeFraction=0.3 run.endStrain=40\n";
+    CaseCopy reference("shearFlowLiquid/modelC");
+    makeSweep(reference, values, exclude);
+    ASSERT_EQ(runApplication("regimeMap", reference.path(), "--jobs 2").status, 0);
+
+    CaseCopy c("shearFlowLiquid/modelC");
+    makeSweep(c, values, exclude);
+    std::vector<std::string> args = {std::string(PENDULAR_BIN_DIR) + "/regimeMap", "--case",
+                                     c.path().string(), "--jobs", "2"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = -1;
+    ASSERT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+    const auto longPoint = c.path() / "points" / "phi0.5_endStrain40";
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    auto done = [&](const std::string& name) {
+        return contains(readFile(c.path() / "points" / name / "sweepStatus.json"), "\"done\"");
+    };
+    while (std::chrono::steady_clock::now() < deadline &&
+           !(done("phi0.3_endStrain0.3") && done("phi0.5_endStrain0.3") &&
+             std::filesystem::exists(longPoint / "checkpoint" / "state.h5")))
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep ended before it was killed";
+    ASSERT_FALSE(done("phi0.5_endStrain40")) << "the long point had finished";
+    // The long point stops on its own (it gets SIGTERM when its sweep dies) and releases its lock.
+    const auto lockDeadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (std::chrono::steady_clock::now() < lockDeadline &&
+           !contains(readFile(longPoint / "log.shearFlowLiquid"), "stopped by signal"))
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+
+    const auto shortSummary = readFile(c.path() / "points" / "phi0.3_endStrain0.3" / "postProcessing" / "summary.json");
+    const auto r = runApplication("regimeMap", c.path(), "--jobs 2");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "1 to run")) << "the finished points are not run again\n" << r.output;
+    EXPECT_TRUE(contains(readFile(longPoint / "log.shearFlowLiquid"), "restart from")) << "it continued from its checkpoint";
+    EXPECT_EQ(readFile(c.path() / "points" / "phi0.3_endStrain0.3" / "postProcessing" / "summary.json"), shortSummary);
+    EXPECT_EQ(comparableTable(c.path() / "postProcessing" / "sweep.csv"),
+              comparableTable(reference.path() / "postProcessing" / "sweep.csv"));
+    EXPECT_EQ(readFile(longPoint / "postProcessing" / "series.csv"),
+              readFile(reference.path() / "points" / "phi0.5_endStrain40" / "postProcessing" / "series.csv"));
+}
+
+TEST(RegimeMap, AFailingPointIsRecordedAndTheOthersFinish) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    makeSweep(c, "particles.volumeFraction = 0.5 0.69\n");  // 0.69 cannot be packed
+    const auto r = runApplication("regimeMap", c.path(), "");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, "1 point(s) failed")) << r.output;
+    const SeriesReader t(c.path() / "postProcessing" / "sweep.csv");
+    ASSERT_EQ(t.rows(), 2u);
+    const auto status = t.text("status");
+    const auto message = t.text("message");
+    EXPECT_EQ(status[0], "done");
+    EXPECT_EQ(status[1], "failed");
+    EXPECT_TRUE(contains(message[1], "RandomPacking")) << message[1];
+    // Not retried unless asked to.
+    const auto again = runApplication("regimeMap", c.path(), "");
+    EXPECT_TRUE(contains(again.output, "0 to run")) << again.output;
+    const auto retry = runApplication("regimeMap", c.path(), "--retry-failed");
+    EXPECT_TRUE(contains(retry.output, "1 to run")) << retry.output;
+}
+
+TEST(RegimeMap, BadSweepInputStopsBeforeAnyPointRuns) {
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"particles.volumeFractio = 0.3 0.5\n", "particles.volumeFractio"},
+        {"particles.volumeFraction = 0.3 0.8\n", "particles.volumeFraction = 0.8 is out of range"},
+        {"particles.volumeFraction =\n", "empty list"},
+        {"shear.gammaStar = 0.01 1e10\n", "shear.gammaStar"},
+    };
+    for (const auto& [values, expected] : bad) {
+        CaseCopy c("shearFlowLiquid/modelC");
+        makeSweep(c, values);
+        const auto before = c.snapshot();
+        const auto r = runApplication("regimeMap", c.path(), "");
+        EXPECT_EQ(r.status, 2) << values << r.output;
+        EXPECT_TRUE(contains(r.output, expected)) << values << r.output;
+        EXPECT_TRUE(c.snapshot() == before) << values << ": something was written";
+    }
+    CaseCopy c("shearFlowLiquid/modelC");
+    std::ofstream(c.path() / "system" / "sweepDict") << "[sweep]\nsolver = binaryCollision\n[values]\nrun.seed = 1 2\n";
+    const auto r = runApplication("regimeMap", c.path(), "");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(contains(r.output, "unknown solver")) << r.output;
+}
