@@ -96,10 +96,12 @@ void RunInputs::checkRestart(const io::CheckpointFile& f, const std::string& app
         }
         changed.push_back(key + ": " + before + " (checkpoint) -> " + after + " (now)");
     }
-    if (now.contains(endStrainKey)) {
-        const auto end = number(now[endStrainKey].get<std::string>());
+    // The end (run.endStrain, or run.maxStrain of run.endStrain = auto) must lie ahead.
+    for (const char* key : {endStrainKey, "run.maxStrain"}) {
+        if (!now.contains(key)) continue;
+        const auto end = number(now[key].get<std::string>());
         if (end && *end <= at.strain * (1.0 + 1e-12)) {
-            problems.push_back(std::string(endStrainKey) + " = " + now[endStrainKey].get<std::string>() +
+            problems.push_back(std::string(key) + " = " + now[key].get<std::string>() +
                                " is at or below the checkpoint's strain " +
                                std::to_string(at.strain) +
                                ": nothing is left to run (raise it to continue)");

@@ -19,6 +19,7 @@
 #include "run/StopRequest.hpp"
 #include "measure/BlockAverage.hpp"
 #include "measure/StressTensor.hpp"
+#include "measure/SteadyState.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ShearSetup.hpp"
 #include "transfer/HeatModelRegistry.hpp"
@@ -46,9 +47,18 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
     params_ = ParticleParameters::read(dict, ParticleParameters::Stiffness::fromGammaStar, 50);
     volumeFraction_ = dict.getReal("particles.volumeFraction", Range::open(0.0, 0.7));
     boxLength_ = dict.getReal("particles.boxLength", 15.0, Range::atLeast(4.0));
-    endStrain_ = dict.getReal("run.endStrain", Range::positive());
-    averageFrom_ = dict.getReal("run.averageFromStrain", 0.5 * endStrain_,
-                                {0.0, true, endStrain_, false});
+    dict.require("run.endStrain", "a strain > 0, or auto: until the averages are steady");
+    steady_ = dict.getString("run.endStrain", "") == "auto";
+    if (steady_) {
+        endStrain_ = dict.getReal("run.maxStrain", 20.0, Range::positive());
+        steadyTolerance_ = dict.getReal("run.steadyTolerance", 0.05, Range::open(0.0, 1.0));
+        steadyMinStrain_ = dict.getReal("run.steadyMinStrain", 5.0, Range::nonNegative());
+        averageFrom_ = dict.getReal("run.averageFromStrain", 0.0, {0.0, true, endStrain_, false});
+    } else {
+        endStrain_ = dict.getReal("run.endStrain", Range::positive());
+        averageFrom_ = dict.getReal("run.averageFromStrain", 0.5 * endStrain_,
+                                    {0.0, true, endStrain_, false});
+    }
     seed_ = dict.getInt("run.seed", 1, Range::nonNegative());
     threads_ = dict.getInt("run.threads", 1, Range::atLeast(1));
     skin_ = dict.getReal("run.neighbourSkin", 0.2, Range::open(0.0, 1.0));
@@ -133,6 +143,14 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
     const long long regular =
         totalSteps_ / seriesSteps_ - std::max(0LL, firstStep - 1) / seriesSteps_;
     const long long samples = regular + (totalSteps_ % seriesSteps_ != 0 ? 1 : 0);
+    const auto minWindow = static_cast<long long>(steadyWindowSamples());
+    if (steady_ && samples < minWindow) {
+        dict.reject("run.maxStrain",
+                    "leaves " + std::to_string(samples) + " samples after run.averageFromStrain at "
+                    "write.seriesInterval = " + std::to_string(seriesInterval_) +
+                    "; the steady-state rule of run.endStrain = auto needs at least " +
+                    std::to_string(minWindow) + ": raise run.maxStrain or lower write.seriesInterval");
+    }
     if (samples < 2) {
         dict.reject("run.averageFromStrain",
                     "leaves " + std::to_string(samples) +
@@ -189,11 +207,18 @@ void ShearFlowRun::makePlan(double particles) {
     plan_.add("stepsPerUnitStrain", 1.0 / strainPerStep_);
     const long long done = checkpoint_ ? checkpoint_->int64Attribute("solver/step") : 0;
     if (checkpoint_) plan_.add("restartStep", static_cast<double>(done), "", "from the checkpoint");
+    if (steady_) plan_.add("maxStrain", endStrain_, "", "run.endStrain = auto: steps and cost at most");
     plan_.totalSteps = static_cast<double>(totalSteps_);
     plan_.particleSteps = static_cast<double>(totalSteps_ - done) * particles;
     plan_.particleStepsPerSecond = CostModel::particleStepsPerSecond(
         volumeFraction_, transport == "conduction" ? "conduction" : transport,
         static_cast<int>(threads_));
+}
+
+std::size_t ShearFlowRun::steadyWindowSamples() const {
+    const double interval = static_cast<double>(seriesSteps_) * strainPerStep_;
+    return std::max(measure::SteadyState::Settings{}.minWindowSamples,
+                    static_cast<std::size_t>(std::ceil(steadyMinStrain_ / interval - 1e-9)));
 }
 
 std::string ShearFlowRun::appName(Transport transport) {
@@ -318,6 +343,35 @@ void ShearFlowRun::execute() {
         }
     };
 
+    // run.endStrain = auto: the averaged samples of q*_cond and Z_c decide when to stop. The
+    // rule is evaluated every steadyEvery samples, a fixed cadence, so a restart stops where
+    // the run would have.
+    std::optional<measure::SteadyState> steady;
+    measure::SteadyState::Result steadyResult;
+    bool converged = false;
+    constexpr std::size_t steadyEvery = 10;
+    if (steady_) {
+        measure::SteadyState::Settings st;
+        st.relativeTolerance = steadyTolerance_;
+        st.minWindowSamples = steadyWindowSamples();
+        steady.emplace(std::vector<std::string>{"qcondStar", "Zc"}, st);
+        const auto& q = avg["qcondStar"].samples();
+        const auto& z = avg["Zc"].samples();
+        for (std::size_t k = 0; k < q.size(); ++k) steady->add({q[k], z[k]});
+    }
+    auto checkSteady = [&] {
+        const std::size_t count = avg["qcondStar"].count();
+        if (!steady || count == steady->count()) return false;  // no averaged sample added
+        steady->add({avg["qcondStar"].samples().back(), avg["Zc"].samples().back()});
+        if (steady->count() % steadyEvery != 0) return false;
+        steadyResult = steady->evaluate();
+        // A truncation at the end of MSER's searched half means the transient may still be
+        // going on (the run is too short to tell): wait for more samples.
+        for (const auto& sr : steadyResult.series)
+            if (sr.truncationAtSearchLimit) steadyResult.converged = false;
+        return steadyResult.converged;
+    };
+
     if (dem.stepCount() == 0 && vtkSteps_ > 0) out.writeSnapshot(dem, lp0);
     ProgressReporter progress(std::cout, "strain", endStrain_, progressInterval_, n);
     for (long long s = dem.stepCount() + 1; s <= totalSteps; ++s) {
@@ -330,14 +384,19 @@ void ShearFlowRun::execute() {
         else heat->afterStep(dem);
         progress.update(dem.strain(), s);
         if (vtkSteps_ > 0 && s % vtkSteps_ == 0) out.writeSnapshot(dem, lp0);
-        if (regular) sampleRow();
-        if ((checkpointSteps_ > 0 && s % checkpointSteps_ == 0) || last) writeCheckpoint();
-        if (last) {
+        if (regular) {
+            sampleRow();
+            converged = checkSteady();
+        }
+        const bool end = last || converged;
+        if ((checkpointSteps_ > 0 && s % checkpointSteps_ == 0) || end) writeCheckpoint();
+        if (end) {
             // Off-interval outputs of the end, written after (and not counted in) the
             // checkpoint: a continuation to a larger end strain drops them (class comment).
             if (vtkSteps_ > 0 && s % vtkSteps_ != 0) out.writeSnapshot(dem, lp0);
             if (!regular) sampleRow();
         }
+        if (converged) break;
         if (StopRequest::requested() && s < totalSteps) {
             writeCheckpoint();
             throw io::Interrupted("stopped by signal " + std::to_string(StopRequest::signal()) +
@@ -347,7 +406,26 @@ void ShearFlowRun::execute() {
                                   StopRequest::signal());
         }
     }
-    progress.finish(dem.strain(), totalSteps);
+    const long long stepsRun = dem.stepCount();
+    progress.finish(dem.strain(), stepsRun);
+    // The averages: over the window after the steady-state rule's truncation (auto), or from
+    // run.averageFromStrain.
+    double averagedFrom = averageFrom_;
+    if (steady) {
+        if (!converged) steadyResult = steady->evaluate();
+        const auto cut = static_cast<std::ptrdiff_t>(steadyResult.truncation);
+        for (auto& [key, a] : avg) {
+            const auto& x = a.samples();
+            if (static_cast<std::size_t>(cut) <= x.size())
+                a.setSamples(std::vector<double>(x.begin() + cut, x.end()));
+        }
+        averagedFrom = averageFrom_ + static_cast<double>(steadyResult.truncation) *
+                                          static_cast<double>(seriesSteps_) * strainPerStep_;
+        if (!converged)
+            std::cout << appName() << ": warning: run.maxStrain = " << endStrain_
+                      << " reached before the averages were steady (" << steadyResult.reason
+                      << "); the averages below are flagged (endCriterion = maxStrain)\n";
+    }
 
     nlohmann::json summary = {{"application", appName()},
                               {"model", modelName},
@@ -361,14 +439,27 @@ void ShearFlowRun::execute() {
                               {"layerThicknessOverDiameter", layerThickness_},
                               {"gammaStar", params_.gammaStar},
                               {"endStrain", dem.strain()},
-                              {"averageFromStrain", averageFrom_},
+                              {"averageFromStrain", averagedFrom},
+                              {"endCriterion", !steady ? "fixed" : (converged ? "converged" : "maxStrain")},
                               {"samples", avg["Zc"].count()},
-                              {"steps", totalSteps},
-                              {"particleSteps", static_cast<double>(totalSteps) * static_cast<double>(n)},
+                              {"steps", stepsRun},
+                              {"particleSteps", static_cast<double>(stepsRun) * static_cast<double>(n)},
                               {"threads", threads_},
                               {"neighbourBuilds", dem.neighbours().buildCount()},
                               {"wallTime", progress.elapsedSeconds()},
-                              {"particleStepsPerSecond", progress.rate(totalSteps)}};
+                              {"particleStepsPerSecond", progress.rate(stepsRun)}};
+    if (steady) {
+        nlohmann::json st = {{"tolerance", steadyTolerance_},
+                             {"minStrain", steadyMinStrain_},
+                             {"maxStrain", endStrain_},
+                             {"converged", converged},
+                             {"truncatedSamples", steadyResult.truncation},
+                             {"windowSamples", steadyResult.window},
+                             {"reason", steadyResult.reason}};
+        for (const auto& sr : steadyResult.series)
+            st[sr.name] = {{"relativeError", sr.relativeError}, {"halvesDistance", sr.halvesDistance}};
+        summary["steadyState"] = st;
+    }
     for (auto& [key, a] : avg) {
         summary[key] = a.mean();
         summary[key + "Error"] = a.error();

@@ -46,6 +46,15 @@ namespace pendular::run {
 /// shearFlowHeat, and a missing transport model (liquid.model / heat.model is required; `none`
 /// runs dry). With restart it opens the checkpoint and refuses one of another run (RunInputs).
 ///
+/// run.endStrain = auto ends the run once the averages are steady (measure::SteadyState on
+/// q*_cond and Z_c, evaluated every 10 samples): the transient cut off by MSER-5 (a cut at the
+/// end of MSER's searched half counts as not yet over), and then the block-averaging errors
+/// below run.steadyTolerance (0.05, relative), the two halves of the window agreeing within two
+/// combined errors, and a window of at least run.steadyMinStrain (5; shear flows decorrelate
+/// over strains of order one, and block-averaging errors of shorter windows come out too
+/// small) and 64 samples. Or at run.maxStrain (20), flagged endCriterion = maxStrain. The
+/// averages are those of the window; summary.json says which criterion ended the run.
+///
 /// End of the run: the last step always writes a series row, a snapshot (if snapshots are on)
 /// and the checkpoint. The row and snapshot at the end that are off the write intervals come
 /// after the checkpoint and are not counted in it, so a --restart with a larger run.endStrain
@@ -81,6 +90,10 @@ private:
     std::optional<transfer::HeatModel> heat_;
     double gamma_ = 0.0, epsilon_ = 0.0, peclet_ = 0.0;
     double strainPerStep_ = 0.0;
+    bool steady_ = false;  ///< run.endStrain = auto (endStrain_ holds run.maxStrain)
+    double steadyTolerance_ = 0.0, steadyMinStrain_ = 0.0;
+    /// Fewest samples in the window of the steady-state rule: 64, and run.steadyMinStrain.
+    std::size_t steadyWindowSamples() const;
     long long totalSteps_ = 0, seriesSteps_ = 0, vtkSteps_ = 0, checkpointSteps_ = 0;
     std::optional<io::CheckpointFile> checkpoint_;
     std::optional<RunInputs> inputs_;
