@@ -1,2 +1,2 @@
 # Sources of libsrc/measure.
-target_sources(pendular PRIVATE StressTensor.cpp BlockAverage.cpp TransportMeasurement.cpp)
+target_sources(pendular PRIVATE StressTensor.cpp BlockAverage.cpp TransportMeasurement.cpp SteadyState.cpp)
