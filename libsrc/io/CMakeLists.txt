@@ -7,6 +7,7 @@ target_sources(pendularIO PRIVATE
   CheckpointLayout.cpp
   CheckpointWriter.cpp
   CommandLine.cpp
+  GnuplotScript.cpp
   H5Attributes.cpp
   H5ErrorScope.cpp
   H5File.cpp

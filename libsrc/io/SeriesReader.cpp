@@ -5,6 +5,7 @@
 #include <charconv>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <system_error>
 
 #include "io/InputError.hpp"
@@ -98,21 +99,40 @@ std::size_t SeriesReader::columnIndex(const std::string& name) const {
     return static_cast<std::size_t>(it - columnNames_.begin());
 }
 
+std::optional<double> SeriesReader::parseNumber(const std::string& text) {
+    double v = 0.0;
+    const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (text.empty() || err != std::errc() || end != text.data() + text.size()) {
+        return std::nullopt;
+    }
+    return v;
+}
+
 std::vector<double> SeriesReader::numbers(const std::string& name) const {
     const auto c = columnIndex(name);
     std::vector<double> out;
     out.reserve(cells_.size());
-    for (std::size_t r = 0; r < cells_.size(); ++r) {
-        const auto& cell = cells_[r][c];
-        double v = 0.0;
-        const auto [end, err] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-        if (cell.empty() || err != std::errc() || end != cell.data() + cell.size()) {
-            throw InputError(path_.string() + ":" + std::to_string(lineNumbers_[r]) + ": column '" +
-                             name + "': '" + cell + "' is not a number");
-        }
-        out.push_back(v);
-    }
+    for (std::size_t r = 0; r < cells_.size(); ++r) out.push_back(numberAt(r, c));
     return out;
+}
+
+const std::string& SeriesReader::cell(std::size_t row, const std::string& name) const {
+    return cells_.at(row)[columnIndex(name)];
+}
+
+double SeriesReader::number(std::size_t row, const std::string& name) const {
+    if (row >= cells_.size()) throw std::out_of_range("SeriesReader::number: no such row");
+    return numberAt(row, columnIndex(name));
+}
+
+double SeriesReader::numberAt(std::size_t row, std::size_t column) const {
+    const auto& text = cells_[row][column];
+    const auto v = parseNumber(text);
+    if (!v) {
+        throw InputError(path_.string() + ":" + std::to_string(lineNumbers_[row]) + ": column '" +
+                         columnNames_[column] + "': '" + text + "' is not a number");
+    }
+    return *v;
 }
 
 std::vector<std::string> SeriesReader::text(const std::string& name) const {

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,24 @@ public:
     /// The cells of one column as text.
     std::vector<std::string> text(const std::string& name) const;
 
+    /// One cell as text (row counted from 0, the header not counted).
+    const std::string& cell(std::size_t row, const std::string& name) const;
+    /// One cell as a number; InputError naming line and column if it is not one. For tables
+    /// whose rows do not all hold numbers (a sweep's failed runs): read only the rows in use.
+    double number(std::size_t row, const std::string& name) const;
+    /// The line of the file a row is on, for messages.
+    std::size_t lineNumber(std::size_t row) const { return lineNumbers_.at(row); }
+    /// A cell's text as a number as the reader reads it (std::from_chars: nan, inf allowed), or
+    /// nothing if it is not one.
+    static std::optional<double> parseNumber(const std::string& text);
+
     /// Column names from a comma-separated list such as "Zc,Zb" (every column if the list is
     /// empty), in list order; an unknown name, an empty item or a repeated name is an InputError.
     std::vector<std::string> selectColumns(const std::string& commaList) const;
 
 private:
+    double numberAt(std::size_t row, std::size_t column) const;
+
     std::filesystem::path path_;
     std::vector<std::string> columnNames_;
     std::vector<std::vector<std::string>> cells_;  // [row][column]

@@ -55,6 +55,27 @@ TEST(SeriesReaderTest, SelectColumns) {
     EXPECT_NE(inputErrorOf([&] { s.selectColumns("Zc,"); }).find("empty"), std::string::npos);
 }
 
+TEST(SeriesReaderTest, SingleCellsOfRowsInUse) {
+    // A sweep table: the failed run's row has no numbers, which only matters when it is read.
+    TempCase dir;
+    dir.write("sweep.csv", "status,phi,qcondStar\ndone,0.5,1e-3\nfailed,0.6,\n\ndone,0.64,2\n");
+    const SeriesReader t(dir.path() / "sweep.csv");
+    EXPECT_EQ(t.cell(1, "status"), "failed");
+    EXPECT_EQ(t.number(0, "qcondStar"), 1e-3);
+    EXPECT_EQ(t.number(2, "phi"), 0.64);
+    EXPECT_EQ(t.lineNumber(2), 5u);
+    const auto msg = inputErrorOf([&] { t.number(1, "qcondStar"); });
+    EXPECT_NE(msg.find("sweep.csv:3: column 'qcondStar': '' is not a number"), std::string::npos)
+        << msg;
+    EXPECT_NE(inputErrorOf([&] { t.cell(0, "Gamma"); }).find("unknown column 'Gamma'"),
+              std::string::npos);
+    EXPECT_EQ(SeriesReader::parseNumber("1e-4"), 1e-4);
+    EXPECT_TRUE(std::isnan(*SeriesReader::parseNumber("nan")));
+    EXPECT_FALSE(SeriesReader::parseNumber("done"));
+    EXPECT_FALSE(SeriesReader::parseNumber("1.5x"));
+    EXPECT_FALSE(SeriesReader::parseNumber(""));
+}
+
 TEST(SeriesReaderTest, InputErrorsNameFileAndLine) {
     TempCase dir;
     const auto missing = inputErrorOf([&] { SeriesReader(dir.path() / "none.csv"); });

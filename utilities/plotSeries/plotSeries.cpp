@@ -4,18 +4,11 @@
 // Series mode: one PNG per quantity against strain (or time), by default the scaled fluxes
 // qcondStar and qconvStar, Zc, Zb and pcStar, as far as the series has them. Sweep mode
 // (--sweep FILE): one PNG with a line and error bars per series of a table series,x,y,yerr.
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <boost/program_options.hpp>
-#include <cerrno>
-#include <charconv>
 #include <cmath>
-#include <cstring>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -27,15 +20,15 @@
 #include "core/Version.hpp"
 #include "io/Application.hpp"
 #include "io/CommandLine.hpp"
+#include "io/GnuplotScript.hpp"
 #include "io/InputError.hpp"
 #include "io/SeriesReader.hpp"
-
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
+using pendular::io::GnuplotScript;
 using pendular::io::InputError;
 using pendular::io::SeriesReader;
 
@@ -79,23 +72,6 @@ struct Options {
     bool logy = false;
 };
 
-std::string exact(double v) {
-    char buf[32];
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    if (ec != std::errc()) throw std::runtime_error("cannot format a value");
-    return {buf, end};
-}
-
-/// A gnuplot single-quoted string literal (a quote inside is doubled).
-std::string gpString(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) {
-        out += c;
-        if (c == '\'') out += '\'';
-    }
-    return out + "'";
-}
-
 const char* usage =
     "Usage: plotSeries [--case DIR] [--columns a,b,...] [--over COLUMN] [--output-dir DIR]\n"
     "       plotSeries --sweep FILE.csv [--x LABEL] [--y LABEL] [--title TEXT] [--lines]\n"
@@ -137,14 +113,11 @@ std::optional<Options> parse(int argc, char** argv) {
          "the PNG (default: FILE with extension .png); the script goes beside it as .gp");
     po::options_description general("General", 100, 50);
     general.add_options()
-        ("gnuplot", po::value<std::string>()->default_value("gnuplot")->value_name("PROGRAM"),
-         "gnuplot program to run (looked up on PATH)")
-        ("script-only", po::bool_switch(), "write the gnuplot script but do not run gnuplot")
         ("help", "print this help and exit")
         ("version", "print the version and exit");
     // clang-format on
     po::options_description all(100, 50);
-    all.add(series).add(sweep).add(general);
+    all.add(series).add(sweep).add(GnuplotScript::options()).add(general);
 
     po::variables_map vm;
     pendular::io::CommandLine::store(argc, argv, appName, all, vm);
@@ -210,57 +183,6 @@ bool anyFinite(const std::vector<double>& values) {
     return std::any_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }
 
-void writeFile(const fs::path& path, const std::string& text) {
-    if (path.has_parent_path()) fs::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::out | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-std::string scriptHeader(const std::string& source) {
-    return "# Written by plotSeries (pendular " + std::string(pendular::version) + ") from " +
-           source +
-           "\n# Run it again with: gnuplot <this file>\n"
-           "set terminal pngcairo size 900,600 noenhanced font ',11'\n"
-           "set grid\n";
-}
-
-/// Runs `<program> <script>` without a shell; throws std::runtime_error (exit status 1) if the
-/// program cannot be started or fails.
-void runGnuplot(const std::string& program, const fs::path& script) {
-    std::vector<std::string> args = {program, script.string()};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    const int rc = posix_spawnp(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ);
-    if (rc != 0) {
-        throw std::runtime_error(
-            "cannot run '" + program + "' (" + std::strerror(rc) +
-            "): gnuplot is needed for the plots (Debian: apt-get install gnuplot-nox); the "
-            "script is in " +
-            script.string());
-    }
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) throw std::runtime_error("waiting for gnuplot failed");
-    }
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        const std::string how = WIFEXITED(status)
-                                    ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                    : "killed by a signal";
-        throw std::runtime_error("'" + program + " " + script.string() + "' failed (" + how + ")");
-    }
-}
-
-void checkPng(const fs::path& png) {
-    std::error_code ec;
-    if (!fs::exists(png, ec) || fs::file_size(png, ec) == 0) {
-        throw std::runtime_error("gnuplot wrote no image to " + png.string());
-    }
-}
-
 /// "set yrange" for a column: autoscaled, unless every finite value is the same (a frozen bed's
 /// Z_c, a zero flux), where gnuplot would warn about an empty range and pick one itself.
 std::string yRange(const std::vector<double>& values) {
@@ -270,7 +192,8 @@ std::string yRange(const std::vector<double>& values) {
     }
     if (lo != hi) return "set yrange [*:*]\n";
     const double pad = lo != 0.0 ? 0.01 * std::abs(lo) : 1.0;
-    return "set yrange [" + exact(lo - pad) + ":" + exact(lo + pad) + "]\n";
+    return "set yrange [" + GnuplotScript::number(lo - pad) + ":" +
+           GnuplotScript::number(lo + pad) + "]\n";
 }
 
 void plotSeriesFile(const Options& o) {
@@ -326,35 +249,27 @@ void plotSeriesFile(const Options& o) {
     const fs::path data = fs::absolute(series.path()).lexically_normal();
     const auto xIndex = series.columnIndex(over) + 1;  // gnuplot counts columns from 1
 
-    std::string script = scriptHeader(data.string());
-    script +=
-        "set datafile separator comma\nset key off\nset xlabel " + gpString(axisLabel(over)) + "\n";
-    std::vector<fs::path> pngs;
+    GnuplotScript script(appName, data.string());
+    script.add("set datafile separator comma\nset key off\nset xlabel " +
+               GnuplotScript::quoted(axisLabel(over)) + "\n");
     for (const auto& name : plotted) {
-        const fs::path png = dir / (name + ".png");
-        pngs.push_back(png);
-        script += "\nset output " + gpString(png.string()) + "\nset ylabel " +
-                  gpString(axisLabel(name)) + "\nset title " + gpString(name) + "\n" +
-                  yRange(series.numbers(name)) + "plot " + gpString(data.string()) + " using " +
-                  std::to_string(xIndex) + ":" + std::to_string(series.columnIndex(name) + 1) +
-                  " skip 1 with lines linewidth 2\n";
+        script.setOutput(dir / (name + ".png"));
+        script.add("set ylabel " + GnuplotScript::quoted(axisLabel(name)) + "\nset title " +
+                   GnuplotScript::quoted(name) + "\n" + yRange(series.numbers(name)) + "plot " +
+                   GnuplotScript::quoted(data.string()) + " using " + std::to_string(xIndex) + ":" +
+                   std::to_string(series.columnIndex(name) + 1) +
+                   " skip 1 with lines linewidth 2\n");
     }
-    script += "unset output\n";
+    script.add("unset output\n");
     const fs::path scriptPath = dir / "plotSeries.gp";
-    writeFile(scriptPath, script);
+    script.write(scriptPath);
     std::cout << appName << ": wrote " << scriptPath.string() << '\n';
     if (o.scriptOnly) return;
-    for (const auto& png : pngs) fs::remove(png);
-    runGnuplot(o.gnuplot, scriptPath);
-    for (const auto& png : pngs) {
-        checkPng(png);
+    script.run(o.gnuplot, scriptPath);
+    for (const auto& png : script.outputs()) {
         std::cout << appName << ": wrote " << png.string() << '\n';
     }
 }
-
-struct SweepPoint {
-    double x, y, yerr;
-};
 
 void plotSweep(const Options& o) {
     const SeriesReader table(*o.sweep);
@@ -375,14 +290,17 @@ void plotSweep(const Options& o) {
     const auto yerr = hasErrors ? table.numbers("yerr") : std::vector<double>(x.size(), 0.0);
     if (table.rows() == 0) throw InputError("sweep file '" + o.sweep->string() + "' has no rows");
 
-    std::vector<std::string> order;
-    std::map<std::string, std::vector<SweepPoint>> points;
+    using Style = GnuplotScript::Style;
+    const Style style = o.lines ? Style::lines : hasErrors ? Style::errorLines : Style::linesPoints;
+    std::vector<GnuplotScript::Curve> curves;
+    std::map<std::string, std::size_t> curveOf;
     for (std::size_t r = 0; r < table.rows(); ++r) {
         if (!std::isfinite(x[r]) || !std::isfinite(y[r])) continue;
-        if (points.find(names[r]) == points.end()) order.push_back(names[r]);
-        points[names[r]].push_back({x[r], y[r], std::isfinite(yerr[r]) ? yerr[r] : 0.0});
+        const auto [it, added] = curveOf.emplace(names[r], curves.size());
+        if (added) curves.push_back({names[r], {}, style, 0, 0});
+        curves[it->second].points.push_back({x[r], y[r], std::isfinite(yerr[r]) ? yerr[r] : 0.0});
     }
-    if (order.empty()) {
+    if (curves.empty()) {
         throw InputError("nothing to plot in " + o.sweep->string() +
                          ": no row has a finite x and y");
     }
@@ -391,45 +309,20 @@ void plotSweep(const Options& o) {
     png = fs::absolute(png).lexically_normal();
     fs::path scriptPath = png;
     scriptPath.replace_extension(".gp");
-    std::string script = scriptHeader(fs::absolute(*o.sweep).lexically_normal().string());
-    script += "set key top left box opaque width 1\nset xlabel " + gpString(o.xLabel) +
-              "\nset ylabel " + gpString(o.yLabel) + "\n";
-    if (!o.title.empty()) script += "set title " + gpString(o.title) + "\n";
-    if (o.logx) script += "set logscale x\n";
-    if (o.logy) script += "set logscale y\n";
-    if (!o.logx && !o.logy)
-        script += "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n";
-    std::string plot = "plot ";
-    for (std::size_t s = 0; s < order.size(); ++s) {
-        auto& pts = points[order[s]];
-        std::stable_sort(pts.begin(), pts.end(),
-                         [](const SweepPoint& a, const SweepPoint& b) { return a.x < b.x; });
-        const std::string block = "$series" + std::to_string(s + 1);
-        script += "\n# series " + order[s] + "\n" + block + " << EOD\n";
-        for (const auto& p : pts) {
-            script += exact(p.x) + " " + exact(p.y) + " " + exact(p.yerr) + "\n";
-        }
-        script += "EOD\n";
-        if (s != 0) plot += ", \\\n     ";
-        const std::string pointType =
-            " pointtype " + std::to_string(5 + 2 * static_cast<int>(s % 4));
-        if (o.lines) {
-            plot += block + " using 1:2 with lines linewidth 2";
-        } else if (hasErrors) {
-            plot += block + " using 1:2:3 with yerrorlines linewidth 2" + pointType;
-        } else {
-            plot += block + " using 1:2 with linespoints linewidth 2" + pointType;
-        }
-        plot += " title " + gpString(order[s]);
-    }
-    script += "\nset output " + gpString(png.string()) + "\n" + plot + "\nunset output\n";
-    writeFile(scriptPath, script);
+    GnuplotScript script(appName, fs::absolute(*o.sweep).lexically_normal().string());
+    GnuplotScript::Axes axes;
+    axes.xLabel = o.xLabel;
+    axes.yLabel = o.yLabel;
+    axes.title = o.title;
+    axes.logx = o.logx;
+    axes.logy = o.logy;
+    const auto count = curves.size();
+    script.plotCurves(png, axes, std::move(curves));
+    script.write(scriptPath);
     std::cout << appName << ": wrote " << scriptPath.string() << '\n';
     if (o.scriptOnly) return;
-    fs::remove(png);
-    runGnuplot(o.gnuplot, scriptPath);
-    checkPng(png);
-    std::cout << appName << ": wrote " << png.string() << " (" << order.size() << " series)\n";
+    script.run(o.gnuplot, scriptPath);
+    std::cout << appName << ": wrote " << png.string() << " (" << count << " series)\n";
 }
 
 }  // namespace
