@@ -8,5 +8,8 @@ target_link_libraries(timeSeries PRIVATE pendularIO Boost::program_options pendu
 add_executable(plotSeries plotSeries/plotSeries.cpp)
 target_link_libraries(plotSeries PRIVATE pendularIO Boost::program_options pendular_warnings)
 
+add_executable(plotSweep plotSweep/plotSweep.cpp)
+target_link_libraries(plotSweep PRIVATE pendularIO Boost::program_options pendular_warnings)
+
 add_executable(particlesToVTK particlesToVTK/particlesToVTK.cpp)
 target_link_libraries(particlesToVTK PRIVATE pendularIO pendular_warnings)

@@ -88,4 +88,17 @@ void CommandLine::store(int argc, char** argv, const std::string& appName,
     }
 }
 
+bool CommandLine::printedHelpOrVersion(const po::variables_map& vm, const std::string& appName,
+                                       const std::string& help, std::ostream& out) {
+    if (vm.count("help") != 0) {
+        out << help;
+        return true;
+    }
+    if (vm.count("version") != 0) {
+        out << appName << " (pendular " << pendular::version << ")\n";
+        return true;
+    }
+    return false;
+}
+
 }  // namespace pendular::io

@@ -42,6 +42,12 @@ public:
     static void store(int argc, char** argv, const std::string& appName,
                       const boost::program_options::options_description& options,
                       boost::program_options::variables_map& vm);
+
+    /// For tools with option lists of their own: if vm holds --help, prints help; if it holds
+    /// --version, prints "<appName> (pendular <version>)"; returns whether it printed either.
+    static bool printedHelpOrVersion(const boost::program_options::variables_map& vm,
+                                     const std::string& appName, const std::string& help,
+                                     std::ostream& out);
 };
 
 }  // namespace pendular::io

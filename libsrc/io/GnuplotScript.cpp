@@ -49,7 +49,7 @@ std::string withClause(GnuplotScript::Style style, bool anyErrors) {
 
 }  // namespace
 
-GnuplotScript::GnuplotScript(const std::string& tool, const std::string& source) {
+GnuplotScript::GnuplotScript(const std::string& tool, const std::string& source) : tool_(tool) {
     text_ = "# Written by " + tool + " (pendular " + std::string(pendular::version) + ") from " +
             source +
             "\n# Run it again with: gnuplot <this file>\n"
@@ -173,6 +173,15 @@ void GnuplotScript::run(const std::string& program, const fs::path& path) const 
             throw std::runtime_error("gnuplot wrote no image to " + png.string());
         }
     }
+}
+
+void GnuplotScript::writeAndRun(const fs::path& path, const std::string& program, bool scriptOnly,
+                                std::ostream& log) const {
+    write(path);
+    log << tool_ << ": wrote " << path.string() << '\n';
+    if (scriptOnly) return;
+    run(program, path);
+    for (const auto& png : outputs_) log << tool_ << ": wrote " << png.string() << '\n';
 }
 
 boost::program_options::options_description GnuplotScript::options() {

@@ -3,6 +3,7 @@
 
 #include <boost/program_options.hpp>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -75,11 +76,17 @@ public:
     /// Removes the PNGs it will draw, runs `program path` and checks that every PNG was written.
     void run(const std::string& program, const std::filesystem::path& path) const;
 
+    /// What a plotting tool does at the end: writes the script to path, says so on log
+    /// ("<tool>: wrote <path>"), and unless scriptOnly runs program on it and names each PNG.
+    void writeAndRun(const std::filesystem::path& path, const std::string& program, bool scriptOnly,
+                     std::ostream& log) const;
+
     /// The command-line options of a plotting tool: --gnuplot PROGRAM (default gnuplot) and
     /// --script-only.
     static boost::program_options::options_description options();
 
 private:
+    std::string tool_;
     std::string text_;
     std::vector<std::filesystem::path> outputs_;
     int blocks_ = 0;

@@ -71,8 +71,10 @@ TEST(BenchmarkShear, WritesTheDryStateForLammps) {
     // closed form (damped oscillator of m_eff = m/2, F = −k_n δ − m_eff γ_n v_n). A liquid case
     // writes nothing and says so.
     const TempCase dir;
-    const auto r = runUtility("benchmarkShear", "--cases dry-phi0.50,C-phi0.50-eps1e-3 --steps 8 "
-                                                "--warmup 4 --lammps " + dir.quoted("lmp"));
+    const auto r = runUtility("benchmarkShear",
+                              "--cases dry-phi0.50,C-phi0.50-eps1e-3 --steps 8 "
+                              "--warmup 4 --lammps " +
+                                  dir.quoted("lmp"));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("C-phi0.50-eps1e-3: no LAMMPS files"), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "lmp" / "C-phi0.50-eps1e-3.data"));
@@ -143,8 +145,8 @@ TEST(BenchmarkShear, WritesTheDryStateForLammps) {
 TEST(BenchmarkShear, LammpsDirectoryThatCannotBeMadeIsAnError) {
     const TempCase dir;
     dir.write("file", "not a directory");
-    const auto r = runUtility("benchmarkShear", "--cases dry-phi0.50 --lammps " +
-                                                    dir.quoted("file/sub"));
+    const auto r =
+        runUtility("benchmarkShear", "--cases dry-phi0.50 --lammps " + dir.quoted("file/sub"));
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("--lammps: cannot create directory"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("dry-phi0.50 "), std::string::npos) << r.output;  // nothing ran

@@ -1,6 +1,7 @@
-# Tests of the utilities: timeSeries and plotSeries run end to end on small series, the
+# Tests of the utilities: timeSeries, plotSeries and plotSweep run end to end on small series, the
 # io::SeriesReader they share, and the output format of benchmarkShear (no timings).
 pendular_add_test_binary(utilitiesTests
-  SOURCES BenchmarkShearTest.cpp PlotSeriesTest.cpp SeriesReaderTest.cpp TimeSeriesTest.cpp
+  SOURCES BenchmarkShearTest.cpp PlotSeriesTest.cpp PlotSweepTest.cpp SeriesReaderTest.cpp
+          TimeSeriesTest.cpp
   LIBS pendularIO)
-add_dependencies(utilitiesTests timeSeries plotSeries benchmarkShear)
+add_dependencies(utilitiesTests timeSeries plotSeries plotSweep benchmarkShear)

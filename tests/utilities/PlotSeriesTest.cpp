@@ -12,12 +12,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool gnuplotAvailable() {
-    static const bool available =
-        std::system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1") == 0;
-    return available;
-}
-
 #define REQUIRE_GNUPLOT() \
     if (!gnuplotAvailable()) GTEST_SKIP() << "gnuplot with the pngcairo terminal is not installed"
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -23,6 +24,13 @@ inline RunResult runUtility(const std::string& utility, const std::string& args,
                             const std::string& prefix = "") {
     return pendular::test::runCommand(prefix + " '" + std::string(PENDULAR_BIN_DIR) + "/" +
                                       utility + "' " + args);
+}
+
+/// Whether gnuplot with the pngcairo terminal can be run (tests that need the PNGs skip without).
+inline bool gnuplotAvailable() {
+    static const bool available =
+        std::system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1") == 0;
+    return available;
 }
 
 /// A unique empty directory per test and process, removed with its contents on destruction.

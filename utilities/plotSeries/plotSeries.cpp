@@ -261,14 +261,7 @@ void plotSeriesFile(const Options& o) {
                    " skip 1 with lines linewidth 2\n");
     }
     script.add("unset output\n");
-    const fs::path scriptPath = dir / "plotSeries.gp";
-    script.write(scriptPath);
-    std::cout << appName << ": wrote " << scriptPath.string() << '\n';
-    if (o.scriptOnly) return;
-    script.run(o.gnuplot, scriptPath);
-    for (const auto& png : script.outputs()) {
-        std::cout << appName << ": wrote " << png.string() << '\n';
-    }
+    script.writeAndRun(dir / "plotSeries.gp", o.gnuplot, o.scriptOnly, std::cout);
 }
 
 void plotSweep(const Options& o) {
@@ -305,24 +298,14 @@ void plotSweep(const Options& o) {
                          ": no row has a finite x and y");
     }
 
-    fs::path png = o.output.value_or(fs::path(*o.sweep).replace_extension(".png"));
-    png = fs::absolute(png).lexically_normal();
-    fs::path scriptPath = png;
-    scriptPath.replace_extension(".gp");
+    const fs::path png =
+        fs::absolute(o.output.value_or(fs::path(*o.sweep).replace_extension(".png")))
+            .lexically_normal();
     GnuplotScript script(appName, fs::absolute(*o.sweep).lexically_normal().string());
-    GnuplotScript::Axes axes;
-    axes.xLabel = o.xLabel;
-    axes.yLabel = o.yLabel;
-    axes.title = o.title;
-    axes.logx = o.logx;
-    axes.logy = o.logy;
-    const auto count = curves.size();
+    GnuplotScript::Axes axes{o.xLabel, o.yLabel, o.title, o.logx, o.logy};
+    std::cout << appName << ": " << curves.size() << " series\n";
     script.plotCurves(png, axes, std::move(curves));
-    script.write(scriptPath);
-    std::cout << appName << ": wrote " << scriptPath.string() << '\n';
-    if (o.scriptOnly) return;
-    script.run(o.gnuplot, scriptPath);
-    std::cout << appName << ": wrote " << png.string() << " (" << count << " series)\n";
+    script.writeAndRun(fs::path(png).replace_extension(".gp"), o.gnuplot, o.scriptOnly, std::cout);
 }
 
 }  // namespace
