@@ -31,6 +31,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(Ceres REQUIRED)
 find_package(benchmark QUIET)
 
 # One interface target carries the warning set (conventions.md).
