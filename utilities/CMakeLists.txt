@@ -11,5 +11,8 @@ target_link_libraries(plotSeries PRIVATE pendularIO Boost::program_options pendu
 add_executable(plotSweep plotSweep/plotSweep.cpp)
 target_link_libraries(plotSweep PRIVATE pendularIO Boost::program_options pendular_warnings)
 
+add_executable(collapseFit collapseFit/collapseFit.cpp)
+target_link_libraries(collapseFit PRIVATE pendularAnalysis Boost::program_options pendular_warnings)
+
 add_executable(particlesToVTK particlesToVTK/particlesToVTK.cpp)
 target_link_libraries(particlesToVTK PRIVATE pendularIO pendular_warnings)

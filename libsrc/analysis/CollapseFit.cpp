@@ -132,7 +132,7 @@ public:
             if (best.grid.usable) intervals.push_back(std::move(best));
         }
         if (intervals.empty()) {
-            throw std::runtime_error(
+            throw std::invalid_argument(
                 "CollapseFit: φ_c needs points on both sides: at least two distinct φ_p more "
                 "than 2 phicMargin apart (or fix phic)");
         }
@@ -426,7 +426,7 @@ CollapseFit::Result CollapseFit::fit() const {
             result.skipped.push_back({i, why});
         }
     }
-    if (usable.empty()) throw std::runtime_error("CollapseFit: no usable point");
+    if (usable.empty()) throw std::invalid_argument("CollapseFit: no usable point");
     for (std::size_t i : usable) {
         const double g = points_[i].group;
         if (std::none_of(result.groups.begin(), result.groups.end(),
@@ -499,8 +499,8 @@ CollapseFit::Result CollapseFit::fit() const {
         Fitter::Solution bs;
         try {
             bs = fitter.profile(resampled);
-        } catch (const std::runtime_error&) {
-            continue;
+        } catch (const std::invalid_argument&) {
+            continue;  // e.g. a resample with a single φ_p
         }
         if (!bs.usable) continue;
         ++result.bootstrapSucceeded;

@@ -51,8 +51,9 @@ namespace pendular::analysis {
 ///
 /// Cost: a fit is (distinct φ_p − 1) · gridPerInterval + 2 small Ceres solves; with 9 φ_p, 250
 /// points and 4 groups about 20 ms, so the default 100 bootstrap replicates take seconds.
-/// Invalid settings throw std::invalid_argument; a fit that cannot run (fewer than two
-/// distinct φ_p with a free φ_c, no usable point) throws std::runtime_error.
+/// Invalid settings, and points that cannot be fitted (no usable point; with a free φ_c fewer
+/// than two distinct φ_p more than 2 phicMargin apart), throw std::invalid_argument; a fit that
+/// does not converge throws std::runtime_error.
 class CollapseFit {
 public:
     /// One measured point of the map.

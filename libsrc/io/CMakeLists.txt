@@ -17,6 +17,7 @@ target_sources(pendularIO PRIVATE
   SeriesH5Writer.cpp
   SeriesReader.cpp
   SeriesWriter.cpp
+  SweepTablePath.cpp
   SummaryWriter.cpp
   VtkWriter.cpp
 )

@@ -88,17 +88,19 @@ void CommandLine::store(int argc, char** argv, const std::string& appName,
     }
 }
 
-bool CommandLine::printedHelpOrVersion(const po::variables_map& vm, const std::string& appName,
-                                       const std::string& help, std::ostream& out) {
+bool CommandLine::storeTool(int argc, char** argv, const std::string& appName,
+                            const po::options_description& options, const std::string& help,
+                            po::variables_map& vm, std::ostream& out) {
+    store(argc, argv, appName, options, vm);
     if (vm.count("help") != 0) {
         out << help;
-        return true;
+        return false;
     }
     if (vm.count("version") != 0) {
         out << appName << " (pendular " << pendular::version << ")\n";
-        return true;
+        return false;
     }
-    return false;
+    return true;
 }
 
 }  // namespace pendular::io

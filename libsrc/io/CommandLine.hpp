@@ -43,11 +43,13 @@ public:
                       const boost::program_options::options_description& options,
                       boost::program_options::variables_map& vm);
 
-    /// For tools with option lists of their own: if vm holds --help, prints help; if it holds
-    /// --version, prints "<appName> (pendular <version>)"; returns whether it printed either.
-    static bool printedHelpOrVersion(const boost::program_options::variables_map& vm,
-                                     const std::string& appName, const std::string& help,
-                                     std::ostream& out);
+    /// For tools with option lists of their own (which include --help and --version): stores
+    /// argv as store() does; then on --help prints help, on --version prints
+    /// "<appName> (pendular <version>)", and returns false; otherwise returns true.
+    static bool storeTool(int argc, char** argv, const std::string& appName,
+                          const boost::program_options::options_description& options,
+                          const std::string& help, boost::program_options::variables_map& vm,
+                          std::ostream& out);
 };
 
 }  // namespace pendular::io

@@ -108,9 +108,8 @@ void GnuplotScript::plotCurves(const fs::path& png, const Axes& axes, std::vecto
     if (!axes.title.empty()) text_ += "set title " + quoted(axes.title) + "\n";
     if (axes.logx) text_ += "set logscale x\n";
     if (axes.logy) text_ += "set logscale y\n";
-    if (!axes.logx && !axes.logy) {
-        text_ += "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n";
-    }
+    // A margin inside the axes, so that points on the edge of the range stay whole.
+    text_ += "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n";
     std::string plot = "plot ";
     for (std::size_t s = 0; s < curves.size(); ++s) {
         auto& c = curves[s];

@@ -4,47 +4,26 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "analysis/CollapseFit.hpp"
+#include "support/SyntheticCollapse.hpp"
 
 namespace pendular::analysis {
 namespace {
 
 using Fit = CollapseFit;
 
-/// The collapse the synthetic maps are drawn from (close to the study's thin-film liquid case).
-struct Truth {
-    double phic = 0.59, a = 1.0 / 6.0, b = 1.8, sInertial = 1.25, sQuasiStatic = 0.1;
-    double kInertial(double g) const { return 0.3 * std::pow(g, -1.1); }
-    double kQuasiStatic(double g) const { return 0.05 * std::pow(g, -0.45); }
-    double flux(double phi, double gammaStar, double g) const {
-        const double d = std::abs(phi - phic);
-        const bool inertial = phi < phic;
-        const double x = gammaStar / std::pow(d, b);
-        const double y = inertial ? kInertial(g) * std::pow(x, sInertial)
-                                  : kQuasiStatic(g) * std::pow(x, sQuasiStatic);
-        return y * std::pow(d, a);
-    }
-};
+using Truth = test::CollapseTruth;
 
-/// φ_p on both sides of φ_c, γ* over four decades, four Γ groups; log-normal noise of sigma
-/// decades, each point's error bar the true one (q* σ ln 10).
+/// The synthetic map as fit points.
 std::vector<Fit::Point> syntheticMap(const Truth& t, double sigma, std::uint64_t seed,
                                      const std::vector<double>& groups = {1e-3, 1e-2, 1e-1, 1}) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> noise(0.0, sigma);
     std::vector<Fit::Point> points;
-    for (double g : groups) {
-        for (double phi : {0.30, 0.40, 0.50, 0.55, 0.57, 0.61, 0.62, 0.63, 0.64}) {
-            for (double gs : {1e-4, 1e-3, 1e-2, 1e-1, 1.0}) {
-                const double q = t.flux(phi, gs, g) * std::pow(10.0, noise(rng));
-                points.push_back({phi, gs, g, q, q * sigma * std::log(10.0)});
-            }
-        }
+    for (const auto& p : test::syntheticCollapseMap(t, sigma, seed, groups)) {
+        points.push_back({p.phi, p.gammaStar, p.group, p.flux, p.fluxError});
     }
     return points;
 }
@@ -273,9 +252,9 @@ TEST(CollapseFit, BadSettingsAndDataThrow) {
     floor.sigmaFloor = 0.0;
     EXPECT_THROW(Fit({}, floor), std::invalid_argument);
     // No usable point; one φ_p only.
-    EXPECT_THROW(Fit({{0.5, 1e-3, 1, 0.0, 0.1}}, {}).fit(), std::runtime_error);
+    EXPECT_THROW(Fit({{0.5, 1e-3, 1, 0.0, 0.1}}, {}).fit(), std::invalid_argument);
     EXPECT_THROW(Fit({{0.5, 1e-3, 1, 1e-3, 1e-4}, {0.5, 1e-2, 1, 1e-2, 1e-3}}, {}).fit(),
-                 std::runtime_error);
+                 std::invalid_argument);
 }
 
 }  // namespace

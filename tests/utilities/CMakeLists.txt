@@ -1,7 +1,8 @@
-# Tests of the utilities: timeSeries, plotSeries and plotSweep run end to end on small series, the
-# io::SeriesReader they share, and the output format of benchmarkShear (no timings).
+# Tests of the utilities: timeSeries, plotSeries, plotSweep and collapseFit run end to end on
+# small series and sweep tables, the io::SeriesReader they share, and the output format of
+# benchmarkShear (no timings).
 pendular_add_test_binary(utilitiesTests
-  SOURCES BenchmarkShearTest.cpp PlotSeriesTest.cpp PlotSweepTest.cpp SeriesReaderTest.cpp
-          TimeSeriesTest.cpp
+  SOURCES BenchmarkShearTest.cpp CollapseFitTest.cpp PlotSeriesTest.cpp PlotSweepTest.cpp
+          SeriesReaderTest.cpp TimeSeriesTest.cpp
   LIBS pendularIO)
-add_dependencies(utilitiesTests timeSeries plotSeries plotSweep benchmarkShear)
+add_dependencies(utilitiesTests timeSeries plotSeries plotSweep collapseFit benchmarkShear)

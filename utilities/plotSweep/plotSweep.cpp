@@ -13,7 +13,6 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "io/Application.hpp"
@@ -21,6 +20,7 @@
 #include "io/GnuplotScript.hpp"
 #include "io/InputError.hpp"
 #include "io/SeriesReader.hpp"
+#include "io/SweepTablePath.hpp"
 
 namespace {
 
@@ -95,9 +95,6 @@ std::optional<Options> parse(int argc, char** argv) {
     po::options_description desc("Options", 100, 50);
     // clang-format off
     desc.add_options()
-        ("case", po::value<std::string>()->default_value(".")->value_name("DIR"),
-         "case directory; the table is DIR/postProcessing/sweep.csv unless --table is given")
-        ("table", po::value<std::string>()->value_name("FILE"), "the sweep table (CSV)")
         ("x", po::value<std::string>()->value_name("COLUMN"), "column on the x axis (required)")
         ("y", po::value<std::string>()->value_name("COLUMN"), "column on the y axis")
         ("ratio", po::value<std::string>()->value_name("A/B"),
@@ -117,25 +114,15 @@ std::optional<Options> parse(int argc, char** argv) {
         ("help", "print this help and exit")
         ("version", "print the version and exit");
     // clang-format on
-    desc.add(GnuplotScript::options());
+    desc.add(pendular::io::SweepTablePath::options()).add(GnuplotScript::options());
     po::variables_map vm;
-    pendular::io::CommandLine::store(argc, argv, appName, desc, vm);
-    if (pendular::io::CommandLine::printedHelpOrVersion(vm, appName, help(desc), std::cout)) {
+    if (!pendular::io::CommandLine::storeTool(argc, argv, appName, desc, help(desc), vm,
+                                              std::cout)) {
         return std::nullopt;
     }
 
     Options o;
-    const fs::path caseDir = vm["case"].as<std::string>();
-    if (vm.count("table") != 0) {
-        if (!vm["case"].defaulted()) throw InputError("give --case or --table, not both");
-        o.table = vm["table"].as<std::string>();
-    } else {
-        std::error_code ec;
-        if (!fs::is_directory(caseDir, ec)) {
-            throw InputError("case directory '" + caseDir.string() + "' does not exist");
-        }
-        o.table = caseDir / "postProcessing" / "sweep.csv";
-    }
+    o.table = pendular::io::SweepTablePath::table(vm);
     if (vm.count("x") == 0) throw InputError("--x COLUMN is required (see plotSweep --help)");
     o.x = vm["x"].as<std::string>();
     if ((vm.count("y") != 0) == (vm.count("ratio") != 0)) {
