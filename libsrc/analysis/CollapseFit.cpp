@@ -509,8 +509,13 @@ CollapseFit::Result CollapseFit::fit() const {
         for (std::size_t i = 0; i < resampled.size(); ++i) {
             if (bs.branch[i] != noBranch) ++counts[bs.branch[i]][resampled[i].group];
         }
-        const std::array<double, parameterCount> values = {bs.p.phic, bs.p.a, bs.p.b, bs.p.s[0],
-                                                           bs.p.s[1]};
+        const auto onBranch = [&](int br) {
+            return std::any_of(counts[br].begin(), counts[br].end(),
+                               [](std::size_t c) { return c > 0; });
+        };
+        const std::array<double, parameterCount> values = {bs.p.phic, bs.p.a, bs.p.b,
+                                                           onBranch(0) ? bs.p.s[0] : nan,
+                                                           onBranch(1) ? bs.p.s[1] : nan};
         for (std::size_t k = 0; k < parameterCount; ++k) replicas[k].push_back(values[k]);
         std::vector<double> logkInertial(groups);
         for (int br = 0; br < 2; ++br) {
@@ -533,9 +538,24 @@ CollapseFit::Result CollapseFit::fit() const {
         e.bootstrapError = standardDeviation(replicas[block], &e.bootstrapSamples);
         return e;
     };
+    std::array<std::size_t, 2> onBranch{0, 0};
+    for (int br : sol.branch) {
+        if (br != noBranch) ++onBranch[br];
+    }
     const std::array<double, parameterCount> values = {p.phic, p.a, p.b, p.s[0], p.s[1]};
     for (std::size_t k = 0; k < parameterCount; ++k) {
         result.parameters[k] = estimate(k, values[k], settings_.fixed[k].has_value());
+    }
+    for (int br = 0; br < 2; ++br) {
+        const auto k = br == 0 ? sInertial : sQuasiStatic;
+        if (onBranch[br] != 0 || settings_.fixed[k]) continue;
+        auto& e = result.parameters[k];
+        e.value = e.covarianceError = e.bootstrapError = nan;
+        result.notes.push_back("no point on the " +
+                               std::string(br == 0 ? "inertial" : "quasi-static") +
+                               " branch: " + parameterNames()[k] +
+                               " and its k are undetermined, and a and b enter only as a - s b "
+                               "of the other branch");
     }
     for (int br = 0; br < 2; ++br) {
         auto& list = br == 0 ? result.kInertial : result.kQuasiStatic;

@@ -124,7 +124,8 @@ public:
         std::size_t dof = 0;  ///< points − free parameters
         double scatterInertial = 0.0, scatterQuasiStatic = 0.0, scatterOverall = 0.0;
         bool covarianceAvailable = false;
-        std::string covarianceNote;  ///< why not, if not
+        std::string covarianceNote;      ///< why not, if not
+        std::vector<std::string> notes;  ///< e.g. a branch without points (its s is NaN)
         std::size_t bootstrapRequested = 0, bootstrapSucceeded = 0;
         /// log10 k_inert against log10 G; nullopt with fewer than two groups or a G <= 0.
         std::optional<PowerLawFit::Result> kInertialLaw;

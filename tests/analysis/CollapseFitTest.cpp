@@ -218,6 +218,23 @@ TEST(CollapseFit, PointsThatCannotBeFittedAreSkippedAndNamed) {
     EXPECT_TRUE(std::isfinite(d.chi2));
 }
 
+TEST(CollapseFit, AFixedPhicBeyondTheDataLeavesOneBranchUndetermined) {
+    const Truth t;
+    Fit::Settings settings;
+    settings.bootstrap = 3;
+    settings.fix("phic", 0.7);  // every φ_p is below: all points inertial
+    const auto r = Fit(syntheticMap(t, 0.03, 12), settings).fit();
+    EXPECT_EQ(r.quasiStaticPoints, 0u);
+    EXPECT_TRUE(std::isnan(r.parameters[Fit::sQuasiStatic].value));
+    EXPECT_TRUE(std::isnan(r.parameters[Fit::sQuasiStatic].bootstrapError));
+    EXPECT_TRUE(std::isfinite(r.parameters[Fit::sInertial].value));
+    EXPECT_TRUE(std::isnan(r.kQuasiStatic[0].log10k.value));
+    ASSERT_EQ(r.notes.size(), 1u);
+    EXPECT_NE(r.notes[0].find("no point on the quasi-static branch"), std::string::npos);
+    EXPECT_FALSE(r.covarianceAvailable);  // a, b and s_inert are one combination here
+    EXPECT_FALSE(r.covarianceNote.empty());
+}
+
 TEST(CollapseFit, AGridPointNearADataPhiDoesNotBlowUp) {
     // φ_p values 10⁻³ apart around the true φ_c: the margin keeps every |φ_p − φ_c| >= 10⁻³
     // and the fit stays finite.

@@ -199,8 +199,8 @@ std::optional<Options> parse(int argc, char** argv) {
 /// The rows of the table the fit uses, as CollapseFit points, and what was left out.
 struct Selection {
     std::vector<CollapseFit::Point> points;
-    std::vector<std::size_t> rows;                ///< table row of each point
-    std::map<std::string, std::size_t> excluded;  ///< reason → rows
+    std::vector<std::size_t> rows;                             ///< table row of each point
+    std::map<std::string, std::vector<std::size_t>> excluded;  ///< reason → file lines
     std::size_t total = 0;
 };
 
@@ -225,11 +225,13 @@ Selection select(const SeriesReader& table, const Options& o) {
     for (std::size_t r = 0; r < table.rows(); ++r) {
         const auto& status = table.cell(r, "status");
         if (status != "done") {
-            ++s.excluded["status " + (status.empty() ? std::string("empty") : status)];
+            s.excluded["status " + (status.empty() ? std::string("empty") : status)].push_back(
+                table.lineNumber(r));
             continue;
         }
         if (hasSteady && table.cell(r, "steadyState") == "maxStrain" && !o.includeUnconverged) {
-            ++s.excluded["steadyState maxStrain (not converged; --include-unconverged uses them)"];
+            s.excluded["steadyState maxStrain (not converged; --include-unconverged uses them)"]
+                .push_back(table.lineNumber(r));
             continue;
         }
         CollapseFit::Point p;
@@ -470,17 +472,17 @@ void run(const Options& o) {
     const auto qs = quasiStaticLaw(sel, o);
 
     // Everything left out, with the reason.
-    std::map<std::string, std::size_t> excluded = sel.excluded;
+    auto excluded = sel.excluded;
     json skippedRows = json::array();
     for (const auto& s : r.skipped) {
-        ++excluded[s.reason];
+        excluded[s.reason].push_back(table.lineNumber(sel.rows[s.index]));
         skippedRows.push_back(
             {{"line", table.lineNumber(sel.rows[s.index])}, {"reason", s.reason}});
     }
     std::cout << appName << ": " << r.points.size() << " of " << sel.total << " rows of "
               << table.path().string() << " used\n";
-    for (const auto& [why, count] : excluded) {
-        std::cout << "  left out: " << count << " rows: " << why << '\n';
+    for (const auto& [why, lines] : excluded) {
+        std::cout << "  left out: " << lines.size() << " rows: " << why << '\n';
     }
     for (const auto& s : r.skipped) {
         std::cout << "    line " << table.lineNumber(sel.rows[s.index]) << ": " << s.reason << '\n';
@@ -519,6 +521,7 @@ void run(const Options& o) {
               << r.quasiStaticPoints << "), overall " << brief(r.scatterOverall, 3) << '\n'
               << "  chi2 = " << brief(r.chi2, 4) << " for " << r.dof << " degrees of freedom\n";
     if (!r.covarianceNote.empty()) std::cout << "  note: " << r.covarianceNote << '\n';
+    for (const auto& n : r.notes) std::cout << "  note: " << n << '\n';
     if (r.kInertialLaw) {
         std::cout << "power law: k_inert ~ " << *o.group
                   << "^p, p = " << brief(r.kInertialLaw->exponent, 4) << " ± "
@@ -549,11 +552,15 @@ void run(const Options& o) {
     doc["uncertainties"] =
         "covarianceError: ceres::Covariance at the best fit, scaled by max(1, chi2/dof); "
         "bootstrapError: standard deviation over bootstrap replicates of the points";
-    json excludedJson = json::object();
-    for (const auto& [why, count] : excluded) excludedJson[why] = count;
+    json excludedJson = json::object(), excludedLines = json::object();
+    for (const auto& [why, lines] : excluded) {
+        excludedJson[why] = lines.size();
+        excludedLines[why] = lines;
+    }
     doc["rows"] = {{"total", sel.total},
                    {"used", r.points.size()},
                    {"excluded", excludedJson},
+                   {"excludedLines", excludedLines},
                    {"skipped", skippedRows}};
     doc["points"] = {{"inertial", r.inertialPoints}, {"quasiStatic", r.quasiStaticPoints}};
     json params = json::object();
@@ -578,6 +585,7 @@ void run(const Options& o) {
     doc["dof"] = r.dof;
     doc["covarianceAvailable"] = r.covarianceAvailable;
     doc["covarianceNote"] = r.covarianceNote;
+    doc["notes"] = r.notes;
     doc["bootstrap"] = {{"requested", r.bootstrapRequested},
                         {"succeeded", r.bootstrapSucceeded},
                         {"seed", o.fit.seed}};
