@@ -49,8 +49,9 @@ namespace pendular::analysis {
 /// per branch and over all points. Also fits k_inert against G (PowerLawFit, weights from the
 /// covariance errors of log10 k_inert; its exponent's bootstrap error refits every replicate).
 ///
-/// Cost: a fit is (distinct φ_p − 1) · gridPerInterval + 2 small Ceres solves; with 9 φ_p, 250
-/// points and 4 groups about 20 ms, so the default 100 bootstrap replicates take seconds.
+/// Cost: a fit is (distinct φ_p − 1) · gridPerInterval + at most 3 small Ceres solves; with 9
+/// φ_p, 180 points and 4 groups about 20–40 ms (Release, shared 2-core machine), so the default
+/// 100 bootstrap replicates take a few seconds.
 /// Invalid settings, and points that cannot be fitted (no usable point; with a free φ_c fewer
 /// than two distinct φ_p more than 2 phicMargin apart), throw std::invalid_argument; a fit that
 /// does not converge throws std::runtime_error.
