@@ -3,6 +3,7 @@ target_sources(pendularIO PRIVATE
   Application.cpp
   AtomicFile.cpp
   CaseDictionary.cpp
+  CaseLock.cpp
   CheckpointFile.cpp
   CheckpointLayout.cpp
   CheckpointWriter.cpp
@@ -17,8 +18,9 @@ target_sources(pendularIO PRIVATE
   SeriesH5Writer.cpp
   SeriesReader.cpp
   SeriesWriter.cpp
-  SweepTablePath.cpp
   SummaryWriter.cpp
+  SweepTablePath.cpp
+  TableWriter.cpp
   VtkWriter.cpp
 )
 # VTK XML writers for VtkWriter (private: the headers of io do not expose VTK).
