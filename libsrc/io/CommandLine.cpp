@@ -105,11 +105,17 @@ void CommandLine::store(int argc, char** argv, const std::string& appName,
 }
 
 bool CommandLine::storeTool(int argc, char** argv, const std::string& appName,
-                            const po::options_description& options, const std::string& help,
+                            const po::options_description& options,
+                            const std::function<std::string(const po::options_description&)>& help,
                             po::variables_map& vm, std::ostream& out) {
-    store(argc, argv, appName, options, vm);
+    po::options_description general("General", 100, 50);
+    general.add_options()("help", "print this help and exit")("version",
+                                                              "print the version and exit");
+    po::options_description all(100, 50);
+    all.add(options).add(general);
+    store(argc, argv, appName, all, vm);
     if (vm.count("help") != 0) {
-        out << help;
+        out << help(all);
         return false;
     }
     if (vm.count("version") != 0) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -15,7 +16,8 @@ namespace pendular::io {
 ///   --case DIR                    case directory (default ".")
 ///   --set section.key=value       override a case-file key (repeatable; a later one wins)
 ///   --restart                     continue from the checkpoint (CommandLineFeatures::restart)
-///   --dry-run                     check the case and describe the run (CommandLineFeatures::dryRun)
+///   --dry-run                     check the case and describe the run
+///   (CommandLineFeatures::dryRun)
 ///   --help                        print usage and the option list, then stop
 ///   --version                     print "<app> (pendular <version>)", then stop
 ///
@@ -46,13 +48,14 @@ public:
                       const boost::program_options::options_description& options,
                       boost::program_options::variables_map& vm);
 
-    /// For tools with option lists of their own (which include --help and --version): stores
-    /// argv as store() does; then on --help prints help, on --version prints
+    /// For tools with option lists of their own: adds --help and --version to options, stores
+    /// argv as store() does; then on --help prints help(all options), on --version prints
     /// "<appName> (pendular <version>)", and returns false; otherwise returns true.
-    static bool storeTool(int argc, char** argv, const std::string& appName,
-                          const boost::program_options::options_description& options,
-                          const std::string& help, boost::program_options::variables_map& vm,
-                          std::ostream& out);
+    static bool storeTool(
+        int argc, char** argv, const std::string& appName,
+        const boost::program_options::options_description& options,
+        const std::function<std::string(const boost::program_options::options_description&)>& help,
+        boost::program_options::variables_map& vm, std::ostream& out);
 };
 
 }  // namespace pendular::io

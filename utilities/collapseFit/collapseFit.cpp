@@ -130,14 +130,11 @@ std::optional<Options> parse(int argc, char** argv) {
          "where collapseFit.json and the plots go (default: DIR/postProcessing of --case, or "
          "the folder of --table)")
         ("plots", po::bool_switch(), "draw the plots (the default)")
-        ("no-plots", po::bool_switch(), "do not draw plots")
-        ("help", "print this help and exit")
-        ("version", "print the version and exit");
+        ("no-plots", po::bool_switch(), "do not draw plots");
     // clang-format on
     desc.add(pendular::io::SweepTablePath::options()).add(GnuplotScript::options());
     po::variables_map vm;
-    if (!pendular::io::CommandLine::storeTool(argc, argv, appName, desc, help(desc), vm,
-                                              std::cout)) {
+    if (!pendular::io::CommandLine::storeTool(argc, argv, appName, desc, help, vm, std::cout)) {
         return std::nullopt;
     }
 

@@ -110,14 +110,11 @@ std::optional<Options> parse(int argc, char** argv) {
         ("title", po::value<std::string>()->value_name("TEXT"), "plot title (default: none)")
         ("output", po::value<std::string>()->value_name("FILE.png"),
          "the PNG (default: beside the table, <table>_<y>_vs_<x>.png); the script goes beside "
-         "it as .gp")
-        ("help", "print this help and exit")
-        ("version", "print the version and exit");
+         "it as .gp");
     // clang-format on
     desc.add(pendular::io::SweepTablePath::options()).add(GnuplotScript::options());
     po::variables_map vm;
-    if (!pendular::io::CommandLine::storeTool(argc, argv, appName, desc, help(desc), vm,
-                                              std::cout)) {
+    if (!pendular::io::CommandLine::storeTool(argc, argv, appName, desc, help, vm, std::cout)) {
         return std::nullopt;
     }
 
