@@ -8,6 +8,7 @@ target_sources(pendularIO PRIVATE
   CheckpointLayout.cpp
   CheckpointWriter.cpp
   CommandLine.cpp
+  GnuplotScript.cpp
   H5Attributes.cpp
   H5ErrorScope.cpp
   H5File.cpp
@@ -18,6 +19,7 @@ target_sources(pendularIO PRIVATE
   SeriesReader.cpp
   SeriesWriter.cpp
   SummaryWriter.cpp
+  SweepTablePath.cpp
   TableWriter.cpp
   VtkWriter.cpp
 )

@@ -104,4 +104,25 @@ void CommandLine::store(int argc, char** argv, const std::string& appName,
     }
 }
 
+bool CommandLine::storeTool(int argc, char** argv, const std::string& appName,
+                            const po::options_description& options,
+                            const std::function<std::string(const po::options_description&)>& help,
+                            po::variables_map& vm, std::ostream& out) {
+    po::options_description general("General", 100, 50);
+    general.add_options()("help", "print this help and exit")("version",
+                                                              "print the version and exit");
+    po::options_description all(100, 50);
+    all.add(options).add(general);
+    store(argc, argv, appName, all, vm);
+    if (vm.count("help") != 0) {
+        out << help(all);
+        return false;
+    }
+    if (vm.count("version") != 0) {
+        out << appName << " (pendular " << pendular::version << ")\n";
+        return false;
+    }
+    return true;
+}
+
 }  // namespace pendular::io
