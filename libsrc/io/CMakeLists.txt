@@ -15,6 +15,7 @@ target_sources(pendularIO PRIVATE
   H5Handle.cpp
   H5Types.cpp
   PvdCollection.cpp
+  RowFilter.cpp
   SeriesH5Writer.cpp
   SeriesReader.cpp
   SeriesWriter.cpp

@@ -120,6 +120,21 @@ TEST_F(CollapseFitTest, FixHoldsParametersExactly) {
     EXPECT_NE(r.output.find("fixed"), std::string::npos) << r.output;
 }
 
+// --where keeps the rows of one part of a sweep (e.g. one bridge rule); the others are counted.
+TEST_F(CollapseFitTest, WhereSelectsRows) {
+    const auto r = run("--bootstrap 0 --no-plots --where Gamma=1e-3 --group none");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto doc = result();
+    EXPECT_EQ(doc["rows"]["used"].get<int>(), 45);
+    EXPECT_GT(doc["rows"]["excluded"]["left out by --where"].get<int>(), 0);
+    EXPECT_EQ(doc["k"]["inertial"].size(), 1u);
+    EXPECT_NEAR(doc["k"]["inertial"][0]["log10k"]["value"].get<double>(),
+                std::log10(truth.kInertial(1e-3)), 0.1);
+    const auto bad = run("--no-plots --where nosuch=1");
+    EXPECT_EQ(bad.status, 2) << bad.output;
+    EXPECT_NE(bad.output.find("nosuch"), std::string::npos) << bad.output;
+}
+
 TEST_F(CollapseFitTest, PlotsTheMapTheCollapseAndThePowerLaws) {
     if (!gnuplotAvailable()) GTEST_SKIP() << "gnuplot with pngcairo is not installed";
     const auto out = dir.path() / "fit";

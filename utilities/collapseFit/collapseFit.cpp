@@ -30,6 +30,7 @@
 #include "io/CommandLine.hpp"
 #include "io/GnuplotScript.hpp"
 #include "io/InputError.hpp"
+#include "io/RowFilter.hpp"
 #include "io/SeriesReader.hpp"
 #include "io/SweepTablePath.hpp"
 
@@ -42,6 +43,7 @@ using pendular::analysis::CollapseFit;
 using pendular::analysis::PowerLawFit;
 using pendular::io::GnuplotScript;
 using pendular::io::InputError;
+using pendular::io::RowFilter;
 using pendular::io::SeriesReader;
 
 constexpr const char* appName = "collapseFit";
@@ -52,6 +54,7 @@ struct Options {
     std::optional<std::string> group = "Gamma";  ///< nullopt: --group none
     CollapseFit::Settings fit;
     bool includeUnconverged = false;
+    RowFilter where;
     std::optional<double> qsPhi, qsGammaStar;
     bool plots = true, scriptOnly = false;
     std::string gnuplot;
@@ -63,14 +66,13 @@ std::string brief(double v, int digits = 6) {
     return buf;
 }
 
-bool same(double u, double v) {
-    return u == v || std::abs(u - v) <= 1e-9 * std::max(std::abs(u), std::abs(v));
-}
+bool same(double u, double v) { return RowFilter::sameNumber(u, v); }
 
 std::string help(const po::options_description& options) {
     std::ostringstream s;
     s << "Usage: collapseFit [--case DIR | --table FILE] [--flux COLUMN] [--group COLUMN|none]\n"
          "                   [--fix name=value,...] [--bootstrap N] [--include-unconverged]\n"
+         "                   [--where column=value]...\n"
          "                   [--qs-phi PHI] [--qs-gammastar GAMMASTAR] [--output DIR] "
          "[--no-plots]\n\n"
          "Fits the collapse of a regime map: with x = gammaStar/|phi - phic|^b and\n"
@@ -120,6 +122,8 @@ std::optional<Options> parse(int argc, char** argv) {
         ("seed", po::value<long>()->default_value(1)->value_name("S"), "bootstrap seed")
         ("sigma-floor", po::value<double>()->default_value(0.01)->value_name("DECADES"),
          "smallest error of log10 q* a point is given")
+        ("where", po::value<std::vector<std::string>>()->composing()->value_name("column=value"),
+         "use only the rows where the column has this value (repeatable; numbers compare to 1e-9)")
         ("include-unconverged", po::bool_switch(),
          "also use runs that stopped at the maximum strain (steadyState maxStrain)")
         ("qs-phi", po::value<double>()->value_name("PHI"),
@@ -182,6 +186,7 @@ std::optional<Options> parse(int argc, char** argv) {
         throw InputError("--sigma-floor " + brief(o.fit.sigmaFloor) + " must be > 0");
     }
     o.includeUnconverged = vm["include-unconverged"].as<bool>();
+    if (vm.count("where") != 0) o.where = RowFilter(vm["where"].as<std::vector<std::string>>());
     if (vm.count("qs-phi") != 0) o.qsPhi = vm["qs-phi"].as<double>();
     if (vm.count("qs-gammastar") != 0) o.qsGammaStar = vm["qs-gammastar"].as<double>();
     if (vm["plots"].as<bool>() && vm["no-plots"].as<bool>()) {
@@ -216,6 +221,7 @@ Selection select(const SeriesReader& table, const Options& o) {
                              hint + "; its columns: " + columns);
         }
     }
+    o.where.checkColumns(table);
     const bool hasSteady = table.hasColumn("steadyState");
     Selection s;
     s.total = table.rows();
@@ -224,6 +230,10 @@ Selection select(const SeriesReader& table, const Options& o) {
         if (status != "done") {
             s.excluded["status " + (status.empty() ? std::string("empty") : status)].push_back(
                 table.lineNumber(r));
+            continue;
+        }
+        if (!o.where.keeps(table, r)) {
+            s.excluded["left out by --where"].push_back(table.lineNumber(r));
             continue;
         }
         if (hasSteady && table.cell(r, "steadyState") == "maxStrain" && !o.includeUnconverged) {

@@ -19,6 +19,7 @@
 #include "io/CommandLine.hpp"
 #include "io/GnuplotScript.hpp"
 #include "io/InputError.hpp"
+#include "io/RowFilter.hpp"
 #include "io/SeriesReader.hpp"
 #include "io/SweepTablePath.hpp"
 
@@ -31,21 +32,12 @@ using pendular::io::InputError;
 using pendular::io::SeriesReader;
 
 constexpr const char* appName = "plotSweep";
-/// Relative tolerance of a numeric --where comparison and of numeric group values.
-constexpr double numericTolerance = 1e-9;
-
-/// One --where column=value.
-struct Filter {
-    std::string column, value;
-    std::optional<double> number;  ///< the value as a number, if it is one
-};
-
 struct Options {
     fs::path table;
     std::string x, y;  ///< y: the column, or "A/B" with ratio
     std::optional<std::pair<std::string, std::string>> ratio;
     std::vector<std::string> group;
-    std::vector<Filter> where;
+    pendular::io::RowFilter where;
     std::optional<fs::path> output;
     std::string title, gnuplot;
     bool logx = false, logy = false, scriptOnly = false;
@@ -137,17 +129,8 @@ std::optional<Options> parse(int argc, char** argv) {
         o.ratio = std::make_pair(o.y.substr(0, slash), o.y.substr(slash + 1));
     }
     if (vm.count("group") != 0) o.group = splitList(vm["group"].as<std::string>(), "--group");
-    if (vm.count("where") != 0) {
-        for (const auto& w : vm["where"].as<std::vector<std::string>>()) {
-            const auto eq = w.find('=');
-            if (eq == std::string::npos || eq == 0) {
-                throw InputError("--where '" + w + "' is not of the form column=value");
-            }
-            Filter f{w.substr(0, eq), w.substr(eq + 1), std::nullopt};
-            f.number = SeriesReader::parseNumber(f.value);
-            o.where.push_back(f);
-        }
-    }
+    if (vm.count("where") != 0)
+        o.where = pendular::io::RowFilter(vm["where"].as<std::vector<std::string>>());
     o.logx = vm["logx"].as<bool>();
     o.logy = vm["logy"].as<bool>();
     if (vm.count("title") != 0) o.title = vm["title"].as<std::string>();
@@ -162,17 +145,7 @@ std::optional<Options> parse(int argc, char** argv) {
     return o;
 }
 
-bool sameNumber(double a, double b) {
-    return a == b || std::abs(a - b) <= numericTolerance * std::max(std::abs(a), std::abs(b));
-}
-
-/// Whether a cell holds value: as numbers if both are numbers, else as text.
-bool matches(const std::string& cell, const std::string& value, std::optional<double> number) {
-    if (number) {
-        if (const auto c = SeriesReader::parseNumber(cell)) return sameNumber(*c, *number);
-    }
-    return cell == value;
-}
+bool sameNumber(double a, double b) { return pendular::io::RowFilter::sameNumber(a, b); }
 
 /// One value of a group column: a number where the cell is one, else its text.
 struct GroupValue {
@@ -202,7 +175,7 @@ void run(const Options& o) {
     table.columnIndex(o.x);
     for (const auto& c : yColumns) table.columnIndex(c);
     for (const auto& c : o.group) table.columnIndex(c);
-    for (const auto& f : o.where) table.columnIndex(f.column);
+    o.where.checkColumns(table);
     bool withErrors = true;
     for (const auto& c : yColumns) withErrors = withErrors && table.hasColumn(c + "Error");
     const bool hasStatus = table.hasColumn("status");
@@ -214,10 +187,7 @@ void run(const Options& o) {
             ++notDone;
             continue;
         }
-        const bool kept = std::all_of(o.where.begin(), o.where.end(), [&](const Filter& f) {
-            return matches(table.cell(r, f.column), f.value, f.number);
-        });
-        if (!kept) {
+        if (!o.where.keeps(table, r)) {
             ++filtered;
             continue;
         }
