@@ -4,6 +4,7 @@ target_sources(pendular PRIVATE
   HeatContext.cpp
   HeatModelRegistry.cpp
   HeatTransfer.cpp
+  BridgeRules.cpp
   LiquidBridge.cpp
   LiquidContext.cpp
   LiquidInventory.cpp

@@ -2,6 +2,10 @@
 #include "transfer/LiquidModelRegistry.hpp"
 
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
+
+#include "transfer/BridgeRules.hpp"
 
 namespace pendular::transfer {
 
@@ -20,7 +24,15 @@ constexpr LiquidModelRegistry::Entry table[] = {
 };
 
 
-constexpr std::string_view allKeys[] = {"liquid.model", "liquid.epsilon", "liquid.Gamma", "liquid.referenceTime", "liquid.referenceTimeOverContactTime", "liquid.fillingRate", "liquid.contactAngle"};
+constexpr std::string_view allKeys[] = {"liquid.model",
+                                        "liquid.epsilon",
+                                        "liquid.Gamma",
+                                        "liquid.referenceTime",
+                                        "liquid.referenceTimeOverContactTime",
+                                        "liquid.fillingRate",
+                                        "liquid.contactAngle",
+                                        BridgeRules::lifetimeKey,
+                                        BridgeRules::sharingKey};
 
 }  // namespace
 
@@ -42,8 +54,18 @@ LiquidModel LiquidModelRegistry::create(const core::Dictionary& dict,
 
 LiquidModel LiquidModelRegistry::create(std::string_view name, const core::Dictionary& dict,
                                         const LiquidContext& context) {
-    for (const auto& e : table)
-        if (e.name == name) return e.create(dict, context);
+    for (const auto& e : table) {
+        if (e.name != name) continue;
+        LiquidModel model = e.create(dict, context);
+        // The bridge rules of B2 and C may stay in a case whose model has no bridges (sweeps
+        // switch liquid.model); a misspelt word is still an error, whatever the model.
+        const bool bridged =
+            std::visit([](const auto& m) { return std::decay_t<decltype(m)>::formsBridges; }, model);
+        if (!bridged && (dict.contains(std::string(BridgeRules::lifetimeKey)) ||
+                         dict.contains(std::string(BridgeRules::sharingKey))))
+            (void)BridgeRules::read(dict);
+        return model;
+    }
     std::string list;
     for (const auto& e : table) list += (list.empty() ? "" : ", ") + std::string(e.name);
     throw std::invalid_argument("unknown liquid model '" + std::string(name) + "' (valid: " + list +

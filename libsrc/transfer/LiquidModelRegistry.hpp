@@ -38,6 +38,8 @@ public:
     /// Every key that some registered model reads. A case may keep the coefficients of other
     /// models beside the chosen one (sweeps switch models with --set), so these keys are
     /// known even when the chosen model does not read them; a test keeps this list complete.
+    /// (liquid.bridgeLifetime and liquid.mobileSharing, used only by B2 and C, are validated
+    /// by create() for every model: BridgeRules.)
     static std::span<const std::string_view> keys();
 
     /// The registered name of a model.

@@ -21,7 +21,7 @@ constexpr double nearMargin = 1e-12;
 
 }  // namespace
 
-template <class Model>
+template <class Model, bool FilmContact>
 void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                               const core::LeesEdwardsBox& box, neighbour::VerletList& list,
                               int threads, bool uniform) {
@@ -43,7 +43,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
     const double equalMobile = LiquidBridge::equalSphereMobileFraction();
     // s_r(V) = c V^{1/3} (Eq. 17): c³.
     double ruptureCube = 0.0;
-    if constexpr (bridged) {
+    if constexpr (bridged && !FilmContact) {
         const double c = model.ruptureDistance(1.0);
         ruptureCube = c * c * c;
     }
@@ -100,10 +100,17 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                 const int c1 = side(ri + rj + reach);
                 const bool withinReach = c1 == 0 ? separation() <= reach : c1 < 0;
                 if (h.hasBridge) {
-                    // Rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17, physics.md §4
-                    // Decision). s_r = c V_b^{1/3} needs a cube root: compare cubes, and
-                    // ask the model only when they are within round-off of each other.
-                    if (!withinReach) {
+                    // BridgeRules::Lifetime. filmContact: rupture as soon as the films no
+                    // longer touch. lian: rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17,
+                    // physics.md §4 Decision); s_r = c V_b^{1/3} needs a cube root: compare
+                    // cubes, and ask the model only when they are within round-off of each
+                    // other.
+                    if constexpr (FilmContact) {
+                        if (!withinReach) {
+                            event = true;
+                            kind = EventKind::rupture;
+                        }
+                    } else if (!withinReach) {
                         const double sc = separation();
                         const double s3 = sc * sc * sc, r3 = ruptureCube * h.bridgeVolume;
                         if (s3 > r3 * (1.0 + 1e-9) ||
@@ -204,12 +211,41 @@ void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbo
     }
 }
 
+void LiquidTransfer::countBridgesAfterEvents(std::size_t n, const neighbour::VerletList& list) {
+    // Every bridge after the events is tracked (classify): those held before the step and not
+    // ruptured (hasBridge still set; a rupturing pair is beyond the films' reach, so not
+    // tracked as a contact either), and the step's formations.
+    const auto hist = list.history();
+    const auto rows = list.pairRows();
+    const auto nb = list.neighbours();
+    bridgeCount_.assign(n, 0);
+    for (const std::uint32_t k : tracked_.items()) {
+        if (!hist[k].hasBridge) continue;
+        ++bridgeCount_[rows[k]];
+        ++bridgeCount_[nb[k]];
+    }
+    for (std::size_t e = 0; e < events_.size(); ++e) {
+        const Event& ev = events_[e];
+        if (ev.kind != EventKind::formation) continue;
+        ++bridgeCount_[ev.i];
+        ++bridgeCount_[ev.j];
+    }
+}
+
 template <class Model>
-void LiquidTransfer::applyEvents(const Model& /*model*/, core::Particles& p,
+void LiquidTransfer::applyEvents(const Model& model, core::Particles& p,
                                  neighbour::VerletList& list) {
     const std::size_t ne = events_.size();
     const auto hist = list.history();
     const auto& r = p.radius();
+    // B2 with sharedAmongBridges: particle i gives each forming bridge L_i φ_mobile,i /
+    // (2 n_b,i), n_b,i its bridges after the step's events (BridgeRules). C's bridges start
+    // empty: its sharing acts in integrate().
+    bool shareFormations = false;
+    if constexpr (Model::formsBridges && !Model::continuous)
+        shareFormations =
+            ne > 0 && model.rules().sharing == BridgeRules::Sharing::sharedAmongBridges;
+    if (shareFormations) countBridgesAfterEvents(p.size(), list);
     takeI_.assign(ne, 0.0);
     takeJ_.assign(ne, 0.0);
     eventMoveI_.resize(ne);
@@ -227,6 +263,10 @@ void LiquidTransfer::applyEvents(const Model& /*model*/, core::Particles& p,
                                                LiquidBridge::mobileFraction(r[ev.i], r[ev.j]));
         takeJ_[e] = LiquidBridge::contribution(film0_[ev.j],
                                                LiquidBridge::mobileFraction(r[ev.j], r[ev.i]));
+        if (shareFormations && ev.kind == EventKind::formation) {
+            takeI_[e] /= static_cast<double>(bridgeCount_[ev.i]);
+            takeJ_[e] /= static_cast<double>(bridgeCount_[ev.j]);
+        }
         for (const std::uint32_t q : {ev.i, ev.j}) {
             if (!demanded_[q]) {
                 demanded_[q] = 1;
@@ -332,26 +372,61 @@ double LiquidTransfer::maxDiagonal(std::size_t n) {
     }
 }
 
-template <class Model, bool Uniform>
+template <bool Uniform>
+const LiquidTransfer::Mobile* LiquidTransfer::shareMobile(std::size_t n) {
+    const std::size_t na = active_.size();
+    const ActivePair* __restrict act = active_.data();
+    const Mobile* __restrict mob = Uniform ? nullptr : activeMobile_.data();
+    // n_b,i: the active pairs of C are exactly the bridges after the step's events.
+    pairCount_.assign(n, 0);
+    for (std::size_t a = 0; a < na; ++a) {
+        ++pairCount_[act[a].i];
+        ++pairCount_[act[a].j];
+    }
+    const double equalMobile = LiquidBridge::equalSphereMobileFraction();
+    sharedMobile_.resize(na);
+    for (std::size_t a = 0; a < na; ++a) {
+        const double mi = Uniform ? equalMobile : mob[a].i;
+        const double mj = Uniform ? equalMobile : mob[a].j;
+        // Division, so that n_b = 1 gives φ_mobile itself, bit for bit.
+        sharedMobile_[a] = {mi / static_cast<double>(pairCount_[act[a].i]),
+                            mj / static_cast<double>(pairCount_[act[a].j])};
+    }
+    return sharedMobile_.data();
+}
+
+template <class Model, bool Uniform, bool Shared>
 void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour::VerletList& list,
                                double dt) {
     constexpr bool bridged = Model::formsBridges;
+    static_assert(bridged || !Shared, "sharing concerns the bridge models only");
+    // Per-pair mobile fractions: unequal spheres, or shared among a particle's bridges.
+    constexpr bool perPairMobile = bridged && (!Uniform || Shared);
     const std::size_t n = p.size();
     const std::size_t na = active_.size();
     stats_.activePairs = na;
     if (na == 0) return;
     const auto hist = list.history();
     const ActivePair* __restrict act = active_.data();
-    const Mobile* __restrict mob = bridged && !Uniform ? activeMobile_.data() : nullptr;
+    const Mobile* __restrict mob = nullptr;
 
     // Bound on the largest diagonal rate; forward Euler keeps every volume non-negative for
     // τ λ_max <= 1 (film of i loses at most τ λ L_i; a bridge at most 2 τ k V_b).
-    const double maxSum = maxDiagonal<Model, Uniform>(n);
     double maxRate;
-    if constexpr (bridged)
-        maxRate = model.rateConstant() * std::max(2.0, maxSum);
-    else
-        maxRate = model.transferCoefficient() * maxSum;
+    if constexpr (Shared) {
+        // Film i loses at the rate k Σ_j (φ_ij / n_b,i) L_i, and Σ_j φ_ij / n_b,i (the mean of
+        // i's φ_ij over its n_b,i bridges) <= max φ_ij < 1 (Eq. 22); a bridge loses at 2k V_b.
+        // So λ_max = k max(2, ·) = 2k: the bound of perBridge for a particle with one bridge.
+        mob = shareMobile<Uniform>(n);
+        maxRate = 2.0 * model.rateConstant();
+    } else {
+        if constexpr (perPairMobile) mob = activeMobile_.data();
+        const double maxSum = maxDiagonal<Model, Uniform>(n);
+        if constexpr (bridged)
+            maxRate = model.rateConstant() * std::max(2.0, maxSum);
+        else
+            maxRate = model.transferCoefficient() * maxSum;
+    }
     const double wanted = std::ceil(dt * maxRate / stageLimit);
     if (!(wanted <= maxSubSteps))
         throw std::runtime_error("LiquidTransfer: the transfer would need " +
@@ -397,8 +472,8 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
     auto rates = [&](const double* L, double bridge, std::size_t a) {
         const ActivePair& e = act[a];
         if constexpr (bridged) {
-            const double mi = Uniform ? equalMobile : mob[a].i;
-            const double mj = Uniform ? equalMobile : mob[a].j;
+            const double mi = perPairMobile ? mob[a].i : equalMobile;
+            const double mj = perPairMobile ? mob[a].j : equalMobile;
             const auto q = model.rates(L[e.i], L[e.j], bridge, mi, mj);
             return Rates{q.intoI, q.intoJ};
         } else {
@@ -477,15 +552,34 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         chooseCandidates(list, near, Model::formsBridges ? 2.0 * maxThickness : 0.0);
         stats_.screenedPairs = candidates_.size();
         const int threads = passThreads_.forPairs(list.threads(), candidates_.size());
-        classify(model, p, box, list, threads, uniform);
+        // The bridge rules (BridgeRules) are read once per step and become template
+        // arguments: the pair loops see them as constants.
+        bool filmContact = false, shared = false;
+        if constexpr (Model::formsBridges) {
+            filmContact = model.rules().lifetime == BridgeRules::Lifetime::filmContact;
+            shared = model.rules().sharing == BridgeRules::Sharing::sharedAmongBridges;
+        }
+        if (filmContact) {
+            if constexpr (Model::formsBridges) classify<Model, true>(model, p, box, list, threads, uniform);
+        } else {
+            classify<Model, false>(model, p, box, list, threads, uniform);
+        }
         eventContinues_.assign(events_.size(), 0);
         if constexpr (Model::exchangesAtSeparation || Model::formsBridges)
             applyEvents(model, p, list);
         if constexpr (Model::continuous) {
-            if (uniform)
-                integrate<Model, true>(model, p, list, dt);
-            else
-                integrate<Model, false>(model, p, list, dt);
+            if (shared) {
+                if constexpr (Model::formsBridges) {
+                    if (uniform)
+                        integrate<Model, true, true>(model, p, list, dt);
+                    else
+                        integrate<Model, false, true>(model, p, list, dt);
+                }
+            } else if (uniform) {
+                integrate<Model, true, false>(model, p, list, dt);
+            } else {
+                integrate<Model, false, false>(model, p, list, dt);
+            }
         }
         // Rates of the events that did not continue as exchanges.
         const double inv = 1.0 / dt;

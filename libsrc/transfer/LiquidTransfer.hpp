@@ -24,16 +24,19 @@ namespace pendular::transfer {
 /// surface separation s_c = |x_i − x_j| − r_i − r_j (Eq. 18), contact δ = −s_c > 0 (Eq. 1), film
 /// thicknesses h = L/(4π r²) and "films touch" s_c <= h_i + h_j, all from the state at the start
 /// of the pass. Then, in this order:
-///  1. Events (B1 exchanges, B2/C formations and ruptures; see the model classes). The volumes
-///     they take are computed from the films at the start of the step, so the result does not
-///     depend on pair order. If one particle's takings in a step would exceed its film (several
-///     contacts ending or bridges forming at once), all its takings are scaled by one factor so
-///     that no film goes negative.
+///  1. Events (B1 exchanges, B2/C formations and ruptures; see the model classes; the rupture
+///     rule is the model's BridgeRules::Lifetime). The volumes they take are computed from the
+///     films at the start of the step, so the result does not depend on pair order. If one
+///     particle's takings in a step would exceed its film (several contacts ending or bridges
+///     forming at once), all its takings are scaled by one factor so that no film goes
+///     negative. (B2 with sharedAmongBridges divides particle i's takings by n_b,i, its bridges
+///     after the step's events.)
 ///  2. Continuous exchange (A: touching pairs, Eq. 11; C: bridged pairs, Eqs. 19–23), integrated
 ///     over Δt with the contact graph frozen. The system is stiff (h_c Δt up to ≈ 32, physics.md
 ///     §4 "Stiffness"), so it is sub-cycled: n_sub = max(1, ceil(Δt λ_max / 0.5)) with λ_max a
 ///     bound on the largest diagonal rate (A: h_c max_i Z_i; C: (c_f/t_ref) max(2, max_i Σ_j
-///     φ_mobile,ij)). Each sub-step is SSP-RK2 (Heun: the mean of two forward-Euler stages), which
+///     φ_mobile,ij); C with sharedAmongBridges, where i's terms are φ_mobile,ij / n_b,i and
+///     their sum is at most max_j φ_mobile,ij < 1: 2 c_f/t_ref). Each sub-step is SSP-RK2 (Heun: the mean of two forward-Euler stages), which
 ///     keeps every film and bridge non-negative (and model A within the range of its inputs)
 ///     because each Euler stage does at τ λ_max <= 1, and conserves liquid to round-off because
 ///     every pair exchange is antisymmetric (C: what the films lose the bridge gains). Stage
@@ -120,15 +123,23 @@ private:
     void chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
                           double neededRange);
     /// Uniform: all particles have the same radius (every φ_mobile is that of equal spheres).
-    template <class Model>
+    /// FilmContact: BridgeRules::Lifetime::filmContact (bridge models only).
+    template <class Model, bool FilmContact>
     void classify(const Model& model, const core::Particles& particles,
                   const core::LeesEdwardsBox& box, neighbour::VerletList& list, int threads,
                   bool uniform);
     template <class Model>
     void applyEvents(const Model& model, core::Particles& particles, neighbour::VerletList& list);
-    template <class Model, bool Uniform>
+    /// Shared: BridgeRules::Sharing::sharedAmongBridges (model C only).
+    template <class Model, bool Uniform, bool Shared>
     void integrate(const Model& model, core::Particles& particles, neighbour::VerletList& list,
                    double dt);
+    /// φ_mobile,i / n_b,i and φ_mobile,j / n_b,j of every active pair (sharedAmongBridges),
+    /// n_b the active pairs of each particle.
+    template <bool Uniform>
+    const Mobile* shareMobile(std::size_t particles);
+    /// bridgeCount_: per particle, the bridges after this step's events (B2 sharing).
+    void countBridgesAfterEvents(std::size_t particles, const neighbour::VerletList& list);
     /// Largest Σ_j φ_mobile,ij (C) or Z_i (A) over the particles of the active pairs.
     template <class Model, bool Uniform>
     double maxDiagonal(std::size_t particles);
@@ -157,7 +168,8 @@ private:
     core::BlockOutput<Mobile> activeMobile_;
     std::vector<double> bridgeStage_, q1I_, q1J_, moveI_, moveJ_;
     std::vector<double> filmStage_, diagonal_;
-    std::vector<std::uint32_t> pairCount_;
+    std::vector<std::uint32_t> pairCount_, bridgeCount_;
+    std::vector<Mobile> sharedMobile_;
     std::vector<double> distance2_;  // per candidate: |d|² (classify's first loop)
 };
 

@@ -18,6 +18,7 @@ ModelB2 ModelB2::read(const core::Dictionary& dict, const LiquidContext& context
     c.referenceFilm = context.readReferenceFilm(dict);
     c.contactAngle =
         dict.getReal("liquid.contactAngle", 0.0, core::Range::closed(0.0, 0.5 * std::numbers::pi));
+    c.rules = BridgeRules::read(dict);
     return ModelB2(c);
 }
 

@@ -21,6 +21,7 @@ ModelC ModelC::read(const core::Dictionary& dict, const LiquidContext& context) 
     c.fillingRate = dict.getReal("liquid.fillingRate", 1.0, core::Range::positive());
     c.contactAngle =
         dict.getReal("liquid.contactAngle", 0.0, core::Range::closed(0.0, 0.5 * std::numbers::pi));
+    c.rules = BridgeRules::read(dict);
     return ModelC(c);
 }
 
