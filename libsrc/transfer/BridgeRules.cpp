@@ -31,8 +31,7 @@ BridgeRules BridgeRules::read(const core::Dictionary& dict) {
     rules.lifetime = lifetime == lifetimeWords[1] ? Lifetime::filmContact : Lifetime::lian;
     const std::string sharing =
         dict.getWord(std::string(sharingKey), std::string(sharingWords[0]), sharingNames());
-    rules.sharing =
-        sharing == sharingWords[1] ? Sharing::sharedAmongBridges : Sharing::perBridge;
+    rules.sharing = sharing == sharingWords[1] ? Sharing::sharedAmongBridges : Sharing::perBridge;
     return rules;
 }
 

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -88,4 +90,73 @@ TEST(BinaryCollision, ModelCBridgeFillsAsEq40AndB2TakesBothShares) {
     // Equal spheres with equal films: each gets back half, so both films end at L_p,0.
     EXPECT_NEAR(s["finalFilm0Star"].get<double>(), 1.0, 1e-12);
     EXPECT_NEAR(s["finalFilm1Star"].get<double>(), 1.0, 1e-12);
+}
+
+namespace {
+
+/// The rows of a binaryCollision series.csv (time, t/t_c, δ, f_n, v_n, v_t, V_b*, L_0*, L_1*).
+std::vector<std::vector<double>> seriesRows(const std::filesystem::path& caseDir) {
+    std::ifstream in(caseDir / "postProcessing" / "series.csv");
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+        std::vector<double> v;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+        rows.push_back(v);
+    }
+    return rows;
+}
+
+}  // namespace
+
+TEST(BinaryCollision, BridgeLifetimeRules) {
+    // Thick films (ε = 0.05: the films' reach h_0 + h_0 = 0.05 d_p spans tens of steps) and a
+    // start beyond it. A bridge survives step m exactly while s_c(m) <= h_0(m−1) + h_1(m−1)
+    // (filmContact; films at the start of the step, i.e. the row before) or
+    // s_c(m) <= max(s_r(V_b(m−1)), h_0 + h_1) (lian, s_r = V_b^{1/3}, Eq. 17 with θ_c = 0).
+    const double d = 1e-3, eps = 0.05;
+    const double lp0 = 0.5 * std::numbers::pi * eps * d * d * d;  // Eq. 37
+    for (const char* model : {"B2", "C"}) {
+        for (const char* rule : {"filmContact", "lian"}) {
+            const bool film = std::string(rule) == "filmContact";
+            CaseCopy c("binaryCollision/modelsB2vsC");
+            const auto r = runApplication(
+                "binaryCollision", c.path(),
+                std::string("--set liquid.model=") + model + " --set liquid.bridgeLifetime=" +
+                    rule +
+                    " --set liquid.epsilon=0.05 --set collision.gap=0.1 --set run.endTime=8e-4");
+            ASSERT_EQ(r.status, 0) << r.output;
+            const auto s = c.summary();
+            ASSERT_TRUE(s["bridgeRuptured"].get<bool>()) << model << " " << rule;
+            EXPECT_LT(s["liquidBalanceRelError"].get<double>(), 1e-12);
+            const auto rows = seriesRows(c.path());
+            auto reach = [&](std::size_t m) {  // h_0 + h_1 = (L_0* + L_1*) ε d_p / 2
+                return (rows[m][7] + rows[m][8]) * 0.5 * eps * d;
+            };
+            auto threshold = [&](std::size_t m) {  // of step m, from the row before
+                const double sr = std::cbrt(rows[m - 1][6] * lp0);
+                return film ? reach(m - 1) : std::max(sr, reach(m - 1));
+            };
+            std::size_t first = 0, rupture = 0;
+            for (std::size_t m = 1; m < rows.size() && rupture == 0; ++m) {
+                if (first == 0 && rows[m][6] > 0.0) first = m;
+                if (first != 0 && m > first && rows[m][6] == 0.0) rupture = m;
+            }
+            ASSERT_GT(first, 1u);
+            ASSERT_GT(rupture, first) << model << " " << rule;
+            for (std::size_t m = first + 1; m < rupture; ++m)
+                EXPECT_LE(-rows[m][2], threshold(m)) << model << " " << rule << ", row " << m;
+            EXPECT_GT(-rows[rupture][2], threshold(rupture)) << model << " " << rule;
+            // Where it broke: the films' reach, or s_r far beyond it.
+            const double sr = std::cbrt(rows[rupture - 1][6] * lp0);
+            if (film) EXPECT_LT(-rows[rupture - 1][2], reach(rupture - 2) * (1 + 1e-12));
+            else EXPECT_GT(-rows[rupture - 1][2], 2.0 * reach(rupture - 2));
+            EXPECT_GT(sr, 2.0 * reach(rupture - 1));
+            std::printf("[ info     ] %s, %s: rupture at s_c = %.4g d_p (films' reach %.4g d_p, "
+                        "s_r %.4g d_p)\n",
+                        model, rule, -rows[rupture][2] / d, reach(rupture - 1) / d, sr / d);
+        }
+    }
 }

@@ -102,6 +102,14 @@ TEST(CaseErrors, UnknownModelListsValidNames) {
                     {"contact.model", "hertz", "linearSpringDashpot"}});
 }
 
+TEST(CaseErrors, MisspeltBridgeRuleIsRejectedWhateverTheModel) {
+    // The dry tutorial has no liquid model: the rules of B2 and C are accepted, but validated.
+    expectRejected({"bridge lifetime", "--set liquid.bridgeLifetime=filmcontact", nullptr,
+                    nullptr, {"liquid.bridgeLifetime", "filmcontact", "lian", "filmContact"}});
+    expectRejected({"mobile sharing", "--set liquid.mobileSharing=shared", nullptr, nullptr,
+                    {"liquid.mobileSharing", "shared", "perBridge", "sharedAmongBridges"}});
+}
+
 TEST(CaseErrors, MalformedSet) {
     expectRejected({"malformed --set", "--set particles.volumeFraction", nullptr, nullptr,
                     {"--set", "particles.volumeFraction"}});

@@ -44,6 +44,19 @@ TEST(StaticBed, ChainModelCFluxIsEq47) {
     }
 }
 
+TEST(StaticBed, ChainModelCWithSharedMobileLiquidKeepsEq47) {
+    // sharedAmongBridges: the ends hold one bridge each (n_b = 1), the interior two, so
+    // u = φ L/n_b is linear and every bridge carries the per-bridge flux (ModelCSharing in the
+    // transfer tests): Eq. 47 still holds, with interior films twice the linear profile.
+    const int np = 5;
+    const auto s = runChain("staticBed/chainModelC",
+                            "--set bed.chainLength=5 --set liquid.mobileSharing=sharedAmongBridges");
+    ASSERT_TRUE(s.contains("qcondStar"));
+    const double expected = (1.0 - 1.0 / np) * phiMobile / 2.0;
+    EXPECT_NEAR(s["qcondStar"].get<double>(), expected, 0.01 * expected);
+    EXPECT_LT(s["liquidBalanceRelError"].get<double>(), 1e-12);
+}
+
 TEST(StaticBed, ChainModelsB1AndB2CarryNoFlux) {
     for (const char* m : {"B1", "B2"}) {
         const auto s = runChain("staticBed/chainModelC",

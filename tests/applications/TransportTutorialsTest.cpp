@@ -51,6 +51,37 @@ TEST(TransportTutorials, ShearFlowLiquidEveryModelConservesLiquid) {
     }
 }
 
+TEST(TransportTutorials, BridgeRulesConserveLiquid) {
+    // The bridge rules of B2 and C (liquid.bridgeLifetime, liquid.mobileSharing) other than the
+    // defaults, in a sheared dense bed: liquid conserved to round-off at every step, nothing
+    // negative.
+    for (const char* phi : {"0.5", "0.64"}) {
+        for (const char* m : {"B2", "C"}) {
+            for (const auto& [lifetime, sharing] :
+                 std::vector<std::pair<std::string, std::string>>{
+                     {"filmContact", "perBridge"},
+                     {"lian", "sharedAmongBridges"},
+                     {"filmContact", "sharedAmongBridges"}}) {
+                CaseCopy c("shearFlowLiquid/modelC");
+                const auto r = runApplication(
+                    "shearFlowLiquid", c.path(),
+                    std::string(tiny) + "--set liquid.model=" + m +
+                        " --set particles.volumeFraction=" + phi +
+                        " --set liquid.epsilon=1e-3 --set liquid.bridgeLifetime=" + lifetime +
+                        " --set liquid.mobileSharing=" + sharing);
+                const std::string what = std::string(m) + " " + phi + " " + lifetime + " " + sharing;
+                ASSERT_EQ(r.status, 0) << what << ": " << r.output;
+                const auto s = c.summary();
+                expectFiniteKeys(s, liquidKeys);
+                EXPECT_LT(s["liquidBalanceRelError"].get<double>(), 1e-10) << what;
+                EXPECT_GE(s["liquid"]["minFilm"].get<double>(), 0.0) << what;
+                EXPECT_GE(s["liquid"]["minBridge"].get<double>(), 0.0) << what;
+                EXPECT_GT(s["Zb"].get<double>(), 0.0) << what;
+            }
+        }
+    }
+}
+
 TEST(TransportTutorials, StiffTransferStaysBoundedAndConservative) {
     // γ* = 1 and Γ = 10⁻³: h_c Δt ≈ 32 per step (physics.md §4 "Stiffness").
     for (const char* m : {"A", "C"}) {

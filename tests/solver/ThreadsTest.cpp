@@ -199,7 +199,13 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
     // hence positions, differ between thread counts by round-off).
     transfer::LiquidTransfer prep;
     const DemSolver base = preparedBed(prep);
-    const transfer::ModelC model = liquidModel();
+    using Rules = transfer::BridgeRules;
+    // The default rules, and both other ones (the pairs tracked differ with filmContact).
+    for (const Rules rules :
+         {Rules{}, Rules{Rules::Lifetime::filmContact, Rules::Sharing::sharedAmongBridges}}) {
+    auto c = liquidModel().coefficients();
+    c.rules = rules;
+    const transfer::ModelC model(c);
     for (const int threads : {1, 2}) {
         DemSolver all = base, near = base;
         all.setThreads(threads);
@@ -249,10 +255,12 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
             ASSERT_EQ(ha[k].transferContact, hn[k].transferContact) << "pair " << k;
         }
         std::printf(
-            "[ info     ] %d thread(s): %zu formations, %zu ruptures; screened %.1f %% of "
-            "the pairs\n",
-            threads, formations, ruptures,
+            "[ info     ] %s, %s, %d thread(s): %zu formations, %zu ruptures; screened %.1f %% "
+            "of the pairs\n",
+            std::string(Rules::name(rules.lifetime)).c_str(),
+            std::string(Rules::name(rules.sharing)).c_str(), threads, formations, ruptures,
             100.0 * static_cast<double>(screenedNear) / static_cast<double>(screenedAll));
+    }
     }
 }
 

@@ -3,6 +3,7 @@ pendular_add_test_binary(transferTests
   SOURCES
     HeatModelRegistryTest.cpp
     HeatTransferTest.cpp
+    BridgeRulesTest.cpp
     LiquidBridgeTest.cpp
     LiquidInventoryTest.cpp
     LiquidModelRegistryTest.cpp

@@ -28,7 +28,8 @@ struct RuptureOutcome {
 };
 
 // Pulls a bridged pair apart by ds per step; at every step the bridge must survive exactly when
-// s_c <= max(s_r(V_b), h_i + h_j) of the state at the start of the step.
+// s_c <= max(s_r(V_b), h_i + h_j) (lian) or s_c <= h_i + h_j (filmContact) of the state at the
+// start of the step.
 template <class Model>
 RuptureOutcome pullApart(const Model& model, PairSystem& s, double ds, double dt) {
     LiquidTransfer transfer;
@@ -45,7 +46,8 @@ RuptureOutcome pullApart(const Model& model, PairSystem& s, double ds, double dt
         s.setSeparation(sep);
         s.updateList(model.interactionRange(s.particles));
         transfer.apply(model, s.particles, s.box, s.list, dt);
-        const double threshold = std::max(sr, reach);
+        const bool filmContact = model.rules().lifetime == BridgeRules::Lifetime::filmContact;
+        const double threshold = filmContact ? reach : std::max(sr, reach);
         if (!s.pair().hasBridge) {
             EXPECT_GT(s.separation(), threshold);
             EXPECT_NEAR(s.particles.liquid()[0], l0 + s.pair().rateI * dt, 1e-15 * lp0);
@@ -104,6 +106,66 @@ TEST(Rupture, FilledModelCBridgeBreaksAtRuptureDistance) {
     EXPECT_NEAR(vb / lp0, phiEqual / (1 + 0.5 * phiEqual), 1e-9);
     const auto r = pullApart(model, s, model.ruptureDistance(vb) / 89.0, dt);
     EXPECT_GT(r.ruptureDistance, r.filmReach);
+}
+
+// filmContact: the same bridges rupture at the first step at which the films no longer touch,
+// far before s_r.
+TEST(Rupture, FilmContactB2BridgeBreaksWhenTheFilmsSeparate) {
+    const ModelB2 model({lp0, 0.0, {BridgeRules::Lifetime::filmContact}});
+    PairSystem s(0.5 * dp, 0.5 * dp, -1e-4 * dp);
+    s.particles.liquid() = {lp0, lp0};
+    s.updateList(model.interactionRange(s.particles));
+    LiquidTransfer transfer;
+    transfer.apply(model, s.particles, s.box, s.list, 1e-5);
+    ASSERT_TRUE(s.pair().hasBridge);
+    // The films after formation: L_p,0 (1 − φ/2) each.
+    const double reach = 2.0 * h0 * (1.0 - 0.5 * phiEqual);
+    const double ds = reach / 97.0;
+    const auto r = pullApart(model, s, ds, 1e-5);
+    EXPECT_NEAR(r.filmReach, reach, 1e-12 * reach);
+    EXPECT_GT(r.separation, reach);
+    EXPECT_LE(r.separation, reach + ds * (1.0 + 1e-9));
+    EXPECT_GT(r.ruptureDistance, 10.0 * r.filmReach);  // lian would have held it
+    EXPECT_NEAR(s.particles.liquid()[0], lp0, 1e-15 * lp0);
+}
+
+TEST(Rupture, FilmContactFilledModelCBridgeBreaksWhenTheFilmsSeparate) {
+    const double dt = 1e-5;
+    const ModelC model({lp0, 1e-4, 1.0, 0.0, {BridgeRules::Lifetime::filmContact}});
+    PairSystem s(0.5 * dp, 0.5 * dp, -1e-4 * dp);
+    s.particles.liquid() = {lp0, lp0};
+    s.updateList(model.interactionRange(s.particles));
+    LiquidTransfer transfer;
+    for (int k = 0; k < 200; ++k) transfer.apply(model, s.particles, s.box, s.list, dt);
+    const double vb = s.pair().bridgeVolume;
+    EXPECT_NEAR(vb / lp0, phiEqual / (1 + 0.5 * phiEqual), 1e-9);
+    // Films at equilibrium: L_p,0 (1 − V_b,∞/2) each.
+    const double reach = 2.0 * h0 * (1.0 - 0.5 * vb / lp0);
+    const double ds = reach / 89.0;
+    const auto r = pullApart(model, s, ds, dt);
+    EXPECT_GT(r.separation, r.filmReach);
+    EXPECT_LE(r.separation, r.filmReach + ds * (1.0 + 1e-9));
+    EXPECT_NEAR(r.filmReach, reach, 1e-6 * reach);
+    EXPECT_GT(r.ruptureDistance, 10.0 * r.filmReach);
+}
+
+// A dry pair's zero-volume bridge lives exactly while the surfaces touch, under either rule.
+TEST(Rupture, DryPairBridgeLivesWhileInContactUnderBothRules) {
+    for (const auto lifetime : {BridgeRules::Lifetime::lian, BridgeRules::Lifetime::filmContact}) {
+        const ModelC model({lp0, 1e-4, 1.0, 0.0, {lifetime}});
+        PairSystem s(0.5 * dp, 0.5 * dp, 1e-5 * dp);
+        s.particles.liquid() = {0.0, 0.0};
+        LiquidTransfer transfer;
+        for (int k = 0; k < 40; ++k) {
+            const double sep = (k < 20 ? 1e-5 - 1e-6 * k : -1.9e-5 + 1e-6 * (k - 20)) * dp;
+            s.setSeparation(sep);
+            s.updateList(model.interactionRange(s.particles));
+            transfer.apply(model, s.particles, s.box, s.list, 1e-5);
+            EXPECT_EQ(s.pair().hasBridge, s.separation() <= 0.0)
+                << BridgeRules::name(lifetime) << ", s_c = " << s.separation();
+            EXPECT_EQ(s.pair().bridgeVolume, 0.0);
+        }
+    }
 }
 
 // ---- Stiff transfer in a dense packing (physics.md §4 "Stiffness") ---------------------------
@@ -170,6 +232,19 @@ TEST(StiffTransfer, PolydisperseDensePackingConserves) {
     const double dt = 1e-5;
     runStiff(ModelA({lp0, 32.0 / dt}), 0.1, dt, true, 1);
     runStiff(ModelC({lp0, dt / 32.0, 1.0, 0.0}), 0.1, dt, false, 1);
+}
+
+// Sharing the mobile liquid among a particle's bridges: λ_max = 2 c_f/t_ref (LiquidTransfer),
+// so 2·32/0.5 = 128 sub-steps; conserved and non-negative, equal and unequal spheres, with
+// either lifetime rule.
+TEST(StiffTransfer, SharedMobileLiquidConservesAndStaysNonNegative) {
+    const double dt = 1e-5;
+    for (const auto lifetime : {BridgeRules::Lifetime::lian, BridgeRules::Lifetime::filmContact}) {
+        const BridgeRules rules{lifetime, BridgeRules::Sharing::sharedAmongBridges};
+        runStiff(ModelC({lp0, dt / 32.0, 1.0, 0.0, rules}), 0.0, dt, false, 128);
+        runStiff(ModelC({lp0, dt / 32.0, 1.0, 0.0, rules}), 0.1, dt, false, 128);
+        runStiff(ModelB2({lp0, 0.0, rules}), 0.1, dt, false, 0);
+    }
 }
 
 // ---- Pair-order independence -------------------------------------------------------------
@@ -277,6 +352,16 @@ TEST(PairOrder, ModelB1IndependentOfOrdering) { expectOrderIndependent(ModelB1({
 TEST(PairOrder, ModelB2IndependentOfOrdering) { expectOrderIndependent(ModelB2({lp0, 0.0}), 1e-5); }
 TEST(PairOrder, ModelCIndependentOfOrdering) {
     expectOrderIndependent(ModelC({lp0, 2e-5, 1.0, 0.0}), 1e-5);
+}
+TEST(PairOrder, BridgeRulesIndependentOfOrdering) {
+    for (const auto lifetime : {BridgeRules::Lifetime::lian, BridgeRules::Lifetime::filmContact})
+        for (const auto sharing :
+             {BridgeRules::Sharing::perBridge, BridgeRules::Sharing::sharedAmongBridges}) {
+            if (lifetime == BridgeRules::Lifetime::lian && sharing == BridgeRules::Sharing::perBridge)
+                continue;  // the tests above
+            expectOrderIndependent(ModelB2({lp0, 0.0, {lifetime, sharing}}), 1e-5);
+            expectOrderIndependent(ModelC({lp0, 2e-5, 1.0, 0.0, {lifetime, sharing}}), 1e-5);
+        }
 }
 
 // ---- Dispatch and bookkeeping ------------------------------------------------------------

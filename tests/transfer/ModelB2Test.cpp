@@ -172,5 +172,51 @@ TEST(ModelB2, SimultaneousFormationsNeverOverdrawAFilm) {
         EXPECT_NEAR(list.history()[k].bridgeVolume, lp0 / 6.0 + big, 1e-14 * lp0);
 }
 
+// sharedAmongBridges: a particle gives each forming bridge L_i φ/(2 n_b,i), n_b,i its bridges
+// after the step's events (kept and forming). A centre with one neighbour in contact, then two
+// more arriving together: they take L_c' φ/6 each from the centre's film L_c' at that step,
+// while a neighbour with a single bridge gives L φ/2 as without sharing.
+TEST(ModelB2, SharedFormationsDivideTheMobileLiquidByTheBridgeCount) {
+    const BridgeRules shared{BridgeRules::Lifetime::lian, BridgeRules::Sharing::sharedAmongBridges};
+    for (const bool isShared : {true, false}) {
+        const ModelB2 model({lp0, 0.0, isShared ? shared : BridgeRules{}});
+        core::Particles p;
+        const Vec3 c = Vec3::Constant(5 * dp);
+        const double touch = (1.0 - 1e-6) * dp, far = 1.5 * dp;
+        p.add(0, c, 0.5 * dp, rho);
+        p.add(1, c + touch * Vec3::UnitX(), 0.5 * dp, rho);
+        p.add(2, c + far * Vec3::UnitY(), 0.5 * dp, rho);
+        p.add(3, c - far * Vec3::UnitY(), 0.5 * dp, rho);
+        p.liquid() = {lp0, 0.5 * lp0, 0.25 * lp0, 0.75 * lp0};
+        core::LeesEdwardsBox box(10 * dp, 0.0);
+        neighbour::VerletList list(0.8 * dp);
+        list.build(p, box, 0.0, model.interactionRange(p));
+        LiquidTransfer transfer;
+        transfer.apply(model, p, box, list, 1e-5);
+        ASSERT_EQ(transfer.statistics().formations, 1u);
+        // One bridge each: n_b = 1 either way.
+        const double phi = phiEqual;
+        const double lc = lp0 * (1.0 - 0.5 * phi);
+        EXPECT_NEAR(p.liquid()[0], lc, 1e-15 * lp0);
+        EXPECT_NEAR(p.liquid()[1], 0.5 * lp0 * (1.0 - 0.5 * phi), 1e-15 * lp0);
+        p.position()[2] = c + touch * Vec3::UnitY();
+        p.position()[3] = c - touch * Vec3::UnitY();
+        transfer.apply(model, p, box, list, 1e-5);
+        ASSERT_EQ(transfer.statistics().formations, 2u);
+        const double centreGives = isShared ? lc * phi / 6.0 : lc * phi / 2.0;
+        EXPECT_NEAR(p.liquid()[0], lc - 2.0 * centreGives, 1e-15 * lp0);
+        EXPECT_NEAR(p.liquid()[2], 0.25 * lp0 * (1.0 - 0.5 * phi), 1e-15 * lp0);
+        EXPECT_NEAR(p.liquid()[3], 0.75 * lp0 * (1.0 - 0.5 * phi), 1e-15 * lp0);
+        const auto inv = LiquidInventory::of(p, list);
+        EXPECT_EQ(inv.bridges, 3u);
+        EXPECT_NEAR(inv.total(), 2.5 * lp0, 1e-15 * lp0);
+        for (std::uint32_t k = 0; k < list.pairCount(); ++k) {
+            const auto& h = list.history()[k];
+            if (!h.hasBridge || list.neighbours()[k] != 2) continue;
+            EXPECT_NEAR(h.bridgeVolume, centreGives + 0.125 * lp0 * phi, 1e-15 * lp0);
+        }
+    }
+}
+
 }  // namespace
 }  // namespace pendular::transfer
