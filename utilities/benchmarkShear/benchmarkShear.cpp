@@ -15,6 +15,8 @@
 // phi with Gamma = 1e-2, eps = 1e-3, the transfer pass run every step as the shearFlowLiquid
 // solver does (run::LiquidTransport: beforeStep, step, afterStep with wet/dry layers and the
 // liquid books); scaling cases dry-phi0.60-N1e3 ... N1e6 with H/d_p chosen for that N.
+// --set liquid.key=value (repeatable) changes the liquid cases' transfer keys, e.g.
+// --set liquid.bridgeLifetime=filmContact to time the bridge rules of B2 and C.
 //
 // With --lammps DIR each case's state after the warm-up is also written as a LAMMPS data file
 // DIR/<case>.data with the matching parameters in DIR/<case>.vars, so that
@@ -216,6 +218,7 @@ int main(int argc, char** argv) {
     double innerSkin = run::ShearSetup::defaultInnerSkin;
     bool parts = false;
     std::string lammpsDir;
+    std::vector<std::string> liquidSets;
     desc.add_options()("help", "print this help")("cases", po::value(&list)->default_value(list),
                                                   "comma-separated case names")(
         "threads", po::value(&threads)->default_value(1), "OpenMP threads")(
@@ -229,6 +232,9 @@ int main(int argc, char** argv) {
         "parts", po::bool_switch(&parts),
         "also print to stderr where the timed steps went (motion, list builds, pair loop, "
         "liquid) and the number of list builds")(
+        "set", po::value(&liquidSets)->composing(),
+        "liquid.key=value for the liquid cases (repeatable; e.g. "
+        "liquid.bridgeLifetime=filmContact, liquid.mobileSharing=sharedAmongBridges)")(
         "lammps", po::value(&lammpsDir),
         "also write each dry case's state after the warm-up as DIR/<case>.data and .vars for "
         "utilities/benchmarkShear/lammpsShear.in");
@@ -248,6 +254,9 @@ int main(int argc, char** argv) {
             throw io::InputError("--threads must be >= 1 and --skin > 0");
         if (!(innerSkin >= 0.0 && innerSkin < skin))
             throw io::InputError("--inner-skin must be >= 0 and below --skin");
+        for (const auto& set : liquidSets)
+            if (set.rfind("liquid.", 0) != 0 || set.find('=') == std::string::npos)
+                throw io::InputError("--set " + set + ": only liquid.key=value is allowed");
         std::vector<const BenchCase*> chosen;
         std::stringstream ss(list);
         for (std::string s; std::getline(ss, s, ',');) {
@@ -283,6 +292,7 @@ int main(int argc, char** argv) {
                 overrides.push_back("liquid.model=" + c->liquid);
                 overrides.push_back("liquid.Gamma=1e-2");
                 overrides.push_back("liquid.epsilon=1e-3");
+                overrides.insert(overrides.end(), liquidSets.begin(), liquidSets.end());
             }
             const auto dict = io::CaseDictionary::fromOverrides(overrides);
             const auto params = run::ParticleParameters::read(
@@ -327,13 +337,15 @@ int main(int argc, char** argv) {
             const std::size_t selections0 = dem.innerSelectionCount();
             const auto t0 = std::chrono::steady_clock::now();
             // Per-step means of the liquid pass's pair counts (for --parts).
-            double candidates = 0.0, exchanging = 0.0;
+            double candidates = 0.0, exchanging = 0.0, formations = 0.0, ruptures = 0.0;
             for (long s = 0; s < timed; ++s) {
                 advance();
                 if (liquid && parts) {
                     const auto& st = liquid->transferStatistics();
                     candidates += static_cast<double>(st.screenedPairs);
                     exchanging += static_cast<double>(st.activePairs);
+                    formations += static_cast<double>(st.formations);
+                    ruptures += static_cast<double>(st.ruptures);
                 }
             }
             const double sec =
@@ -351,7 +363,9 @@ int main(int argc, char** argv) {
                           << " times; per step " << dem.neighbours().pairCount()
                           << " listed pairs (last), liquid candidates "
                           << candidates / static_cast<double>(timed) << ", exchanging "
-                          << exchanging / static_cast<double>(timed) << "\n";
+                          << exchanging / static_cast<double>(timed) << ", bridges formed "
+                          << formations / static_cast<double>(timed) << ", ruptured "
+                          << ruptures / static_cast<double>(timed) << "\n";
             }
             if (threads > 1)
                 std::cerr << c->name << " thread round trip: " << roundTripText(tripBefore)
