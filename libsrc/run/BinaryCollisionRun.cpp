@@ -165,6 +165,10 @@ void BinaryCollisionRun::execute() {
             summary["referenceTime"] = c->coefficients().referenceTime;
             summary["referenceTimeOverContactTime"] = c->coefficients().referenceTime / params_.contactTime;
         }
+        if (const auto rules = transfer::LiquidModelRegistry::bridgeRulesOf(*liquid_)) {
+            summary["bridgeLifetime"] = transfer::BridgeRules::name(rules->lifetime);
+            summary["mobileSharing"] = transfer::BridgeRules::name(rules->sharing);
+        }
         summary["maxBridgeVolumeStar"] = maxBridge / lp0;
         summary["bridgeVolumeAtRuptureStar"] = ruptureVolume >= 0.0 ? ruptureVolume / lp0 : 0.0;
         summary["bridgeRuptured"] = ruptureTime >= 0.0;

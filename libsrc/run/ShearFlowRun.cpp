@@ -246,6 +246,10 @@ void ShearFlowRun::execute() {
         summary["referenceFilm"] = liquid->referenceFilm();
         summary["liquidBalanceRelError"] = liquid->maxBalanceError();
         summary["liquid"] = liquid->books(dem);
+        if (const auto rules = transfer::LiquidModelRegistry::bridgeRulesOf(*liquid_)) {
+            summary["bridgeLifetime"] = transfer::BridgeRules::name(rules->lifetime);
+            summary["mobileSharing"] = transfer::BridgeRules::name(rules->sharing);
+        }
     } else {
         summary["Pe"] = peclet_;
         summary["conductivity"] = heat->conductivity();

@@ -257,6 +257,10 @@ void StaticBedRun::execute() {
         summary["referenceFilm"] = liquid->referenceFilm();
         summary["liquidBalanceRelError"] = liquid->maxBalanceError();
         summary["liquid"] = liquid->books(dem);
+        if (const auto rules = transfer::LiquidModelRegistry::bridgeRulesOf(*liquid_)) {
+            summary["bridgeLifetime"] = transfer::BridgeRules::name(rules->lifetime);
+            summary["mobileSharing"] = transfer::BridgeRules::name(rules->sharing);
+        }
         if (bedType_ == "chain") {
             // Closed forms of physics.md §8 (Eqs. 45, 47) for comparison.
             const double np = static_cast<double>(chainLength_);

@@ -59,9 +59,7 @@ LiquidModel LiquidModelRegistry::create(std::string_view name, const core::Dicti
         LiquidModel model = e.create(dict, context);
         // The bridge rules of B2 and C may stay in a case whose model has no bridges (sweeps
         // switch liquid.model); a misspelt word is still an error, whatever the model.
-        const bool bridged =
-            std::visit([](const auto& m) { return std::decay_t<decltype(m)>::formsBridges; }, model);
-        if (!bridged && (dict.contains(std::string(BridgeRules::lifetimeKey)) ||
+        if (!bridgeRulesOf(model) && (dict.contains(std::string(BridgeRules::lifetimeKey)) ||
                          dict.contains(std::string(BridgeRules::sharingKey))))
             (void)BridgeRules::read(dict);
         return model;
@@ -70,6 +68,15 @@ LiquidModel LiquidModelRegistry::create(std::string_view name, const core::Dicti
     for (const auto& e : table) list += (list.empty() ? "" : ", ") + std::string(e.name);
     throw std::invalid_argument("unknown liquid model '" + std::string(name) + "' (valid: " + list +
                                 ")");
+}
+
+std::optional<BridgeRules> LiquidModelRegistry::bridgeRulesOf(const LiquidModel& model) {
+    return std::visit(
+        [](const auto& m) -> std::optional<BridgeRules> {
+            if constexpr (std::decay_t<decltype(m)>::formsBridges) return m.rules();
+            else return std::nullopt;
+        },
+        model);
 }
 
 std::string_view LiquidModelRegistry::nameOf(const LiquidModel& model) {

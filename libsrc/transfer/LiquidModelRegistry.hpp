@@ -1,12 +1,14 @@
 // Liquid models by the name a case file uses: liquid.model = none | A | B1 | B2 | C.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/Dictionary.hpp"
+#include "transfer/BridgeRules.hpp"
 #include "transfer/LiquidContext.hpp"
 #include "transfer/LiquidModel.hpp"
 
@@ -44,6 +46,8 @@ public:
 
     /// The registered name of a model.
     static std::string_view nameOf(const LiquidModel& model);
+    /// The bridge rules of a model with bridges (B2, C); empty for none, A, B1.
+    static std::optional<BridgeRules> bridgeRulesOf(const LiquidModel& model);
 };
 
 }  // namespace pendular::transfer

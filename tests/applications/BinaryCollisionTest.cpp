@@ -130,6 +130,8 @@ TEST(BinaryCollision, BridgeLifetimeRules) {
             ASSERT_EQ(r.status, 0) << r.output;
             const auto s = c.summary();
             ASSERT_TRUE(s["bridgeRuptured"].get<bool>()) << model << " " << rule;
+            EXPECT_EQ(s["bridgeLifetime"].get<std::string>(), rule);
+            EXPECT_EQ(s["mobileSharing"].get<std::string>(), "perBridge");
             EXPECT_LT(s["liquidBalanceRelError"].get<double>(), 1e-12);
             const auto rows = seriesRows(c.path());
             auto reach = [&](std::size_t m) {  // h_0 + h_1 = (L_0* + L_1*) ε d_p / 2

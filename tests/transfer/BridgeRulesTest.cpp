@@ -60,14 +60,8 @@ TEST(BridgeRules, BridgeModelsReadThem) {
                         {"liquid.bridgeLifetime", "filmContact"},
                         {"liquid.mobileSharing", "sharedAmongBridges"}};
         const LiquidModel m = LiquidModelRegistry::create(d, sheared);
-        const BridgeRules r = std::visit(
-            [](const auto& model) -> BridgeRules {
-                if constexpr (requires { model.rules(); })
-                    return model.rules();
-                else
-                    return {};
-            },
-            m);
+        ASSERT_TRUE(LiquidModelRegistry::bridgeRulesOf(m).has_value()) << name;
+        const BridgeRules r = *LiquidModelRegistry::bridgeRulesOf(m);
         EXPECT_EQ(r.lifetime, BridgeRules::Lifetime::filmContact) << name;
         EXPECT_EQ(r.sharing, BridgeRules::Sharing::sharedAmongBridges) << name;
     }
@@ -81,7 +75,8 @@ TEST(BridgeRules, ModelsWithoutBridgesAcceptButValidateThem) {
                         {"liquid.epsilon", "1e-3"},
                         {"liquid.Gamma", "0.1"},
                         {"liquid.bridgeLifetime", "filmContact"}};
-        EXPECT_NO_THROW(LiquidModelRegistry::create(d, sheared)) << name;
+        EXPECT_FALSE(LiquidModelRegistry::bridgeRulesOf(LiquidModelRegistry::create(d, sheared)))
+            << name;
         EXPECT_TRUE(d.readKeys().count("liquid.bridgeLifetime")) << name;
         d.set("liquid.mobileSharing", "sharedAmongBridge");
         EXPECT_THROW(LiquidModelRegistry::create(d, sheared), std::invalid_argument) << name;
