@@ -1,12 +1,14 @@
 // Liquid models by the name a case file uses: liquid.model = none | A | B1 | B2 | C.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/Dictionary.hpp"
+#include "transfer/BridgeRules.hpp"
 #include "transfer/LiquidContext.hpp"
 #include "transfer/LiquidModel.hpp"
 
@@ -38,10 +40,14 @@ public:
     /// Every key that some registered model reads. A case may keep the coefficients of other
     /// models beside the chosen one (sweeps switch models with --set), so these keys are
     /// known even when the chosen model does not read them; a test keeps this list complete.
+    /// (liquid.bridgeLifetime and liquid.mobileSharing, used only by B2 and C, are validated
+    /// by create() for every model: BridgeRules.)
     static std::span<const std::string_view> keys();
 
     /// The registered name of a model.
     static std::string_view nameOf(const LiquidModel& model);
+    /// The bridge rules of a model with bridges (B2, C); empty for none, A, B1.
+    static std::optional<BridgeRules> bridgeRulesOf(const LiquidModel& model);
 };
 
 }  // namespace pendular::transfer
