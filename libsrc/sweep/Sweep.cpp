@@ -146,8 +146,10 @@ void Sweep::describe(std::ostream& out) const {
     double total = 0.0;
     out << "regimeMap --dry-run: " << points_.size() << " points of " << dict_.solver << " ("
         << pointsToRun() << " to run); nothing was written.\n";
+    std::size_t width = 8;
+    for (const auto& p : points_) width = std::max(width, p.point.name.size() + 2);
     for (const auto& p : points_) {
-        out << "  " << std::left << std::setw(48) << p.point.name << std::setw(9)
+        out << "  " << std::left << std::setw(static_cast<int>(width)) << p.point.name << std::setw(9)
             << stateText(p.state) << "estimated " << duration(p.estimatedSeconds) << '\n';
         if (p.state == State::pending || (p.state == State::failed && options_.retryFailed))
             total += p.estimatedSeconds;

@@ -1,6 +1,7 @@
 // One point of a sweep: its values, its name and its own case directory under points/.
 #include "sweep/SweepPoint.hpp"
 
+#include <cstdlib>
 #include <map>
 
 #include "io/CaseDictionary.hpp"
@@ -9,13 +10,16 @@ namespace pendular::sweep {
 
 namespace {
 
-/// Short names of the keys most sweeps vary; others go by the last part of their key.
-std::string shortName(const std::string& key) {
-    if (key == "particles.volumeFraction") return "phi";
-    if (key == "liquid.epsilon") return "eps";
-    if (key == "liquid.model" || key == "heat.model") return "";
-    const auto dot = key.rfind('.');
-    return key.substr(dot + 1);
+/// The part of a point's name for one value: a word (a model, a rule) stands alone; a number
+/// follows a short name of its key (phi, eps, the last part of other keys).
+std::string namePart(const std::string& key, const std::string& value) {
+    char* end = nullptr;
+    std::strtod(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size()) return value;
+    if (key == "particles.volumeFraction") return "phi" + value;
+    if (key == "liquid.epsilon") return "eps" + value;
+    if (key == "run.stepsPerTransferTime") return "steps" + value;
+    return key.substr(key.rfind('.') + 1) + value;
 }
 
 std::string safe(const std::string& text) {
@@ -38,7 +42,7 @@ std::vector<SweepPoint> SweepPoint::grid(const SweepDict& dict) {
         for (std::size_t k = 0; k < dict.values.size(); ++k) {
             const auto& [key, list] = dict.values[k];
             p.values.emplace_back(key, list[index[k]]);
-            const std::string part = shortName(key) + safe(list[index[k]]);
+            const std::string part = safe(namePart(key, list[index[k]]));
             p.name += (p.name.empty() ? "" : "_") + part;
         }
         bool excluded = false;
