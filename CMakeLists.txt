@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Packagers: -DPENDULAR_NATIVE=OFF builds portable binaries (no -march=native); the results are
+# the same, the pair loop somewhat slower (docs/performance.md).
 option(PENDULAR_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(PENDULAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PENDULAR_CCACHE "Compile through ccache when it is installed (faster rebuilds)" ON)
@@ -21,9 +23,22 @@ if(PENDULAR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   endif()
 endif()
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_BUILD_RPATH ${PROJECT_BINARY_DIR}/lib)
+# Installed binaries find the installed libraries relative to themselves (the prefix can be
+# moved; the libraries set "$ORIGIN" themselves), and libraries found outside the system
+# directories (e.g. a VTK given by -DVTK_DIR=...) by their path.
+file(RELATIVE_PATH pendular_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${pendular_bin_to_lib}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+# Headers go to <prefix>/include/pendular/{core,io,...}/ (includes stay "core/Particles.hpp").
+set(PENDULAR_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/pendular)
+set(PENDULAR_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/pendular)
+set(PENDULAR_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/pendular)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
@@ -31,15 +46,19 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
-find_package(benchmark QUIET)
 
 # One interface target carries the warning set (conventions.md).
 add_library(pendular_warnings INTERFACE)
 target_compile_options(pendular_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# Optimisation of everything built here, linked PRIVATE so that it does not reach the builds of
+# projects that use the installed libraries: -O3 for all targets of this tree, -march=native
+# (PENDULAR_NATIVE) for the two libraries, where the hot loops are.
 add_library(pendular_optimise INTERFACE)
+target_compile_options(pendular_optimise INTERFACE $<$<CONFIG:Release>:-O3>)
+add_library(pendular_native INTERFACE)
 if(PENDULAR_NATIVE)
-  target_compile_options(pendular_optimise INTERFACE $<$<CONFIG:Release>:-march=native>)
+  target_compile_options(pendular_native INTERFACE $<$<CONFIG:Release>:-march=native>)
 endif()
 
 configure_file(libsrc/core/Version.hpp.in ${PROJECT_BINARY_DIR}/include/core/Version.hpp @ONLY)
@@ -47,6 +66,21 @@ configure_file(libsrc/core/Version.hpp.in ${PROJECT_BINARY_DIR}/include/core/Ver
 add_subdirectory(libsrc)
 add_subdirectory(applications)
 add_subdirectory(utilities)
+add_subdirectory(etc)
+add_subdirectory(tutorials)
+
+# find_package(pendular) for other projects: targets pendular::pendular, pendular::pendularIO.
+install(EXPORT pendularTargets NAMESPACE pendular:: FILE pendularTargets.cmake
+        DESTINATION ${PENDULAR_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/pendularConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/cmake/pendularConfig.cmake
+                              INSTALL_DESTINATION ${PENDULAR_INSTALL_CMAKEDIR})
+# 0.x: a new minor version may change the interface.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/pendularConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cmake/pendularConfig.cmake
+              ${PROJECT_BINARY_DIR}/cmake/pendularConfigVersion.cmake
+        DESTINATION ${PENDULAR_INSTALL_CMAKEDIR})
 
 if(PENDULAR_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,7 @@
 # Applications: one folder per solver, each a thin main() over the libraries.
-foreach(app binaryCollision shearFlowLiquid shearFlowHeat staticBed)
+set(pendular_applications binaryCollision shearFlowLiquid shearFlowHeat staticBed)
+foreach(app ${pendular_applications})
   add_executable(${app} ${app}/${app}.cpp)
-  target_link_libraries(${app} PRIVATE pendularIO pendular_warnings)
+  target_link_libraries(${app} PRIVATE pendular::pendularIO pendular_warnings pendular_optimise)
 endforeach()
+install(TARGETS ${pendular_applications} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,7 +3,8 @@
 function(pendular_add_test_binary name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main pendular_warnings)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main pendular_warnings
+                        pendular_optimise)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   target_compile_definitions(${name} PRIVATE PENDULAR_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
@@ -23,3 +24,4 @@ add_subdirectory(io)
 add_subdirectory(applications)
 add_subdirectory(utilities)
 add_subdirectory(tutorials)
+add_subdirectory(install)

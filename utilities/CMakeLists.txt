@@ -1,12 +1,19 @@
 # Utilities: post-processing tools and benchmarks, one folder each.
 add_executable(benchmarkShear benchmarkShear/benchmarkShear.cpp)
-target_link_libraries(benchmarkShear PRIVATE pendularIO Boost::program_options pendular_warnings)
+target_link_libraries(benchmarkShear PRIVATE pendular::pendularIO Boost::program_options
+                      pendular_warnings pendular_optimise)
 
 add_executable(timeSeries timeSeries/timeSeries.cpp)
-target_link_libraries(timeSeries PRIVATE pendularIO Boost::program_options pendular_warnings)
+target_link_libraries(timeSeries PRIVATE pendular::pendularIO Boost::program_options
+                      pendular_warnings pendular_optimise)
 
 add_executable(plotSeries plotSeries/plotSeries.cpp)
-target_link_libraries(plotSeries PRIVATE pendularIO Boost::program_options pendular_warnings)
+target_link_libraries(plotSeries PRIVATE pendular::pendularIO Boost::program_options
+                      pendular_warnings pendular_optimise)
 
 add_executable(particlesToVTK particlesToVTK/particlesToVTK.cpp)
-target_link_libraries(particlesToVTK PRIVATE pendularIO pendular_warnings)
+target_link_libraries(particlesToVTK PRIVATE pendular::pendularIO pendular_warnings
+                      pendular_optimise)
+
+install(TARGETS benchmarkShear timeSeries plotSeries particlesToVTK
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -22,5 +22,4 @@ target_sources(pendularIO PRIVATE
 # VTK XML writers for VtkWriter (private: the headers of io do not expose VTK).
 target_link_libraries(pendularIO PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 # HDF5 (serial C API) for series.h5 and the checkpoint (private: the headers of io do not expose it).
-target_link_libraries(pendularIO PRIVATE ${HDF5_C_LIBRARIES})
-target_include_directories(pendularIO PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(pendularIO PRIVATE hdf5::hdf5)

@@ -2,6 +2,6 @@
 pendular_add_test_binary(applicationsTests
   SOURCES BinaryCollisionTest.cpp ShearFlowLiquidTest.cpp CaseErrorsTest.cpp StaticBedTest.cpp
           TransportTutorialsTest.cpp RestartTest.cpp
-  LIBS pendularIO nlohmann_json::nlohmann_json)
+  LIBS pendular::pendularIO nlohmann_json::nlohmann_json)
 add_dependencies(applicationsTests binaryCollision shearFlowLiquid shearFlowHeat staticBed
                  particlesToVTK)

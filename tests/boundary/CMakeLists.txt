@@ -1,2 +1,2 @@
 # Tests of boundary.
-pendular_add_test_binary(boundaryTests SOURCES FixedLayersTest.cpp LIBS pendular)
+pendular_add_test_binary(boundaryTests SOURCES FixedLayersTest.cpp LIBS pendular::pendular)

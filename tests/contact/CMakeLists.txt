@@ -3,4 +3,4 @@ pendular_add_test_binary(contactTests
   SOURCES
     ContactParametersTest.cpp
     LinearSpringDashpotTest.cpp
-  LIBS pendular)
+  LIBS pendular::pendular)

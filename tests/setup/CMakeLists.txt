@@ -1,2 +1,2 @@
 # Tests of setup.
-pendular_add_test_binary(setupTests SOURCES RandomPackingTest.cpp OrderedChainTest.cpp LIBS pendular)
+pendular_add_test_binary(setupTests SOURCES RandomPackingTest.cpp OrderedChainTest.cpp LIBS pendular::pendular)

@@ -7,7 +7,8 @@
 #  - solverTests.threads2.* the physics tests again with 2 threads (PENDULAR_TEST_THREADS=2,
 #                           label threads2), also run alone.
 add_executable(solverTests ContactBatchTest.cpp DemSolverTest.cpp ThreadsTest.cpp)
-target_link_libraries(solverTests PRIVATE pendular GTest::gtest GTest::gtest_main pendular_warnings)
+target_link_libraries(solverTests PRIVATE pendular::pendular GTest::gtest GTest::gtest_main
+                      pendular_warnings pendular_optimise)
 target_include_directories(solverTests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 set_target_properties(solverTests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 target_compile_definitions(solverTests PRIVATE PENDULAR_BIN_DIR="${PROJECT_BINARY_DIR}/bin"

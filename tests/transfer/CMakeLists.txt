@@ -11,4 +11,4 @@ pendular_add_test_binary(transferTests
     ModelB1Test.cpp
     ModelB2Test.cpp
     ModelCTest.cpp
-  LIBS pendular)
+  LIBS pendular::pendular)

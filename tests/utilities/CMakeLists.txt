@@ -2,5 +2,5 @@
 # io::SeriesReader they share, and the output format of benchmarkShear (no timings).
 pendular_add_test_binary(utilitiesTests
   SOURCES BenchmarkShearTest.cpp PlotSeriesTest.cpp SeriesReaderTest.cpp TimeSeriesTest.cpp
-  LIBS pendularIO)
+  LIBS pendular::pendularIO)
 add_dependencies(utilitiesTests timeSeries plotSeries benchmarkShear)
