@@ -9,7 +9,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp -r "$src/tutorials/$tutorial" "$work/case"
 rm -rf "$work/case/postProcessing" "$work/case/VTK" "$work/case/checkpoint" "$work/case/runs"
-export PENDULAR_BIN=$bin
+export PENDULAR_BIN=$bin PENDULAR_ETC=$src/etc  # as etc/bashrc does
 "$work/case/Allrun" "$@"
 status=0
 for o in $outputs; do
