@@ -12,6 +12,7 @@ target_sources(pendularIO PRIVATE
   H5File.cpp
   H5Handle.cpp
   H5Types.cpp
+  IniFile.cpp
   PvdCollection.cpp
   SeriesH5Writer.cpp
   SeriesReader.cpp

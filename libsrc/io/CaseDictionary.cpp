@@ -3,22 +3,20 @@
 
 #include <algorithm>
 #include <array>
-#include <boost/program_options.hpp>
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
 #include <utility>
 
+#include "io/IniFile.hpp"
+
 namespace pendular::io {
 
 namespace {
-
-namespace po = boost::program_options;
 
 struct SectionFile {
     std::string_view section;
@@ -168,40 +166,32 @@ CaseDictionary CaseDictionary::read(const std::filesystem::path& caseDir,
         if (std::filesystem::is_directory(path, ec)) {
             throw InputError(file + ": is a directory, expected a dictionary file");
         }
-        std::ifstream in(path);
-        if (!in) throw InputError(file + ": cannot open " + path.string());
-
-        po::parsed_options parsed(nullptr);
-        try {
-            parsed = po::parse_config_file(in, po::options_description(), true);
-        } catch (const po::error& err) {
-            throw InputError(file + ": syntax error: " + err.what());
-        }
-
-        for (const auto& option : parsed.options) {
-            const std::string& key = option.string_key;
-            const std::string value = option.value.empty() ? std::string() : option.value.front();
+        for (const auto& entry : IniFile::read(path, file)) {
+            const std::string& key = entry.key;
+            const std::string& value = entry.value;
+            const std::string at = file + ":" + std::to_string(entry.line);
             const auto [section, name] = splitKey(key);
             if (section.empty()) {
-                throw InputError(file + ": " + key + " = " + quoted(value) +
+                throw InputError(at + ": " + key + " = " + quoted(value) +
                                  " is outside any section (sections of " + file + ": " +
                                  sectionsOfFile(file) + ")");
             }
             const auto owner = lookupFile(section);
             if (!owner) {
-                throw InputError(file + ": " + key + " = " + quoted(value) +
+                throw InputError(at + ": " + key + " = " + quoted(value) +
                                  " has unknown section [" + section + "] (sections of " + file +
                                  ": " + sectionsOfFile(file) + ")");
             }
             if (*owner != file) {
-                throw InputError(file + ": " + key + " = " + quoted(value) +
+                throw InputError(at + ": " + key + " = " + quoted(value) +
                                  " is in the wrong file (section [" + section + "] belongs in " +
                                  *owner + ")");
             }
-            if (dict.entries_.count(key) != 0) {
-                throw InputError(file + ": " + key + " is given more than once");
+            if (const auto earlier = dict.entries_.find(key); earlier != dict.entries_.end()) {
+                throw InputError(at + ": " + key + " is given more than once (also on line " +
+                                 std::to_string(earlier->second.line) + ")");
             }
-            dict.entries_.emplace(key, Entry{value, file});
+            dict.entries_.emplace(key, Entry{value, file, entry.line});
         }
     }
     dict.applyOverrides(overrides);
@@ -234,7 +224,7 @@ void CaseDictionary::applyOverrides(const std::vector<std::string>& overrides) {
             throw malformed("unknown section [" + section +
                             "] (valid sections: " + sectionsOfFile("") + ")");
         }
-        entries_[key] = Entry{value, std::string(overrideOrigin)};
+        entries_[key] = Entry{value, std::string(overrideOrigin), 0};
     }
 }
 
@@ -248,8 +238,12 @@ const CaseDictionary::Entry* CaseDictionary::find(const std::string& key) const 
     return it == entries_.end() ? nullptr : &it->second;
 }
 
+std::string CaseDictionary::Entry::where() const {
+    return line > 0 ? origin + ":" + std::to_string(line) : origin;
+}
+
 void CaseDictionary::fail(const std::string& key, const Entry& e, const std::string& why) const {
-    throw InputError(e.origin + ": " + key + " = " + why);
+    throw InputError(e.where() + ": " + key + " = " + why);
 }
 
 double CaseDictionary::parseRealEntry(const std::string& key, const Entry& e,
@@ -354,7 +348,7 @@ void CaseDictionary::checkAllUsed() const {
     for (const auto& [key, entry] : entries_) {
         if (used_.count(key) != 0) continue;
         const auto section = splitKey(key).first;
-        std::string message = entry.origin + ": unknown key " + key;
+        std::string message = entry.where() + ": unknown key " + key;
         const auto known = knownKeys_.find(section);
         if (known == knownKeys_.end() || known->second.empty()) {
             message += " (no keys in [" + section + "] are used by this application)";

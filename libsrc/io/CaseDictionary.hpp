@@ -19,15 +19,17 @@ namespace pendular::io {
 using Range = core::Range;
 
 /// All key = value pairs of a case: system/controlDict, constant/particleProperties and
-/// constant/transferProperties (INI syntax: `[section]`, `key = value`, `#` comments, read with
-/// Boost.Program_options' config-file parser), overridden by command-line `--set
-/// section.key=value`.
+/// constant/transferProperties (INI syntax: `[section]`, `key = value`, `#` comments; parsed by
+/// IniFile, which keeps each key's line and refuses files that are not UTF-8 text), overridden
+/// by command-line `--set section.key=value`.
 ///
 /// The section of a key decides its file: `run`, `write` -> system/controlDict;
 /// `particles`, `contact`, `shear`, `packing`, `chain`, `collision`, `bed` -> constant/particleProperties;
 /// `liquid`, `heat` -> constant/transferProperties. A file that does not exist is treated as
 /// empty. Keys are read with typed getters that validate the value; every failure throws
-/// InputError naming the file (or "--set"), the key, the value and the allowed range.
+/// InputError naming the file and line (or "--set"), the key, the value and the allowed range:
+/// `constant/particleProperties:12: contact.restitution = 2 is out of range (allowed: 0 < value
+/// <= 1)`.
 /// After all consumers have read their keys, checkAllUsed() rejects every key that nobody read
 /// (unknown keys, typos), listing the keys that are valid in that section.
 ///
@@ -82,6 +84,9 @@ private:
     struct Entry {
         std::string value;
         std::string origin;  // "constant/particleProperties" or "--set"
+        int line;            // line in the file, 0 for --set
+        /// "constant/particleProperties:12" or "--set", the start of every message about it.
+        std::string where() const;
     };
     void applyOverrides(const std::vector<std::string>& overrides);
     /// Looks a key up and records it as read (used) and as a valid name of its section.

@@ -83,8 +83,40 @@ TEST(CaseErrors, VolumeFractionOutOfRange) {
 }
 
 TEST(CaseErrors, RestitutionOutOfRange) {
+    // The message gives the line of the key (line 10 of the tutorial's particleProperties).
     expectRejected({"e_n", "", "constant/particleProperties", "restitution = 0.9=>restitution = 1.2",
-                    {"constant/particleProperties", "contact.restitution", "1.2", "0 < value <= 1"}});
+                    {"constant/particleProperties:10: contact.restitution = 1.2 is out of range "
+                     "(allowed: 0 < value <= 1)"}});
+}
+
+TEST(CaseErrors, UnknownKeyGivesItsLine) {
+    expectRejected({"unknown key line", "", "constant/particleProperties",
+                    "friction = 0.1=>friction = 0.1\nfrictoin = 0.2",
+                    {"constant/particleProperties:12: unknown key contact.frictoin"}});
+}
+
+TEST(CaseErrors, ByteOrderMarkIsNamed) {
+    expectRejected({"BOM", "", "system/controlDict", "# Run=>\xEF\xBB\xBF# Run",
+                    {"system/controlDict: starts with a UTF-8 byte-order mark; save it without "
+                     "BOM"}});
+}
+
+TEST(CaseErrors, BinaryGarbageIsNamedNotEchoed) {
+    // An escape sequence in a case file must not reach the terminal; the message says where.
+    CaseCopy c("shearFlowLiquid/dry");
+    {
+        std::ofstream out(c.path() / "constant/transferProperties", std::ios::app);
+        out << "# pasted \x1B[31mred\x1B[0m\n" << std::string(1, '\0') << "\n";
+    }
+    const auto before = c.snapshot();
+    const auto r = runApplication("shearFlowLiquid", c.path(), "");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("constant/transferProperties:4: contains the control character 0x1b "
+                            "(escape) at column 10; case files are plain text"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find('\x1B'), std::string::npos) << r.output;
+    EXPECT_EQ(c.snapshot(), before);
 }
 
 TEST(CaseErrors, NegativeFriction) {

@@ -6,6 +6,7 @@ pendular_add_test_binary(ioTests
     CheckpointFileTest.cpp
     CheckpointWriterTest.cpp
     CommandLineTest.cpp
+    IniFileTest.cpp
     SeriesH5WriterTest.cpp
     SeriesWriterResumeTest.cpp
     SeriesWriterTest.cpp

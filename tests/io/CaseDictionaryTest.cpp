@@ -182,7 +182,7 @@ TEST_F(CaseDictionaryTest, UnknownKeyListsTheValidKeysOfItsSection) {
     dict.getReal("run.averageFromStrain", 0.0, Range::nonNegative());
     dict.getInt("run.stepsPerContactTime", 50, Range::atLeast(1));
     EXPECT_EQ(inputErrorOf([&] { dict.checkAllUsed(); }),
-              "system/controlDict: unknown key run.endStrian (valid keys in [run]: "
+              "system/controlDict:2: unknown key run.endStrian (valid keys in [run]: "
               "averageFromStrain, endStrain, stepsPerContactTime)");
 }
 
@@ -190,7 +190,7 @@ TEST_F(CaseDictionaryTest, UnknownKeyInASectionNobodyReads) {
     dir_.write(transferProperties, "[heat]\nPe = 3\n");
     const auto dict = readCase();
     const auto message = inputErrorOf([&] { dict.checkAllUsed(); });
-    EXPECT_THAT(message, HasSubstr("constant/transferProperties: unknown key heat.Pe"));
+    EXPECT_THAT(message, HasSubstr("constant/transferProperties:2: unknown key heat.Pe"));
     EXPECT_THAT(message, HasSubstr("[heat]"));
 }
 
@@ -230,10 +230,10 @@ TEST_F(CaseDictionaryTest, NonIntegerIsATypeError) {
     const auto message =
         inputErrorOf([&] { dict.getInt("run.stepsPerContactTime", 50, Range::atLeast(1)); });
     EXPECT_THAT(message,
-                HasSubstr("system/controlDict: run.stepsPerContactTime = 'abc' is not an integer"));
+                HasSubstr("system/controlDict:2: run.stepsPerContactTime = 'abc' is not an integer"));
     EXPECT_THAT(message, HasSubstr("(allowed: 1 <= value)"));
     EXPECT_THAT(inputErrorOf([&] { dict.getInt("run.seed", 1, Range::any()); }),
-                HasSubstr("system/controlDict: run.seed = '50.5' is not an integer"));
+                HasSubstr("system/controlDict:3: run.seed = '50.5' is not an integer"));
     EXPECT_THAT(inputErrorOf([&] { dict.getInt("run.threads", 1, Range::atLeast(1)); }),
                 HasSubstr("run.threads = '1e3' is not an integer"));
 }
@@ -246,7 +246,7 @@ TEST_F(CaseDictionaryTest, NonNumberIsATypeError) {
         const auto dict = readCase();
         const auto message =
             inputErrorOf([&] { dict.getReal("particles.density", 1000.0, Range::positive()); });
-        EXPECT_THAT(message, HasSubstr("constant/particleProperties: particles.density = '" + bad +
+        EXPECT_THAT(message, HasSubstr("constant/particleProperties:2: particles.density = '" + bad +
                                        "' is not a finite number"));
         EXPECT_THAT(message, HasSubstr("(allowed: 0 < value)"));
     }
@@ -272,7 +272,7 @@ TEST_F(CaseDictionaryTest, WordNotInListNamesTheAllowedWords) {
     EXPECT_EQ(inputErrorOf([&] {
                   dict.getWord("liquid.model", "none", {"none", "A", "B1", "B2", "C"});
               }),
-              "constant/transferProperties: liquid.model = 'D' is not valid "
+              "constant/transferProperties:2: liquid.model = 'D' is not valid "
               "(allowed: none, A, B1, B2, C)");
 }
 
@@ -323,7 +323,7 @@ TEST_F(CaseDictionaryTest, OutOfRangeForEveryRangeKind) {
             dir_.write(particleProperties, "[contact]\nrestitution = " + v + "\n");
             const auto dict = readCase();
             EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.restitution", c.range); }),
-                      "constant/particleProperties: contact.restitution = " + v +
+                      "constant/particleProperties:2: contact.restitution = " + v +
                           " is out of range (allowed: " + c.description + ")");
         }
     }
@@ -333,7 +333,7 @@ TEST_F(CaseDictionaryTest, IntegerOutOfRange) {
     dir_.write(controlDict, "[run]\nthreads = 0\n");
     const auto dict = readCase();
     EXPECT_EQ(inputErrorOf([&] { dict.getInt("run.threads", 1, Range::atLeast(1)); }),
-              "system/controlDict: run.threads = 0 is out of range (allowed: 1 <= value)");
+              "system/controlDict:2: run.threads = 0 is out of range (allowed: 1 <= value)");
 }
 
 TEST_F(CaseDictionaryTest, OptionalRealIsRangeChecked) {
@@ -348,21 +348,21 @@ TEST_F(CaseDictionaryTest, OptionalRealIsRangeChecked) {
 TEST_F(CaseDictionaryTest, KeyInTheWrongFile) {
     dir_.write(controlDict, "[run]\nendStrain = 1\n[liquid]\nmodel = A\n");
     EXPECT_EQ(inputErrorOf([&] { readCase(); }),
-              "system/controlDict: liquid.model = 'A' is in the wrong file "
+              "system/controlDict:4: liquid.model = 'A' is in the wrong file "
               "(section [liquid] belongs in constant/transferProperties)");
 }
 
 TEST_F(CaseDictionaryTest, KeyInTheWrongFileFromParticleProperties) {
     dir_.write(particleProperties, "[write]\nvtkInterval = 1\n");
     EXPECT_THAT(inputErrorOf([&] { readCase(); }),
-                HasSubstr("constant/particleProperties: write.vtkInterval = '1' is in the wrong "
+                HasSubstr("constant/particleProperties:2: write.vtkInterval = '1' is in the wrong "
                           "file (section [write] belongs in system/controlDict)"));
 }
 
 TEST_F(CaseDictionaryTest, UnknownSectionInAFile) {
     dir_.write(transferProperties, "[liquids]\nmodel = A\n");
     const auto message = inputErrorOf([&] { readCase(); });
-    EXPECT_THAT(message, HasSubstr("constant/transferProperties: liquids.model = 'A'"));
+    EXPECT_THAT(message, HasSubstr("constant/transferProperties:2: liquids.model = 'A'"));
     EXPECT_THAT(message, HasSubstr("unknown section [liquids]"));
     EXPECT_THAT(message, HasSubstr("liquid, heat"));
 }
@@ -370,21 +370,117 @@ TEST_F(CaseDictionaryTest, UnknownSectionInAFile) {
 TEST_F(CaseDictionaryTest, KeyOutsideAnySection) {
     dir_.write(controlDict, "endStrain = 1\n");
     const auto message = inputErrorOf([&] { readCase(); });
-    EXPECT_THAT(message, HasSubstr("system/controlDict: endStrain = '1' is outside any section"));
+    EXPECT_THAT(message, HasSubstr("system/controlDict:1: endStrain = '1' is outside any section"));
     EXPECT_THAT(message, HasSubstr("run, write"));
 }
 
 TEST_F(CaseDictionaryTest, DuplicateKeyInAFile) {
     dir_.write(controlDict, "[run]\nendStrain = 1\n[run]\nendStrain = 2\n");
     EXPECT_EQ(inputErrorOf([&] { readCase(); }),
-              "system/controlDict: run.endStrain is given more than once");
+              "system/controlDict:4: run.endStrain is given more than once (also on line 2)");
 }
 
 TEST_F(CaseDictionaryTest, SyntaxErrorNamesTheFileAndTheLine) {
     dir_.write(particleProperties, "[particles]\nvolumeFraction 0.3\n");
     const auto message = inputErrorOf([&] { readCase(); });
-    EXPECT_THAT(message, HasSubstr("constant/particleProperties: syntax error"));
+    EXPECT_THAT(message, HasSubstr("constant/particleProperties:2: syntax error"));
     EXPECT_THAT(message, HasSubstr("volumeFraction 0.3"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Line numbers and what is not text (IniFile does the parsing; see IniFileTest)
+
+TEST_F(CaseDictionaryTest, EveryMessageAboutAValueFromAFileGivesItsLine) {
+    dir_.write(particleProperties,
+               "# particles and contacts\n"
+               "\n"
+               "[particles]\n"
+               "diameter = 1e-3   # [m]\n"
+               "density = heavy\n"
+               "\n"
+               "[contact]\n"
+               "model = hertz\n"
+               "friction = yes\n"
+               "\n"
+               "\n"
+               "restitution = 2\n"
+               "stiffnessRatio = 1\n");
+    const auto dict = readCase({"contact.stiffnessRatio=-1"});
+    EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.restitution", Range::leftOpen(0.0, 1.0)); }),
+              "constant/particleProperties:12: contact.restitution = 2 is out of range "
+              "(allowed: 0 < value <= 1)");
+    EXPECT_THAT(inputErrorOf([&] { dict.getReal("particles.density", Range::positive()); }),
+                HasSubstr("constant/particleProperties:5: particles.density = 'heavy' is not a "
+                          "finite number"));
+    EXPECT_THAT(inputErrorOf([&] { dict.getWord("contact.model", "none", {"none"}); }),
+                HasSubstr("constant/particleProperties:8: contact.model = 'hertz' is not valid"));
+    EXPECT_THAT(inputErrorOf([&] { dict.getInt("contact.friction", 1, Range::any()); }),
+                HasSubstr("constant/particleProperties:9: contact.friction = 'yes' is not an "
+                          "integer"));
+    // An override replaces the file's value, and its messages name --set, without a line.
+    EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.stiffnessRatio", Range::positive()); }),
+              "--set: contact.stiffnessRatio = -1 is out of range (allowed: 0 < value)");
+    EXPECT_THAT(inputErrorOf([&] { dict.checkAllUsed(); }),
+                HasSubstr("constant/particleProperties:4: unknown key particles.diameter"));
+}
+
+TEST_F(CaseDictionaryTest, LineNumbersCountCrlfLineEnds) {
+    dir_.write(controlDict, "[run]\r\nendStrain = 2\r\n\r\nthreads = 0\r\n");
+    const auto dict = readCase();
+    EXPECT_DOUBLE_EQ(dict.getReal("run.endStrain", Range::positive()), 2.0);
+    EXPECT_EQ(inputErrorOf([&] { dict.getInt("run.threads", 1, Range::atLeast(1)); }),
+              "system/controlDict:4: run.threads = 0 is out of range (allowed: 1 <= value)");
+}
+
+TEST_F(CaseDictionaryTest, AFileWithAByteOrderMarkIsRefused) {
+    dir_.write(transferProperties, "\xEF\xBB\xBF[liquid]\nmodel = C\n");
+    EXPECT_EQ(inputErrorOf([&] { readCase(); }),
+              "constant/transferProperties: starts with a UTF-8 byte-order mark; save it without "
+              "BOM");
+}
+
+TEST_F(CaseDictionaryTest, BinaryGarbageIsReportedByLineNotEchoed) {
+    struct Garbage {
+        std::string text;
+        std::string message;
+    };
+    const std::string nul(1, '\0');
+    const std::vector<Garbage> cases{
+        {"[liquid]\nmodel = C\nGamma = 1" + nul + nul + "\n",
+         "constant/transferProperties:3: contains a NUL byte at column 10; is it a text file?"},
+        {"[liquid]\nmodel = \xFF\xFE" "C\n",
+         "constant/transferProperties:2: contains bytes that are not UTF-8 text (0xff at column "
+         "9); is it a text file? save it as UTF-8"},
+        {"[liquid]\nmodel = \xC0\xAF\n",  // an overlong '/'
+         "constant/transferProperties:2: contains bytes that are not UTF-8 text (0xc0 at column "
+         "9); is it a text file? save it as UTF-8"},
+        {"[liquid]\nmodel = \x1B[31mC\n",
+         "constant/transferProperties:2: contains the control character 0x1b (escape) at "
+         "column 9; case files are plain text"},
+        {"[liquid]\rmodel = C\r",
+         "constant/transferProperties:1: contains the control character 0x0d (a carriage "
+         "return inside a line) at column 9; case files are plain text"},
+        {"\x89HDF\r\n\x1A\n",  // the start of an HDF5 file
+         "constant/transferProperties:1: contains bytes that are not UTF-8 text (0x89 at column "
+         "1); is it a text file? save it as UTF-8"},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.message);
+        dir_.write(transferProperties, c.text);
+        const auto message = inputErrorOf([&] { readCase(); });
+        EXPECT_EQ(message, c.message);
+        for (const char ch : message) {
+            EXPECT_TRUE(ch >= 0x20 && ch < 0x7F) << "unprintable byte in the message";
+        }
+    }
+}
+
+TEST_F(CaseDictionaryTest, UnicodeTextInCommentsAndValuesIsFine) {
+    dir_.write(particleProperties,
+               "# ρ_p in kg/m³, d_p in m\n[particles]\ndensity = 2500  # ≈ glass\n");
+    const auto dict = readCase({"write.title=Fig. 7 — φ sweep"});
+    EXPECT_DOUBLE_EQ(dict.getReal("particles.density", Range::positive()), 2500.0);
+    EXPECT_EQ(dict.getString("write.title", ""), "Fig. 7 — φ sweep");
 }
 
 TEST_F(CaseDictionaryTest, ModelsReadThroughTheCoreDictionaryInterface) {
@@ -395,7 +491,7 @@ TEST_F(CaseDictionaryTest, ModelsReadThroughTheCoreDictionaryInterface) {
     EXPECT_TRUE(coefficients.contains("contact.friction"));
     EXPECT_EQ(
         inputErrorOf([&] { coefficients.getReal("contact.friction", 0.1, Range::nonNegative()); }),
-        "constant/particleProperties: contact.friction = -1 is out of range "
+        "constant/particleProperties:3: contact.friction = -1 is out of range "
         "(allowed: 0 <= value)");
     EXPECT_NO_THROW(dict.checkAllUsed());
 }
