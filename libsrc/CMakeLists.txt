@@ -37,9 +37,10 @@ add_subdirectory(run)
 install(TARGETS pendular pendularIO EXPORT pendularTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${PENDULAR_INSTALL_INCLUDEDIR})
-# The public headers, in the layout of this folder. The H5*.hpp helpers include hdf5.h, which
-# pendularIO keeps private, and are used only inside it.
+# The public headers, in the layout of this folder. The H5*.hpp helpers and VtkErrorScope.hpp
+# include HDF5's and VTK's headers, which pendularIO keeps private, and are used only inside it.
 install(DIRECTORY ./ DESTINATION ${PENDULAR_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.hpp" PATTERN "H5*.hpp" EXCLUDE)
+        FILES_MATCHING PATTERN "*.hpp"
+        PATTERN "H5*.hpp" EXCLUDE PATTERN "VtkErrorScope.hpp" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/include/core/Version.hpp
         DESTINATION ${PENDULAR_INSTALL_INCLUDEDIR}/core)

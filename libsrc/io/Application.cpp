@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "io/CommandLine.hpp"
+#include "io/H5ErrorScope.hpp"
 #include "io/InputError.hpp"
 #include "io/Interrupted.hpp"
 
@@ -43,6 +44,9 @@ int runApplication(int argc, char** argv, const std::string& appName,
 }
 
 int runGuarded(const std::string& appName, const std::function<int()>& body) {
+    // pendular reports HDF5's errors in its own one-line messages; HDF5 itself stays quiet,
+    // also at exit after a failure (see quietProcess).
+    H5ErrorScope::quietProcess();
     try {
         return body();
     } catch (const Interrupted& stop) {

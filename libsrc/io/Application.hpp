@@ -27,7 +27,8 @@ int runApplication(int argc, char** argv, const std::string& appName,
 
 /// Runs body and turns what it throws into a message on stderr and an exit status, as
 /// runApplication does (2 for InputError, 128 + signal for Interrupted, 1 otherwise); returns
-/// body's status when it returns. For tools that parse their own command line.
+/// body's status when it returns. For tools that parse their own command line. Keeps HDF5 quiet
+/// for the process (pendular's messages carry HDF5's reasons; H5ErrorScope::quietProcess).
 int runGuarded(const std::string& appName, const std::function<int()>& body);
 
 /// Makes the C library hand large freed blocks back to the system (a fixed mmap threshold of

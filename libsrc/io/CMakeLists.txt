@@ -13,14 +13,18 @@ target_sources(pendularIO PRIVATE
   H5Handle.cpp
   H5Types.cpp
   IniFile.cpp
+  OutputFile.cpp
   PvdCollection.cpp
   SeriesH5Writer.cpp
   SeriesReader.cpp
   SeriesWriter.cpp
   SummaryWriter.cpp
+  VtkErrorScope.cpp
   VtkWriter.cpp
 )
-# VTK XML writers for VtkWriter (private: the headers of io do not expose VTK).
-target_link_libraries(pendularIO PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+# VTK XML writers for VtkWriter (private: the headers of io do not expose VTK; VtkErrorScope.hpp,
+# which does, is not installed).
+target_link_libraries(pendularIO PRIVATE VTK::CommonCore VTK::CommonDataModel
+                      VTK::CommonExecutionModel VTK::CommonMisc VTK::IOXML)
 # HDF5 (serial C API) for series.h5 and the checkpoint (private: the headers of io do not expose it).
 target_link_libraries(pendularIO PRIVATE hdf5::hdf5)

@@ -16,6 +16,7 @@
 #include "io/H5ErrorScope.hpp"
 #include "io/H5Handle.hpp"
 #include "io/H5Types.hpp"
+#include "io/OutputFile.hpp"
 
 namespace pendular::io {
 
@@ -83,7 +84,7 @@ CheckpointWriter::CheckpointWriter(const std::filesystem::path& path)
       tmpPath_(CheckpointLayout::temporaryPath(path)),
       h5_(std::make_unique<Handles>()) {
     const H5ErrorScope quiet;
-    if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
+    OutputFile::createParentDirectories(path_);
     const std::string where = "CheckpointWriter: cannot create " + tmpPath_.string();
     try {
         const auto fcpl = H5Handle::checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, where);

@@ -21,8 +21,20 @@ public:
 
     /// The current HDF5 error stack condensed for a message: " (HDF5: <outermost description>:
     /// <innermost description>)", e.g. " (HDF5: unable to open file: truncated file: eof = 1024
-    /// ...)", or "" if the stack is empty. Call right after the failing HDF5 call.
+    /// ...)", or "" if the stack is empty. When a system call failed it starts with the
+    /// system's reason: ": No space left on device (HDF5: unable to create file: file write
+    /// failed)" (the driver's dump of buffers and offsets is left out). Call right after the
+    /// failing HDF5 call.
     static std::string describeCurrent();
+
+    /// For applications (io::runGuarded calls it first): HDF5 neither prints errors (pendular
+    /// reports them) nor runs its exit-time cleanup for the rest of the process. The cleanup is
+    /// not needed (every file pendular opens is closed by its handle's destructor before main
+    /// returns) and is harmful after a write failed on a full disk: HDF5 1.10 then crashes in
+    /// it (SIGSEGV in H5F__close_cb, exit status 139, after pendular's message), or, after a
+    /// failed file creation, prints "HDF5: infinite loop closing library". Must come before any
+    /// other HDF5 call to keep the cleanup from being registered; later it only silences.
+    static void quietProcess();
 
 private:
     H5E_auto2_t previousFunction_ = nullptr;

@@ -13,6 +13,7 @@
 #include "io/H5Handle.hpp"
 #include "io/H5Types.hpp"
 #include "io/InputError.hpp"
+#include "io/OutputFile.hpp"
 
 namespace pendular::io {
 
@@ -65,9 +66,9 @@ SeriesH5Writer::SeriesH5Writer(const std::filesystem::path& path, std::vector<Co
     : path_(path), columns_(std::move(columns)), h5_(std::make_unique<Handles>()) {
     checkColumns(path_, columns_);
     const H5ErrorScope quiet;
-    if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
+    OutputFile::createParentDirectories(path_);
 
-    const std::string where = "SeriesH5Writer: cannot create " + path_.string();
+    const std::string where = "cannot create " + path_.string();
     const auto fcpl = H5Handle::checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, where);
     if (H5Pset_link_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) < 0) {
         throw std::runtime_error(hdf5Failure(where));
@@ -203,7 +204,7 @@ void SeriesH5Writer::appendRow(const std::vector<double>& values) {
         throw std::logic_error("SeriesH5Writer " + path_.string() + ": appendRow after close");
     }
     const H5ErrorScope quiet;
-    const std::string where = "SeriesH5Writer: cannot write " + path_.string();
+    const std::string where = "cannot write " + path_.string();
     const hsize_t newLength = rows_ + 1;
     const hsize_t at = rows_;
     const hsize_t one = 1;

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <charconv>
+#include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <system_error>
@@ -36,12 +37,9 @@ std::string SeriesWriter::header() const {
 SeriesWriter::SeriesWriter(const std::filesystem::path& path, std::vector<std::string> columnNames)
     : path_(path), columnNames_(std::move(columnNames)) {
     checkColumnNames();
-    if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
-    out_.open(path_, std::ios::out | std::ios::trunc);
-    if (!out_) throw std::runtime_error("SeriesWriter: cannot create " + path_.string());
-
-    out_ << header() << '\n' << std::flush;
-    if (!out_) throw std::runtime_error("SeriesWriter: cannot write " + path_.string());
+    OutputFile::createParentDirectories(path_);
+    out_ = OutputFile(path_, OutputFile::Mode::truncate);
+    out_.write(header() + '\n');
 }
 
 SeriesWriter SeriesWriter::resume(const std::filesystem::path& path,
@@ -97,12 +95,10 @@ SeriesWriter::SeriesWriter(const std::filesystem::path& path, std::vector<std::s
     if (end < text.size()) {
         std::filesystem::resize_file(path_, end, ec);
         if (ec) {
-            throw std::runtime_error("SeriesWriter: cannot truncate " + path_.string() + ": " +
-                                     ec.message());
+            throw std::runtime_error("cannot truncate " + path_.string() + ": " + ec.message());
         }
     }
-    out_.open(path_, std::ios::out | std::ios::app);
-    if (!out_) throw std::runtime_error("SeriesWriter: cannot open " + path_.string());
+    out_ = OutputFile(path_, OutputFile::Mode::append);
 }
 
 void SeriesWriter::writeRow(const std::vector<double>& values) {
@@ -120,8 +116,7 @@ void SeriesWriter::writeRow(const std::vector<double>& values) {
         line.append(buf.data(), end);
     }
     line += '\n';
-    out_ << line << std::flush;
-    if (!out_) throw std::runtime_error("SeriesWriter: cannot write " + path_.string());
+    out_.write(line);
 }
 
 }  // namespace pendular::io

@@ -3,22 +3,25 @@
 
 #include <cstddef>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
+
+#include "io/OutputFile.hpp"
 
 namespace pendular::io {
 
 /// Writes a time series as CSV: a header line of column names, then one row of doubles per
 /// writeRow(). Values are written in the shortest form that reads back to the same double
 /// (std::to_chars), so nothing is lost; non-finite values appear as nan, inf, -inf. Every row
-/// is flushed, so a killed run leaves every completed row on disk. The file is truncated on
+/// is handed to the system at once, so a killed run leaves every completed row on disk; a
+/// failed write names the file and the system's reason. The file is truncated on
 /// construction; parent directories are created. For a restart, resume() keeps the rows an
 /// earlier run wrote up to its checkpoint and appends after them.
 class SeriesWriter {
 public:
     /// Throws std::invalid_argument for no columns or a name that is empty or contains a comma,
-    /// quote or line break; std::runtime_error if the file cannot be created.
+    /// quote or line break; std::runtime_error ("cannot create <path>: <reason>") if the file
+    /// cannot be created.
     SeriesWriter(const std::filesystem::path& path, std::vector<std::string> columnNames);
 
     /// Reopens the series.csv of an earlier run for a restart: its header must equal the column
@@ -31,7 +34,8 @@ public:
                                std::vector<std::string> columnNames, std::size_t rows);
 
     /// Appends one row; throws std::invalid_argument unless values.size() equals the number of
-    /// columns, std::runtime_error if writing fails.
+    /// columns, std::runtime_error ("cannot write <path>: No space left on device") if writing
+    /// fails.
     void writeRow(const std::vector<double>& values);
 
     const std::filesystem::path& path() const { return path_; }
@@ -45,7 +49,7 @@ private:
 
     std::filesystem::path path_;
     std::vector<std::string> columnNames_;
-    std::ofstream out_;
+    OutputFile out_;
 };
 
 }  // namespace pendular::io

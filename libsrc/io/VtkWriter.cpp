@@ -3,7 +3,10 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDataCompressor.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
+#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -22,6 +25,9 @@
 #include <string>
 #include <system_error>
 #include <utility>
+
+#include "io/OutputFile.hpp"
+#include "io/VtkErrorScope.hpp"
 
 namespace pendular::io {
 
@@ -84,22 +90,34 @@ void setTime(vtkPolyData* data, double time) {
     data->GetFieldData()->AddArray(t);
 }
 
-// Binary, appended (raw), zlib-compressed, written to file.tmp and renamed over file.
+// Binary, appended (raw), zlib-compressed, written to file.tmp and renamed over file. VTK's
+// own messages are collected, not printed (VtkErrorScope); a failure is one exception naming
+// the file and the reason: VTK's error code carries errno for failed system calls.
 void writePolyData(vtkPolyData* data, const std::filesystem::path& file) {
-    std::filesystem::create_directories(file.parent_path());
+    OutputFile::createParentDirectories(file);
     std::filesystem::path tmp = file;
     tmp += ".tmp";
     vtkNew<vtkXMLPolyDataWriter> writer;
+    VtkErrorScope vtkErrors;
+    vtkErrors.watch(writer);
+    vtkErrors.watch(writer->GetExecutive());
     writer->SetInputData(data);
     writer->SetFileName(tmp.c_str());
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToZLib();
+    vtkErrors.watch(writer->GetCompressor());
     writer->SetHeaderTypeToUInt64();
-    if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+    const int written = writer->Write();
+    if (const unsigned long code = writer->GetErrorCode(); written != 1 || code != 0) {
         std::error_code ignored;
         std::filesystem::remove(tmp, ignored);
-        throw std::runtime_error("cannot write " + tmp.string());
+        // Codes below vtkErrorCode::FirstVTKErrorCode are errno values ("No space left on
+        // device"); without a code, VTK's own first message is the best reason there is.
+        std::string reason = code != 0 ? vtkErrorCode::GetStringFromErrorCode(code)
+                                       : "VTK: " + vtkErrors.firstMessage();
+        if (reason == "VTK: ") reason = "VTK gives no reason";
+        throw std::runtime_error("cannot write VTK snapshot " + tmp.string() + ": " + reason);
     }
     std::error_code ec;
     std::filesystem::rename(tmp, file, ec);

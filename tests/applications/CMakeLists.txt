@@ -2,6 +2,12 @@
 pendular_add_test_binary(applicationsTests
   SOURCES BinaryCollisionTest.cpp ShearFlowLiquidTest.cpp CaseErrorsTest.cpp StaticBedTest.cpp
           TransportTutorialsTest.cpp RestartTest.cpp
+          OutputErrorsTest.cpp
   LIBS pendular::pendularIO nlohmann_json::nlohmann_json)
 add_dependencies(applicationsTests binaryCollision shearFlowLiquid shearFlowHeat staticBed
                  particlesToVTK)
+
+# A disk that fills up during a run (a small tmpfs: root only, skipped otherwise).
+add_test(NAME applications.fullDisk
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fullDisk.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/bin)
+set_tests_properties(applications.fullDisk PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

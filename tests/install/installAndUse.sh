@@ -24,9 +24,9 @@ for app in binaryCollision shearFlowLiquid shearFlowHeat staticBed timeSeries pl
            particlesToVTK benchmarkShear; do
     [ -x "$prefix/bin/$app" ] || fail "the installation has no bin/$app"
 done
-if ls "$prefix"/include/pendular/io/H5*.hpp >/dev/null 2>&1; then
-    fail "the HDF5 helpers (io/H5*.hpp) are private to pendularIO but were installed"
-fi
+for private in "$prefix"/include/pendular/io/H5*.hpp "$prefix"/include/pendular/io/VtkErrorScope.hpp; do
+    [ ! -e "$private" ] || fail "$private is private to pendularIO (HDF5, VTK) but was installed"
+done
 
 # The installed binaries load the installed libraries (install RPATH), not the build tree's.
 libs=$(ldd "$prefix/bin/shearFlowLiquid" | grep libpendular || true)

@@ -7,6 +7,7 @@ pendular_add_test_binary(ioTests
     CheckpointWriterTest.cpp
     CommandLineTest.cpp
     IniFileTest.cpp
+    OutputFileTest.cpp
     SeriesH5WriterTest.cpp
     SeriesWriterResumeTest.cpp
     SeriesWriterTest.cpp

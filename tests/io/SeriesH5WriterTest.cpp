@@ -1,5 +1,6 @@
 // Tests of SeriesH5Writer: datasets and attributes of series.h5 read back through HDF5, the same
 // rows as series.csv, rows on disk after each append (also after a kill), resume truncation.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -25,6 +26,8 @@ namespace pendular::io {
 namespace {
 
 using Column = SeriesH5Writer::Column;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::vector<Column> threeColumns() {
     return {{"time", "s", "simulated time"},
@@ -321,6 +324,28 @@ TEST(SeriesH5WriterTest, UnwritablePathThrows) {
     dir.write("aFile", "x");
     EXPECT_THROW(SeriesH5Writer(dir.path() / "aFile" / "series.h5", threeColumns()),
                  std::exception);
+}
+
+TEST(SeriesH5WriterTest, AFullDiskIsNamedWithTheSystemsReason) {
+    // /dev/full answers every write with ENOSPC, as a full disk does; HDF5's driver dump
+    // (time, descriptor, buffer address, offsets) stays out of the message.
+    test::TempDirectory dir;
+    const auto path = dir.path() / "series.h5";
+    std::filesystem::create_symlink("/dev/full", path);
+    ::testing::internal::CaptureStderr();
+    try {
+        SeriesH5Writer writer(path, threeColumns());
+        ADD_FAILURE() << "no error for a full disk";
+    } catch (const std::runtime_error& e) {
+        const std::string message = e.what();
+        EXPECT_EQ(message.rfind("cannot create " + path.string() + ": No space left on device (HDF5: ",
+                                0),
+                  0u)
+            << message;
+        EXPECT_THAT(message, Not(HasSubstr("errno")));
+        EXPECT_THAT(message, Not(HasSubstr("\n")));
+    }
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
 TEST(SeriesH5WriterTest, HdfFailuresPrintNothing) {

@@ -106,5 +106,27 @@ TEST(SeriesWriterTest, UnwritablePathThrows) {
     EXPECT_THROW(SeriesWriter(dir.path() / "aFile" / "series.csv", {"a"}), std::exception);
 }
 
+TEST(SeriesWriterTest, AFullDiskIsNamedWithTheSystemsReason) {
+    // /dev/full answers every write with ENOSPC, as a full disk does.
+    test::TempDirectory dir;
+    const auto path = dir.path() / "series.csv";
+    std::filesystem::create_symlink("/dev/full", path);
+    try {
+        SeriesWriter writer(path, {"time", "strain"});
+        ADD_FAILURE() << "no error for a full disk";
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()), "cannot write " + path.string() + ": No space left on device");
+    }
+    dir.write("aFile", "x");
+    try {
+        SeriesWriter writer(dir.path() / "aFile" / "series.csv", {"a"});
+        ADD_FAILURE() << "no error for a file where a directory should be";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find((dir.path() / "aFile").string() + ": Not a directory"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace pendular::io

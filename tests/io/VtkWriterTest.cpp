@@ -447,6 +447,33 @@ TEST(VtkWriterTest, BadInputThrowsAndWritesNothing) {
     EXPECT_TRUE(writer.entries().particles.empty());
 }
 
+TEST(VtkWriterTest, AFullDiskIsOneMessageWithTheReasonAndVtkPrintsNothing) {
+    // The snapshot's temporary file on /dev/full, which answers writes with ENOSPC as a full
+    // disk does. VTK would print its pipeline's error (with terminal colour codes) to stderr.
+    test::TempDirectory dir;
+    SmallState s;
+    const auto vtk = dir.path() / "VTK";
+    std::filesystem::create_directories(vtk);
+    std::filesystem::create_symlink("/dev/full", vtk / "particles_0.vtp.tmp");
+    VtkWriter writer(vtk);
+    ::testing::internal::CaptureStderr();
+    try {
+        writer.writeParticles(0, 0.0, s.p, s.box, s.list, referenceFilm);
+        ADD_FAILURE() << "no error for a full disk";
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()), "cannot write VTK snapshot " +
+                                             (vtk / "particles_0.vtp.tmp").string() +
+                                             ": No space left on device");
+    }
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+    EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(vtk / "particles_0.vtp.tmp")));
+    EXPECT_FALSE(std::filesystem::exists(vtk / "particles_0.vtp"));
+    EXPECT_TRUE(writer.entries().particles.empty());
+    // The next snapshot is written normally.
+    writer.writeParticles(0, 0.0, s.p, s.box, s.list, referenceFilm);
+    EXPECT_EQ(readPolyData(vtk / "particles_0.vtp")->GetNumberOfPoints(), 6);
+}
+
 TEST(VtkWriterTest, ParticlesWithoutAListHaveNoContacts) {
     test::TempDirectory dir;
     SmallState s;
