@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "contact/ContactParameters.hpp"
+#include "run/ProgressReporter.hpp"
 #include "run/RunOutputs.hpp"
 #include "io/SummaryWriter.hpp"
 #include "solver/DemSolver.hpp"
@@ -28,6 +29,7 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
     const double approach = gap_ * params_.diameter / velocity_;
     endTime_ = dict.getReal("run.endTime", approach + 3.0 * params_.contactTime, Range::positive());
     vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
+    progressInterval_ = dict.getReal("write.progressInterval", 10.0, Range::nonNegative());
     transfer::LiquidContext context{0.0, params_.diameter, 0.5 * params_.diameter,
                                     params_.contactTime};
     liquid_ = transfer::LiquidModelRegistry::create(dict, context);
@@ -91,6 +93,7 @@ void BinaryCollisionRun::execute() {
     const long long vtkSteps =
         vtkInterval_ > 0.0 ? std::max<long long>(1, std::llround(vtkInterval_ / params_.timeStep)) : 0;
     if (vtkSteps > 0) series.writeSnapshot(dem, lp0);
+    ProgressReporter progress(std::cout, "time", endTime_, progressInterval_, 2);
     for (long long s = 0; s < steps; ++s) {
         const double tPrev = dem.time();
         Vec3 nPrev = n, vPrev = vrel;
@@ -134,7 +137,9 @@ void BinaryCollisionRun::execute() {
             vnAfter = vn;
         }
         prevOverlap = overlap;
+        progress.update(dem.time(), s + 1);
     }
+    progress.finish(dem.time(), steps);
     if (tStart < 0.0 || tEnd < 0.0)
         throw std::runtime_error("binaryCollision: the spheres did not " +
                                  std::string(tStart < 0.0 ? "meet" : "separate") +
@@ -156,6 +161,8 @@ void BinaryCollisionRun::execute() {
         {"etan", params_.etan},
         {"dt", params_.timeStep},
         {"steps", steps},
+        {"wallTime", progress.elapsedSeconds()},
+        {"particleStepsPerSecond", progress.rate(steps)},
         {"model", std::string(transfer::LiquidModelRegistry::nameOf(*liquid_))}};
     if (wet) {
         const auto& q = dem.particles();

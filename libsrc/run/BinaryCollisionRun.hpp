@@ -22,7 +22,8 @@ namespace pendular::run {
 /// [N/m]; collision.velocity v [m/s] (1), collision.transverseVelocity v_t [m/s] (0),
 /// collision.gap initial surface gap in d_p (0.01); controlDict run.stepsPerContactTime (64),
 /// run.endTime [s] (default: contact time after the gap closes, plus 2 t_c); write.vtkInterval
-/// [s] (0: no VTK snapshots).
+/// [s] (0: no VTK snapshots); write.progressInterval [s] of wall-clock time between progress
+/// lines (10; as the shear solvers, see ProgressReporter).
 /// With liquid (constant/transferProperties liquid.model, keys of transfer::LiquidModelRegistry;
 /// t_ref from liquid.referenceTime [s] or liquid.referenceTimeOverContactTime t_ref/t_c) both
 /// spheres start with the film L_p,0 and the run follows the bridge volume V_b(t) of B2 and C
@@ -38,7 +39,7 @@ public:
 private:
     std::filesystem::path caseDir_;
     ParticleParameters params_;
-    double velocity_, transverse_, gap_, endTime_, vtkInterval_;
+    double velocity_, transverse_, gap_, endTime_, vtkInterval_, progressInterval_;
     std::optional<transfer::LiquidModel> liquid_;
     nlohmann::json inputs_;
 };

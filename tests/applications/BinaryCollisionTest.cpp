@@ -28,6 +28,41 @@ TEST(BinaryCollision, TutorialHeadOnMatchesClosedForms) {
     EXPECT_TRUE(std::filesystem::exists(c.path() / "postProcessing" / "series.csv"));
 }
 
+TEST(BinaryCollision, PrintsProgressAsTheShearSolversDo) {
+    // write.progressInterval = 0: a line after every step; by default (10 s) only the closing
+    // line on a run this short.
+    CaseCopy c("binaryCollision/headOn");
+    const auto every = runApplication("binaryCollision", c.path(), "--set write.progressInterval=0");
+    ASSERT_EQ(every.status, 0) << every.output;
+    const long long steps = c.summary()["steps"].get<long long>();
+    std::istringstream lines(every.output);
+    long long progressLines = 0;
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("time ", 0) == 0) {
+            ++progressLines;
+            EXPECT_NE(line.find(" %)  "), std::string::npos) << line;
+            EXPECT_NE(line.find(" particle-steps/s  "), std::string::npos) << line;
+            EXPECT_NE(line.find(" s left"), std::string::npos) << line;
+        }
+    }
+    EXPECT_EQ(progressLines, steps) << every.output;
+    EXPECT_NE(every.output.find("done: time "), std::string::npos) << every.output;
+    EXPECT_NE(every.output.find(" in " + std::to_string(steps) + " steps"), std::string::npos);
+    EXPECT_TRUE(c.summary().contains("wallTime"));
+    EXPECT_TRUE(c.summary().contains("particleStepsPerSecond"));
+
+    const auto quiet = runApplication("binaryCollision", c.path(), "");
+    ASSERT_EQ(quiet.status, 0) << quiet.output;
+    EXPECT_EQ(quiet.output.find("\ntime "), std::string::npos) << quiet.output;
+    EXPECT_NE(quiet.output.find("done: time "), std::string::npos) << quiet.output;
+
+    const auto bad = runApplication("binaryCollision", c.path(), "--set write.progressInterval=-1");
+    EXPECT_EQ(bad.status, 2) << bad.output;
+    EXPECT_NE(bad.output.find("--set: write.progressInterval = -1 is out of range"),
+              std::string::npos)
+        << bad.output;
+}
+
 TEST(BinaryCollision, RestitutionSweepWithOverrides) {
     for (const char* e : {"0.5", "1.0"}) {
         CaseCopy c("binaryCollision/headOn");
