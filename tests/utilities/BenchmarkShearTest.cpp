@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "RunUtility.hpp"
@@ -161,6 +162,35 @@ TEST(BenchmarkShear, BadThreadCountIsAnError) {
     const auto r = runUtility("benchmarkShear", "--threads 0");
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
+}
+
+TEST(BenchmarkShear, PrintsItsVersion) {
+    const auto r = runUtility("benchmarkShear", "--version");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.rfind("benchmarkShear (pendular ", 0), 0u) << r.output;
+}
+
+TEST(BenchmarkShear, NonsenseNumbersAreRefusedBeforeAnyCaseRuns) {
+    // Before, --steps -5 or 0 quietly ran the whole default benchmark.
+    const std::vector<std::pair<std::string, std::string>> bad{
+        {"--steps -5", "--steps -5 is out of range (allowed: 1 <= value)"},
+        {"--steps 0", "--steps 0 is out of range (allowed: 1 <= value)"},
+        {"--warmup -1", "--warmup -1 is out of range (allowed: 0 <= value)"},
+        {"--threads 0", "--threads 0 is out of range (allowed: 1 <= value)"},
+        {"--threads -2", "--threads -2 is out of range (allowed: 1 <= value)"},
+        {"--skin 0", "--skin 0 is out of range (allowed: 0 < value)"},
+        {"--inner-skin -0.1", "--inner-skin -0.1 is out of range (allowed: 0 <= value < 0.2)"},
+        {"--skin 0.1 --inner-skin 0.1",
+         "--inner-skin 0.1 is out of range (allowed: 0 <= value < 0.1)"},
+        {"--steps 1.5", "the argument ('1.5') for option '--steps' is invalid"},
+    };
+    for (const auto& [args, message] : bad) {
+        const auto r = runUtility("benchmarkShear", "--cases dry-phi0.50 " + args);
+        EXPECT_EQ(r.status, 2) << args << ": " << r.output;
+        EXPECT_NE(r.output.find("benchmarkShear: error: " + message), std::string::npos)
+            << args << ": " << r.output;
+        EXPECT_EQ(r.output.find("dry-phi0.50 "), std::string::npos) << args << ": ran a case";
+    }
 }
 
 TEST(BenchmarkShear, OptionsAreParsedStrictly) {

@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "boundary/FixedLayers.hpp"
+#include "core/Range.hpp"
 #include "core/Version.hpp"
 #include "io/Application.hpp"
 #include "io/CaseDictionary.hpp"
@@ -211,21 +212,20 @@ int main(int argc, char** argv) {
         "dry-phi0.50,dry-phi0.64,C-phi0.50-eps1e-3,C-phi0.64-eps1e-3,B2-phi0.50-eps1e-3,"
         "B2-phi0.64-eps1e-3,dry-phi0.60-N1e3,dry-phi0.60-N1e4,dry-phi0.60-N1e5";
     int threads = 1;
-    long steps = 0, warmup = -1;
     double skin = 0.2;
     double innerSkin = run::ShearSetup::defaultInnerSkin;
     bool parts = false;
     std::string lammpsDir;
-    desc.add_options()("help", "print this help")("cases", po::value(&list)->default_value(list),
-                                                  "comma-separated case names")(
-        "threads", po::value(&threads)->default_value(1), "OpenMP threads")(
-        "steps", po::value(&steps)->default_value(steps),
-        "timed steps per case (0: the case's default)")(
-        "warmup", po::value(&warmup)->default_value(warmup),
-        "untimed steps before timing (-1: a quarter of the timed steps)")(
-        "skin", po::value(&skin)->default_value(skin), "Verlet skin [d_p]")(
+    desc.add_options()("help", "print this help")("version", "print the version and exit")(
+        "cases", po::value(&list)->default_value(list), "comma-separated case names")(
+        "threads", po::value(&threads)->default_value(1), "OpenMP threads (>= 1)")(
+        "steps", po::value<long>(), "timed steps per case (>= 1; default: the case's own)")(
+        "warmup", po::value<long>(),
+        "untimed steps before timing (>= 0; default: a quarter of the timed steps)")(
+        "skin", po::value(&skin)->default_value(skin), "Verlet skin [d_p] (> 0)")(
         "inner-skin", po::value(&innerSkin)->default_value(innerSkin),
-        "skin of the pairs screened every step [d_p] (run.innerSkin; 0: all listed pairs)")(
+        "skin of the pairs screened every step [d_p] (run.innerSkin; 0 <= value < --skin; 0: all "
+        "listed pairs)")(
         "parts", po::bool_switch(&parts),
         "also print to stderr where the timed steps went (motion, list builds, pair loop, "
         "liquid) and the number of list builds")(
@@ -244,10 +244,30 @@ int main(int argc, char** argv) {
                          "<peak-RSS-bytes/N>\n";
             return 0;
         }
-        if (threads < 1 || !(skin > 0.0))
-            throw io::InputError("--threads must be >= 1 and --skin > 0");
-        if (!(innerSkin >= 0.0 && innerSkin < skin))
-            throw io::InputError("--inner-skin must be >= 0 and below --skin");
+        if (vm.count("version")) {
+            std::cout << "benchmarkShear (pendular " << pendular::version << ")\n";
+            return 0;
+        }
+        // Every number is checked before any case runs, in the applications' words.
+        const auto check = [](const char* option, double value, const core::Range& range) {
+            if (!range.contains(value)) {
+                std::ostringstream text;
+                text << option << " " << value << " is out of range (allowed: " << range.describe()
+                     << ")";
+                throw io::InputError(text.str());
+            }
+        };
+        check("--threads", threads, core::Range::atLeast(1));
+        const long steps = vm.count("steps") ? vm["steps"].as<long>() : 0;
+        if (vm.count("steps")) {
+            check("--steps", static_cast<double>(steps), core::Range::atLeast(1));
+        }
+        const long warmup = vm.count("warmup") ? vm["warmup"].as<long>() : -1;
+        if (vm.count("warmup")) {
+            check("--warmup", static_cast<double>(warmup), core::Range::nonNegative());
+        }
+        check("--skin", skin, core::Range::positive());
+        check("--inner-skin", innerSkin, core::Range{0.0, true, skin, false});
         std::vector<const BenchCase*> chosen;
         std::stringstream ss(list);
         for (std::string s; std::getline(ss, s, ',');) {
@@ -313,7 +333,7 @@ int main(int argc, char** argv) {
                 dem.step();
                 if (liquid) liquid->afterStep(dem);
             };
-            const long timed = steps > 0 ? steps : c->steps;
+            const long timed = steps > 0 ? steps : c->steps;  // 0: --steps not given
             const long untimed = warmup >= 0 ? warmup : timed / 4;
             for (long s = 0; s < untimed; ++s) advance();
             if (!lammpsDir.empty()) {
