@@ -24,12 +24,12 @@ using Range = core::Range;
 /// by command-line `--set section.key=value`.
 ///
 /// The section of a key decides its file: `run`, `write` -> system/controlDict;
-/// `particles`, `contact`, `shear`, `packing`, `chain`, `collision`, `bed` -> constant/particleProperties;
-/// `liquid`, `heat` -> constant/transferProperties. A file that does not exist is treated as
-/// empty. Keys are read with typed getters that validate the value; every failure throws
-/// InputError naming the file and line (or "--set"), the key, the value and the allowed range:
-/// `constant/particleProperties:12: contact.restitution = 2 is out of range (allowed: 0 < value
-/// <= 1)`.
+/// `particles`, `contact`, `shear`, `packing`, `chain`, `collision`, `bed` ->
+/// constant/particleProperties; `liquid`, `heat` -> constant/transferProperties. A file that
+/// does not exist is treated as empty. Keys are read with typed getters that validate the
+/// value; every failure throws InputError naming the file and line (or "--set"), the key, the
+/// value and the allowed range, e.g.
+///     system/controlDict:4: run.threads = 0 is out of range (allowed: 1 <= value)
 /// After all consumers have read their keys, checkAllUsed() rejects every key that nobody read
 /// (unknown keys, typos), listing the keys that are valid in that section.
 ///

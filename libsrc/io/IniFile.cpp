@@ -24,8 +24,8 @@ std::string_view trim(std::string_view s) {
 bool isName(std::string_view s, bool dots) {
     if (s.empty()) return false;
     for (const char c : s) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                        c == '_' || (dots && c == '.');
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '_' || (dots && c == '.');
         if (!ok) return false;
     }
     return true;
@@ -80,14 +80,16 @@ void checkText(std::string_view line, const std::string& at) {
     for (std::size_t i = 0; i < line.size();) {
         const auto c = static_cast<unsigned char>(line[i]);
         const std::string column = " at column " + std::to_string(i + 1);
-        if (c == 0) throw InputError(at + ": contains a NUL byte" + column + "; is it a text file?");
+        if (c == 0) {
+            throw InputError(at + ": contains a NUL byte" + column + "; is it a text file?");
+        }
         if (c == '\r' && i + 1 == line.size()) break;
         if ((c < 0x20 && c != '\t') || c == 0x7F) {
             const std::string what = c == '\r'   ? " (a carriage return inside a line)"
                                      : c == 0x1B ? " (escape)"
                                                  : "";
-            throw InputError(at + ": contains the control character " + hexByte(c) + what +
-                             column + "; case files are plain text");
+            throw InputError(at + ": contains the control character " + hexByte(c) + what + column +
+                             "; case files are plain text");
         }
         const std::size_t n = utf8Length(line, i);
         if (n == 0) {
@@ -128,8 +130,9 @@ std::vector<IniFile::Entry> IniFile::parse(std::string_view text, const std::str
             if (content.back() != ']') throw syntaxError("is not a section header [section]");
             const std::string_view header = trim(content.substr(1, content.size() - 2));
             if (!isName(header, false)) {
-                throw syntaxError("is not a section header (a section name is letters, digits "
-                                  "and '_')");
+                throw syntaxError(
+                    "is not a section header (a section name is letters, "
+                    "digits and '_')");
             }
             section = header;
             continue;

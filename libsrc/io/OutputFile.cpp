@@ -15,7 +15,8 @@ namespace pendular::io {
 std::string OutputFile::reason(int error) { return std::strerror(error); }
 
 OutputFile::OutputFile(const std::filesystem::path& path, Mode mode) : path_(path) {
-    const int flags = O_WRONLY | O_CLOEXEC | (mode == Mode::truncate ? O_CREAT | O_TRUNC : O_APPEND);
+    const int flags =
+        O_WRONLY | O_CLOEXEC | (mode == Mode::truncate ? O_CREAT | O_TRUNC : O_APPEND);
     do {
         fd_ = ::open(path_.c_str(), flags, 0666);
     } while (fd_ < 0 && errno == EINTR);

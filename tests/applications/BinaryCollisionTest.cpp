@@ -32,7 +32,8 @@ TEST(BinaryCollision, PrintsProgressAsTheShearSolversDo) {
     // write.progressInterval = 0: a line after every step; by default (10 s) only the closing
     // line on a run this short.
     CaseCopy c("binaryCollision/headOn");
-    const auto every = runApplication("binaryCollision", c.path(), "--set write.progressInterval=0");
+    const auto every =
+        runApplication("binaryCollision", c.path(), "--set write.progressInterval=0");
     ASSERT_EQ(every.status, 0) << every.output;
     const long long steps = c.summary()["steps"].get<long long>();
     std::istringstream lines(every.output);

@@ -42,7 +42,8 @@ void expectOneMessage(const pendular::test::RunResult& r, const std::string& exp
 TEST(OutputErrors, VtkSnapshotOnAFullDisk) {
     CaseCopy c("shearFlowLiquid/denseModelC");  // writes a snapshot at strain 0
     const auto r = runWithFullDisk(c, "VTK/particles_0.vtp.tmp");
-    expectOneMessage(r, "cannot write VTK snapshot " + (c.path() / "VTK/particles_0.vtp.tmp").string() +
+    expectOneMessage(r, "cannot write VTK snapshot " +
+                            (c.path() / "VTK/particles_0.vtp.tmp").string() +
                             ": No space left on device");
 }
 

@@ -229,8 +229,9 @@ TEST_F(CaseDictionaryTest, NonIntegerIsATypeError) {
     const auto dict = readCase();
     const auto message =
         inputErrorOf([&] { dict.getInt("run.stepsPerContactTime", 50, Range::atLeast(1)); });
-    EXPECT_THAT(message,
-                HasSubstr("system/controlDict:2: run.stepsPerContactTime = 'abc' is not an integer"));
+    EXPECT_THAT(
+        message,
+        HasSubstr("system/controlDict:2: run.stepsPerContactTime = 'abc' is not an integer"));
     EXPECT_THAT(message, HasSubstr("(allowed: 1 <= value)"));
     EXPECT_THAT(inputErrorOf([&] { dict.getInt("run.seed", 1, Range::any()); }),
                 HasSubstr("system/controlDict:3: run.seed = '50.5' is not an integer"));
@@ -246,8 +247,8 @@ TEST_F(CaseDictionaryTest, NonNumberIsATypeError) {
         const auto dict = readCase();
         const auto message =
             inputErrorOf([&] { dict.getReal("particles.density", 1000.0, Range::positive()); });
-        EXPECT_THAT(message, HasSubstr("constant/particleProperties:2: particles.density = '" + bad +
-                                       "' is not a finite number"));
+        EXPECT_THAT(message, HasSubstr("constant/particleProperties:2: particles.density = '" +
+                                       bad + "' is not a finite number"));
         EXPECT_THAT(message, HasSubstr("(allowed: 0 < value)"));
     }
 }
@@ -448,7 +449,8 @@ TEST_F(CaseDictionaryTest, BinaryGarbageIsReportedByLineNotEchoed) {
     const std::vector<Garbage> cases{
         {"[liquid]\nmodel = C\nGamma = 1" + nul + nul + "\n",
          "constant/transferProperties:3: contains a NUL byte at column 10; is it a text file?"},
-        {"[liquid]\nmodel = \xFF\xFE" "C\n",
+        {"[liquid]\nmodel = \xFF\xFE"
+         "C\n",
          "constant/transferProperties:2: contains bytes that are not UTF-8 text (0xff at column "
          "9); is it a text file? save it as UTF-8"},
         {"[liquid]\nmodel = \xC0\xAF\n",  // an overlong '/'

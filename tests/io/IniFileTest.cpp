@@ -43,9 +43,14 @@ TEST(IniFile, SectionsKeysValuesAndTheirLines) {
         "threads = 2");  // no line end at the end of the file
     ASSERT_EQ(entries.size(), 8u);
     const std::vector<std::tuple<std::string, std::string, int>> expected{
-        {"top", "1", 2},           {"run.endStrain", "2.5", 5},        {"run.seed", "7", 6},
-        {"run.label", "a = b", 7}, {"run.empty", "", 8},               {"run.quoted", "\"q\"", 9},
-        {"write.vtk.interval", "0.5", 11}, {"run.threads", "2", 13}};
+        {"top", "1", 2},
+        {"run.endStrain", "2.5", 5},
+        {"run.seed", "7", 6},
+        {"run.label", "a = b", 7},
+        {"run.empty", "", 8},
+        {"run.quoted", "\"q\"", 9},
+        {"write.vtk.interval", "0.5", 11},
+        {"run.threads", "2", 13}};
     for (std::size_t i = 0; i < expected.size(); ++i) {
         EXPECT_EQ(entries[i].key, std::get<0>(expected[i])) << i;
         EXPECT_EQ(entries[i].value, std::get<1>(expected[i])) << i;
@@ -107,9 +112,10 @@ TEST(IniFile, ValidUtf8IsText) {
 }
 
 TEST(IniFile, InvalidUtf8IsRefused) {
-    for (const std::string bad : {"\x80", "\xC3", "\xC3(", "\xE2\x82", "\xED\xA0\x80" /* surrogate */,
-                                  "\xF4\x90\x80\x80" /* > U+10FFFF */, "\xF8\x88\x80\x80\x80",
-                                  "\xE0\x80\xAF" /* overlong */}) {
+    for (const std::string bad :
+         {"\x80", "\xC3", "\xC3(", "\xE2\x82", "\xED\xA0\x80" /* surrogate */,
+          "\xF4\x90\x80\x80" /* > U+10FFFF */, "\xF8\x88\x80\x80\x80",
+          "\xE0\x80\xAF" /* overlong */}) {
         SCOPED_TRACE(bad);
         EXPECT_THAT(inputErrorOf([&] { parse("[run]\n# ok\nx = a" + bad + "\n"); }),
                     HasSubstr("f:3: contains bytes that are not UTF-8 text"));

@@ -63,13 +63,15 @@ TEST(OutputFile, AFullDeviceIsNamedWithItsReason) {
 
 TEST(OutputFile, MissingOrBlockedPlacesAreNamedWithTheirReason) {
     const test::TempDirectory dir;
-    EXPECT_EQ(runtimeErrorOf([&] { OutputFile(dir.path() / "no" / "f", OutputFile::Mode::truncate); }),
-              "cannot create " + (dir.path() / "no" / "f").string() + ": No such file or directory");
+    EXPECT_EQ(
+        runtimeErrorOf([&] { OutputFile(dir.path() / "no" / "f", OutputFile::Mode::truncate); }),
+        "cannot create " + (dir.path() / "no" / "f").string() + ": No such file or directory");
     EXPECT_EQ(runtimeErrorOf([&] { OutputFile(dir.path() / "absent", OutputFile::Mode::append); }),
               "cannot open " + (dir.path() / "absent").string() + ": No such file or directory");
     dir.write("file", "a file where a directory should be");
-    EXPECT_EQ(runtimeErrorOf([&] { OutputFile(dir.path() / "file" / "f", OutputFile::Mode::truncate); }),
-              "cannot create " + (dir.path() / "file" / "f").string() + ": Not a directory");
+    EXPECT_EQ(
+        runtimeErrorOf([&] { OutputFile(dir.path() / "file" / "f", OutputFile::Mode::truncate); }),
+        "cannot create " + (dir.path() / "file" / "f").string() + ": Not a directory");
     EXPECT_THAT(runtimeErrorOf([&] { OutputFile::createDirectories(dir.path() / "file" / "sub"); }),
                 HasSubstr("cannot create directory " + (dir.path() / "file" / "sub").string() +
                           ": Not a directory"));

@@ -338,8 +338,8 @@ TEST(SeriesH5WriterTest, AFullDiskIsNamedWithTheSystemsReason) {
         ADD_FAILURE() << "no error for a full disk";
     } catch (const std::runtime_error& e) {
         const std::string message = e.what();
-        EXPECT_EQ(message.rfind("cannot create " + path.string() + ": No space left on device (HDF5: ",
-                                0),
+        EXPECT_EQ(message.rfind(
+                      "cannot create " + path.string() + ": No space left on device (HDF5: ", 0),
                   0u)
             << message;
         EXPECT_THAT(message, Not(HasSubstr("errno")));

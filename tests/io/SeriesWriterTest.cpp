@@ -115,7 +115,8 @@ TEST(SeriesWriterTest, AFullDiskIsNamedWithTheSystemsReason) {
         SeriesWriter writer(path, {"time", "strain"});
         ADD_FAILURE() << "no error for a full disk";
     } catch (const std::runtime_error& e) {
-        EXPECT_EQ(std::string(e.what()), "cannot write " + path.string() + ": No space left on device");
+        EXPECT_EQ(std::string(e.what()),
+                  "cannot write " + path.string() + ": No space left on device");
     }
     dir.write("aFile", "x");
     try {

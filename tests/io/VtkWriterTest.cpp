@@ -466,7 +466,8 @@ TEST(VtkWriterTest, AFullDiskIsOneMessageWithTheReasonAndVtkPrintsNothing) {
                                              ": No space left on device");
     }
     EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
-    EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(vtk / "particles_0.vtp.tmp")));
+    EXPECT_FALSE(
+        std::filesystem::exists(std::filesystem::symlink_status(vtk / "particles_0.vtp.tmp")));
     EXPECT_FALSE(std::filesystem::exists(vtk / "particles_0.vtp"));
     EXPECT_TRUE(writer.entries().particles.empty());
     // The next snapshot is written normally.
