@@ -46,19 +46,25 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOXML)
+find_package(Ceres REQUIRED)
+# OpenMPI for sweeps across ranks (regimeMap under mpirun); without it regimeMap runs locally.
+option(PENDULAR_MPI "Build regimeMap with MPI (mpirun -np K regimeMap)" ON)
+if(PENDULAR_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
 
 # One interface target carries the warning set (conventions.md).
 add_library(pendular_warnings INTERFACE)
 target_compile_options(pendular_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-# Optimisation of everything built here, linked PRIVATE so that it does not reach the builds of
-# projects that use the installed libraries: -O3 for all targets of this tree, -march=native
-# (PENDULAR_NATIVE) for the two libraries, where the hot loops are.
+# -O3 for every target of this tree. A directory property: unlike the PUBLIC compile option of
+# pendular it replaces, it does not reach the builds of projects that use the installed
+# libraries.
+add_compile_options($<$<CONFIG:Release>:-O3>)
+# -march=native (PENDULAR_NATIVE) for the libraries, where the hot loops are; linked PRIVATE.
 add_library(pendular_optimise INTERFACE)
-target_compile_options(pendular_optimise INTERFACE $<$<CONFIG:Release>:-O3>)
-add_library(pendular_native INTERFACE)
 if(PENDULAR_NATIVE)
-  target_compile_options(pendular_native INTERFACE $<$<CONFIG:Release>:-march=native>)
+  target_compile_options(pendular_optimise INTERFACE $<$<CONFIG:Release>:-march=native>)
 endif()
 
 configure_file(libsrc/core/Version.hpp.in ${PROJECT_BINARY_DIR}/include/core/Version.hpp @ONLY)

@@ -2,6 +2,11 @@
 set(pendular_applications binaryCollision shearFlowLiquid shearFlowHeat staticBed)
 foreach(app ${pendular_applications})
   add_executable(${app} ${app}/${app}.cpp)
-  target_link_libraries(${app} PRIVATE pendular::pendularIO pendular_warnings pendular_optimise)
+  target_link_libraries(${app} PRIVATE pendular::pendularIO pendular_warnings)
 endforeach()
-install(TARGETS ${pendular_applications} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# regimeMap: sweeps over the solvers (libsrc/sweep), with MPI when the build has it.
+add_executable(regimeMap regimeMap/regimeMap.cpp)
+target_link_libraries(regimeMap PRIVATE pendularSweep pendular_warnings)
+
+install(TARGETS ${pendular_applications} regimeMap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

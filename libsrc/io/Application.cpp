@@ -29,15 +29,36 @@ int runApplication(int argc, char** argv, const std::string& appName,
 }
 
 int runApplication(int argc, char** argv, const std::string& appName,
+                   const std::string& description, const CommandLineFeatures& features,
+                   const std::function<void(const CommandLineOptions&)>& body) {
+    returnFreedMemoryToSystem();
+    return runGuarded(appName, [&] {
+        const auto options = CommandLine::parse(argc, argv, appName, description, std::cout,
+                                                features);
+        if (options) body(*options);
+        return 0;
+    });
+}
+
+int runApplication(int argc, char** argv, const std::string& appName,
                    const std::string& description,
                    const boost::program_options::options_description& extra,
+                   const std::function<void(const CommandLineOptions&,
+                                            const boost::program_options::variables_map&)>& body) {
+    return runApplication(argc, argv, appName, description, extra, CommandLineFeatures{}, body);
+}
+
+int runApplication(int argc, char** argv, const std::string& appName,
+                   const std::string& description,
+                   const boost::program_options::options_description& extra,
+                   const CommandLineFeatures& features,
                    const std::function<void(const CommandLineOptions&,
                                             const boost::program_options::variables_map&)>& body) {
     returnFreedMemoryToSystem();
     return runGuarded(appName, [&] {
         boost::program_options::variables_map values;
-        const auto options =
-            CommandLine::parse(argc, argv, appName, description, std::cout, extra, values);
+        const auto options = CommandLine::parse(argc, argv, appName, description, std::cout,
+                                                extra, values, features);
         if (options) body(*options, values);
         return 0;
     });

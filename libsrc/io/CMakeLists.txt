@@ -3,10 +3,12 @@ target_sources(pendularIO PRIVATE
   Application.cpp
   AtomicFile.cpp
   CaseDictionary.cpp
+  CaseLock.cpp
   CheckpointFile.cpp
   CheckpointLayout.cpp
   CheckpointWriter.cpp
   CommandLine.cpp
+  GnuplotScript.cpp
   H5Attributes.cpp
   H5ErrorScope.cpp
   H5File.cpp
@@ -15,10 +17,13 @@ target_sources(pendularIO PRIVATE
   IniFile.cpp
   OutputFile.cpp
   PvdCollection.cpp
+  RowFilter.cpp
   SeriesH5Writer.cpp
   SeriesReader.cpp
   SeriesWriter.cpp
   SummaryWriter.cpp
+  SweepTablePath.cpp
+  TableWriter.cpp
   VtkErrorScope.cpp
   VtkWriter.cpp
 )

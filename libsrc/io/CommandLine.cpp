@@ -15,22 +15,37 @@ namespace po = boost::program_options;
 std::optional<CommandLineOptions> CommandLine::parse(int argc, char** argv,
                                                      const std::string& appName,
                                                      const std::string& description,
-                                                     std::ostream& out) {
+                                                     std::ostream& out,
+                                                     const CommandLineFeatures& features) {
     po::variables_map unused;
-    return parse(argc, argv, appName, description, out, po::options_description(), unused);
+    return parse(argc, argv, appName, description, out, po::options_description(), unused,
+                 features);
 }
 
 std::optional<CommandLineOptions> CommandLine::parse(
     int argc, char** argv, const std::string& appName, const std::string& description,
-    std::ostream& out, const po::options_description& extra, po::variables_map& vm) {
+    std::ostream& out, const po::options_description& extra, po::variables_map& vm,
+    const CommandLineFeatures& features) {
     po::options_description options("Options");
     // clang-format off
     options.add_options()
         ("case", po::value<std::string>()->default_value(".")->value_name("DIR"),
          "case directory (system/, constant/)")
         ("set", po::value<std::vector<std::string>>()->composing()->value_name("section.key=value"),
-         "override a case-file key, e.g. --set particles.volumeFraction=0.3 (repeatable)")
-        ("restart", po::bool_switch(), "continue from checkpoint/state.h5")
+         "override a case-file key, e.g. --set particles.volumeFraction=0.3 (repeatable)");
+    if (features.restart) {
+        options.add_options()
+            ("restart", po::bool_switch(),
+             "continue from checkpoint/state.h5 (only run control may differ from the run that "
+             "wrote it)");
+    }
+    if (features.dryRun) {
+        options.add_options()
+            ("dry-run", po::bool_switch(),
+             "read and check the case, print the derived parameters and the expected cost, "
+             "write nothing");
+    }
+    options.add_options()
         ("help", "print this help and exit")
         ("version", "print the version and exit");
     // clang-format on
@@ -50,7 +65,8 @@ std::optional<CommandLineOptions> CommandLine::parse(
     CommandLineOptions result;
     result.caseDir = vm["case"].as<std::string>();
     if (vm.count("set") != 0) result.overrides = vm["set"].as<std::vector<std::string>>();
-    result.restart = vm["restart"].as<bool>();
+    result.restart = features.restart && vm["restart"].as<bool>();
+    result.dryRun = features.dryRun && vm["dry-run"].as<bool>();
 
     std::error_code ec;
     if (!std::filesystem::exists(result.caseDir, ec)) {
@@ -86,6 +102,27 @@ void CommandLine::store(int argc, char** argv, const std::string& appName,
                          vm["stray"].as<std::vector<std::string>>().front() +
                          "' (options start with --; see " + appName + " --help)");
     }
+}
+
+bool CommandLine::storeTool(int argc, char** argv, const std::string& appName,
+                            const po::options_description& options,
+                            const std::function<std::string(const po::options_description&)>& help,
+                            po::variables_map& vm, std::ostream& out) {
+    po::options_description general("General", 100, 50);
+    general.add_options()("help", "print this help and exit")("version",
+                                                              "print the version and exit");
+    po::options_description all(100, 50);
+    all.add(options).add(general);
+    store(argc, argv, appName, all, vm);
+    if (vm.count("help") != 0) {
+        out << help(all);
+        return false;
+    }
+    if (vm.count("version") != 0) {
+        out << appName << " (pendular " << pendular::version << ")\n";
+        return false;
+    }
+    return true;
 }
 
 }  // namespace pendular::io

@@ -1,11 +1,11 @@
 # End-to-end tests: run the applications on tiny copies of the tutorials.
 pendular_add_test_binary(applicationsTests
   SOURCES BinaryCollisionTest.cpp ShearFlowLiquidTest.cpp CaseErrorsTest.cpp StaticBedTest.cpp
-          TransportTutorialsTest.cpp RestartTest.cpp
-          OutputErrorsTest.cpp
+          TransportTutorialsTest.cpp RestartTest.cpp SafeRunsTest.cpp RegimeMapTest.cpp
+          SteadyStateRunTest.cpp OutputErrorsTest.cpp
   LIBS pendular::pendularIO nlohmann_json::nlohmann_json)
 add_dependencies(applicationsTests binaryCollision shearFlowLiquid shearFlowHeat staticBed
-                 particlesToVTK)
+                 particlesToVTK regimeMap)
 
 # A disk that fills up during a run (a small tmpfs: root only, skipped otherwise).
 add_test(NAME applications.fullDisk

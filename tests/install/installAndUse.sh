@@ -20,8 +20,8 @@ for f in lib/cmake/pendular/pendularConfig.cmake lib/cmake/pendular/pendularConf
          share/pendular/tutorials/staticBed/chainModelA/Allrun; do
     [ -f "$prefix/$f" ] || fail "the installation has no $f"
 done
-for app in binaryCollision shearFlowLiquid shearFlowHeat staticBed timeSeries plotSeries \
-           particlesToVTK benchmarkShear; do
+for app in binaryCollision shearFlowLiquid shearFlowHeat staticBed regimeMap timeSeries plotSeries \
+           plotSweep collapseFit particlesToVTK benchmarkShear; do
     [ -x "$prefix/bin/$app" ] || fail "the installation has no bin/$app"
 done
 for private in "$prefix"/include/pendular/io/H5*.hpp "$prefix"/include/pendular/io/VtkErrorScope.hpp; do
@@ -29,9 +29,12 @@ for private in "$prefix"/include/pendular/io/H5*.hpp "$prefix"/include/pendular/
 done
 
 # The installed binaries load the installed libraries (install RPATH), not the build tree's.
-libs=$(ldd "$prefix/bin/shearFlowLiquid" | grep libpendular || true)
-echo "$libs"
-[ "$(echo "$libs" | grep -c "=> $prefix/")" = 2 ] || fail "bin/shearFlowLiquid does not load $prefix/lib"
+for app in shearFlowLiquid:2 regimeMap:3 collapseFit:3; do
+    libs=$(ldd "$prefix/bin/${app%:*}" | grep libpendular || true)
+    echo "$libs"
+    [ "$(echo "$libs" | grep -c "=> $prefix/")" = "${app#*:}" ] ||
+        fail "bin/${app%:*} does not load its ${app#*:} pendular libraries from $prefix/lib"
+done
 "$prefix/bin/shearFlowLiquid" --version | grep -q "pendular $(sed -n 's/.*version = "\(.*\)";/\1/p' \
     "$prefix/include/pendular/core/Version.hpp")" || fail "bin/shearFlowLiquid --version"
 

@@ -3,9 +3,11 @@ pendular_add_test_binary(ioTests
   SOURCES
     ApplicationTest.cpp
     CaseDictionaryTest.cpp
+    CaseLockTest.cpp
     CheckpointFileTest.cpp
     CheckpointWriterTest.cpp
     CommandLineTest.cpp
+    GnuplotScriptTest.cpp
     IniFileTest.cpp
     OutputFileTest.cpp
     SeriesH5WriterTest.cpp

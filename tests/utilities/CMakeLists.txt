@@ -1,6 +1,8 @@
-# Tests of the utilities: timeSeries and plotSeries run end to end on small series, the
-# io::SeriesReader they share, and the output format of benchmarkShear (no timings).
+# Tests of the utilities: timeSeries, plotSeries, plotSweep and collapseFit run end to end on
+# small series and sweep tables, the io::SeriesReader they share, and the output format of
+# benchmarkShear (no timings).
 pendular_add_test_binary(utilitiesTests
-  SOURCES BenchmarkShearTest.cpp PlotSeriesTest.cpp SeriesReaderTest.cpp TimeSeriesTest.cpp
+  SOURCES BenchmarkShearTest.cpp CollapseFitTest.cpp PlotSeriesTest.cpp PlotSweepTest.cpp
+          SeriesReaderTest.cpp TimeSeriesTest.cpp
   LIBS pendular::pendularIO)
-add_dependencies(utilitiesTests timeSeries plotSeries benchmarkShear)
+add_dependencies(utilitiesTests timeSeries plotSeries plotSweep collapseFit benchmarkShear)
