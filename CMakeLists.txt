@@ -45,7 +45,8 @@ find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOXML)
+find_package(VTK REQUIRED
+             COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOXML)
 find_package(Ceres REQUIRED)
 # OpenMPI for sweeps across ranks (regimeMap under mpirun); without it regimeMap runs locally.
 option(PENDULAR_MPI "Build regimeMap with MPI (mpirun -np K regimeMap)" ON)

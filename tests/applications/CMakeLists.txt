@@ -9,5 +9,7 @@ add_dependencies(applicationsTests binaryCollision shearFlowLiquid shearFlowHeat
 
 # A disk that fills up during a run (a small tmpfs: root only, skipped otherwise).
 add_test(NAME applications.fullDisk
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fullDisk.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/bin)
-set_tests_properties(applications.fullDisk PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fullDisk.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/bin)
+set_tests_properties(applications.fullDisk PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+                     RUN_SERIAL TRUE)

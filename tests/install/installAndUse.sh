@@ -59,7 +59,7 @@ CASE
 out=$("$work/downstream/downstream" "$work/case")
 echo "$out"
 # t_c = pi/(omega_0 sqrt(1 - zeta^2)) with omega_0 = sqrt(k_n/m_eff) = 1000/s and
-# zeta = -ln e/sqrt(pi^2 + ln^2 e) (physics.md Eqs. 5-7).
+# zeta = -ln e/sqrt(pi^2 + ln^2 e) (the study's Eqs. 5-7).
 expected=$(awk 'BEGIN { pi = atan2(0, -1); l = log(0.8); z = -l / sqrt(pi * pi + l * l);
                         printf "%.9g", pi / (1000 * sqrt(1 - z * z)) }')
 echo "$out" | grep -qx "contactTime $expected" || fail "expected contactTime $expected"

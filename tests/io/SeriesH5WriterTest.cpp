@@ -328,7 +328,9 @@ TEST(SeriesH5WriterTest, UnwritablePathThrows) {
 
 TEST(SeriesH5WriterTest, AFullDiskIsNamedWithTheSystemsReason) {
     // /dev/full answers every write with ENOSPC, as a full disk does; HDF5's driver dump
-    // (time, descriptor, buffer address, offsets) stays out of the message.
+    // (time, descriptor, buffer address, offsets) stays out of the message. (When this test
+    // binary exits, HDF5 1.10 prints "infinite loop closing library" after such a failure; the
+    // applications turn that off, see H5ErrorScope::quietProcess.)
     test::TempDirectory dir;
     const auto path = dir.path() / "series.h5";
     std::filesystem::create_symlink("/dev/full", path);

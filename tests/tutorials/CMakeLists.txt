@@ -35,5 +35,7 @@ pendular_tutorial_test(staticBed.denseModelAC env "TABLE4_RATIOS=6.25 0.625" ${r
 # How the Allrun scripts find the binaries: etc/bashrc, PATH, PENDULAR_BIN, and the message when
 # they cannot (etc/pendularFunctions).
 add_test(NAME tutorial.findBinaries
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/findBinaries.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(tutorial.findBinaries PROPERTIES LABELS tutorial TIMEOUT 300 SKIP_RETURN_CODE 77)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/findBinaries.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(tutorial.findBinaries PROPERTIES LABELS tutorial TIMEOUT 300
+                     SKIP_RETURN_CODE 77)
