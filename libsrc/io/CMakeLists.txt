@@ -14,6 +14,8 @@ target_sources(pendularIO PRIVATE
   H5File.cpp
   H5Handle.cpp
   H5Types.cpp
+  IniFile.cpp
+  OutputFile.cpp
   PvdCollection.cpp
   RowFilter.cpp
   SeriesH5Writer.cpp
@@ -22,10 +24,12 @@ target_sources(pendularIO PRIVATE
   SummaryWriter.cpp
   SweepTablePath.cpp
   TableWriter.cpp
+  VtkErrorScope.cpp
   VtkWriter.cpp
 )
-# VTK XML writers for VtkWriter (private: the headers of io do not expose VTK).
-target_link_libraries(pendularIO PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+# VTK XML writers for VtkWriter (private: the headers of io do not expose VTK; VtkErrorScope.hpp,
+# which does, is not installed).
+target_link_libraries(pendularIO PRIVATE VTK::CommonCore VTK::CommonDataModel
+                      VTK::CommonExecutionModel VTK::CommonMisc VTK::IOXML)
 # HDF5 (serial C API) for series.h5 and the checkpoint (private: the headers of io do not expose it).
-target_link_libraries(pendularIO PRIVATE ${HDF5_C_LIBRARIES})
-target_include_directories(pendularIO PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(pendularIO PRIVATE hdf5::hdf5)

@@ -3,22 +3,20 @@
 
 #include <algorithm>
 #include <array>
-#include <boost/program_options.hpp>
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
 #include <utility>
 
+#include "io/IniFile.hpp"
+
 namespace pendular::io {
 
 namespace {
-
-namespace po = boost::program_options;
 
 struct SectionFile {
     std::string_view section;
@@ -169,40 +167,32 @@ CaseDictionary CaseDictionary::read(const std::filesystem::path& caseDir,
         if (std::filesystem::is_directory(path, ec)) {
             throw InputError(file + ": is a directory, expected a dictionary file");
         }
-        std::ifstream in(path);
-        if (!in) throw InputError(file + ": cannot open " + path.string());
-
-        po::parsed_options parsed(nullptr);
-        try {
-            parsed = po::parse_config_file(in, po::options_description(), true);
-        } catch (const po::error& err) {
-            throw InputError(file + ": syntax error: " + err.what());
-        }
-
-        for (const auto& option : parsed.options) {
-            const std::string& key = option.string_key;
-            const std::string value = option.value.empty() ? std::string() : option.value.front();
+        for (const auto& entry : IniFile::read(path, file)) {
+            const std::string& key = entry.key;
+            const std::string& value = entry.value;
+            const std::string at = file + ":" + std::to_string(entry.line);
             const auto [section, name] = splitKey(key);
             if (section.empty()) {
-                throw InputError(file + ": " + key + " = " + quoted(value) +
+                throw InputError(at + ": " + key + " = " + quoted(value) +
                                  " is outside any section (sections of " + file + ": " +
                                  sectionsOfFile(file) + ")");
             }
             const auto owner = lookupFile(section);
             if (!owner) {
-                throw InputError(file + ": " + key + " = " + quoted(value) +
+                throw InputError(at + ": " + key + " = " + quoted(value) +
                                  " has unknown section [" + section + "] (sections of " + file +
                                  ": " + sectionsOfFile(file) + ")");
             }
             if (*owner != file) {
-                throw InputError(file + ": " + key + " = " + quoted(value) +
+                throw InputError(at + ": " + key + " = " + quoted(value) +
                                  " is in the wrong file (section [" + section + "] belongs in " +
                                  *owner + ")");
             }
-            if (dict.entries_.count(key) != 0) {
-                throw InputError(file + ": " + key + " is given more than once");
+            if (const auto earlier = dict.entries_.find(key); earlier != dict.entries_.end()) {
+                throw InputError(at + ": " + key + " is given more than once (also on line " +
+                                 std::to_string(earlier->second.line) + ")");
             }
-            dict.entries_.emplace(key, Entry{value, file});
+            dict.entries_.emplace(key, Entry{value, file, entry.line});
         }
     }
     dict.applyOverrides(overrides);
@@ -235,7 +225,7 @@ void CaseDictionary::applyOverrides(const std::vector<std::string>& overrides) {
             throw malformed("unknown section [" + section +
                             "] (valid sections: " + sectionsOfFile("") + ")");
         }
-        entries_[key] = Entry{value, std::string(overrideOrigin)};
+        entries_[key] = Entry{value, std::string(overrideOrigin), 0};
     }
 }
 
@@ -249,8 +239,12 @@ const CaseDictionary::Entry* CaseDictionary::find(const std::string& key) const 
     return it == entries_.end() ? nullptr : &it->second;
 }
 
+std::string CaseDictionary::Entry::where() const {
+    return line > 0 ? origin + ":" + std::to_string(line) : origin;
+}
+
 void CaseDictionary::fail(const std::string& key, const Entry& e, const std::string& why) const {
-    throw InputError(e.origin + ": " + key + " = " + why);
+    throw InputError(e.where() + ": " + key + " = " + why);
 }
 
 double CaseDictionary::parseRealEntry(const std::string& key, const Entry& e,
@@ -380,10 +374,10 @@ void CaseDictionary::checkAllUsed(const std::map<std::string, std::string>& sect
         const auto section = splitKey(key).first;
         const auto hint = sectionHints.find(section);
         if (hint != sectionHints.end()) {
-            throw InputError(entry.origin + ": " + key + " is not used by this application (" +
+            throw InputError(entry.where() + ": " + key + " is not used by this application (" +
                              hint->second + ")");
         }
-        std::string message = entry.origin + ": unknown key " + key;
+        std::string message = entry.where() + ": unknown key " + key;
         const auto known = knownKeys_.find(section);
         if (known == knownKeys_.end() || known->second.empty()) {
             message += " (no keys in [" + section + "] are used by this application)";
@@ -425,8 +419,12 @@ void CaseDictionary::reject(const std::string& key, const std::string& why) cons
     const auto used = usedValues_.find(key);
     if (used == usedValues_.end())
         throw std::logic_error("CaseDictionary::reject: key " + key + " was not read");
+    // The value's line, if it came from a file (usedValues_ keeps the file only: it is compared
+    // on --restart, where a line that moved is not a different value).
+    const auto given = entries_.find(key);
     const std::string origin =
         used->second.origin == "default" ? fileOfSection(sectionOf(key)) + " (default)"
+        : given != entries_.end()        ? given->second.where()
                                          : used->second.origin;
     throw InputError(origin + ": " + key + " = " + used->second.value + " " + why);
 }

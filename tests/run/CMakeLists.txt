@@ -4,5 +4,5 @@ pendular_add_test_binary(runTests
     ParticleParametersTest.cpp
     RunInputsTest.cpp
     RunPlanTest.cpp
-  LIBS pendularIO GTest::gmock)
+  LIBS pendular::pendularIO GTest::gmock)
 target_include_directories(runTests PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)

@@ -4,5 +4,5 @@
 pendular_add_test_binary(utilitiesTests
   SOURCES BenchmarkShearTest.cpp CollapseFitTest.cpp PlotSeriesTest.cpp PlotSweepTest.cpp
           SeriesReaderTest.cpp TimeSeriesTest.cpp
-  LIBS pendularIO)
+  LIBS pendular::pendularIO)
 add_dependencies(utilitiesTests timeSeries plotSeries plotSweep collapseFit benchmarkShear)
