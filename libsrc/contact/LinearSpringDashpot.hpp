@@ -3,23 +3,24 @@
 
 #include <cmath>
 
+#include "contact/ContactLane.hpp"
 #include "core/Vector.hpp"
 
 namespace pendular::contact {
 
 /// Geometry of one pair, computed once and handed to the models (conventions.md item 3).
 struct ContactGeometry {
-    Vec3 normal;          ///< n = (x_i − x_j)/|x_i − x_j|, from j to i
-    double distance;      ///< |x_i − x_j| [m]
-    double overlap;       ///< δ = r_i + r_j − |x_i − x_j| (Eq. 1) [m]
+    Vec3 normal;            ///< n = (x_i − x_j)/|x_i − x_j|, from j to i
+    double distance;        ///< |x_i − x_j| [m]
+    double overlap;         ///< δ = r_i + r_j − |x_i − x_j| (Eq. 1) [m]
     Vec3 relativeVelocity;  ///< v_i − v_j (Lees–Edwards image included) [m/s]
 };
 
 /// Force on particle i of the pair and the torques on i and j.
 struct ContactForce {
-    Vec3 force;    ///< on i; j gets −force
-    Vec3 torqueI;  ///< τ_i = −(r_i − δ/2) n × f_t
-    Vec3 torqueJ;  ///< τ_j = −(r_j − δ/2) n × f_t
+    Vec3 force;          ///< on i; j gets −force
+    Vec3 torqueI;        ///< τ_i = −(r_i − δ/2) n × f_t
+    Vec3 torqueJ;        ///< τ_j = −(r_j − δ/2) n × f_t
     double normalForce;  ///< signed magnitude k_n δ − η_n v_n
 };
 
@@ -45,10 +46,10 @@ struct ContactForce {
 class LinearSpringDashpot {
 public:
     struct Coefficients {
-        double kn;            ///< normal stiffness [N/m]
-        double restitution;   ///< e_n in (0, 1]
+        double kn;              ///< normal stiffness [N/m]
+        double restitution;     ///< e_n in (0, 1]
         double stiffnessRatio;  ///< k_t/k_n = η_t/η_n
-        double friction;      ///< μ >= 0
+        double friction;        ///< μ >= 0
     };
 
     explicit LinearSpringDashpot(const Coefficients& c);
@@ -58,47 +59,108 @@ public:
     double kt() const { return kt_; }
     double friction() const { return c_.friction; }
     /// η_n for a pair of effective mass m_eff (Eq. 10).
-    double normalDamping(double effectiveMass) const { return betaN_ * std::sqrt(effectiveMass * c_.kn); }
+    double normalDamping(double effectiveMass) const {
+        return betaN_ * std::sqrt(effectiveMass * c_.kn);
+    }
 
-    /// Contact force for a touching pair (δ > 0). Updates the tangential spring u_t:
-    /// rotates it into the tangent plane (keeping its length), adds v_t dt, truncates (Eq. 4).
-    /// wi, wj are the angular velocities; the slip is taken at the contact point (see above).
+    /// The law on one pair in components (see ContactLane): the one place its equations are
+    /// written. force() runs it on one pair, solver::ContactBatch on SIMD lanes (the pair
+    /// loop's form). The rotation of the spring and the Coulomb cut are selects, not branches,
+    /// so that the lanes need no branch per pair. The two forms agree to round-off, not bit for
+    /// bit: where a select meets an addition, the compiler may contract a multiplication into
+    /// an FMA on one side of a scalar branch and not in the lanes (ContactBatchTest).
+    struct Kernel {
+        double kn;        ///< k_n [N/m]
+        double kt;        ///< k_t [N/m]
+        double betaN;     ///< η_n = β_n sqrt(m_eff k_n) (Eq. 10)
+        double betaT;     ///< η_t = β_t sqrt(m_eff k_n), β_t = (k_t/k_n) β_n
+        double friction;  ///< μ
+
+        /// Force and torques of a touching pair (δ > 0); updates the tangential spring u_t:
+        /// rotates it into the tangent plane (keeping its length), adds v_t dt, truncates
+        /// (Eqs. 2–4). The slip is taken at the contact point (see the class comment).
+        [[gnu::always_inline]] inline ContactLane::Force operator()(const ContactLane::Geometry& g,
+                                                                    const ContactLane::Motion& m,
+                                                                    double dt,
+                                                                    ContactLane::Spring& s) const {
+            const double nx = g.nx, ny = g.ny, nz = g.nz, delta = g.overlap;
+            // Slip at the contact point: v_i − v_j − ((r_i − δ/2) w_i + (r_j − δ/2) w_j) × n.
+            const double armI = m.ri - 0.5 * delta;
+            const double armJ = m.rj - 0.5 * delta;
+            const double ax = armI * m.wix + armJ * m.wjx;
+            const double ay = armI * m.wiy + armJ * m.wjy;
+            const double az = armI * m.wiz + armJ * m.wjz;
+            const double vx = m.rvx - (ay * nz - az * ny);
+            const double vy = m.rvy - (az * nx - ax * nz);
+            const double vz = m.rvz - (ax * ny - ay * nx);
+            const double vn = vx * nx + vy * ny + vz * nz;
+            const double vtx = vx - vn * nx, vty = vy - vn * ny, vtz = vz - vn * nz;
+            const double sqrtMk = std::sqrt(m.meff * kn);
+            const double etan = betaN * sqrtMk;
+            const double etat = betaT * sqrtMk;
+            const double fn = kn * delta - etan * vn;  // Eq. 2
+
+            // Spring rotated into the current tangent plane, length kept (Eq. 3).
+            double ux = s.ux, uy = s.uy, uz = s.uz;
+            const double len2 = ux * ux + uy * uy + uz * uz;
+            const double un = ux * nx + uy * ny + uz * nz;
+            const double px = ux - un * nx, py = uy - un * ny, pz = uz - un * nz;
+            const double newLen2 = px * px + py * py + pz * pz;
+            const bool rotate = len2 > 0.0;
+            const bool rescale = rotate && newLen2 > 0.0;
+            const double scale = rescale ? std::sqrt(len2 / (rescale ? newLen2 : 1.0)) : 1.0;
+            ux = rotate ? (rescale ? px * scale : px) : ux;
+            uy = rotate ? (rescale ? py * scale : py) : uy;
+            uz = rotate ? (rescale ? pz * scale : pz) : uz;
+            ux += vtx * dt;
+            uy += vty * dt;
+            uz += vtz * dt;
+
+            // Tangential force and the Coulomb bound (Eq. 4).
+            double ftx = -kt * ux - etat * vtx;
+            double fty = -kt * uy - etat * vty;
+            double ftz = -kt * uz - etat * vtz;
+            const double ftMax = friction * std::abs(fn);
+            const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
+            const bool slide = ft2 > ftMax * ftMax;
+            const double cut = slide ? ftMax / std::sqrt(slide ? ft2 : 1.0) : 1.0;
+            ftx = slide ? ftx * cut : ftx;
+            fty = slide ? fty * cut : fty;
+            ftz = slide ? ftz * cut : ftz;
+            s.ux = slide ? -ftx / kt : ux;
+            s.uy = slide ? -fty / kt : uy;
+            s.uz = slide ? -ftz / kt : uz;
+
+            ContactLane::Force out;
+            out.fx = fn * nx + ftx;
+            out.fy = fn * ny + fty;
+            out.fz = fn * nz + ftz;
+            // τ_i = −(r_i − δ/2) n × f_t, τ_j = −(r_j − δ/2) n × f_t.
+            const double cx = ny * ftz - nz * fty;
+            const double cy = nz * ftx - nx * ftz;
+            const double cz = nx * fty - ny * ftx;
+            out.tix = -armI * cx;
+            out.tiy = -armI * cy;
+            out.tiz = -armI * cz;
+            out.tjx = -armJ * cx;
+            out.tjy = -armJ * cy;
+            out.tjz = -armJ * cz;
+            out.normalForce = fn;
+            return out;
+        }
+    };
+
+    /// The kernel with this model's coefficients.
+    Kernel kernel() const { return {c_.kn, kt_, betaN_, betaT_, c_.friction}; }
+
+    /// Contact force for a touching pair (δ > 0): the kernel on one pair. Updates the
+    /// tangential spring u_t (see Kernel). wi, wj are the angular velocities.
     ContactForce force(const ContactGeometry& g, double ri, double rj, const Vec3& wi,
-                       const Vec3& wj, double effectiveMass, double dt, Vec3& springT) const {
-        const Vec3& n = g.normal;
-        const double armI = ri - 0.5 * g.overlap;
-        const double armJ = rj - 0.5 * g.overlap;
-        const Vec3 vrel = g.relativeVelocity - (armI * wi + armJ * wj).cross(n);
-        const double vn = vrel.dot(n);
-        const Vec3 vt = vrel - vn * n;
-        const double sqrtMk = std::sqrt(effectiveMass * c_.kn);
-        const double etan = betaN_ * sqrtMk;
-        const double etat = betaT_ * sqrtMk;
-        const double fn = c_.kn * g.overlap - etan * vn;
+                       const Vec3& wj, double effectiveMass, double dt, Vec3& springT) const;
 
-        // Rotate the spring into the current tangent plane, keeping its length.
-        const double len2 = springT.squaredNorm();
-        if (len2 > 0.0) {
-            springT -= springT.dot(n) * n;
-            const double newLen2 = springT.squaredNorm();
-            if (newLen2 > 0.0) springT *= std::sqrt(len2 / newLen2);
-        }
-        springT += vt * dt;
-
-        Vec3 ft = -kt_ * springT - etat * vt;
-        const double ftMax = c_.friction * std::abs(fn);
-        const double ft2 = ft.squaredNorm();
-        if (ft2 > ftMax * ftMax) {
-            ft *= ftMax / std::sqrt(ft2);
-            springT = -ft / kt_;
-        }
-        ContactForce out;
-        out.force = fn * n + ft;
-        const Vec3 nxft = n.cross(ft);
-        out.torqueI = -armI * nxft;
-        out.torqueJ = -armJ * nxft;
-        out.normalForce = fn;
-        return out;
+    /// Elastic energy stored in a touching pair's springs, ½ k_n δ² + ½ k_t |u_t|² [J].
+    double elasticEnergy(double overlap, const Vec3& springT) const {
+        return 0.5 * c_.kn * overlap * overlap + 0.5 * kt_ * springT.squaredNorm();
     }
 
 private:

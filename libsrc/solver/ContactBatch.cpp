@@ -3,26 +3,18 @@
 // sqrt vectorises and the lanes' selects are if-converted without AVX-512 masks.
 #include "solver/ContactBatch.hpp"
 
-#include <cmath>
-#include <cstdint>
-
-#include "contact/ContactParameters.hpp"
+#include "contact/ContactLane.hpp"
 
 namespace pendular::solver {
 
 ContactBatch::ContactBatch(const contact::LinearSpringDashpot& model)
-    : kn_(model.kn()),
-      kt_(model.kt()),
-      // The constants of LinearSpringDashpot's constructor, computed the same way.
-      betaN_(contact::ContactParameters::dampingFactor(model.coefficients().restitution)),
-      betaT_(model.coefficients().stiffnessRatio * betaN_),
-      friction_(model.friction()),
-      columns_{} {}
+    : kernel_(model.kernel()), columns_{} {}
 
-void ContactBatch::evaluate(std::size_t n, double dt) {
-    double* __restrict Dx = (*this)[dx];
-    double* __restrict Dy = (*this)[dy];
-    double* __restrict Dz = (*this)[dz];
+template <class Kernel>
+void ContactBatch::evaluate(const Kernel& kernel, std::size_t n, double dt) {
+    const double* __restrict Dx = (*this)[dx];
+    const double* __restrict Dy = (*this)[dy];
+    const double* __restrict Dz = (*this)[dz];
     const double* __restrict R2 = (*this)[r2];
     const double* __restrict Sr = (*this)[sr];
     const double* __restrict Rvx = (*this)[rvx];
@@ -50,76 +42,36 @@ void ContactBatch::evaluate(std::size_t n, double dt) {
     double* __restrict Tjy = (*this)[tjy];
     double* __restrict Tjz = (*this)[tjz];
     double* __restrict Overlap = (*this)[overlap];
-    const double kn = kn_, kt = kt_, betaN = betaN_, betaT = betaT_, mu = friction_;
+    const Kernel law = kernel;  // by value: the coefficients stay in registers
 
 #pragma omp simd
     for (std::size_t q = 0; q < n; ++q) {
-        // Geometry (ContactGeometry): distance, normal from j to i, overlap (Eq. 1).
-        const double dist = std::sqrt(R2[q]);
-        const double nx = Dx[q] / dist, ny = Dy[q] / dist, nz = Dz[q] / dist;
-        const double delta = Sr[q] - dist;
-        Overlap[q] = delta;
-        // Slip at the contact point: v_i − v_j − ((r_i − δ/2) w_i + (r_j − δ/2) w_j) × n.
-        const double armI = Ri[q] - 0.5 * delta;
-        const double armJ = Rj[q] - 0.5 * delta;
-        const double ax = armI * Wix[q] + armJ * Wjx[q];
-        const double ay = armI * Wiy[q] + armJ * Wjy[q];
-        const double az = armI * Wiz[q] + armJ * Wjz[q];
-        const double vx = Rvx[q] - (ay * nz - az * ny);
-        const double vy = Rvy[q] - (az * nx - ax * nz);
-        const double vz = Rvz[q] - (ax * ny - ay * nx);
-        const double vn = vx * nx + vy * ny + vz * nz;
-        const double vtx = vx - vn * nx, vty = vy - vn * ny, vtz = vz - vn * nz;
-        const double sqrtMk = std::sqrt(Meff[q] * kn);
-        const double etan = betaN * sqrtMk;
-        const double etat = betaT * sqrtMk;
-        const double fn = kn * delta - etan * vn;  // Eq. 2
-
-        // Spring rotated into the current tangent plane, length kept (Eq. 3).
-        double ux = Sx[q], uy = Sy[q], uz = Sz[q];
-        const double len2 = ux * ux + uy * uy + uz * uz;
-        const double un = ux * nx + uy * ny + uz * nz;
-        const double px = ux - un * nx, py = uy - un * ny, pz = uz - un * nz;
-        const double newLen2 = px * px + py * py + pz * pz;
-        const bool rotate = len2 > 0.0;
-        const bool rescale = rotate && newLen2 > 0.0;
-        const double scale = rescale ? std::sqrt(len2 / (rescale ? newLen2 : 1.0)) : 1.0;
-        ux = rotate ? (rescale ? px * scale : px) : ux;
-        uy = rotate ? (rescale ? py * scale : py) : uy;
-        uz = rotate ? (rescale ? pz * scale : pz) : uz;
-        ux += vtx * dt;
-        uy += vty * dt;
-        uz += vtz * dt;
-
-        // Tangential force and the Coulomb bound (Eq. 4).
-        double ftx = -kt * ux - etat * vtx;
-        double fty = -kt * uy - etat * vty;
-        double ftz = -kt * uz - etat * vtz;
-        const double ftMax = mu * std::abs(fn);
-        const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-        const bool slide = ft2 > ftMax * ftMax;
-        const double cut = slide ? ftMax / std::sqrt(slide ? ft2 : 1.0) : 1.0;
-        ftx = slide ? ftx * cut : ftx;
-        fty = slide ? fty * cut : fty;
-        ftz = slide ? ftz * cut : ftz;
-        Sx[q] = slide ? -ftx / kt : ux;
-        Sy[q] = slide ? -fty / kt : uy;
-        Sz[q] = slide ? -ftz / kt : uz;
-
-        Fx[q] = fn * nx + ftx;
-        Fy[q] = fn * ny + fty;
-        Fz[q] = fn * nz + ftz;
-        // τ_i = −(r_i − δ/2) n × f_t, τ_j = −(r_j − δ/2) n × f_t.
-        const double cx = ny * ftz - nz * fty;
-        const double cy = nz * ftx - nx * ftz;
-        const double cz = nx * fty - ny * ftx;
-        Tix[q] = -armI * cx;
-        Tiy[q] = -armI * cy;
-        Tiz[q] = -armI * cz;
-        Tjx[q] = -armJ * cx;
-        Tjy[q] = -armJ * cy;
-        Tjz[q] = -armJ * cz;
+        const contact::ContactLane::Geometry g =
+            contact::ContactLane::geometry(Dx[q], Dy[q], Dz[q], R2[q], Sr[q]);
+        Overlap[q] = g.overlap;
+        const contact::ContactLane::Motion m{Rvx[q], Rvy[q], Rvz[q], Wix[q], Wiy[q], Wiz[q],
+                                             Wjx[q], Wjy[q], Wjz[q], Ri[q],  Rj[q],  Meff[q]};
+        contact::ContactLane::Spring u{Sx[q], Sy[q], Sz[q]};
+        const contact::ContactLane::Force f = law(g, m, dt, u);
+        Sx[q] = u.ux;
+        Sy[q] = u.uy;
+        Sz[q] = u.uz;
+        Fx[q] = f.fx;
+        Fy[q] = f.fy;
+        Fz[q] = f.fz;
+        Tix[q] = f.tix;
+        Tiy[q] = f.tiy;
+        Tiz[q] = f.tiz;
+        Tjx[q] = f.tjx;
+        Tjy[q] = f.tjy;
+        Tjz[q] = f.tjz;
     }
 }
+
+void ContactBatch::evaluate(std::size_t n, double dt) { evaluate(kernel_, n, dt); }
+
+// The kernels the batch runs (a new contact model adds its kernel here).
+template void ContactBatch::evaluate(const contact::LinearSpringDashpot::Kernel&, std::size_t,
+                                     double);
 
 }  // namespace pendular::solver

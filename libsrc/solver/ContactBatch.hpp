@@ -8,12 +8,11 @@
 namespace pendular::solver {
 
 /// Touching pairs of the pair loop gathered into columns (one double per pair and quantity) so
-/// that the linear spring–dashpot law (contact::LinearSpringDashpot, Eqs. 2–4) is evaluated
-/// for several pairs at once in SIMD lanes, without a branch per pair: the tangent-plane
-/// rotation of the spring and the Coulomb truncation are lane-wise selects. The equations, and
-/// their order of operations, are those of LinearSpringDashpot::force; tests/solver
-/// (ContactBatchTest) checks the two against each other to round-off for sticking, sliding,
-/// fresh and rotating contacts. Why a second form: the scalar force() costs about 13
+/// that the contact law is evaluated for several pairs at once in SIMD lanes, without a branch
+/// per pair. The law is the model's own kernel (contact::LinearSpringDashpot::Kernel, Eqs. 2–4,
+/// on contact::ContactLane components), the code LinearSpringDashpot::force runs on one pair;
+/// tests/solver (ContactBatchTest) checks the two against each other for sticking, sliding,
+/// fresh and rotating contacts. Why columns: the scalar law called per pair costs about 13
 /// dependent divisions and square roots per contact and an unpredictable sliding branch, which
 /// bound the dense (φ = 0.64) shear benchmark (docs/performance.md).
 ///
@@ -70,12 +69,16 @@ public:
     double* operator[](Column c) { return columns_[c]; }
     const double* operator[](Column c) const { return columns_[c]; }
 
-    /// Evaluates pairs 0..n−1 (n <= capacity) with time step dt [s]: δ, n = d/|d|, the force
-    /// and torques, and the new spring (Eqs. 2–4, see LinearSpringDashpot::force).
+    /// Evaluates pairs 0..n−1 (n <= capacity) with time step dt [s] by the model's kernel:
+    /// δ, n = d/|d|, the force and torques, and the new spring (Eqs. 2–4).
     void evaluate(std::size_t n, double dt);
+    /// The same with another contact kernel (contact::ContactLane; instantiated in
+    /// ContactBatch.cpp for each model's kernel).
+    template <class Kernel>
+    void evaluate(const Kernel& kernel, std::size_t n, double dt);
 
 private:
-    double kn_, kt_, betaN_, betaT_, friction_;
+    contact::LinearSpringDashpot::Kernel kernel_;
     alignas(64) double columns_[columnCount][capacity];
 };
 

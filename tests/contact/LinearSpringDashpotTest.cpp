@@ -2,7 +2,9 @@
 // forces and torques, torque signs, the tangential spring in the tangent plane (physics.md §1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -313,6 +315,157 @@ TEST(LinearSpringDashpot, SpringStaysInTangentPlaneAsTheNormalTurns) {
         ASSERT_NEAR(c.force.dot(n), kKn * overlap, 1e-12 * kKn * overlap) << k;
         ASSERT_NEAR(tangentialPart(c.force, n).norm(), m.kt() * length, 1e-12 * m.kt() * length);
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The kernel (LinearSpringDashpot::Kernel): the law on components that force() and the SIMD
+// lanes of solver::ContactBatch both run.
+// ---------------------------------------------------------------------------------------------
+
+TEST(LinearSpringDashpot, KernelTakesTheModelsCoefficients) {
+    // k_n, k_t = ratio k_n, β_n of Eq. 10, β_t = ratio β_n and μ come from the model object:
+    // η_n = β_n sqrt(m_eff k_n) is the model's normalDamping() exactly.
+    const LinearSpringDashpot m = model(0.7, 0.25, 0.4);
+    const LinearSpringDashpot::Kernel k = m.kernel();
+    EXPECT_EQ(k.kn, kKn);
+    EXPECT_EQ(k.kt, m.kt());
+    EXPECT_EQ(k.kt, 0.4 * kKn);
+    EXPECT_EQ(k.friction, 0.25);
+    EXPECT_EQ(k.betaN, ContactParameters::dampingFactor(0.7));
+    EXPECT_EQ(k.betaT, 0.4 * k.betaN);
+    for (const double meff : {1e-7, 2.6e-7, 1e-5})
+        EXPECT_EQ(k.betaN * std::sqrt(meff * k.kn), m.normalDamping(meff)) << meff;
+    EXPECT_EQ(model(1.0, 0.1).kernel().betaN, 0.0);  // elastic: no dashpot
+}
+
+/// The law in vector form (Eigen products, branches for the rotation and the Coulomb cut), as
+/// LinearSpringDashpot::force was written before the kernel: an independent formulation of
+/// Eqs. 2–4 with the contact-point lever arms of the class comment.
+ContactForce vectorForm(const LinearSpringDashpot& m, const ContactGeometry& g, double ri,
+                        double rj, const Vec3& wi, const Vec3& wj, double meff, double dt,
+                        Vec3& springT) {
+    const Vec3& n = g.normal;
+    const double armI = ri - 0.5 * g.overlap, armJ = rj - 0.5 * g.overlap;
+    const Vec3 vrel = g.relativeVelocity - (armI * wi + armJ * wj).cross(n);
+    const double vn = vrel.dot(n);
+    const Vec3 vt = vrel - vn * n;
+    const double etan = m.normalDamping(meff);
+    const double etat = m.kt() / m.kn() * etan;
+    const double fn = m.kn() * g.overlap - etan * vn;
+    const double len2 = springT.squaredNorm();
+    if (len2 > 0.0) {
+        springT -= springT.dot(n) * n;
+        const double newLen2 = springT.squaredNorm();
+        if (newLen2 > 0.0) springT *= std::sqrt(len2 / newLen2);
+    }
+    springT += vt * dt;
+    Vec3 ft = -m.kt() * springT - etat * vt;
+    const double ftMax = m.friction() * std::abs(fn);
+    if (ft.squaredNorm() > ftMax * ftMax) {
+        ft *= ftMax / ft.norm();
+        springT = -ft / m.kt();
+    }
+    ContactForce out;
+    out.force = fn * n + ft;
+    out.torqueI = -armI * n.cross(ft);
+    out.torqueJ = -armJ * n.cross(ft);
+    out.normalForce = fn;
+    return out;
+}
+
+TEST(LinearSpringDashpot, KernelMatchesTheVectorFormOfTheLaw) {
+    // Sticking and sliding contacts, fresh and tilted springs, unequal spheres, e_n < 1 and = 1,
+    // k_t/k_n != 1: force, torques, normal force and spring to round-off.
+    std::mt19937_64 rng(31);
+    int sliding = 0;
+    double worst = 0.0;
+    for (int k = 0; k < 3000; ++k) {
+        const LinearSpringDashpot m =
+            model((k % 5 == 0) ? 1.0 : 0.75, (k % 3 == 0) ? 5.0 : 0.08, (k % 2 == 0) ? 1.0 : 0.6);
+        RandomPair p = randomPair(rng);
+        if (k % 7 == 0) p.spring = Vec3::Zero();  // a fresh contact
+        const ContactGeometry g = geometryOf(p.i, p.j);
+        const double meff =
+            sphereMass(p.i.r) * sphereMass(p.j.r) / (sphereMass(p.i.r) + sphereMass(p.j.r));
+        const double dt = contactTime() / 50.0;
+        Vec3 springKernel = p.spring, springVector = p.spring;
+        const ContactForce a = m.force(g, p.i.r, p.j.r, p.i.w, p.j.w, meff, dt, springKernel);
+        const ContactForce b = vectorForm(m, g, p.i.r, p.j.r, p.i.w, p.j.w, meff, dt, springVector);
+        const double scale = b.force.norm(), tscale = b.torqueI.norm() + b.torqueJ.norm() + 1e-300;
+        const double e =
+            std::max({(a.force - b.force).norm() / scale, (a.torqueI - b.torqueI).norm() / tscale,
+                      (a.torqueJ - b.torqueJ).norm() / tscale,
+                      std::abs(a.normalForce - b.normalForce) / scale,
+                      (springKernel - springVector).norm() / (springVector.norm() + 1e-300)});
+        worst = std::max(worst, e);
+        ASSERT_LT(e, 1e-13) << "sample " << k;
+        const Vec3 ft = b.force - b.normalForce * g.normal;
+        if (ft.norm() >= (1.0 - 1e-12) * m.friction() * std::abs(b.normalForce)) ++sliding;
+    }
+    std::printf("[ info     ] %d of 3000 sliding, worst relative difference %.1e\n", sliding,
+                worst);
+    EXPECT_GT(sliding, 300);
+    EXPECT_LT(sliding, 2700);
+}
+
+TEST(LinearSpringDashpot, KernelOnComponentsGivesTheClosedForms) {
+    // The kernel called on components as ContactBatch calls it: a head-on approach with spin
+    // and a spring in the tangent plane; normal force k_n δ − η_n v_n (Eq. 2), sticking
+    // tangential force −k_t u − η_t v_t (Eq. 3) with u = u_0 + v_t Δt, torques
+    // −(r − δ/2) n × f_t.
+    const LinearSpringDashpot m = model(0.8, 10.0, 0.5);
+    const double delta = 2e-5, vn = -0.3, dt = 1e-6, meff = 0.5 * sphereMass(kRadius);
+    const ContactLane::Geometry g{0.0, 1.0, 0.0, delta};  // n = +y
+    // Slip at the contact point: v_i − v_j − ((r − δ/2)(w_i + w_j)) × n; w along z gives a
+    // slip along x: −(arm (w_i + w_j)) ẑ × ŷ = +arm (w_i + w_j) x̂.
+    const double arm = kRadius - 0.5 * delta, wz = 40.0;
+    const ContactLane::Motion motion{0.0, vn,  0.0, 0.0,     0.0,     wz,
+                                     0.0, 0.0, wz,  kRadius, kRadius, meff};
+    ContactLane::Spring u{1e-7, 0.0, -2e-7};
+    const ContactLane::Force f = m.kernel()(g, motion, dt, u);
+    const double etan = m.normalDamping(meff), etat = 0.5 * etan;
+    const double vt = 2.0 * arm * wz;
+    EXPECT_NEAR(f.normalForce, kKn * delta - etan * vn, 1e-14 * kKn * delta);
+    EXPECT_NEAR(f.fy, f.normalForce, 1e-14 * std::abs(f.normalForce));
+    EXPECT_NEAR(u.ux, 1e-7 + vt * dt, 1e-20);
+    EXPECT_EQ(u.uy, 0.0);
+    EXPECT_EQ(u.uz, -2e-7);
+    const double ftx = -m.kt() * u.ux - etat * vt, ftz = -m.kt() * u.uz;
+    EXPECT_NEAR(f.fx, ftx, 1e-13 * std::abs(ftx));
+    EXPECT_NEAR(f.fz, ftz, 1e-13 * std::abs(ftz));
+    // n × f_t = ŷ × (ftx, 0, ftz) = (ftz, 0, −ftx).
+    EXPECT_NEAR(f.tix, -arm * ftz, 1e-13 * arm * std::abs(ftz));
+    EXPECT_NEAR(f.tiz, arm * ftx, 1e-13 * arm * std::abs(ftx));
+    EXPECT_EQ(f.tjx, f.tix);  // equal radii: equal arms
+    EXPECT_EQ(f.tjz, f.tiz);
+    EXPECT_EQ(f.tiy, 0.0);
+}
+
+TEST(LinearSpringDashpot, KernelCutsAtTheCoulombLimit) {
+    // A large stored spring at small friction: |f_t| = μ |f_n| and u = −f_t/k_t (Eq. 4).
+    const LinearSpringDashpot m = model(0.9, 0.1);
+    const double delta = 1e-5, meff = 0.5 * sphereMass(kRadius);
+    const ContactLane::Geometry g{1.0, 0.0, 0.0, delta};  // n = +x, v_n = 0
+    const ContactLane::Motion motion{0.0, 0.0, 0.0, 0.0,     0.0,     0.0,
+                                     0.0, 0.0, 0.0, kRadius, kRadius, meff};
+    ContactLane::Spring u{0.0, 3e-5, 4e-5};  // |k_t u| = 0.02 N against μ k_n δ = 4e-4 N
+    const ContactLane::Force f = m.kernel()(g, motion, 1e-6, u);
+    const double fn = kKn * delta;
+    EXPECT_EQ(f.normalForce, fn);
+    EXPECT_NEAR(std::hypot(f.fy, f.fz), 0.1 * fn, 1e-15 * fn);
+    EXPECT_NEAR(f.fy / f.fz, 0.75, 1e-14);  // along −u
+    EXPECT_LT(f.fy, 0.0);
+    EXPECT_EQ(u.uy, -f.fy / m.kt());
+    EXPECT_EQ(u.uz, -f.fz / m.kt());
+    EXPECT_EQ(u.ux, 0.0);
+}
+
+TEST(LinearSpringDashpot, ElasticEnergyIsHalfKDeltaSquaredPlusHalfKtUSquared) {
+    const LinearSpringDashpot m = model(0.9, 0.1, 0.5);
+    const Vec3 u(1e-6, -2e-6, 0.5e-6);
+    EXPECT_NEAR(m.elasticEnergy(3e-5, u), 0.5 * kKn * 9e-10 + 0.25 * kKn * u.squaredNorm(),
+                1e-15 * kKn * 9e-10);
+    EXPECT_EQ(m.elasticEnergy(0.0, Vec3::Zero()), 0.0);
 }
 
 }  // namespace
