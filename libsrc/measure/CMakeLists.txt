@@ -1,2 +1,3 @@
 # Sources of libsrc/measure.
-target_sources(pendular PRIVATE StressTensor.cpp BlockAverage.cpp TransportMeasurement.cpp SteadyState.cpp)
+target_sources(pendular PRIVATE StressTensor.cpp BlockAverage.cpp Diagnostics.cpp
+               TransportMeasurement.cpp SteadyState.cpp)
