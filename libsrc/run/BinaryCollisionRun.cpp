@@ -24,6 +24,8 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
     velocity_ = dict.getReal("collision.velocity", 1.0, Range::positive());
     transverse_ = dict.getReal("collision.transverseVelocity", 0.0, Range::any());
     gap_ = dict.getReal("collision.gap", 0.01, Range::closed(0.0, maxGap));
+    film0_ = dict.getReal("collision.film0", 1.0, Range::nonNegative());
+    film1_ = dict.getReal("collision.film1", 1.0, Range::nonNegative());
     const double impact = std::hypot(velocity_, transverse_);
     params_ = ParticleParameters::read(dict, ParticleParameters::Stiffness::fromStiffnessOrModulus,
                                        64, impact);
@@ -77,7 +79,9 @@ void BinaryCollisionRun::execute() {
                           settings);
     const double lp0 = std::visit([](const auto& m) { return m.referenceFilm(); }, *liquid_);
     const bool wet = !std::holds_alternative<transfer::NoLiquid>(*liquid_);
-    for (auto& l : dem.particles().liquid()) l = lp0;
+    // Sphere 0 (the moving one) and sphere 1 start with film0 and film1 times L_p,0.
+    for (std::size_t i = 0; i < 2; ++i)
+        dem.particles().liquid()[i] = (dem.particles().id()[i] == 0 ? film0_ : film1_) * lp0;
     transfer::LiquidTransfer transfer;
     auto liquidRange = [&] {
         const double range = transfer::LiquidTransfer::interactionRange(*liquid_, dem.particles());
@@ -206,8 +210,13 @@ void BinaryCollisionRun::execute() {
         summary["bridgeRuptured"] = ruptureTime >= 0.0;
         summary["ruptureTimeOverContactTime"] =
             ruptureTime >= 0.0 ? (ruptureTime - tStart) / params_.contactTime : 0.0;
+        summary["initialFilm0Star"] = film0_;
+        summary["initialFilm1Star"] = film1_;
         summary["finalFilm0Star"] = q.liquid()[a] / lp0;
         summary["finalFilm1Star"] = q.liquid()[1 - a] / lp0;
+        // What the collision moved into sphere 1 (its film now, less what it started with;
+        // liquid still held in a bridge at the end is in neither film).
+        summary["movedToSphere1Star"] = q.liquid()[1 - a] / lp0 - film1_;
         summary["liquidBalanceRelError"] = maxBalance;
     }
     io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);

@@ -28,7 +28,8 @@ namespace pendular::run {
 /// lines (10; as the shear solvers, see ProgressReporter).
 /// With liquid (constant/transferProperties liquid.model, keys of transfer::LiquidModelRegistry;
 /// t_ref from liquid.referenceTime [s] or liquid.referenceTimeOverContactTime t_ref/t_c) both
-/// spheres start with the film L_p,0 and the run follows the bridge volume V_b(t) of B2 and C
+/// spheres start with the films collision.film0 and collision.film1 times L_p,0 (1 each; 1 and 0
+/// for a wet sphere hitting a dry one) and the run follows the bridge volume V_b(t) of B2 and C
 /// (the study's Fig. 6) and the films.
 /// Writes postProcessing/series.csv (time, t/t_c, overlap, normalForce, relative velocities,
 /// V_b/L_p,0, L_0/L_p,0, L_1/L_p,0) and postProcessing/summary.json.
@@ -48,6 +49,7 @@ private:
     std::filesystem::path caseDir_;
     ParticleParameters params_;
     double velocity_, transverse_, gap_, endTime_, vtkInterval_, progressInterval_;
+    double film0_ = 1.0, film1_ = 1.0;  ///< initial films / L_p,0
     std::optional<transfer::LiquidModel> liquid_;
     std::optional<RunInputs> inputs_;
 };

@@ -55,6 +55,10 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
         steadyMinStrain_ = dict.getReal("run.steadyMinStrain", 5.0, Range::nonNegative());
         averageFrom_ = dict.getReal("run.averageFromStrain", 0.0, {0.0, true, endStrain_, false});
     } else {
+        // The keys of run.endStrain = auto may stay in a case run to a fixed strain (as the
+        // coefficients of unused models do); summary.json lists them under unusedInputs.
+        for (const char* key : {"run.maxStrain", "run.steadyTolerance", "run.steadyMinStrain"})
+            dict.markUsed(key);
         endStrain_ = dict.getReal("run.endStrain", Range::positive());
         averageFrom_ = dict.getReal("run.averageFromStrain", 0.5 * endStrain_,
                                     {0.0, true, endStrain_, false});

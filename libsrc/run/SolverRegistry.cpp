@@ -2,6 +2,7 @@
 #include "run/SolverRegistry.hpp"
 
 #include "io/InputError.hpp"
+#include "run/BinaryCollisionRun.hpp"
 #include "run/ShearFlowRun.hpp"
 #include "run/StaticBedRun.hpp"
 
@@ -25,10 +26,18 @@ RunPlan staticBed(const std::filesystem::path& caseDir, const io::CaseDictionary
     return {};
 }
 
+RunPlan binaryCollision(const std::filesystem::path& caseDir, const io::CaseDictionary& dict, bool,
+                        bool execute) {
+    BinaryCollisionRun run(caseDir, dict);
+    if (execute) run.execute();
+    return run.plan();
+}
+
 constexpr SolverRegistry::Registration table[] = {
     {"shearFlowLiquid", &shearFlow<ShearFlowRun::Transport::liquid>, true},
     {"shearFlowHeat", &shearFlow<ShearFlowRun::Transport::heat>, true},
     {"staticBed", &staticBed, false},
+    {"binaryCollision", &binaryCollision, false},
 };
 
 }  // namespace

@@ -13,8 +13,7 @@
 namespace pendular::run {
 
 /// Explicit table of the solvers a sweep can run through the library instead of starting their
-/// programs: shearFlowLiquid, shearFlowHeat, staticBed (binaryCollision is not a sweep solver:
-/// it has no regime to map). Each entry validates a case exactly as its application does and
+/// programs: shearFlowLiquid, shearFlowHeat, staticBed and binaryCollision. Each entry validates a case exactly as its application does and
 /// either returns the run's plan or runs it. The case lock is the caller's (run::CaseRunner or
 /// the sweep).
 class SolverRegistry {

@@ -199,7 +199,7 @@ TEST(RegimeMap, BadSweepInputStopsBeforeAnyPointRuns) {
         EXPECT_TRUE(c.snapshot() == before) << values << ": something was written";
     }
     CaseCopy c("shearFlowLiquid/modelC");
-    std::ofstream(c.path() / "system" / "sweepDict") << "[sweep]\nsolver = binaryCollision\n[values]\nrun.seed = 1 2\n";
+    std::ofstream(c.path() / "system" / "sweepDict") << "[sweep]\nsolver = nosuchSolver\n[values]\nrun.seed = 1 2\n";
     const auto r = runApplication("regimeMap", c.path(), "");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_TRUE(contains(r.output, "unknown solver")) << r.output;

@@ -39,3 +39,12 @@ add_test(NAME tutorial.findBinaries
                  ${PROJECT_BINARY_DIR})
 set_tests_properties(tutorial.findBinaries PROPERTIES LABELS tutorial TIMEOUT 300
                      SKIP_RETURN_CODE 77)
+
+# The regime-map tutorials on tiny grids (SWEEP_DICT: tests/tutorials/sweeps/<name>.sweepDict).
+foreach(name thinFilmC models filmThickness heat table4)
+  pendular_tutorial_test(regimeMap.${name}
+    env SWEEP_DICT=${CMAKE_CURRENT_SOURCE_DIR}/sweeps/${name}.sweepDict JOBS=2
+    ${run} regimeMap/${name} "postProcessing/sweep.csv postProcessing/sweep.h5")
+endforeach()
+pendular_tutorial_test(regimeMap.table3 ${run} regimeMap/table3
+  "postProcessing/sweep.csv postProcessing/sweep.h5")

@@ -8,7 +8,7 @@ shift 4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp -r "$src/tutorials/$tutorial" "$work/case"
-rm -rf "$work/case/postProcessing" "$work/case/VTK" "$work/case/checkpoint" "$work/case/runs"
+rm -rf "$work/case/postProcessing" "$work/case/VTK" "$work/case/checkpoint" "$work/case/runs" "$work/case/points"
 export PENDULAR_BIN=$bin PENDULAR_ETC=$src/etc  # as etc/bashrc does
 "$work/case/Allrun" "$@"
 status=0
