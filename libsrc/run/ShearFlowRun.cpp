@@ -117,7 +117,6 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
 }
 
 void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
-    const double d = params_.diameter;
     strainPerStep_ = params_.shearRate * params_.timeStep;
     const double minStepsPerStrain = 4.0 / skin_;
     if (1.0 / strainPerStep_ < minStepsPerStrain) {
@@ -185,7 +184,6 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
                                    frames * particles * ResourceCheck::bytesPerSnapshotParticle,
                                    "write.vtkInterval", "VTK snapshots");
     }
-    (void)d;
 }
 
 void ShearFlowRun::makePlan(double particles) {
