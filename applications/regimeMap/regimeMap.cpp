@@ -70,7 +70,8 @@ int main(int argc, char** argv) {
         argc, argv, "regimeMap",
         "Runs the sweep that <case>/system/sweepDict describes: every combination of its values "
         "as its own case under points/, largest estimated cost first, with one table of "
-        "results in postProcessing/sweep.csv and sweep.h5. Under mpirun the points go to the "
+        "results in postProcessing/sweep.csv and sweep.h5 (sweep.<suffix>.csv for a --dict "
+        "sweepDict.<suffix>). Under mpirun the points go to the "
         "ranks; a rerun continues a sweep where it stopped.",
         extra, {.restart = false, .dryRun = true},
         [&](const io::CommandLineOptions& o, const po::variables_map& vm) {
@@ -96,8 +97,8 @@ int main(int argc, char** argv) {
             if (ranks) pool = ranks.get();
 #endif
             const int failed = s.run(*pool, std::cout);
-            std::cout << "regimeMap: results in " << (o.caseDir / "postProcessing").string()
-                      << "/{sweep.csv,sweep.h5}\n";
+            std::cout << "regimeMap: results in " << s.tablePath(".csv").string() << " and "
+                      << s.tablePath(".h5").filename().string() << "\n";
             if (failed > 0)
                 throw std::runtime_error(std::to_string(failed) +
                                          " point(s) failed (see the status and message columns of "

@@ -355,9 +355,17 @@ void Sweep::writeTable() const {
         }
         table.addRow(std::move(row));
     }
-    const auto dir = options_.caseDir / "postProcessing";
-    table.writeCsv(dir / "sweep.csv");
-    table.writeH5(dir / "sweep.h5");
+    table.writeCsv(tablePath(".csv"));
+    table.writeH5(tablePath(".h5"));
+}
+
+std::filesystem::path Sweep::tablePath(const std::string& extension) const {
+    // system/sweepDict -> sweep.csv; system/sweepDict.full -> sweep.full.csv; other -> sweep.<name>.csv
+    const std::string name = options_.dictFile.filename().string();
+    std::string stem = "sweep";
+    if (name.rfind("sweepDict.", 0) == 0) stem += name.substr(9);
+    else if (name != "sweepDict") stem += "." + name;
+    return options_.caseDir / "postProcessing" / (stem + extension);
 }
 
 }  // namespace pendular::sweep

@@ -66,6 +66,10 @@ public:
 
     /// Writes postProcessing/sweep.csv and sweep.h5 from the points' states and summaries.
     void writeTable() const;
+    /// The table's file: postProcessing/sweep<extension> for system/sweepDict, and
+    /// sweep.<suffix><extension> for a description system/sweepDict.<suffix> (or
+    /// sweep.<file name> for another name), so that several sweeps of one case keep their tables.
+    std::filesystem::path tablePath(const std::string& extension) const;
 
     static std::filesystem::path statusFile(const std::filesystem::path& pointDir);
 

@@ -44,7 +44,7 @@ set_tests_properties(tutorial.findBinaries PROPERTIES LABELS tutorial TIMEOUT 30
 foreach(name thinFilmC models filmThickness heat table4)
   pendular_tutorial_test(regimeMap.${name}
     env SWEEP_DICT=${CMAKE_CURRENT_SOURCE_DIR}/sweeps/${name}.sweepDict JOBS=2
-    ${run} regimeMap/${name} "postProcessing/sweep.csv postProcessing/sweep.h5")
+    ${run} regimeMap/${name} "postProcessing/sweep*.csv postProcessing/sweep*.h5")
 endforeach()
 pendular_tutorial_test(regimeMap.table3 ${run} regimeMap/table3
-  "postProcessing/sweep.csv postProcessing/sweep.h5")
+  "postProcessing/sweep*.csv postProcessing/sweep*.h5")
