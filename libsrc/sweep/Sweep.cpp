@@ -221,6 +221,7 @@ int Sweep::run(WorkerPool& pool, std::ostream& out) {
     bool stopping = false;
     int stopSignal = 0;
     double lastProgress = -1e300;
+    bool report = false;
     writeTable();
     while (true) {
         while (!stopping && next < order.size() && pool.idle() > 0) {
@@ -240,7 +241,9 @@ int Sweep::run(WorkerPool& pool, std::ostream& out) {
         if (!anyRunning && (stopping || next >= order.size())) break;
         const double now = elapsed();
         for (auto& [k, t] : startedAt) points_[k].wallTime = now - t;
-        if (now - lastProgress >= options_.progressInterval) {
+        // After a point ends (the freed slots refilled above), and at the interval.
+        if (report || now - lastProgress >= options_.progressInterval) {
+            report = false;
             progress(out, now, ratio(), pool.slots());
             lastProgress = now;
         }
@@ -270,8 +273,7 @@ int Sweep::run(WorkerPool& pool, std::ostream& out) {
         writeTable();
         out << "regimeMap: " << p.point.name << " " << PointOutcome::text(c->outcome.status) << " after "
             << duration(c->outcome.wallTime) << (p.message.empty() ? "" : ": " + p.message) << std::endl;
-        progress(out, elapsed(), ratio(), pool.slots());
-        lastProgress = elapsed();
+        report = true;
     }
     writeTable();
     if (stopping) {
