@@ -55,6 +55,10 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
         steadyMinStrain_ = dict.getReal("run.steadyMinStrain", 5.0, Range::nonNegative());
         averageFrom_ = dict.getReal("run.averageFromStrain", 0.0, {0.0, true, endStrain_, false});
     } else {
+        // The keys of run.endStrain = auto may stay in a case run to a fixed strain (as the
+        // coefficients of unused models do); summary.json lists them under unusedInputs.
+        for (const char* key : {"run.maxStrain", "run.steadyTolerance", "run.steadyMinStrain"})
+            dict.markUsed(key);
         endStrain_ = dict.getReal("run.endStrain", Range::positive());
         averageFrom_ = dict.getReal("run.averageFromStrain", 0.5 * endStrain_,
                                     {0.0, true, endStrain_, false});
@@ -113,7 +117,6 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
 }
 
 void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
-    const double d = params_.diameter;
     strainPerStep_ = params_.shearRate * params_.timeStep;
     const double minStepsPerStrain = 4.0 / skin_;
     if (1.0 / strainPerStep_ < minStepsPerStrain) {
@@ -181,7 +184,6 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
                                    frames * particles * ResourceCheck::bytesPerSnapshotParticle,
                                    "write.vtkInterval", "VTK snapshots");
     }
-    (void)d;
 }
 
 void ShearFlowRun::makePlan(double particles) {
