@@ -301,25 +301,25 @@ void DemSolver::pairRows(int tid, int threads, bool select) {
     const double h = 0.5 * dt;
     const std::size_t i0 = blocks_.start(tid);
     const std::size_t i1 = blocks_.start(tid + 1);
-    PairScreening::Input screen{particles_.position().data()->data(),
-                                particles_.radius().data(),
-                                nb,
-                                pairRow,
-                                touched_.data(),
-                                hist,
-                                box_.length(),
-                                0.5 * box_.length(),
-                                box_.offset(),
-                                box_.imageVelocity(),
-                                nullptr,
-                                range_,
-                                vp,
-                                wp,
-                                f,
-                                t,
-                                im,
-                                off[i1],
-                                static_cast<std::uint32_t>(i1)};
+    PairScreening::Input screen{.x = particles_.position().data()->data(),
+                                .r = particles_.radius().data(),
+                                .nb = nb,
+                                .rows = pairRow,
+                                .touched = touched_.data(),
+                                .hist = hist,
+                                .length = box_.length(),
+                                .halfLength = 0.5 * box_.length(),
+                                .shift = box_.offset(),
+                                .imageVelocity = box_.imageVelocity(),
+                                .near = nullptr,
+                                .range = range_,
+                                .vp = vp,
+                                .wp = wp,
+                                .f = f,
+                                .t = t,
+                                .im = im,
+                                .pairEnd = off[i1],
+                                .ownEnd = static_cast<std::uint32_t>(i1)};
 
     std::size_t nearCount = 0;
     const bool prefetch = particles_.size() >= settings_.minParticlesToPrefetch;

@@ -68,24 +68,29 @@ public:
     /// in.near[nearCount] (the same way, without a branch). With Prefetch, asks for the lines of
     /// the pair prefetchAhead places ahead.
     template <bool Near, bool Prefetch>
-    static std::size_t screen(const Input& in, const std::uint32_t* __restrict slots,
-                              std::size_t q0, std::size_t q1, ContactBatch& batch,
-                              std::uint32_t* __restrict slot, std::size_t& nearCount);
+    [[gnu::noinline]] static std::size_t screen(const Input& in,
+                                                const std::uint32_t* __restrict slots,
+                                                std::size_t q0, std::size_t q1, ContactBatch& batch,
+                                                std::uint32_t* __restrict slot,
+                                                std::size_t& nearCount);
 
     /// The inner pairs of slots [k0, k1): those with |d| < r_i + r_j + cut (minimumImage),
     /// written to o (ascending; room for k1 − k0) and counted. A pair left out cannot touch;
     /// one that touched at the last step (it cannot have moved that far in a step, but nothing
     /// else would reset it) is reset as screen() resets a pair that stopped touching.
-    static std::size_t selectInner(const Input& in, std::uint32_t k0, std::uint32_t k1, double cut,
-                                   std::uint32_t* __restrict o);
+    [[gnu::noinline]] static std::size_t selectInner(const Input& in, std::uint32_t k0,
+                                                     std::uint32_t k1, double cut,
+                                                     std::uint32_t* __restrict o);
 
     /// Gathers velocities (v_i − v_j added to the image velocity screen() left in rvx), spins,
     /// radii, effective masses and springs of touching pairs 0..m−1 (list slots slot[c]).
-    static void gather(std::size_t m, ContactBatch& batch, const std::uint32_t* __restrict slot,
-                       const std::uint32_t* __restrict rows, const std::uint32_t* __restrict nb,
-                       const Vec3* __restrict vp, const Vec3* __restrict wp,
-                       const double* __restrict r, const double* __restrict im,
-                       const neighbour::PairHistory* __restrict hist);
+    [[gnu::noinline]] static void gather(std::size_t m, ContactBatch& batch,
+                                         const std::uint32_t* __restrict slot,
+                                         const std::uint32_t* __restrict rows,
+                                         const std::uint32_t* __restrict nb,
+                                         const Vec3* __restrict vp, const Vec3* __restrict wp,
+                                         const double* __restrict r, const double* __restrict im,
+                                         const neighbour::PairHistory* __restrict hist);
 };
 
 }  // namespace pendular::solver

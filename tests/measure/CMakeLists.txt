@@ -1,4 +1,4 @@
 # Tests of measure.
 pendular_add_test_binary(measureTests
-  SOURCES BlockAverageTest.cpp SteadyStateTest.cpp StressTensorTest.cpp TransportMeasurementTest.cpp
+  SOURCES BlockAverageTest.cpp DiagnosticsTest.cpp SteadyStateTest.cpp StressTensorTest.cpp TransportMeasurementTest.cpp
   LIBS pendular::pendular)

@@ -6,7 +6,8 @@
 #                           barrier for a time slice, and the test takes minutes);
 #  - solverTests.threads2.* the physics tests again with 2 threads (PENDULAR_TEST_THREADS=2,
 #                           label threads2), also run alone.
-add_executable(solverTests ContactBatchTest.cpp DemSolverTest.cpp ThreadsTest.cpp)
+add_executable(solverTests ContactBatchTest.cpp DemSolverTest.cpp InnerListTest.cpp
+               NearPairCollectorTest.cpp PairScreeningTest.cpp RowBlocksTest.cpp ThreadsTest.cpp)
 target_link_libraries(solverTests PRIVATE pendular::pendular GTest::gtest GTest::gtest_main
                       pendular_warnings)
 target_include_directories(solverTests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -17,6 +18,9 @@ gtest_discover_tests(solverTests TEST_PREFIX "solverTests." TEST_FILTER "-Thread
                      DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(solverTests TEST_PREFIX "solverTests." TEST_FILTER "Threads.*"
                      DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+# The unit tests of the pair loop's parts (ContactBatch, InnerList, NearPairCollector,
+# PairScreening, RowBlocks) do not depend on the thread count and run once.
 gtest_discover_tests(solverTests TEST_PREFIX "solverTests.threads2."
-                     TEST_FILTER "-Threads.*:*ContactBatch*" DISCOVERY_TIMEOUT 60
+                     TEST_FILTER "-Threads.*:*ContactBatch*:InnerList.*:NearPairCollector.*:PairScreening.*:RowBlocks.*"
+                     DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT PENDULAR_TEST_THREADS=2 RUN_SERIAL TRUE LABELS threads2)

@@ -1,6 +1,6 @@
-// Tests of solver::DemSolver against exact results: binary collisions (Eqs. 5–7, physics.md §8),
-// conservation laws with friction, the Verlet/Lees–Edwards pair loop against an all-pairs
-// computation, the steady shear profile and energy conservation of an elastic gas.
+// Tests of solver::DemSolver against exact results: binary collisions (Eqs. 5–7,
+// docs/physics.md §8), conservation laws with friction, the Verlet/Lees–Edwards pair loop against
+// an all-pairs computation, the steady shear profile and energy conservation of an elastic gas.
 #include <gtest/gtest.h>
 
 #include <algorithm>
