@@ -3,7 +3,7 @@
 
 namespace pendular::contact {
 
-/// Closed forms of physics.md §1 relating k_n, η_n, t_c, e_n and the dimensionless shear rate.
+/// Closed forms of docs/physics.md §1 relating k_n, η_n, t_c, e_n and the dimensionless shear rate.
 /// SI units throughout. m_eff = m_i m_j / (m_i + m_j), r_eff = 2 r_i r_j / (r_i + r_j).
 struct ContactParameters {
     /// k_n = ρ_p d_p^3 (γ/γ*)^2, from γ* = γ d_p^{3/2} / sqrt(k_n/ρ_p) (Eq. 26).

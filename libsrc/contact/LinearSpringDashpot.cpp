@@ -1,4 +1,4 @@
-// Linear spring–dashpot contact with a Coulomb-truncated tangential spring (physics.md §1).
+// Linear spring–dashpot contact with a Coulomb-truncated tangential spring (docs/physics.md §1).
 #include "contact/LinearSpringDashpot.hpp"
 
 #include <stdexcept>

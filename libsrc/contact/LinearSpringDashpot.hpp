@@ -1,4 +1,4 @@
-// Linear spring–dashpot contact with a Coulomb-truncated tangential spring (physics.md §1).
+// Linear spring–dashpot contact with a Coulomb-truncated tangential spring (docs/physics.md §1).
 #pragma once
 
 #include <cmath>
@@ -8,7 +8,7 @@
 
 namespace pendular::contact {
 
-/// Geometry of one pair, computed once and handed to the models (conventions.md item 3).
+/// Geometry of one pair, computed once and handed to the models.
 struct ContactGeometry {
     Vec3 normal;            ///< n = (x_i − x_j)/|x_i − x_j|, from j to i
     double distance;        ///< |x_i − x_j| [m]
@@ -28,14 +28,14 @@ struct ContactForce {
 ///   f_n = (k_n δ − η_n v_n) n,   f_t = −k_t u_t − η_t v_t,   |f_t| ≤ μ |f_n|.
 /// Damping per pair: η_n = β_n sqrt(m_eff k_n) with β_n from e_n (Eq. 10), so every pair,
 /// equal or not, has the restitution e_n; η_t = β_t sqrt(m_eff k_t) with k_t/k_n = η_t/η_n =
-/// stiffnessRatio (design.md `contact.stiffnessRatio`). The normal force is not clipped at zero,
-/// so a contact lasts exactly t_c = π/ω (Eqs. 5–7). Sliding (trial |f_t| > μ|f_n|): f_t is
+/// stiffnessRatio (`contact.stiffnessRatio`, docs/cases.md). The normal force is not clipped at
+/// zero, so a contact lasts exactly t_c = π/ω (Eqs. 5–7). Sliding (trial |f_t| > μ|f_n|): f_t is
 /// scaled to μ|f_n| and the spring set to u_t = −f_t/k_t, so |k_t u_t| = μ|f_n| (Eq. 4).
 ///
 /// Lever arms: f_t acts at the contact point, which lies r_i − δ/2 from x_i and r_j − δ/2 from
 /// x_j on the line of centres (as LAMMPS granular does). So τ_i = −(r_i − δ/2) n × f_t,
 /// τ_j = −(r_j − δ/2) n × f_t, and the slip is that of the material points there,
-/// v_i − v_j − ((r_i − δ/2) w_i + (r_j − δ/2) w_j) × n. physics.md §1 writes the arms as r_i,
+/// v_i − v_j − ((r_i − δ/2) w_i + (r_j − δ/2) w_j) × n. docs/physics.md §1 writes the arms as r_i,
 /// r_j; they differ by δ/2 (≲ 1 % of r), but with r_i, r_j a pair's forces and torques add
 /// −δ n × f_t to the total angular momentum, while with the contact-point arms angular momentum
 /// is conserved exactly, and the power of the contact forces is exactly f_t · slip, so sliding

@@ -4,7 +4,7 @@
 namespace pendular::measure {
 
 /// Particles with centres in yLow <= y < yHigh, volume V (H·H·(H − 2ℓ) in a shear box,
-/// N_p d_p³ for a static chain, physics.md §6/§8). A pair counts when the midpoint of its
+/// N_p d_p³ for a static chain, docs/physics.md §6/§8). A pair counts when the midpoint of its
 /// centres lies in the slab.
 struct AveragingRegion {
     double yLow;

@@ -6,7 +6,7 @@
 
 namespace pendular::measure {
 
-/// σ = (1/V) Σ_i [ Σ_{j≠i} ½ r_ij ⊗ f_ij + m_i v'_i ⊗ v'_i ] (Eq. 27, physics.md §3), split in
+/// σ = (1/V) Σ_i [ Σ_{j≠i} ½ r_ij ⊗ f_ij + m_i v'_i ⊗ v'_i ] (Eq. 27, docs/physics.md §3), split in
 /// its contact and kinetic parts; v'_i = v_i − u(y_i) the fluctuating velocity. The contact part
 /// comes from the pair loop's virial Σ_pairs r_ij ⊗ f_ij. Units: Pa (N/m²); T in m²/s².
 struct StressTensor {

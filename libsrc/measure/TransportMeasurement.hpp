@@ -23,16 +23,17 @@ struct Profile {
     std::vector<double> centre;  ///< bin centres y [m]
     std::vector<double> mean;    ///< mean value per bin (0 in an empty bin)
     std::vector<std::size_t> count;
-    double slope = 0.0;          ///< d(mean)/dy fitted over the non-empty bins inside the region
+    double slope = 0.0;  ///< d(mean)/dy fitted over the non-empty bins inside the region
 };
 
-/// Measurements of physics.md §6. Pair quantities use the minimum Lees–Edwards image r_ij =
+/// Measurements of docs/physics.md §6. Pair quantities use the minimum Lees–Edwards image r_ij =
 /// x_i − x_j and count when the midpoint of the centres lies in the region.
 ///   q_cond = (1/V) Σ_pairs ½ (Q_i − Q_j) r_ij   (Eq. 31 generalised to bridges)
 ///   q_conv = (1/V) Σ_i c_i v_i, c_i = L_i (liquid) or m_i c_p θ_i T_ref (heat)
 class TransportMeasurement {
 public:
-    /// Conductive flux from per-pair rates; rates(k) returns {Q_i, Q_j} of list entry k [m³/s or W].
+    /// Conductive flux from per-pair rates; rates(k) returns {Q_i, Q_j} of list entry k
+    /// [m³/s or W].
     template <class Rates>
     static Vec3 conductiveFlux(const core::Particles& p, const core::LeesEdwardsBox& box,
                                const neighbour::VerletList& list, const AveragingRegion& region,
@@ -72,8 +73,10 @@ public:
 
     /// A y coordinate mapped into [0, H).
     static double midpointY(double y, double h) {
-        if (y < 0.0) y += h;
-        else if (y >= h) y -= h;
+        if (y < 0.0)
+            y += h;
+        else if (y >= h)
+            y -= h;
         return y;
     }
 };

@@ -12,9 +12,8 @@ namespace pendular::solver {
 /// per pair. The law is the model's own kernel (contact::LinearSpringDashpot::Kernel, Eqs. 2–4,
 /// on contact::ContactLane components), the code LinearSpringDashpot::force runs on one pair;
 /// tests/solver (ContactBatchTest) checks the two against each other for sticking, sliding,
-/// fresh and rotating contacts. Why columns: the scalar law called per pair costs about 13
-/// dependent divisions and square roots per contact and an unpredictable sliding branch, which
-/// bound the dense (φ = 0.64) shear benchmark (docs/performance.md).
+/// fresh and rotating contacts. Why columns, not a call per pair: docs/performance.md, "Solver"
+/// and "Pair loop in batches".
 ///
 /// Units: SI, as in LinearSpringDashpot. Usage: fill the input columns of pairs 0..n−1,
 /// evaluate(n), read the output columns; the spring columns are updated in place. The columns

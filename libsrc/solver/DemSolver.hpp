@@ -58,14 +58,15 @@ struct DemSettings {
 };
 
 /// Owns the particles, the Lees–Edwards box, the contact model and the Verlet list, and
-/// advances them by velocity Verlet (physics.md §1): half kick, drift, wrap, forces, half kick;
-/// rotation likewise with I = (2/5) m r². The pair loop is a half list with Newton's third law
-/// and no virtual call. Particles may be reordered at list builds (spatial sorting); refer to
+/// advances them by velocity Verlet (docs/physics.md §1): half kick, drift, wrap, forces, half
+/// kick; rotation likewise with I = (2/5) m r². The pair loop is a half list with Newton's third
+/// law and no virtual call. Particles may be reordered at list builds (spatial sorting); refer to
 /// them by id, not by index.
 ///
-/// A step is one fused motion pass and a pair loop in batches, composed of PairScreening,
-/// ContactBatch, InnerList, RowBlocks and NearPairCollector; how, why, and what each part
-/// bought: docs/performance.md ("How a step is organised" and the rounds it summarises).
+/// A step is one fused motion pass and a pair loop in batches of listed pairs, built from
+/// PairScreening (which pairs touch), ContactBatch (the contact law in SIMD lanes), InnerList
+/// (fewer pairs screened), RowBlocks (threads without races) and NearPairCollector (pairs for the
+/// liquid and heat passes). How a step is organised, and why: docs/performance.md, "Solver".
 ///
 /// State for a bit-identical continuation (checkpoint/restart): the particles (all arrays,
 /// including force and torque, which the first half kick uses), box().offset(), time(),
