@@ -166,7 +166,7 @@ void DemSolver::step() {
     vPred_.resize(n);
     wPred_.resize(n);
     syncWithList(threads);  // nothing to do unless the list or the thread count changed
-    near_.prepare(list_, blocks_);
+    near_.prepare(blocks_);
     threadMax_.resize(static_cast<std::size_t>(threads));
     inner_.setThreads(threads);
 
@@ -245,7 +245,7 @@ void DemSolver::evaluateForces(PairStatistics* stats) {
 template <bool Kick>
 void DemSolver::pairLoop(PairStatistics* stats, int threads) {
     syncWithList(threads);
-    near_.prepare(list_, blocks_);
+    near_.prepare(blocks_);
     const bool select = inner_.on();
     inner_.prepare(list_, blocks_);
 #pragma omp parallel num_threads(threads) if (threads > 1)

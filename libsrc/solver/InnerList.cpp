@@ -6,15 +6,11 @@
 namespace pendular::solver {
 
 void InnerList::prepare(const neighbour::VerletList& list, const RowBlocks& blocks) {
-    const int threads = blocks.threads();
-    if (!on() || (revision_ == list.revision() && threads_ == threads)) return;
+    if (!on() || (revision_ == list.revision() && threads_ == blocks.threads())) return;
     // The next loop selects (the list or the blocks changed): each block writes from its first
     // pair, so the storage spans the list but only what is selected is ever written.
-    const auto off = list.offsets();
-    std::vector<std::size_t> firsts(static_cast<std::size_t>(threads) + 1);
-    for (int t = 0; t <= threads; ++t) firsts[static_cast<std::size_t>(t)] = off[blocks.start(t)];
-    slots_.prepare(firsts);
-    x0_.resize(off.size() - 1);
+    slots_.prepare(blocks.pairStarts());
+    x0_.resize(blocks.start(blocks.threads()));
 }
 
 bool InnerList::needsSelection(double maxDisplacementSquared, const neighbour::VerletList& list,

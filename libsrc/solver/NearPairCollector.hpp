@@ -4,11 +4,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
-#include <vector>
 
 #include "core/BlockOutput.hpp"
 #include "neighbour/NearPairs.hpp"
-#include "neighbour/VerletList.hpp"
 #include "solver/RowBlocks.hpp"
 
 namespace pendular::solver {
@@ -25,7 +23,9 @@ public:
 
     /// Before a pair loop (when wanted): room for every pair of each block (at most every pair
     /// is near); block t writes from the first pair of its rows.
-    void prepare(const neighbour::VerletList& list, const RowBlocks& blocks);
+    void prepare(const RowBlocks& blocks) {
+        if (wanted_) pairs_.prepare(blocks.pairStarts());
+    }
     /// Where thread tid writes its near pairs, and how many it wrote.
     std::uint32_t* block(int tid) { return pairs_.block(tid); }
     void setCount(int tid, std::size_t count) { pairs_.setCount(tid, count); }
@@ -39,7 +39,6 @@ public:
 private:
     bool wanted_ = false;
     core::BlockOutput<std::uint32_t> pairs_;
-    std::vector<std::size_t> firsts_;
     std::int64_t step_ = -1;
     std::uint64_t revision_ = 0;
     double range_ = 0.0;

@@ -15,13 +15,16 @@ bool RowBlocks::sync(const neighbour::VerletList& list, int threads) {
     const std::size_t np = list.pairCount();
     rowStart_.assign(static_cast<std::size_t>(threads) + 1, n);
     rowStart_[0] = 0;
-    for (int t = 1; t < threads; ++t) {
+    for (int t = 1; t < threads && n > 0; ++t) {
         const auto target = static_cast<std::uint32_t>(np * static_cast<std::size_t>(t) /
                                                        static_cast<std::size_t>(threads));
         const auto it = std::lower_bound(off.begin(), off.end() - 1, target);
         rowStart_[static_cast<std::size_t>(t)] = std::max(
             rowStart_[static_cast<std::size_t>(t) - 1], static_cast<std::size_t>(it - off.begin()));
     }
+    pairStart_.resize(rowStart_.size());
+    for (std::size_t t = 0; t < rowStart_.size(); ++t)
+        pairStart_[t] = n > 0 ? off[rowStart_[t]] : 0;
     foreign_.assign(n, 0);
     for (int s = 0; s + 1 < threads; ++s) {
         const std::size_t end = rowStart_[static_cast<std::size_t>(s) + 1];

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/Vector.hpp"
@@ -32,6 +33,9 @@ public:
     std::uint64_t revision() const { return revision_; }
     /// First row of block t; start(threads()) is the number of particles.
     std::size_t start(int t) const { return rowStart_[static_cast<std::size_t>(t)]; }
+    /// First pair (list slot) of each block, threads() + 1 entries: the last is the pair count.
+    /// Where a per-pair output of each block starts (core::BlockOutput::prepare).
+    std::span<const std::size_t> pairStarts() const { return pairStart_; }
     /// Whether particle i is reached by a pair of an earlier block (one byte per particle):
     /// its force is complete only after reduce().
     const std::uint8_t* foreign() const { return foreign_.data(); }
@@ -72,6 +76,7 @@ private:
     int threads_ = 0;
     // Block t owns rows [rowStart_[t], rowStart_[t+1]).
     std::vector<std::size_t> rowStart_;
+    std::vector<std::size_t> pairStart_;  // offsets of the rows rowStart_
     std::vector<std::uint8_t> foreign_;
     std::vector<std::uint32_t> foreignList_;
     std::vector<std::vector<Vec3>> bufferF_, bufferT_;

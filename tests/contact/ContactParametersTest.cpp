@@ -1,4 +1,5 @@
-// Tests of contact::ContactParameters against the closed forms of physics.md §1 (Eqs. 5–10, 26).
+// Tests of contact::ContactParameters against the closed forms of docs/physics.md §1
+// (Eqs. 5–10, 26).
 #include <gtest/gtest.h>
 
 #include <cmath>

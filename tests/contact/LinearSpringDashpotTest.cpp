@@ -1,5 +1,6 @@
 // Tests of contact::LinearSpringDashpot: Eqs. 2–4, symmetry of the pair, Newton's third law for
-// forces and torques, torque signs, the tangential spring in the tangent plane (physics.md §1).
+// forces and torques, torque signs, the tangential spring in the tangent plane
+// (docs/physics.md §1).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -22,7 +22,7 @@ TEST(NearPairCollector, JoinsTheBlocksInBlockOrderAndIsCurrentOnlyWhereFound) {
     NearPairCollector near;
     EXPECT_FALSE(near.wanted());
     near.setWanted(true);
-    near.prepare(bed.list, blocks);
+    near.prepare(blocks);
     // Each block writes every other pair of its own.
     const auto off = bed.list.offsets();
     std::vector<std::uint32_t> expect;

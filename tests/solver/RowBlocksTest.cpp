@@ -38,6 +38,9 @@ TEST(RowBlocks, BlocksHaveAboutEqualPairCountsAndForeignParticlesAreExact) {
         ASSERT_EQ(blocks.revision(), bed.list.revision());
         ASSERT_EQ(blocks.start(0), 0u);
         ASSERT_EQ(blocks.start(threads), n);
+        ASSERT_EQ(blocks.pairStarts().size(), static_cast<std::size_t>(threads) + 1);
+        for (int t = 0; t <= threads; ++t)
+            ASSERT_EQ(blocks.pairStarts()[static_cast<std::size_t>(t)], off[blocks.start(t)]);
         for (int t = 0; t < threads; ++t) {
             ASSERT_LE(blocks.start(t), blocks.start(t + 1));
             // Block t starts at the first row at or after its share of the pairs.
