@@ -10,9 +10,9 @@
 #include "run/RunOutputs.hpp"
 #include "io/SummaryWriter.hpp"
 #include "solver/DemSolver.hpp"
-#include "transfer/LiquidInventory.hpp"
-#include "transfer/LiquidModelRegistry.hpp"
-#include "transfer/LiquidTransfer.hpp"
+#include "transfer/liquid/LiquidInventory.hpp"
+#include "transfer/liquid/LiquidModelRegistry.hpp"
+#include "transfer/liquid/LiquidTransfer.hpp"
 
 namespace pendular::run {
 

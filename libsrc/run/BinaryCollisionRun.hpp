@@ -9,7 +9,7 @@
 #include "run/ParticleParameters.hpp"
 #include "run/RunInputs.hpp"
 #include "run/RunPlan.hpp"
-#include "transfer/LiquidModel.hpp"
+#include "transfer/liquid/LiquidModel.hpp"
 
 namespace pendular::run {
 

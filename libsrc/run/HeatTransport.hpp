@@ -8,8 +8,8 @@
 #include "run/TransportBooks.hpp"
 #include "run/TransportSample.hpp"
 #include "solver/DemSolver.hpp"
-#include "transfer/HeatModel.hpp"
-#include "transfer/HeatTransfer.hpp"
+#include "transfer/heat/HeatModel.hpp"
+#include "transfer/heat/HeatTransfer.hpp"
 
 namespace pendular::run {
 

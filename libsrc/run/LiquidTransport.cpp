@@ -6,7 +6,7 @@
 #include <string>
 
 #include "measure/TransportMeasurement.hpp"
-#include "transfer/LiquidInventory.hpp"
+#include "transfer/liquid/LiquidInventory.hpp"
 
 namespace pendular::run {
 

@@ -8,8 +8,8 @@
 #include "run/TransportBooks.hpp"
 #include "run/TransportSample.hpp"
 #include "solver/DemSolver.hpp"
-#include "transfer/LiquidModel.hpp"
-#include "transfer/LiquidTransfer.hpp"
+#include "transfer/liquid/LiquidModel.hpp"
+#include "transfer/liquid/LiquidTransfer.hpp"
 
 namespace pendular::run {
 

@@ -22,9 +22,9 @@
 #include "measure/SteadyState.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ShearSetup.hpp"
-#include "transfer/HeatModelRegistry.hpp"
+#include "transfer/heat/HeatModelRegistry.hpp"
 #include "setup/RandomPacking.hpp"
-#include "transfer/LiquidModelRegistry.hpp"
+#include "transfer/liquid/LiquidModelRegistry.hpp"
 
 namespace pendular::run {
 

@@ -20,8 +20,8 @@
 #include "setup/OrderedChain.hpp"
 #include "setup/RandomPacking.hpp"
 #include "solver/DemSolver.hpp"
-#include "transfer/HeatModelRegistry.hpp"
-#include "transfer/LiquidModelRegistry.hpp"
+#include "transfer/heat/HeatModelRegistry.hpp"
+#include "transfer/liquid/LiquidModelRegistry.hpp"
 
 namespace pendular::run {
 

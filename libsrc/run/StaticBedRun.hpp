@@ -12,8 +12,8 @@
 #include "measure/AveragingRegion.hpp"
 #include "run/RunInputs.hpp"
 #include "run/RunPlan.hpp"
-#include "transfer/HeatModel.hpp"
-#include "transfer/LiquidModel.hpp"
+#include "transfer/heat/HeatModel.hpp"
+#include "transfer/liquid/LiquidModel.hpp"
 
 namespace pendular::run {
 

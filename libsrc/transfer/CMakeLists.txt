@@ -1,18 +1,19 @@
-# Sources of libsrc/transfer.
+# Sources of libsrc/transfer: the liquid models and their pass (liquid/), heat conduction and
+# its pass (heat/), and what both use beside them.
 target_sources(pendular PRIVATE
-  HeatConduction.cpp
-  HeatContext.cpp
-  HeatModelRegistry.cpp
-  HeatTransfer.cpp
-  BridgeRules.cpp
-  LiquidBridge.cpp
-  LiquidContext.cpp
-  LiquidInventory.cpp
-  LiquidModelRegistry.cpp
-  LiquidTransfer.cpp
-  ModelA.cpp
-  ModelB1.cpp
-  ModelB2.cpp
-  ModelC.cpp
-  NoHeat.cpp
-  NoLiquid.cpp)
+  heat/HeatConduction.cpp
+  heat/HeatContext.cpp
+  heat/HeatModelRegistry.cpp
+  heat/HeatTransfer.cpp
+  heat/NoHeat.cpp
+  liquid/BridgeRules.cpp
+  liquid/LiquidBridge.cpp
+  liquid/LiquidContext.cpp
+  liquid/LiquidInventory.cpp
+  liquid/LiquidModelRegistry.cpp
+  liquid/LiquidTransfer.cpp
+  liquid/ModelA.cpp
+  liquid/ModelB1.cpp
+  liquid/ModelB2.cpp
+  liquid/ModelC.cpp
+  liquid/NoLiquid.cpp)

@@ -51,7 +51,7 @@
 #include "run/LiquidTransport.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/ShearSetup.hpp"
-#include "transfer/LiquidModelRegistry.hpp"
+#include "transfer/liquid/LiquidModelRegistry.hpp"
 
 namespace {
 

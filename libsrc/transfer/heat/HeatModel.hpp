@@ -1,0 +1,15 @@
+// The closed set of heat models, chosen once per run and dispatched once per step.
+#pragma once
+
+#include <variant>
+
+#include "transfer/heat/HeatConduction.hpp"
+#include "transfer/heat/NoHeat.hpp"
+
+namespace pendular::transfer {
+
+/// One of the heat models of physics.md §5; HeatTransfer visits it once per step. A new model
+/// adds one alternative here and one row in HeatModelRegistry.
+using HeatModel = std::variant<NoHeat, HeatConduction>;
+
+}  // namespace pendular::transfer

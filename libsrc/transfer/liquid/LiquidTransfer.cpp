@@ -1,0 +1,621 @@
+// The per-step liquid transfer pass over the neighbour list (physics.md §4).
+#include "transfer/liquid/LiquidTransfer.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "transfer/liquid/LiquidBridge.hpp"
+
+namespace pendular::transfer {
+
+namespace {
+/// Squared distances within this relative margin of a threshold are decided on the exact
+/// separation s_c = |d| − r_i − r_j, computed as the plain pair loop always did.
+constexpr double nearMargin = 1e-12;
+
+}  // namespace
+
+template <class Model, bool FilmContact>
+void LiquidTransfer::classify(const Model& model, const core::Particles& p,
+                              const core::LeesEdwardsBox& box, neighbour::VerletList& list,
+                              int threads, bool uniform) {
+    constexpr bool bridged = Model::formsBridges;
+    const std::size_t nc = candidates_.size();
+    const std::uint32_t* cand = candidates_.data();
+    const auto rows = list.pairRows();
+    const auto nb = list.neighbours();
+    const auto hist = list.history();
+    const Vec3* x = p.position().data();
+    const double* r = p.radius().data();
+    const double* th = thickness_.data();
+    events_.prepare(nc, threads);
+    active_.prepare(nc, threads);
+    activeVolume_.prepare(nc, threads);
+    if (bridged && !uniform) activeMobile_.prepare(nc, threads);
+    tracked_.prepare(nc, threads);
+    distance2_.resize(nc);
+    const double equalMobile = LiquidBridge::equalSphereMobileFraction();
+    // s_r(V) = c V^{1/3} (Eq. 17): c³.
+    double ruptureCube = 0.0;
+    if constexpr (bridged && !FilmContact) {
+        const double c = model.ruptureDistance(1.0);
+        ruptureCube = c * c * c;
+    }
+
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+        const int t = threads > 1 ? omp_get_thread_num() : 0;
+        Event* events = events_.block(t);
+        ActivePair* active = active_.block(t);
+        double* activeVolume = activeVolume_.block(t);
+        Mobile* activeMobile = bridged && !uniform ? activeMobile_.block(t) : nullptr;
+        std::uint32_t* tracked = tracked_.block(t);
+        const std::size_t c0 = events_.first(t), c1 = events_.first(t + 1);
+        std::size_t ne = 0, na = 0, nt = 0;
+        double* __restrict dist2 = distance2_.data();
+        for (std::size_t c = c0; c < c1; ++c) {
+            const std::uint32_t k = cand[c];
+            dist2[c] = box.squaredDistance(x[rows[k]], x[nb[k]]);
+        }
+        for (std::size_t c = c0; c < c1; ++c) {
+            const std::uint32_t k = cand[c];
+            const std::uint32_t i = rows[k];
+            const double ri = r[i];
+            const std::uint32_t j = nb[k];
+            neighbour::PairHistory& h = hist[k];
+            const double d2 = dist2[c];
+            const double rj = r[j];
+            // s_c = |d| − r_i − r_j (Eq. 18) is compared with 0 and with h_i + h_j through
+            // d²; only within round-off of a threshold, or for the rupture of a stretched
+            // bridge, is s_c itself computed (as the plain loop always did).
+            double s = 0.0;
+            bool haveS = false;
+            auto separation = [&] {
+                if (!haveS) {
+                    s = std::sqrt(d2) - ri - rj;
+                    haveS = true;
+                }
+                return s;
+            };
+            // −1: |d| clearly below edge, +1: clearly above, 0: within round-off.
+            auto side = [&](double edge) {
+                const double e2 = edge * edge;
+                return d2 < e2 * (1.0 - nearMargin) ? -1 : (d2 > e2 * (1.0 + nearMargin) ? 1 : 0);
+            };
+            const int c0 = side(ri + rj);
+            const bool contact = c0 == 0 ? separation() < 0.0 : c0 < 0;
+            bool event = false;
+            EventKind kind = EventKind::exchange;
+            if constexpr (Model::exchangesAtSeparation) {
+                // B1: the first step without contact after a contact (Eqs. 12–13).
+                event = h.transferContact && !contact;
+            } else if constexpr (bridged) {
+                const double reach = th[i] + th[j];
+                const int c1 = side(ri + rj + reach);
+                const bool withinReach = c1 == 0 ? separation() <= reach : c1 < 0;
+                if (h.hasBridge) {
+                    // BridgeRules::Lifetime. filmContact: rupture as soon as the films no
+                    // longer touch. lian: rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17,
+                    // physics.md §4 Decision); s_r = c V_b^{1/3} needs a cube root: compare
+                    // cubes, and ask the model only when they are within round-off of each
+                    // other.
+                    if constexpr (FilmContact) {
+                        if (!withinReach) {
+                            event = true;
+                            kind = EventKind::rupture;
+                        }
+                    } else if (!withinReach) {
+                        const double sc = separation();
+                        const double s3 = sc * sc * sc, r3 = ruptureCube * h.bridgeVolume;
+                        if (s3 > r3 * (1.0 + 1e-9) ||
+                            (s3 >= r3 * (1.0 - 1e-9) &&
+                             sc > model.ruptureDistance(h.bridgeVolume))) {
+                            event = true;
+                            kind = EventKind::rupture;
+                        }
+                    }
+                } else if (withinReach) {
+                    event = true;
+                    kind = EventKind::formation;
+                }
+            }
+            if (event) [[unlikely]]
+                events[ne++] = {k, i, j, kind};
+            // B2, C: a bridge after this step's events (one held and not ruptured, or formed).
+            [[maybe_unused]] bool bridgeAfter = false;
+            if constexpr (bridged)
+                bridgeAfter = h.hasBridge ? !(event && kind == EventKind::rupture) : event;
+            if constexpr (Model::continuous) {
+                // The graph of exchanging pairs, frozen for the step: C the bridges after the
+                // events of the step, A the touching pairs.
+                const bool exchanging = bridged ? bridgeAfter : contact;
+                if (exchanging) {
+                    active[na] = {k, i, j};
+                    activeVolume[na] = h.hasBridge ? h.bridgeVolume : 0.0;
+                    if (bridged && !uniform) {
+                        // Equal spheres (r_j/(r_i + r_j) = 1/2 exactly) share one value.
+                        activeMobile[na] = {
+                            ri == rj ? equalMobile : LiquidBridge::mobileFraction(ri, rj),
+                            ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri)};
+                    }
+                    ++na;
+                } else {
+                    h.rateI = h.rateJ = 0.0;  // the exchange writes those of active pairs
+                }
+            } else {
+                h.rateI = h.rateJ = 0.0;  // events set theirs again (apply)
+            }
+            if (h.transferContact != contact) h.transferContact = contact;
+            // Still carrying transfer state after this step's events: screened again next
+            // step whatever its distance.
+            const bool keeps = contact || bridgeAfter;
+            tracked[nt] = k;
+            nt += keeps ? 1u : 0u;
+        }
+        events_.setCount(t, ne);
+        active_.setCount(t, na);
+        activeVolume_.setCount(t, na);
+        if (bridged && !uniform) activeMobile_.setCount(t, na);
+        tracked_.setCount(t, nt);
+    }
+    events_.gather();
+    active_.gather();
+    activeVolume_.gather();
+    if (bridged && !uniform) activeMobile_.gather();
+    tracked_.gather();
+}
+
+void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
+                                      double neededRange) {
+    const std::size_t np = list.pairCount();
+    const auto hist = list.history();
+    // The near pairs cover every contact and every formation (films touch within
+    // h_i + h_j <= 2 max h) if their range is the model's; bridges and contacts of the last step
+    // are in tracked_.
+    const bool useNear = near != nullptr && near->range >= neededRange;
+    const bool sameList = trackedList_ == &list && trackedRevision_ == list.revision();
+    if (!sameList) {
+        // New list (rebuild, import) or first step: rates carried from the old list are
+        // cleared and the pairs carrying transfer state found once.
+        tracked_.prepare(np, 1);
+        std::uint32_t* tracked = tracked_.block(0);
+        std::size_t nt = 0;
+        for (std::size_t k = 0; k < np; ++k) {
+            neighbour::PairHistory& h = hist[k];
+            h.rateI = h.rateJ = 0.0;
+            tracked[nt] = static_cast<std::uint32_t>(k);
+            nt += useNear && (h.hasBridge || h.transferContact) ? 1u : 0u;
+        }
+        tracked_.setCount(0, nt);
+        tracked_.gather();
+    } else {
+        // The pairs that moved liquid in the last step are candidates again (classify clears
+        // their rates), except some of its events (ruptures, B1 exchanges): clear those.
+        for (const std::uint32_t k : rated_) hist[k].rateI = hist[k].rateJ = 0.0;
+    }
+    candidates_.clear();
+    if (useNear) {
+        candidates_.resize(near->slots.size() + tracked_.size());
+        const auto end = std::set_union(near->slots.begin(), near->slots.end(), tracked_.begin(),
+                                        tracked_.end(), candidates_.begin());
+        candidates_.resize(static_cast<std::size_t>(end - candidates_.begin()));
+    } else {
+        candidates_.resize(np);
+        for (std::size_t k = 0; k < np; ++k) candidates_[k] = static_cast<std::uint32_t>(k);
+    }
+}
+
+void LiquidTransfer::countBridgesAfterEvents(std::size_t n, const neighbour::VerletList& list) {
+    // Every bridge after the events is tracked (classify): those held before the step and not
+    // ruptured (hasBridge still set; a rupturing pair is beyond the films' reach, so not
+    // tracked as a contact either), and the step's formations.
+    const auto hist = list.history();
+    const auto rows = list.pairRows();
+    const auto nb = list.neighbours();
+    bridgeCount_.assign(n, 0);
+    for (const std::uint32_t k : tracked_.items()) {
+        if (!hist[k].hasBridge) continue;
+        ++bridgeCount_[rows[k]];
+        ++bridgeCount_[nb[k]];
+    }
+    for (std::size_t e = 0; e < events_.size(); ++e) {
+        const Event& ev = events_[e];
+        if (ev.kind != EventKind::formation) continue;
+        ++bridgeCount_[ev.i];
+        ++bridgeCount_[ev.j];
+    }
+}
+
+template <class Model>
+void LiquidTransfer::applyEvents(const Model& model, core::Particles& p,
+                                 neighbour::VerletList& list) {
+    const std::size_t ne = events_.size();
+    const auto hist = list.history();
+    const auto& r = p.radius();
+    // B2 with sharedAmongBridges: particle i gives each forming bridge L_i φ_mobile,i /
+    // (2 n_b,i), n_b,i its bridges after the step's events (BridgeRules). C's bridges start
+    // empty: its sharing acts in integrate().
+    bool shareFormations = false;
+    if constexpr (Model::formsBridges && !Model::continuous)
+        shareFormations =
+            ne > 0 && model.rules().sharing == BridgeRules::Sharing::sharedAmongBridges;
+    if (shareFormations) countBridgesAfterEvents(p.size(), list);
+    takeI_.assign(ne, 0.0);
+    takeJ_.assign(ne, 0.0);
+    eventMoveI_.resize(ne);
+    eventMoveJ_.resize(ne);
+    demandedList_.clear();
+
+    // Takings, decided from the films at the start of the step (Eqs. 13, 22).
+    for (std::size_t e = 0; e < ne; ++e) {
+        const Event& ev = events_[e];
+        const bool takes = ev.kind == EventKind::exchange ||
+                           (ev.kind == EventKind::formation &&
+                            !Model::continuous);  // B2 fills at once; C starts empty (V_b,0 = 0)
+        if (!takes) continue;
+        takeI_[e] = LiquidBridge::contribution(film0_[ev.i],
+                                               LiquidBridge::mobileFraction(r[ev.i], r[ev.j]));
+        takeJ_[e] = LiquidBridge::contribution(film0_[ev.j],
+                                               LiquidBridge::mobileFraction(r[ev.j], r[ev.i]));
+        if (shareFormations && ev.kind == EventKind::formation) {
+            takeI_[e] /= static_cast<double>(bridgeCount_[ev.i]);
+            takeJ_[e] /= static_cast<double>(bridgeCount_[ev.j]);
+        }
+        for (const std::uint32_t q : {ev.i, ev.j}) {
+            if (!demanded_[q]) {
+                demanded_[q] = 1;
+                demandedList_.push_back(q);
+            }
+        }
+        demand_[ev.i] += takeI_[e];
+        demand_[ev.j] += takeJ_[e];
+    }
+    // A particle asked for more than its film (several bridges forming or contacts ending at
+    // once) gives each of them the same fraction of what they asked, so its film ends at zero
+    // instead of below.
+    for (const std::uint32_t q : demandedList_) {
+        if (demand_[q] > film0_[q]) {
+            limit_[q] = film0_[q] > 0.0 ? film0_[q] / demand_[q] : 0.0;
+            ++stats_.limitedParticles;
+        }
+    }
+
+    auto& film = p.liquid();
+    for (std::size_t e = 0; e < ne; ++e) {
+        const Event& ev = events_[e];
+        const std::uint32_t i = ev.i, j = ev.j;
+        neighbour::PairHistory& h = hist[ev.pair];
+        const double ti = limit_[i] * takeI_[e];
+        const double tj = limit_[j] * takeJ_[e];
+        double dI = 0.0, dJ = 0.0;
+        switch (ev.kind) {
+            case EventKind::exchange: {
+                // L_i ← L_i − V_b,i + n (V_b,i + V_b,j), L_j likewise with 1 − n (Eq. 12).
+                const double vb = ti + tj;
+                const double gi = LiquidBridge::redistributionRatio(r[i], r[j]) * vb;
+                dI = gi - ti;
+                dJ = (vb - gi) - tj;
+                ++stats_.exchanges;
+                break;
+            }
+            case EventKind::formation:
+                h.hasBridge = true;
+                h.bridgeVolume = ti + tj;
+                h.bridgeRatio = LiquidBridge::redistributionRatio(r[i], r[j]);
+                dI = -ti;
+                dJ = -tj;
+                ++stats_.formations;
+                break;
+            case EventKind::rupture: {
+                // n V_b back to i, (1 − n) V_b to j (Eq. 16).
+                const double vb = h.bridgeVolume;
+                dI = h.bridgeRatio * vb;
+                dJ = vb - dI;
+                h.hasBridge = false;
+                h.bridgeVolume = 0.0;
+                h.bridgeRatio = neighbour::PairHistory{}.bridgeRatio;
+                ++stats_.ruptures;
+                break;
+            }
+        }
+        film[i] += dI;
+        film[j] += dJ;
+        eventMoveI_[e] = 0.0 + dI;
+        eventMoveJ_[e] = 0.0 + dJ;
+    }
+    // A film scaled to give exactly all it had can end a rounding error below zero.
+    for (const std::uint32_t q : demandedList_) {
+        if (limit_[q] < 1.0 && film[q] < 0.0) film[q] = 0.0;
+        demand_[q] = 0.0;
+        limit_[q] = 1.0;
+        demanded_[q] = 0;
+    }
+}
+
+template <class Model, bool Uniform>
+double LiquidTransfer::maxDiagonal(std::size_t n) {
+    constexpr bool bridged = Model::formsBridges;
+    const std::size_t na = active_.size();
+    const ActivePair* __restrict act = active_.data();
+    if constexpr (bridged && !Uniform) {
+        // The sums only grow, so their maximum is tracked as they are formed.
+        const Mobile* __restrict mob = activeMobile_.data();
+        diagonal_.assign(n, 0.0);
+        double maxSum = 0.0;
+        for (std::size_t a = 0; a < na; ++a) {
+            const double si = diagonal_[act[a].i] += mob[a].i;
+            const double sj = diagonal_[act[a].j] += mob[a].j;
+            maxSum = std::max(maxSum, std::max(si, sj));
+        }
+        return maxSum;
+    } else {
+        // Every term is the same (A: 1, C with equal spheres: φ_mobile of equal spheres): the
+        // largest sum is that of the particle with most active pairs, added up term by term
+        // as the sums of unequal terms are (the same value, bit for bit).
+        pairCount_.assign(n, 0);
+        std::uint32_t maxCount = 0;
+        for (std::size_t a = 0; a < na; ++a) {
+            const std::uint32_t ci = ++pairCount_[act[a].i];
+            const std::uint32_t cj = ++pairCount_[act[a].j];
+            maxCount = std::max(maxCount, std::max(ci, cj));
+        }
+        const double term = bridged ? LiquidBridge::equalSphereMobileFraction() : 1.0;
+        double maxSum = 0.0;
+        for (std::uint32_t c = 0; c < maxCount; ++c) maxSum += term;
+        return maxSum;
+    }
+}
+
+template <bool Uniform>
+const LiquidTransfer::Mobile* LiquidTransfer::shareMobile(std::size_t n) {
+    const std::size_t na = active_.size();
+    const ActivePair* __restrict act = active_.data();
+    const Mobile* __restrict mob = Uniform ? nullptr : activeMobile_.data();
+    // n_b,i: the active pairs of C are exactly the bridges after the step's events.
+    pairCount_.assign(n, 0);
+    for (std::size_t a = 0; a < na; ++a) {
+        ++pairCount_[act[a].i];
+        ++pairCount_[act[a].j];
+    }
+    const double equalMobile = LiquidBridge::equalSphereMobileFraction();
+    sharedMobile_.resize(na);
+    for (std::size_t a = 0; a < na; ++a) {
+        const double mi = Uniform ? equalMobile : mob[a].i;
+        const double mj = Uniform ? equalMobile : mob[a].j;
+        // Division, so that n_b = 1 gives φ_mobile itself, bit for bit.
+        sharedMobile_[a] = {mi / static_cast<double>(pairCount_[act[a].i]),
+                            mj / static_cast<double>(pairCount_[act[a].j])};
+    }
+    return sharedMobile_.data();
+}
+
+template <class Model, bool Uniform, bool Shared>
+void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour::VerletList& list,
+                               double dt) {
+    constexpr bool bridged = Model::formsBridges;
+    static_assert(bridged || !Shared, "sharing concerns the bridge models only");
+    // Per-pair mobile fractions: unequal spheres, or shared among a particle's bridges.
+    constexpr bool perPairMobile = bridged && (!Uniform || Shared);
+    const std::size_t n = p.size();
+    const std::size_t na = active_.size();
+    stats_.activePairs = na;
+    if (na == 0) return;
+    const auto hist = list.history();
+    const ActivePair* __restrict act = active_.data();
+    const Mobile* __restrict mob = nullptr;
+
+    // Bound on the largest diagonal rate; forward Euler keeps every volume non-negative for
+    // τ λ_max <= 1 (film of i loses at most τ λ L_i; a bridge at most 2 τ k V_b).
+    double maxRate;
+    if constexpr (Shared) {
+        // Film i loses at the rate k Σ_j (φ_ij / n_b,i) L_i, and Σ_j φ_ij / n_b,i (the mean of
+        // i's φ_ij over its n_b,i bridges) <= max φ_ij < 1 (Eq. 22); a bridge loses at 2k V_b.
+        // So λ_max = k max(2, ·) = 2k: the bound of perBridge for a particle with one bridge.
+        mob = shareMobile<Uniform>(n);
+        maxRate = 2.0 * model.rateConstant();
+    } else {
+        if constexpr (perPairMobile) mob = activeMobile_.data();
+        const double maxSum = maxDiagonal<Model, Uniform>(n);
+        if constexpr (bridged)
+            maxRate = model.rateConstant() * std::max(2.0, maxSum);
+        else
+            maxRate = model.transferCoefficient() * maxSum;
+    }
+    const double wanted = std::ceil(dt * maxRate / stageLimit);
+    if (!(wanted <= maxSubSteps))
+        throw std::runtime_error("LiquidTransfer: the transfer would need " +
+                                 std::to_string(wanted) +
+                                 " sub-steps per time step; reduce the time step or the rate");
+    const int nsub = std::max(1, static_cast<int>(wanted));
+    const double tau = dt / nsub;
+    stats_.subSteps = nsub;
+
+    // Events of the step that continue as exchanges (C: a bridge that formed) start from the
+    // volumes they moved. Both lists are in list order; events are few.
+    moveI_.assign(na, 0.0);
+    moveJ_.assign(na, 0.0);
+    for (std::size_t e = 0; e < events_.size(); ++e) {
+        const std::uint32_t pair = events_[e].pair;
+        const ActivePair* it = std::lower_bound(
+            act, act + na, pair, [](const ActivePair& x, std::uint32_t k) { return x.pair < k; });
+        if (it != act + na && it->pair == pair) {
+            const auto a = static_cast<std::size_t>(it - act);
+            moveI_[a] = eventMoveI_[e];
+            moveJ_[a] = eventMoveJ_[e];
+            eventContinues_[e] = 1;
+        }
+    }
+
+    double* __restrict film = p.liquid().data();
+    filmStage_.resize(n);
+    double* __restrict stage = filmStage_.data();
+    bridgeStage_.resize(na);
+    q1I_.resize(na);
+    q1J_.resize(na);
+    double* __restrict vb = activeVolume_.data();
+    double* __restrict vbStage = bridgeStage_.data();
+    double* __restrict q1I = q1I_.data();
+    double* __restrict q1J = q1J_.data();
+    double* __restrict moveI = moveI_.data();
+    double* __restrict moveJ = moveJ_.data();
+    const double equalMobile = LiquidBridge::equalSphereMobileFraction();
+    // Rates into i and j of active pair a from one state (films, bridge).
+    struct Rates {
+        double intoI, intoJ;
+    };
+    auto rates = [&](const double* L, double bridge, std::size_t a) {
+        const ActivePair& e = act[a];
+        if constexpr (bridged) {
+            const double mi = perPairMobile ? mob[a].i : equalMobile;
+            const double mj = perPairMobile ? mob[a].j : equalMobile;
+            const auto q = model.rates(L[e.i], L[e.j], bridge, mi, mj);
+            return Rates{q.intoI, q.intoJ};
+        } else {
+            (void)bridge;
+            const double q = model.rate(L[e.i], L[e.j]);
+            return Rates{q, -q};
+        }
+    };
+    const double inv = 1.0 / dt;
+    // Each sub-step is Heun's method; every film adds the changes of its pairs in list order
+    // (one serial pass per stage: the result does not depend on the thread count).
+    for (int s = 0; s < nsub; ++s) {
+        // Stage 1: forward Euler from the current state.
+        std::copy(film, film + n, stage);
+        for (std::size_t a = 0; a < na; ++a) {
+            const Rates q = rates(film, vb[a], a);
+            q1I[a] = q.intoI;
+            q1J[a] = q.intoJ;
+            if constexpr (bridged) vbStage[a] = vb[a] - tau * (q.intoI + q.intoJ);  // Eq. 23
+            stage[act[a].i] += tau * q.intoI;
+            stage[act[a].j] += tau * q.intoJ;
+        }
+        // Stage 2 and the Heun average, as per-pair increments so that the volume each pair
+        // moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2. The last sub-step
+        // writes the pair's bridge and its rates (volume moved / Δt) into its history.
+        const bool last = s + 1 == nsub;
+        for (std::size_t a = 0; a < na; ++a) {
+            const Rates q = rates(stage, bridged ? vbStage[a] : 0.0, a);
+            const double dI = 0.5 * tau * (q1I[a] + q.intoI);
+            const double dJ = 0.5 * tau * (q1J[a] + q.intoJ);
+            if constexpr (bridged) vb[a] -= dI + dJ;
+            moveI[a] += dI;
+            moveJ[a] += dJ;
+            film[act[a].i] += dI;
+            film[act[a].j] += dJ;
+            if (last) {
+                neighbour::PairHistory& h = hist[act[a].pair];
+                if constexpr (bridged) h.bridgeVolume = vb[a];
+                h.rateI = moveI[a] * inv;
+                h.rateJ = moveJ[a] * inv;
+            }
+        }
+    }
+}
+
+template <class Model>
+void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::LeesEdwardsBox& box,
+                           neighbour::VerletList& list, double dt,
+                           const neighbour::NearPairs* near) {
+    if (!(dt > 0.0)) throw std::invalid_argument("LiquidTransfer: time step must be positive");
+    if (list.offsets().size() != p.size() + 1)
+        throw std::logic_error("LiquidTransfer: neighbour list not built for these particles");
+    stats_ = Statistics{};
+    const auto hist = list.history();
+    if constexpr (std::is_same_v<Model, NoLiquid>) {
+        for (auto& h : hist) h.rateI = h.rateJ = 0.0;
+        return;
+    } else {
+        const std::size_t n = p.size();
+        const auto& film = p.liquid();
+        const auto& r = p.radius();
+        film0_.assign(film.begin(), film.end());
+        thickness_.resize(n);
+        double maxThickness = 0.0;
+        bool uniform = true;
+        for (std::size_t i = 0; i < n; ++i) {
+            thickness_[i] = LiquidBridge::filmThickness(film0_[i], r[i]);
+            maxThickness = std::max(maxThickness, thickness_[i]);
+            uniform &= r[i] == r[0];
+        }
+        if (demand_.size() != n) {
+            demand_.assign(n, 0.0);
+            limit_.assign(n, 1.0);
+            demanded_.assign(n, 0);
+        }
+        chooseCandidates(list, near, Model::formsBridges ? 2.0 * maxThickness : 0.0);
+        stats_.screenedPairs = candidates_.size();
+        const int threads = passThreads_.forPairs(list.threads(), candidates_.size());
+        // The bridge rules (BridgeRules) are read once per step and become template
+        // arguments: the pair loops see them as constants.
+        bool filmContact = false, shared = false;
+        if constexpr (Model::formsBridges) {
+            filmContact = model.rules().lifetime == BridgeRules::Lifetime::filmContact;
+            shared = model.rules().sharing == BridgeRules::Sharing::sharedAmongBridges;
+        }
+        if (filmContact) {
+            if constexpr (Model::formsBridges) classify<Model, true>(model, p, box, list, threads, uniform);
+        } else {
+            classify<Model, false>(model, p, box, list, threads, uniform);
+        }
+        eventContinues_.assign(events_.size(), 0);
+        if constexpr (Model::exchangesAtSeparation || Model::formsBridges)
+            applyEvents(model, p, list);
+        if constexpr (Model::continuous) {
+            if (shared) {
+                if constexpr (Model::formsBridges) {
+                    if (uniform)
+                        integrate<Model, true, true>(model, p, list, dt);
+                    else
+                        integrate<Model, false, true>(model, p, list, dt);
+                }
+            } else if (uniform) {
+                integrate<Model, true, false>(model, p, list, dt);
+            } else {
+                integrate<Model, false, false>(model, p, list, dt);
+            }
+        }
+        // Rates of the events that did not continue as exchanges.
+        const double inv = 1.0 / dt;
+        for (std::size_t e = 0; e < events_.size(); ++e) {
+            if (eventContinues_[e]) continue;
+            neighbour::PairHistory& h = hist[events_[e].pair];
+            h.rateI = eventMoveI_[e] * inv;
+            h.rateJ = eventMoveJ_[e] * inv;
+        }
+        // Every exchanging pair is tracked, so a candidate of the next step.
+        rated_.clear();
+        for (const Event& e : events_) rated_.push_back(e.pair);
+        trackedList_ = &list;
+        trackedRevision_ = list.revision();
+    }
+}
+
+void LiquidTransfer::apply(const LiquidModel& model, core::Particles& p,
+                           const core::LeesEdwardsBox& box, neighbour::VerletList& list, double dt,
+                           const neighbour::NearPairs* near) {
+    std::visit([&](const auto& m) { apply(m, p, box, list, dt, near); }, model);
+}
+
+double LiquidTransfer::interactionRange(const LiquidModel& model, const core::Particles& p) {
+    return std::visit([&](const auto& m) { return m.interactionRange(p); }, model);
+}
+
+template void LiquidTransfer::apply(const NoLiquid&, core::Particles&, const core::LeesEdwardsBox&,
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
+template void LiquidTransfer::apply(const ModelA&, core::Particles&, const core::LeesEdwardsBox&,
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
+template void LiquidTransfer::apply(const ModelB1&, core::Particles&, const core::LeesEdwardsBox&,
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
+template void LiquidTransfer::apply(const ModelB2&, core::Particles&, const core::LeesEdwardsBox&,
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
+template void LiquidTransfer::apply(const ModelC&, core::Particles&, const core::LeesEdwardsBox&,
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
+
+}  // namespace pendular::transfer

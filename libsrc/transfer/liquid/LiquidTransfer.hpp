@@ -1,0 +1,192 @@
+// The per-step liquid transfer pass over the neighbour list (physics.md §4).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/BlockOutput.hpp"
+#include "core/LeesEdwardsBox.hpp"
+#include "core/Particles.hpp"
+#include "neighbour/NearPairs.hpp"
+#include "neighbour/VerletList.hpp"
+#include "transfer/liquid/LiquidModel.hpp"
+#include "transfer/PassThreads.hpp"
+
+namespace pendular::transfer {
+
+/// Moves liquid between films and bridges for one time step Δt, after the contact forces of the
+/// step (positions at the end of the step). Films are Particles::liquid() [m³], bridge state and
+/// the pair rates live in neighbour::PairHistory. Precondition: films and bridges are >= 0 and
+/// the list is built for the current particle order.
+///
+/// For every listed pair (half list i < j, minimum Lees–Edwards image) the pass uses the
+/// surface separation s_c = |x_i − x_j| − r_i − r_j (Eq. 18), contact δ = −s_c > 0 (Eq. 1), film
+/// thicknesses h = L/(4π r²) and "films touch" s_c <= h_i + h_j, all from the state at the start
+/// of the pass. Then, in this order:
+///  1. Events (B1 exchanges, B2/C formations and ruptures; see the model classes; the rupture
+///     rule is the model's BridgeRules::Lifetime). The volumes they take are computed from the
+///     films at the start of the step, so the result does not depend on pair order. If one
+///     particle's takings in a step would exceed its film (several contacts ending or bridges
+///     forming at once), all its takings are scaled by one factor so that no film goes
+///     negative. (B2 with sharedAmongBridges divides particle i's takings by n_b,i, its bridges
+///     after the step's events.)
+///  2. Continuous exchange (A: touching pairs, Eq. 11; C: bridged pairs, Eqs. 19–23), integrated
+///     over Δt with the contact graph frozen. The system is stiff (h_c Δt up to ≈ 32, physics.md
+///     §4 "Stiffness"), so it is sub-cycled: n_sub = max(1, ceil(Δt λ_max / 0.5)) with λ_max a
+///     bound on the largest diagonal rate (A: h_c max_i Z_i; C: (c_f/t_ref) max(2, max_i Σ_j
+///     φ_mobile,ij); C with sharedAmongBridges, where i's terms are φ_mobile,ij / n_b,i and
+///     their sum is at most max_j φ_mobile,ij < 1: 2 c_f/t_ref). Each sub-step is SSP-RK2 (Heun: the mean of two forward-Euler stages), which
+///     keeps every film and bridge non-negative (and model A within the range of its inputs)
+///     because each Euler stage does at τ λ_max <= 1, and conserves liquid to round-off because
+///     every pair exchange is antisymmetric (C: what the films lose the bridge gains). Stage
+///     rates are computed for all pairs from one state; each film then adds the changes of its
+///     pairs in a fixed order (its row of the list, then its column), so the result is
+///     deterministic.
+///  3. PairHistory::rateI/rateJ = volume actually moved into i / j by this pair over the step
+///     (events included) / Δt [m³/s] (physics.md §6); PairHistory::transferContact = (δ > 0).
+/// Model `none` only clears the rates.
+///
+/// Speed (docs/performance.md): one pass classifies the candidate pairs (distances squared,
+/// in a loop of their own before the decisions; a square root only within round-off of a
+/// threshold or for a stretched bridge, a cube root only when its rupture is within round-off)
+/// and clears their rates; events and the continuous exchange then run over
+/// compact lists of the pairs concerned. The candidates are every listed pair, unless the
+/// caller passes the pairs near contact (neighbour::NearPairs, from the force loop's screening:
+/// solver::DemSolver::nearPairs()) with at least the model's interaction range: then they are
+/// those plus the pairs that carried transfer state after the last step (bridges, contacts;
+/// found from the histories once per list revision and then kept up to date); the
+/// classification clears the rates of the candidates (the exchange overwrites those of the
+/// pairs exchanging continuously, so these are not cleared), and the pass clears those of the last
+/// step's events (a rupture or a B1 exchange need not be a candidate again). Both choices give the
+/// same result, bit for bit. The classification runs on up to list.threads() OpenMP threads
+/// (DemSolver sets it from run.threads; one per PassThreads::minPairsPerThread candidates); the
+/// events and the exchange run serially in list order, so the result is the same for every thread
+/// count.
+class LiquidTransfer {
+public:
+    /// Largest τ λ_max of a sub-step (half the forward-Euler positivity bound).
+    static constexpr double stageLimit = 0.5;
+    /// Sub-steps beyond this mean a mis-set case (Δt far too large for the transfer rate).
+    static constexpr int maxSubSteps = 100000;
+    /// Candidate pairs per thread of the classification (PassThreads; default 5 000).
+    void setMinPairsPerThread(std::size_t pairs) { passThreads_.minPairsPerThread = pairs; }
+
+    /// What the last apply() did.
+    struct Statistics {
+        int subSteps = 0;                  ///< sub-steps of the continuous part (0: nothing active)
+        std::size_t screenedPairs = 0;     ///< pairs classified (candidates)
+        std::size_t activePairs = 0;       ///< pairs exchanging continuously
+        std::size_t exchanges = 0;         ///< B1 redistributions
+        std::size_t formations = 0;        ///< bridges formed
+        std::size_t ruptures = 0;          ///< bridges ruptured
+        std::size_t limitedParticles = 0;  ///< particles whose takings were scaled down
+    };
+
+    /// One step Δt [s] of a concrete model.
+    /// One step Δt [s] of a concrete model; near (optional) as in the class comment.
+    template <class Model>
+    void apply(const Model& model, core::Particles& particles, const core::LeesEdwardsBox& box,
+               neighbour::VerletList& list, double dt, const neighbour::NearPairs* near = nullptr);
+
+    /// One step Δt [s] of whichever model the variant holds (one std::visit per step).
+    void apply(const LiquidModel& model, core::Particles& particles,
+               const core::LeesEdwardsBox& box, neighbour::VerletList& list, double dt,
+               const neighbour::NearPairs* near = nullptr);
+
+    /// Slots (ascending) of the pairs that hold a bridge or touch after the last apply(), for
+    /// the list it ran on: every bridge of that list is among them (e.g. for the dry layer,
+    /// boundary::FixedLayers::applyLiquid).
+    std::span<const std::uint32_t> trackedPairs() const { return tracked_.items(); }
+
+    /// Surface separation [m] up to which new pairs can start to interact, for
+    /// DemSolver::setInteractionRange (A, B1: 0; B2, C: 2 max_i h_i). The Verlet list rebuilds
+    /// whenever the range grows, so a caller may round it up to avoid rebuilds at every step.
+    static double interactionRange(const LiquidModel& model, const core::Particles& particles);
+
+    const Statistics& statistics() const { return stats_; }
+
+private:
+    enum class EventKind : std::uint8_t { exchange, formation, rupture };
+    struct Event {
+        std::uint32_t pair, i, j;
+        EventKind kind;
+    };
+    struct ActivePair {
+        std::uint32_t pair, i, j;
+    };
+    struct Mobile {
+        double i, j;  // φ_mobile of i and j of an active pair (model C, unequal spheres)
+    };
+
+    /// candidates_: near pairs ∪ tracked_, or every pair (see the class comment).
+    void chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
+                          double neededRange);
+    /// Uniform: all particles have the same radius (every φ_mobile is that of equal spheres).
+    /// FilmContact: BridgeRules::Lifetime::filmContact (bridge models only).
+    template <class Model, bool FilmContact>
+    void classify(const Model& model, const core::Particles& particles,
+                  const core::LeesEdwardsBox& box, neighbour::VerletList& list, int threads,
+                  bool uniform);
+    template <class Model>
+    void applyEvents(const Model& model, core::Particles& particles, neighbour::VerletList& list);
+    /// Shared: BridgeRules::Sharing::sharedAmongBridges (model C only).
+    template <class Model, bool Uniform, bool Shared>
+    void integrate(const Model& model, core::Particles& particles, neighbour::VerletList& list,
+                   double dt);
+    /// φ_mobile,i / n_b,i and φ_mobile,j / n_b,j of every active pair (sharedAmongBridges),
+    /// n_b the active pairs of each particle.
+    template <bool Uniform>
+    const Mobile* shareMobile(std::size_t particles);
+    /// bridgeCount_: per particle, the bridges after this step's events (B2 sharing).
+    void countBridgesAfterEvents(std::size_t particles, const neighbour::VerletList& list);
+    /// Largest Σ_j φ_mobile,ij (C) or Z_i (A) over the particles of the active pairs.
+    template <class Model, bool Uniform>
+    double maxDiagonal(std::size_t particles);
+
+    Statistics stats_;
+    PassThreads passThreads_;
+    // Per particle: films and film thicknesses at the start of the step; takings of the events.
+    std::vector<double> film0_, thickness_, demand_, limit_;
+    std::vector<std::uint8_t> demanded_;
+    std::vector<std::uint32_t> demandedList_;
+    // Pairs screened this step; pairs of the last step's events (their rates were set, and
+    // they need not be candidates again); pairs carrying state (and the list they belong to).
+    std::vector<std::uint32_t> candidates_, rated_;
+    core::BlockOutput<std::uint32_t> tracked_;
+    const neighbour::VerletList* trackedList_ = nullptr;
+    std::uint64_t trackedRevision_ = 0;
+    // Per event (in list order, from the classification's thread blocks).
+    core::BlockOutput<Event> events_;
+    std::vector<double> takeI_, takeJ_, eventMoveI_, eventMoveJ_;
+    std::vector<std::uint8_t> eventContinues_;  // the pair also exchanges continuously
+    // Per active pair (in list order): pair, V_b at the start of the step (0 for a new bridge;
+    // integrate() advances it in place), φ_mobile unless the radii are uniform. Per particle:
+    // stage films, diagonal sums or counts.
+    core::BlockOutput<ActivePair> active_;
+    core::BlockOutput<double> activeVolume_;
+    core::BlockOutput<Mobile> activeMobile_;
+    std::vector<double> bridgeStage_, q1I_, q1J_, moveI_, moveJ_;
+    std::vector<double> filmStage_, diagonal_;
+    std::vector<std::uint32_t> pairCount_, bridgeCount_;
+    std::vector<Mobile> sharedMobile_;
+    std::vector<double> distance2_;  // per candidate: |d|² (classify's first loop)
+};
+
+extern template void LiquidTransfer::apply(const NoLiquid&, core::Particles&,
+                                           const core::LeesEdwardsBox&, neighbour::VerletList&,
+                                           double, const neighbour::NearPairs*);
+extern template void LiquidTransfer::apply(const ModelA&, core::Particles&,
+                                           const core::LeesEdwardsBox&, neighbour::VerletList&,
+                                           double, const neighbour::NearPairs*);
+extern template void LiquidTransfer::apply(const ModelB1&, core::Particles&,
+                                           const core::LeesEdwardsBox&, neighbour::VerletList&,
+                                           double, const neighbour::NearPairs*);
+extern template void LiquidTransfer::apply(const ModelB2&, core::Particles&,
+                                           const core::LeesEdwardsBox&, neighbour::VerletList&,
+                                           double, const neighbour::NearPairs*);
+extern template void LiquidTransfer::apply(const ModelC&, core::Particles&,
+                                           const core::LeesEdwardsBox&, neighbour::VerletList&,
+                                           double, const neighbour::NearPairs*);
+
+}  // namespace pendular::transfer

@@ -1,0 +1,32 @@
+// Liquid model "C": bridges that fill at a finite rate, with backflow (Eqs. 19–23).
+#include "transfer/liquid/ModelC.hpp"
+
+#include <numbers>
+#include <stdexcept>
+
+namespace pendular::transfer {
+
+ModelC::ModelC(const Coefficients& c) : c_(c), k_(c.fillingRate / c.referenceTime) {
+    if (!(c.referenceFilm >= 0.0) || !(c.referenceTime > 0.0) || !(c.fillingRate > 0.0) ||
+        !(c.contactAngle >= 0.0 && c.contactAngle <= 0.5 * std::numbers::pi))
+        throw std::invalid_argument(
+            "ModelC: need L_p,0 >= 0, t_ref > 0, c_f > 0 and 0 <= contact angle <= pi/2");
+}
+
+ModelC ModelC::read(const core::Dictionary& dict, const LiquidContext& context) {
+    context.validate();
+    Coefficients c;
+    c.referenceFilm = context.readReferenceFilm(dict);
+    c.referenceTime = context.readReferenceTime(dict);
+    c.fillingRate = dict.getReal("liquid.fillingRate", 1.0, core::Range::positive());
+    c.contactAngle =
+        dict.getReal("liquid.contactAngle", 0.0, core::Range::closed(0.0, 0.5 * std::numbers::pi));
+    c.rules = BridgeRules::read(dict);
+    return ModelC(c);
+}
+
+double ModelC::interactionRange(const core::Particles& particles) const {
+    return 2.0 * LiquidBridge::maxFilmThickness(particles);
+}
+
+}  // namespace pendular::transfer
