@@ -3,7 +3,6 @@
 target_sources(pendular PRIVATE
   heat/HeatConduction.cpp
   heat/HeatContext.cpp
-  heat/HeatModelRegistry.cpp
   heat/HeatTransfer.cpp
   heat/NoHeat.cpp
   liquid/BridgeRules.cpp
