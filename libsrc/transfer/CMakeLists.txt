@@ -1,6 +1,7 @@
 # Sources of libsrc/transfer: the liquid models and their pass (liquid/), heat conduction and
 # its pass (heat/), and what both use beside them.
 target_sources(pendular PRIVATE
+  SspRk2.cpp
   heat/HeatConduction.cpp
   heat/HeatContext.cpp
   heat/HeatTransfer.cpp

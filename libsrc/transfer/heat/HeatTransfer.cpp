@@ -9,6 +9,8 @@
 #include <string>
 #include <type_traits>
 
+#include "transfer/SspRk2.hpp"
+
 namespace pendular::transfer {
 
 template <class Model>
@@ -73,13 +75,7 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
             const double sj = diagonal_[e.j] += e.conductance;
             maxRate = std::max(maxRate, std::max(si / (m[e.i] * cp), sj / (m[e.j] * cp)));
         }
-        const double wanted = std::ceil(dt * maxRate / stageLimit);
-        if (!(wanted <= maxSubSteps))
-            throw std::runtime_error("HeatTransfer: conduction would need " +
-                                     std::to_string(wanted) +
-                                     " sub-steps per time step; reduce the time step or K");
-        const int nsub = std::max(1, static_cast<int>(wanted));
-        const double tau = dt / nsub;
+        const int nsub = SspRk2::subSteps(dt, maxRate, "HeatTransfer: conduction", "K");
         subSteps_ = nsub;
 
         double* __restrict theta = p.temperature().data();
@@ -89,28 +85,32 @@ void HeatTransfer::apply(const Model& model, core::Particles& p, const core::Lee
         moved_.assign(na, 0.0);
         double* __restrict q1 = q1_.data();
         double* __restrict moved = moved_.data();
-        // Each sub-step is Heun's method; every temperature adds the energy of its contacts in
-        // list order (one serial pass per stage: the same result for every thread count).
-        for (int s = 0; s < nsub; ++s) {
-            // Stage 1: g (θ_j − θ_i) per pair [W/K · 1] from the current state.
-            std::copy(theta, theta + n, stage);
-            for (std::size_t a = 0; a < na; ++a) {
-                const ActivePair& e = act[a];
-                q1[a] = e.conductance * (theta[e.j] - theta[e.i]);
-                const double de = tau * q1[a] / cp;  // energy into i / (c_p T_ref)
-                stage[e.i] += de / m[e.i];
-                stage[e.j] -= de / m[e.j];
-            }
-            // Stage 2 and the Heun average.
-            for (std::size_t a = 0; a < na; ++a) {
-                const ActivePair& e = act[a];
-                const double q2 = e.conductance * (stage[e.j] - stage[e.i]);
-                const double flow = 0.5 * tau * (q1[a] + q2);  // [J/K]
-                moved[a] += flow;
-                theta[e.i] += flow / cp / m[e.i];
-                theta[e.j] -= flow / cp / m[e.j];
-            }
-        }
+        // Every temperature adds the energy of its contacts in list order (one serial pass per
+        // stage: the same result for every thread count).
+        SspRk2::integrate(
+            dt, nsub,
+            [&](double tau) {
+                // Stage 1: g (θ_j − θ_i) per pair [W/K · 1] from the current state.
+                std::copy(theta, theta + n, stage);
+                for (std::size_t a = 0; a < na; ++a) {
+                    const ActivePair& e = act[a];
+                    q1[a] = e.conductance * (theta[e.j] - theta[e.i]);
+                    const double de = tau * q1[a] / cp;  // energy into i / (c_p T_ref)
+                    stage[e.i] += de / m[e.i];
+                    stage[e.j] -= de / m[e.j];
+                }
+            },
+            [&](double tau, bool) {
+                // Stage 2 and the Heun average.
+                for (std::size_t a = 0; a < na; ++a) {
+                    const ActivePair& e = act[a];
+                    const double q2 = e.conductance * (stage[e.j] - stage[e.i]);
+                    const double flow = 0.5 * tau * (q1[a] + q2);  // [J/K]
+                    moved[a] += flow;
+                    theta[e.i] += flow / cp / m[e.i];
+                    theta[e.j] -= flow / cp / m[e.j];
+                }
+            });
         const double scale = model.referenceTemperature() / dt;
         for (std::size_t a = 0; a < na; ++a) rates_[act[a].pair] = moved[a] * scale;
     }

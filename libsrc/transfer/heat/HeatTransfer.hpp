@@ -21,7 +21,7 @@ namespace pendular::transfer {
 /// m_i c_p T_ref dθ_i/dt = Σ_j Q_i (Eqs. 24–25).
 ///
 /// Integrated like liquid model A (LiquidTransfer): contact graph frozen over the step,
-/// n_sub = max(1, ceil(Δt λ_max / 0.5)) sub-steps with λ_max = max_i Σ_j C K δ_ij/(m_i c_p)
+/// n_sub = max(1, ceil(Δt λ_max / 0.5)) sub-steps (SspRk2) with λ_max = max_i Σ_j C K δ_ij/(m_i c_p)
 /// [1/s], each an SSP-RK2 (Heun) step, so temperatures stay within the range of their inputs
 /// and Σ_i m_i c_p θ_i T_ref is conserved to round-off (pair exchanges are antisymmetric).
 ///
@@ -37,11 +37,6 @@ namespace pendular::transfer {
 /// aligned with the list of the last apply() and resized to pairCount() at every step.
 class HeatTransfer {
 public:
-    /// Largest τ λ_max of a sub-step (half the forward-Euler bound).
-    static constexpr double stageLimit = 0.5;
-    /// Sub-steps beyond this mean a mis-set case.
-    static constexpr int maxSubSteps = 100000;
-
     /// One step Δt [s] of a concrete model.
     template <class Model>
     void apply(const Model& model, core::Particles& particles, const core::LeesEdwardsBox& box,

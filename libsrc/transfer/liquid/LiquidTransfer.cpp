@@ -10,6 +10,7 @@
 #include <string>
 #include <type_traits>
 
+#include "transfer/SspRk2.hpp"
 #include "transfer/liquid/LiquidBridge.hpp"
 
 namespace pendular::transfer {
@@ -427,13 +428,7 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
         else
             maxRate = model.transferCoefficient() * maxSum;
     }
-    const double wanted = std::ceil(dt * maxRate / stageLimit);
-    if (!(wanted <= maxSubSteps))
-        throw std::runtime_error("LiquidTransfer: the transfer would need " +
-                                 std::to_string(wanted) +
-                                 " sub-steps per time step; reduce the time step or the rate");
-    const int nsub = std::max(1, static_cast<int>(wanted));
-    const double tau = dt / nsub;
+    const int nsub = SspRk2::subSteps(dt, maxRate, "LiquidTransfer: the transfer", "the rate");
     stats_.subSteps = nsub;
 
     // Events of the step that continue as exchanges (C: a bridge that formed) start from the
@@ -483,40 +478,43 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
         }
     };
     const double inv = 1.0 / dt;
-    // Each sub-step is Heun's method; every film adds the changes of its pairs in list order
-    // (one serial pass per stage: the result does not depend on the thread count).
-    for (int s = 0; s < nsub; ++s) {
-        // Stage 1: forward Euler from the current state.
-        std::copy(film, film + n, stage);
-        for (std::size_t a = 0; a < na; ++a) {
-            const Rates q = rates(film, vb[a], a);
-            q1I[a] = q.intoI;
-            q1J[a] = q.intoJ;
-            if constexpr (bridged) vbStage[a] = vb[a] - tau * (q.intoI + q.intoJ);  // Eq. 23
-            stage[act[a].i] += tau * q.intoI;
-            stage[act[a].j] += tau * q.intoJ;
-        }
-        // Stage 2 and the Heun average, as per-pair increments so that the volume each pair
-        // moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2. The last sub-step
-        // writes the pair's bridge and its rates (volume moved / Δt) into its history.
-        const bool last = s + 1 == nsub;
-        for (std::size_t a = 0; a < na; ++a) {
-            const Rates q = rates(stage, bridged ? vbStage[a] : 0.0, a);
-            const double dI = 0.5 * tau * (q1I[a] + q.intoI);
-            const double dJ = 0.5 * tau * (q1J[a] + q.intoJ);
-            if constexpr (bridged) vb[a] -= dI + dJ;
-            moveI[a] += dI;
-            moveJ[a] += dJ;
-            film[act[a].i] += dI;
-            film[act[a].j] += dJ;
-            if (last) {
-                neighbour::PairHistory& h = hist[act[a].pair];
-                if constexpr (bridged) h.bridgeVolume = vb[a];
-                h.rateI = moveI[a] * inv;
-                h.rateJ = moveJ[a] * inv;
+    // Every film adds the changes of its pairs in list order (one serial pass per stage: the
+    // result does not depend on the thread count).
+    SspRk2::integrate(
+        dt, nsub,
+        [&](double tau) {
+            // Stage 1: forward Euler from the current state.
+            std::copy(film, film + n, stage);
+            for (std::size_t a = 0; a < na; ++a) {
+                const Rates q = rates(film, vb[a], a);
+                q1I[a] = q.intoI;
+                q1J[a] = q.intoJ;
+                if constexpr (bridged) vbStage[a] = vb[a] - tau * (q.intoI + q.intoJ);  // Eq. 23
+                stage[act[a].i] += tau * q.intoI;
+                stage[act[a].j] += tau * q.intoJ;
             }
-        }
-    }
+        },
+        [&](double tau, bool last) {
+            // Stage 2 and the Heun average, as per-pair increments so that the volume each pair
+            // moves is known exactly: Δ = τ (Q(stage 0) + Q(stage 1)) / 2. The last sub-step
+            // writes the pair's bridge and its rates (volume moved / Δt) into its history.
+            for (std::size_t a = 0; a < na; ++a) {
+                const Rates q = rates(stage, bridged ? vbStage[a] : 0.0, a);
+                const double dI = 0.5 * tau * (q1I[a] + q.intoI);
+                const double dJ = 0.5 * tau * (q1J[a] + q.intoJ);
+                if constexpr (bridged) vb[a] -= dI + dJ;
+                moveI[a] += dI;
+                moveJ[a] += dJ;
+                film[act[a].i] += dI;
+                film[act[a].j] += dJ;
+                if (last) {
+                    neighbour::PairHistory& h = hist[act[a].pair];
+                    if constexpr (bridged) h.bridgeVolume = vb[a];
+                    h.rateI = moveI[a] * inv;
+                    h.rateJ = moveJ[a] * inv;
+                }
+            }
+        });
 }
 
 template <class Model>

@@ -33,7 +33,7 @@ namespace pendular::transfer {
 ///     after the step's events.)
 ///  2. Continuous exchange (A: touching pairs, Eq. 11; C: bridged pairs, Eqs. 19–23), integrated
 ///     over Δt with the contact graph frozen. The system is stiff (h_c Δt up to ≈ 32, physics.md
-///     §4 "Stiffness"), so it is sub-cycled: n_sub = max(1, ceil(Δt λ_max / 0.5)) with λ_max a
+///     §4 "Stiffness"), so it is sub-cycled (SspRk2): n_sub = max(1, ceil(Δt λ_max / 0.5)) with λ_max a
 ///     bound on the largest diagonal rate (A: h_c max_i Z_i; C: (c_f/t_ref) max(2, max_i Σ_j
 ///     φ_mobile,ij); C with sharedAmongBridges, where i's terms are φ_mobile,ij / n_b,i and
 ///     their sum is at most max_j φ_mobile,ij < 1: 2 c_f/t_ref). Each sub-step is SSP-RK2 (Heun: the mean of two forward-Euler stages), which
@@ -65,10 +65,6 @@ namespace pendular::transfer {
 /// count.
 class LiquidTransfer {
 public:
-    /// Largest τ λ_max of a sub-step (half the forward-Euler positivity bound).
-    static constexpr double stageLimit = 0.5;
-    /// Sub-steps beyond this mean a mis-set case (Δt far too large for the transfer rate).
-    static constexpr int maxSubSteps = 100000;
     /// Candidate pairs per thread of the classification (PassThreads; default 5 000).
     void setMinPairsPerThread(std::size_t pairs) { passThreads_.minPairsPerThread = pairs; }
 

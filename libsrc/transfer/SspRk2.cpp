@@ -1,0 +1,20 @@
+// SSP-RK2 (Heun) sub-cycling of a stiff pair exchange over one time step (liquid A, C; heat).
+#include "transfer/SspRk2.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace pendular::transfer {
+
+int SspRk2::subSteps(double dt, double maxRate, std::string_view what, std::string_view remedy) {
+    const double wanted = std::ceil(dt * maxRate / stageLimit);
+    if (!(wanted <= maxSubSteps))
+        throw std::runtime_error(std::string(what) + " would need " + std::to_string(wanted) +
+                                 " sub-steps per time step; reduce the time step or " +
+                                 std::string(remedy));
+    return std::max(1, static_cast<int>(wanted));
+}
+
+}  // namespace pendular::transfer
