@@ -8,18 +8,32 @@ namespace pendular::core {
 
 /// Allowed interval of a numeric value. Each bound is optional and open or closed.
 struct Range {
-    std::optional<double> lower;
+    std::optional<double> lower = std::nullopt;
     bool lowerInclusive = true;
-    std::optional<double> upper;
+    std::optional<double> upper = std::nullopt;
     bool upperInclusive = true;
 
     static Range any() { return {}; }
-    static Range positive() { return {0.0, false, std::nullopt, true}; }      // (0, inf)
-    static Range nonNegative() { return {0.0, true, std::nullopt, true}; }    // [0, inf)
-    static Range open(double a, double b) { return {a, false, b, false}; }    // (a, b)
-    static Range closed(double a, double b) { return {a, true, b, true}; }    // [a, b]
-    static Range leftOpen(double a, double b) { return {a, false, b, true}; } // (a, b]
-    static Range atLeast(double a) { return {a, true, std::nullopt, true}; }  // [a, inf)
+    /// (0, inf)
+    static Range positive() { return {.lower = 0.0, .lowerInclusive = false}; }
+    /// [0, inf)
+    static Range nonNegative() { return {.lower = 0.0}; }
+    /// (a, b)
+    static Range open(double a, double b) {
+        return {.lower = a, .lowerInclusive = false, .upper = b, .upperInclusive = false};
+    }
+    /// [a, b]
+    static Range closed(double a, double b) { return {.lower = a, .upper = b}; }
+    /// (a, b]
+    static Range leftOpen(double a, double b) {
+        return {.lower = a, .lowerInclusive = false, .upper = b};
+    }
+    /// [a, b): from a up to, not including, b
+    static Range rightOpen(double a, double b) {
+        return {.lower = a, .upper = b, .upperInclusive = false};
+    }
+    /// [a, inf)
+    static Range atLeast(double a) { return {.lower = a}; }
 
     bool contains(double v) const;
     /// Human-readable form used in messages, e.g. "0 < value <= 1".

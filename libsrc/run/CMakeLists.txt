@@ -1,5 +1,5 @@
 # Sources of libsrc/run: the run drivers behind the applications (read a case, run, write).
 target_sources(pendularIO PRIVATE ParticleParameters.cpp ProgressReporter.cpp BinaryCollisionRun.cpp
-               ShearFlowRun.cpp ShearSetup.cpp LiquidTransport.cpp
+               ShearFlowRun.cpp ShearSetup.cpp Transport.cpp TransportRegistry.cpp LiquidTransport.cpp
                HeatTransport.cpp StaticBedRun.cpp StopRequest.cpp StateCheckpoint.cpp
                RunOutputs.cpp RunInputs.cpp ResourceCheck.cpp CostModel.cpp RunPlan.cpp CaseRunner.cpp SolverRegistry.cpp)

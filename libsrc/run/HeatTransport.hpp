@@ -1,65 +1,58 @@
 // Heat side of a run: conduction model, hot/cold layers, booking, heat flux measurements.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <memory>
+#include <string_view>
 
-#include "boundary/FixedLayers.hpp"
-#include "measure/AveragingRegion.hpp"
-#include "run/TransportBooks.hpp"
-#include "run/TransportSample.hpp"
-#include "solver/DemSolver.hpp"
+#include "io/CaseDictionary.hpp"
+#include "run/Transport.hpp"
 #include "transfer/heat/HeatModel.hpp"
 #include "transfer/heat/HeatTransfer.hpp"
 
 namespace pendular::run {
 
-/// Couples a heat model (transfer::HeatModel) to a DemSolver run (physics.md §5): temperatures
-/// start on the linear profile between the cold bottom (θ = 0) and hot top (θ = 1) layers; after
-/// every DEM step conduction moves heat, the layers reset θ and the books are checked:
-/// Σ m c_p θ T_ref = initial + injected − removed. Samples give q_cond, q_conv [W/m²], their
-/// scaled forms q* = q_y/(−K ∇_y T) (Eq. 30) with ∇_y T = T_ref/(distance between the
-/// layers) or the fitted gradient of the binned θ profile, and Z_c.
-class HeatTransport {
+/// The heat of a run (physics.md §5): a transfer::HeatModel conducts it through the bed.
+/// Temperatures start on the linear profile between the cold bottom (θ = 0) and hot top (θ = 1)
+/// layers; after every DEM step conduction moves heat, the layers reset θ and the books are
+/// checked: Σ m c_p θ T_ref = initial + injected − removed. Samples give q_cond, q_conv
+/// [W/m²], their scaled forms q* = q_y/(−K ∇_y T) (Eq. 30) with ∇_y T = T_ref/(layer distance)
+/// or the fitted gradient of the binned θ profile, and Z_c.
+///
+/// Case keys: heat.model and the model's keys (transfer::HeatModelRegistry); with shear, heat.Pe
+/// is reported in the summary.
+class HeatTransport final : public Transport {
 public:
-    struct Settings {
-        boundary::FixedLayers layers;
-        measure::AveragingRegion region;
-        double layerDistance;  ///< distance over which θ goes from 0 to 1 [m]
-        std::size_t profileBins;
-    };
+    static constexpr std::string_view kind = "heat";
 
-    HeatTransport(transfer::HeatModel model, const Settings& settings);
+    /// Factory of TransportRegistry: reads heat.model and the model's keys.
+    static std::unique_ptr<Transport> read(const io::CaseDictionary& dict, const Context& context);
 
-    void initialise(solver::DemSolver& dem);
-    void afterStep(solver::DemSolver& dem);
-    TransportSample sample(const solver::DemSolver& dem) const;
+    HeatTransport(transfer::HeatModel model, const Context& context, double peclet);
 
+    Quantity quantity() const override { return {kind, "W/m^2", "K/m"}; }
+    std::string_view modelName() const override;
     const transfer::HeatModel& model() const { return model_; }
     double conductivity() const { return conductivity_; }
-    double heatCapacity() const { return heatCapacity_; }
-    double referenceTemperature() const { return referenceTemperature_; }
-    double maxBalanceError() const { return maxBalanceError_; }
-    nlohmann::json books(const solver::DemSolver& dem) const;
 
-    /// The running books, for checkpoints.
-    TransportBooks runningBooks() const { return {initial_, injected_, removed_, maxBalanceError_}; }
-    /// Continues from saved books instead of initialise() (restart).
-    void restoreBooks(const TransportBooks& b) {
-        initial_ = b.initial;
-        injected_ = b.injected;
-        removed_ = b.removed;
-        maxBalanceError_ = b.maxBalanceError;
-    }
+    void afterStep(solver::DemSolver& dem) override;
+    TransportSample sample(const solver::DemSolver& dem) override;
+
+    void describe(RunPlan& plan) const override;
+    /// The fastest relaxation time of a particle, min_i m c_p / Σ_j C K δ_ij [s], of the
+    /// contacts of the frozen bed (a bed of equal spheres); throws if no particle touches.
+    double transferTime(const solver::DemSolver& frozenBed) const override;
 
 private:
+    void initialise(solver::DemSolver& dem) override;
+    void addStock(nlohmann::json& books, const solver::DemSolver& dem) const override;
+    void addModelSummary(nlohmann::json& summary) const override;
     double balanceError(const solver::DemSolver& dem) const;
 
     transfer::HeatModel model_;
-    Settings s_;
-    transfer::HeatTransfer transfer_;
+    Context context_;
+    double peclet_;  ///< heat.Pe as given (0 if not), for the summary
     double conductivity_ = 0.0, heatCapacity_ = 1.0, referenceTemperature_ = 1.0;
-    double initial_ = 0.0, injected_ = 0.0, removed_ = 0.0;
-    double maxBalanceError_ = 0.0;
+    transfer::HeatTransfer transfer_;
 };
 
 }  // namespace pendular::run

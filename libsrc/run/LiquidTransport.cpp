@@ -1,24 +1,59 @@
 // Liquid side of a run: transfer model, wet/dry layers, booking, flux measurements.
 #include "run/LiquidTransport.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "measure/TransportMeasurement.hpp"
 #include "transfer/liquid/LiquidInventory.hpp"
+#include "transfer/liquid/LiquidModelRegistry.hpp"
 
 namespace pendular::run {
 
-LiquidTransport::LiquidTransport(transfer::LiquidModel model, const Settings& settings)
-    : model_(std::move(model)), s_(settings) {
+using core::Range;
+
+std::unique_ptr<Transport> LiquidTransport::read(const io::CaseDictionary& dict,
+                                                 const Context& context) {
+    const transfer::LiquidContext liquidContext{.shearRate = context.shearRate,
+                                                .diameter = context.diameter,
+                                                .effectiveRadius = 0.5 * context.diameter};
+    auto model = transfer::LiquidModelRegistry::create(dict, liquidContext);
+    double referenceTime = 0.0, gamma = 0.0, epsilon = 0.0;
+    if (context.shearRate == 0.0) {
+        referenceTime = dict.getReal("liquid.referenceTime", Range::positive());
+    } else if (dict.contains("liquid.Gamma")) {
+        gamma = dict.getReal("liquid.Gamma", Range::positive());
+    }
+    if (dict.contains("liquid.epsilon")) epsilon = dict.getReal("liquid.epsilon", Range::positive());
+    // Coefficients of the liquid models not chosen may stay (sweeps switch models).
+    for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
+    return std::make_unique<LiquidTransport>(std::move(model), context, referenceTime, gamma,
+                                             epsilon);
+}
+
+LiquidTransport::LiquidTransport(transfer::LiquidModel model, const Context& context,
+                                 double referenceTime, double gamma, double epsilon)
+    : model_(std::move(model)),
+      context_(context),
+      referenceTime_(referenceTime),
+      gamma_(gamma),
+      epsilon_(epsilon) {
     referenceFilm_ = std::visit([](const auto& m) { return m.referenceFilm(); }, model_);
+    rateScale_ = frozen() ? 1.0 / referenceTime_ : context_.shearRate;
+}
+
+std::string_view LiquidTransport::modelName() const {
+    return transfer::LiquidModelRegistry::nameOf(model_);
 }
 
 void LiquidTransport::initialise(solver::DemSolver& dem) {
+    const auto& layers = geometry().layers;
     auto& p = dem.particles();
     for (std::size_t i = 0; i < p.size(); ++i)
-        p.liquid()[i] = s_.layers.linearProfile(p.position()[i].y(), referenceFilm_);
+        p.liquid()[i] = layers.linearProfile(p.position()[i].y(), referenceFilm_);
     for (auto& h : dem.neighbours().history()) {
         h.hasBridge = false;
         h.bridgeVolume = 0.0;
@@ -27,13 +62,12 @@ void LiquidTransport::initialise(solver::DemSolver& dem) {
     dem.updateNeighbours();
     // No bridges yet; the profile already satisfies the layers: nothing to book before the
     // start.
-    const auto b = s_.layers.applyLiquid(p, dem.neighbours(), referenceFilm_, {});
+    const auto b = layers.applyLiquid(p, dem.neighbours(), referenceFilm_, {});
     (void)b;
-    initial_ = transfer::LiquidInventory::of(p, dem.neighbours()).total();
-    injected_ = removed_ = maxBalanceError_ = 0.0;
+    books_ = {.initial = transfer::LiquidInventory::of(p, dem.neighbours()).total()};
 }
 
-void LiquidTransport::beforeStep(solver::DemSolver& dem) const {
+void LiquidTransport::beforeStep(solver::DemSolver& dem) {
     // Round the film range up so the list is not rebuilt every time a film grows a little.
     const double range = transfer::LiquidTransfer::interactionRange(model_, dem.particles());
     if (range > dem.interactionRange()) dem.setInteractionRange(1.25 * range);
@@ -46,10 +80,10 @@ void LiquidTransport::afterStep(solver::DemSolver& dem) {
     const auto near = dem.nearPairs();
     transfer_.apply(model_, dem.particles(), dem.box(), dem.neighbours(), dem.timeStep(),
                     near ? &*near : nullptr);
-    const auto b = s_.layers.applyLiquid(dem.particles(), dem.neighbours(), referenceFilm_,
-                                         transfer_.trackedPairs());
-    injected_ += b.injected;
-    removed_ += b.removed;
+    const auto b = geometry().layers.applyLiquid(dem.particles(), dem.neighbours(),
+                                                 referenceFilm_, transfer_.trackedPairs());
+    books_.injected += b.injected;
+    books_.removed += b.removed;
 }
 
 double LiquidTransport::balanceError(const solver::DemSolver& dem) const {
@@ -58,46 +92,77 @@ double LiquidTransport::balanceError(const solver::DemSolver& dem) const {
         throw std::runtime_error("liquid transfer produced a negative volume (film " +
                                  std::to_string(inv.minFilm) + ", bridge " +
                                  std::to_string(inv.minBridge) + " m^3)");
-    const double expected = initial_ + injected_ - removed_;
-    const double scale = std::max({initial_ + injected_, referenceFilm_, 1e-300});
-    return std::abs(inv.total() - expected) / scale;
+    return Transport::balanceError(
+        inv.total(), std::max({books_.initial + books_.injected, referenceFilm_, 1e-300}));
 }
 
 TransportSample LiquidTransport::sample(const solver::DemSolver& dem) {
     using measure::TransportMeasurement;
+    const Geometry& g = geometry();
     const auto& p = dem.particles();
-    const auto& list = dem.neighbours();
-    const auto hist = list.history();
+    const auto hist = dem.neighbours().history();
     TransportSample t;
-    t.qCond =
-        TransportMeasurement::conductiveFlux(p, dem.box(), list, s_.region, [&](std::size_t k) {
+    t.qCond = TransportMeasurement::conductiveFlux(
+        p, dem.box(), dem.neighbours(), g.region, [&](std::size_t k) {
             return std::pair<double, double>{hist[k].rateI, hist[k].rateJ};
         });
-    t.qConv = TransportMeasurement::convectiveFlux(p, p.liquid(), s_.region);
-    const double scale = -s_.rateScale * s_.imposedGradient / s_.diameter;
+    t.qConv = TransportMeasurement::convectiveFlux(p, p.liquid(), g.region);
+    const double d = context_.diameter;
     // No liquid (model none): nothing to scale with, the fluxes are zero.
-    t.qCondStar = scale != 0.0 ? t.qCond.y() / scale : 0.0;
-    t.qConvStar = scale != 0.0 ? t.qConv.y() / scale : 0.0;
-    const auto profile =
-        TransportMeasurement::profile(p, p.liquid(), dem.box().length(), s_.profileBins, s_.region);
+    const double scale = -rateScale_ * (referenceFilm_ / g.layerDistance) / d;
+    const auto profile = TransportMeasurement::profile(p, p.liquid(), dem.box().length(),
+                                                       g.profileBins, g.region);
     t.fittedGradient = profile.slope;
-    const double fitted = -s_.rateScale * profile.slope / s_.diameter;
-    t.qCondStarFitted = fitted != 0.0 ? t.qCond.y() / fitted : 0.0;
-    t.qConvStarFitted = fitted != 0.0 ? t.qConv.y() / fitted : 0.0;
-    const auto z = TransportMeasurement::coordination(p, dem.box(), list, s_.region);
-    t.Zc = z.contacts;
-    t.Zb = z.bridges;
+    finishSample(t, dem, scale, -rateScale_ * profile.slope / d);
     t.balanceRelError = balanceError(dem);
-    maxBalanceError_ = std::max(maxBalanceError_, t.balanceRelError);
+    books_.maxBalanceError = std::max(books_.maxBalanceError, t.balanceRelError);
     return t;
 }
 
-nlohmann::json LiquidTransport::books(const solver::DemSolver& dem) const {
+void LiquidTransport::describe(RunPlan& plan) const {
+    std::visit(
+        [&](const auto& m) {
+            if constexpr (requires { m.transferCoefficient(); })
+                plan.add("transferCoefficient", m.transferCoefficient(), "1/s",
+                         frozen() ? "h_c" : "h_c = gamma/Gamma");
+            if (frozen())
+                plan.add("referenceTime", referenceTime_, "s", "t_ref (liquid.referenceTime)");
+            else if constexpr (requires { m.coefficients().referenceTime; })
+                plan.add("referenceTime", m.coefficients().referenceTime, "s",
+                         "t_ref = Gamma/gamma");
+        },
+        model_);
+}
+
+double LiquidTransport::transferTime(const solver::DemSolver&) const { return referenceTime_; }
+
+std::optional<double> LiquidTransport::chainFlux(double chainLength) const {
+    return std::visit(
+        [&](const auto& m) -> std::optional<double> {
+            if constexpr (requires { m.chainFlux(chainLength); }) return m.chainFlux(chainLength);
+            else return std::nullopt;
+        },
+        model_);
+}
+
+void LiquidTransport::addStock(nlohmann::json& books, const solver::DemSolver& dem) const {
     const auto inv = transfer::LiquidInventory::of(dem.particles(), dem.neighbours());
-    return {
-        {"initial", initial_},    {"injected", injected_},      {"removed", removed_},
-        {"films", inv.film},      {"bridges", inv.bridge},      {"bridgeCount", inv.bridges},
-        {"minFilm", inv.minFilm}, {"minBridge", inv.minBridge}, {"maxRelError", maxBalanceError_}};
+    books["films"] = inv.film;
+    books["bridges"] = inv.bridge;
+    books["bridgeCount"] = inv.bridges;
+    books["minFilm"] = inv.minFilm;
+    books["minBridge"] = inv.minBridge;
+}
+
+void LiquidTransport::addModelSummary(nlohmann::json& summary) const {
+    summary["Gamma"] = gamma_;
+    summary["epsilon"] = epsilon_;
+    summary["referenceFilm"] = referenceFilm_;
+    if (frozen()) summary["referenceTime"] = referenceTime_;
+    if (const auto rules = transfer::LiquidModelRegistry::bridgeRulesOf(model_)) {
+        summary["bridgeLifetime"] = transfer::BridgeRules::name(rules->lifetime);
+        summary["mobileSharing"] = transfer::BridgeRules::name(rules->sharing);
+    }
 }
 
 }  // namespace pendular::run

@@ -21,7 +21,7 @@ ParticleParameters ParticleParameters::read(const io::CaseDictionary& dict, Stif
     dict.getWord("contact.model", "linearSpringDashpot", {"linearSpringDashpot"});
     p.restitution = dict.getReal("contact.restitution", 0.9, Range::leftOpen(0.0, 1.0));
     p.friction = dict.getReal("contact.friction", 0.1, Range::nonNegative());
-    p.poissonRatio = dict.getReal("contact.poissonRatio", 0.45, {0.0, true, 0.5, false});
+    p.poissonRatio = dict.getReal("contact.poissonRatio", 0.45, Range::rightOpen(0.0, 0.5));
     p.stiffnessRatio = dict.getReal("contact.stiffnessRatio", 1.0, Range::positive());
     p.stepsPerContactTime =
         dict.getInt("run.stepsPerContactTime", defaultStepsPerContactTime, Range::atLeast(10));

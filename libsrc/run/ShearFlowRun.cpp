@@ -22,9 +22,7 @@
 #include "measure/SteadyState.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ShearSetup.hpp"
-#include "transfer/heat/HeatModelRegistry.hpp"
 #include "setup/RandomPacking.hpp"
-#include "transfer/liquid/LiquidModelRegistry.hpp"
 
 namespace pendular::run {
 
@@ -42,8 +40,8 @@ long long stepsOf(double interval, double strainPerStep) {
 }  // namespace
 
 ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
-                           Transport transport, bool restart)
-    : caseDir_(caseDir), transport_(transport), restart_(restart) {
+                           std::string_view transport, bool restart)
+    : caseDir_(caseDir), kind_(&TransportRegistry::find(transport)), restart_(restart) {
     params_ = ParticleParameters::read(dict, ParticleParameters::Stiffness::fromGammaStar, 50);
     volumeFraction_ = dict.getReal("particles.volumeFraction", Range::open(0.0, 0.7));
     boxLength_ = dict.getReal("particles.boxLength", 15.0, Range::atLeast(4.0));
@@ -53,44 +51,38 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
         endStrain_ = dict.getReal("run.maxStrain", 20.0, Range::positive());
         steadyTolerance_ = dict.getReal("run.steadyTolerance", 0.05, Range::open(0.0, 1.0));
         steadyMinStrain_ = dict.getReal("run.steadyMinStrain", 5.0, Range::nonNegative());
-        averageFrom_ = dict.getReal("run.averageFromStrain", 0.0, {0.0, true, endStrain_, false});
+        averageFrom_ = dict.getReal("run.averageFromStrain", 0.0, Range::rightOpen(0.0, endStrain_));
     } else {
         endStrain_ = dict.getReal("run.endStrain", Range::positive());
         averageFrom_ = dict.getReal("run.averageFromStrain", 0.5 * endStrain_,
-                                    {0.0, true, endStrain_, false});
+                                    Range::rightOpen(0.0, endStrain_));
     }
     seed_ = dict.getInt("run.seed", 1, Range::nonNegative());
     threads_ = dict.getInt("run.threads", 1, Range::atLeast(1));
     skin_ = dict.getReal("run.neighbourSkin", 0.2, Range::open(0.0, 1.0));
     innerSkin_ = dict.getReal("run.innerSkin", ShearSetup::defaultInnerSkin,
-                              {0.0, true, skin_, false});
+                              Range::rightOpen(0.0, skin_));
     seriesInterval_ = dict.getReal("write.seriesInterval", 0.01, Range::positive());
     vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
     checkpointInterval_ = dict.getReal("write.checkpointInterval", 0.0, Range::nonNegative());
     progressInterval_ = dict.getReal("write.progressInterval", 10.0, Range::nonNegative());
     bins_ = dict.getInt("write.profileBins", 15, Range::atLeast(3));
-    const Range layerRange{0.0, false, 0.5 * boxLength_ - 0.5, false};
+    const std::string section(kind_->name);
+    dict.require(std::string(kind_->modelKey), TransportRegistry::modelList(*kind_) +
+                                                   "; none shears the bed without " + section);
+    transport_ = kind_->read(dict, {.shearRate = params_.shearRate,
+                                    .diameter = params_.diameter,
+                                    .density = params_.density});
+    layerThickness_ = dict.getReal(section + ".layerThickness", 1.0,
+                                   Range::open(0.0, 0.5 * boxLength_ - 0.5));
+    // The sections of the other transported quantities belong to the other applications.
     std::map<std::string, std::string> otherSection;
-    if (transport_ == Transport::liquid) {
-        dict.require("liquid.model", "none, A, B1, B2 or C; none shears the bed dry");
-        transfer::LiquidContext context{params_.shearRate, params_.diameter, 0.5 * params_.diameter};
-        liquid_ = transfer::LiquidModelRegistry::create(dict, context);
-        layerThickness_ = dict.getReal("liquid.layerThickness", 1.0, layerRange);
-        if (dict.contains("liquid.Gamma")) gamma_ = dict.getReal("liquid.Gamma", Range::positive());
-        if (dict.contains("liquid.epsilon"))
-            epsilon_ = dict.getReal("liquid.epsilon", Range::positive());
-        // Coefficients of the liquid models not chosen may stay (sweeps switch models).
-        for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
-        otherSection["heat"] = "[heat] is read by shearFlowHeat and staticBed";
-    } else {
-        dict.require("heat.model", "none or conduction");
-        transfer::HeatContext context{params_.shearRate, params_.diameter, params_.density};
-        heat_ = transfer::HeatModelRegistry::create(dict, context);
-        layerThickness_ = dict.getReal("heat.layerThickness", 1.0, layerRange);
-        if (dict.contains("heat.Pe")) peclet_ = dict.getReal("heat.Pe", Range::positive());
-        for (const auto key : transfer::HeatModelRegistry::keys()) dict.markUsed(std::string(key));
-        otherSection["liquid"] = "[liquid] is read by shearFlowLiquid and staticBed";
-    }
+    for (const auto& other : TransportRegistry::entries())
+        if (other.name != kind_->name)
+            otherSection[std::string(other.name)] = "[" + std::string(other.name) +
+                                                    "] is read by " +
+                                                    std::string(other.shearApplication) +
+                                                    " and staticBed";
     dict.checkAllUsed(otherSection);
 
     const auto checkpointPath = caseDir_ / "checkpoint" / "state.h5";
@@ -186,24 +178,12 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
 
 void ShearFlowRun::makePlan(double particles) {
     plan_.application = appName();
-    std::string transport = "none";
-    if (liquid_) transport = std::string(transfer::LiquidModelRegistry::nameOf(*liquid_));
-    if (heat_) transport = std::string(transfer::HeatModelRegistry::nameOf(*heat_));
-    plan_.model = transport;
+    plan_.model = std::string(transport_->modelName());
     plan_.add("N", particles, "", "particles");
     plan_.add("kn", params_.kn, "N/m", "Eq. 26");
     plan_.add("contactTime", params_.contactTime, "s", "t_c, Eqs. 5-6");
     plan_.add("dt", params_.timeStep, "s", "t_c/N_tc");
-    if (liquid_) {
-        if (const auto* a = std::get_if<transfer::ModelA>(&*liquid_))
-            plan_.add("transferCoefficient", a->transferCoefficient(), "1/s", "h_c = gamma/Gamma");
-        if (const auto* c = std::get_if<transfer::ModelC>(&*liquid_))
-            plan_.add("referenceTime", c->coefficients().referenceTime, "s", "t_ref = Gamma/gamma");
-    }
-    if (heat_) {
-        if (const auto* c = std::get_if<transfer::HeatConduction>(&*heat_))
-            plan_.add("conductivity", c->coefficients().conductivity, "W/(m K)", "K from Pe, Eq. 34");
-    }
+    transport_->describe(plan_);
     plan_.add("stepsPerUnitStrain", 1.0 / strainPerStep_);
     const long long done = checkpoint_ ? checkpoint_->int64Attribute("solver/step") : 0;
     if (checkpoint_) plan_.add("restartStep", static_cast<double>(done), "", "from the checkpoint");
@@ -211,8 +191,7 @@ void ShearFlowRun::makePlan(double particles) {
     plan_.totalSteps = static_cast<double>(totalSteps_);
     plan_.particleSteps = static_cast<double>(totalSteps_ - done) * particles;
     plan_.particleStepsPerSecond = CostModel::particleStepsPerSecond(
-        volumeFraction_, transport == "conduction" ? "conduction" : transport,
-        static_cast<int>(threads_));
+        volumeFraction_, plan_.model, static_cast<int>(threads_));
 }
 
 std::size_t ShearFlowRun::steadyWindowSamples() const {
@@ -221,14 +200,12 @@ std::size_t ShearFlowRun::steadyWindowSamples() const {
                     static_cast<std::size_t>(std::ceil(steadyMinStrain_ / interval - 1e-9)));
 }
 
-std::string ShearFlowRun::appName(Transport transport) {
-    return transport == Transport::liquid ? "shearFlowLiquid" : "shearFlowHeat";
-}
+std::string ShearFlowRun::appName() const { return std::string(kind_->shearApplication); }
 
 std::vector<RunOutputs::Column> ShearFlowRun::columns() const {
-    const bool wet = transport_ == Transport::liquid;
-    const std::string q = wet ? "m/s" : "W/m^2";
-    const std::string what = wet ? "liquid" : "heat";
+    const auto quantity = transport_->quantity();
+    const std::string q(quantity.fluxUnit);
+    const std::string what(quantity.name);
     return {{"time", "s", "simulation time"},
             {"strain", "1", "shear strain gamma t"},
             {"qcondX", q, "conductive " + what + " flux, x (Eq. 31)"},
@@ -241,15 +218,15 @@ std::vector<RunOutputs::Column> ShearFlowRun::columns() const {
             {"qconvStar", "1", "scaled convective flux, imposed gradient (Eq. 32 / 30)"},
             {"qcondStarFitted", "1", "scaled conductive flux, fitted gradient"},
             {"qconvStarFitted", "1", "scaled convective flux, fitted gradient"},
-            {"fittedGradient", wet ? "m^3/m" : "K/m", "gradient of the binned mean profile"},
+            {"fittedGradient", std::string(quantity.gradientUnit),
+             "gradient of the binned mean profile"},
             {"Zc", "1", "contact coordination number in the region (Eq. 33)"},
             {"Zb", "1", "bridge coordination number in the region (Eq. 33)"},
             {"pcStar", "1", "contact pressure p_c d_p/k_n (Eq. 28)"},
             {"pkStar", "1", "kinetic pressure d_p/k_n"},
             {"sigmaxyStar", "1", "shear stress sigma_xy d_p/k_n (Eq. 27)"},
             {"granularTemperatureStar", "1", "granular temperature T/(gamma d_p)^2"},
-            {wet ? "liquidBalanceRelError" : "heatBalanceRelError", "1",
-             "relative error of the " + what + " balance"},
+            {what + "BalanceRelError", "1", "relative error of the " + what + " balance"},
             {"maxOverlapOverDiameter", "1", "largest overlap / d_p"}};
 }
 
@@ -274,28 +251,16 @@ void ShearFlowRun::execute() {
     const std::size_t n = dem.particles().size();
     const double h = dem.box().length();
     const double ell = layerThickness_ * d;
-    const boundary::FixedLayers layers(ell, h - ell);
-    const measure::AveragingRegion region{ell, h - ell, h * h * (h - 2.0 * ell)};
-
-    std::unique_ptr<LiquidTransport> liquid;
-    std::unique_ptr<HeatTransport> heat;
-    std::string modelName;
-    if (liquid_) {
-        modelName = std::string(transfer::LiquidModelRegistry::nameOf(*liquid_));
-        const double lp0 = std::visit([](const auto& m) { return m.referenceFilm(); }, *liquid_);
-        liquid = std::make_unique<LiquidTransport>(
-            *liquid_, LiquidTransport::Settings{layers, region, lp0 / (h - 2.0 * ell), gamma, d,
-                                                static_cast<std::size_t>(bins_)});
-        if (checkpoint_) liquid->restoreBooks(StateCheckpoint::loadBooks(*checkpoint_, "liquid"));
-        else liquid->initialise(dem);
-    } else {
-        modelName = std::string(transfer::HeatModelRegistry::nameOf(*heat_));
-        heat = std::make_unique<HeatTransport>(
-            *heat_, HeatTransport::Settings{layers, region, h - 2.0 * ell,
-                                            static_cast<std::size_t>(bins_)});
-        if (checkpoint_) heat->restoreBooks(StateCheckpoint::loadBooks(*checkpoint_, "heat"));
-        else heat->initialise(dem);
-    }
+    const Transport::Geometry geometry{
+        .layers = boundary::FixedLayers(ell, h - ell),
+        .region = {.yLow = ell, .yHigh = h - ell, .volume = h * h * (h - 2.0 * ell)},
+        .layerDistance = h - 2.0 * ell,
+        .profileBins = static_cast<std::size_t>(bins_)};
+    Transport& transport = *transport_;
+    const std::string section(transport.quantity().name);
+    const std::string modelName(transport.modelName());
+    if (checkpoint_) transport.resume(geometry, StateCheckpoint::loadBooks(*checkpoint_, section));
+    else transport.start(dem, geometry);
     std::map<std::string, measure::BlockAverage> avg;
     if (checkpoint_) avg = StateCheckpoint::loadAverages(*checkpoint_);
     RunOutputs out = checkpoint_ ? RunOutputs(caseDir_, columns(), *checkpoint_)
@@ -304,15 +269,14 @@ void ShearFlowRun::execute() {
 
     const long long totalSteps = totalSteps_;
     const double scale = d / params_.kn;
-    const double lp0 = liquid ? liquid->referenceFilm() : 0.0;
+    const double lp0 = transport.referenceFilm();
 
     auto writeCheckpoint = [&] {
         io::CheckpointWriter w(checkpointPath);
         w.putStringAttribute("application", appName());
         inputs_->save(w, appName());
         StateCheckpoint::saveSolver(w, dem);
-        if (liquid) StateCheckpoint::saveBooks(w, "liquid", liquid->runningBooks());
-        else StateCheckpoint::saveBooks(w, "heat", heat->runningBooks());
+        StateCheckpoint::saveBooks(w, section, transport.runningBooks());
         StateCheckpoint::saveAverages(w, avg);
         out.save(w);
         w.commit();
@@ -321,7 +285,7 @@ void ShearFlowRun::execute() {
     auto sampleRow = [&] {
         const auto& st = dem.statistics();
         const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
-        const TransportSample t = liquid ? liquid->sample(dem) : heat->sample(dem);
+        const TransportSample t = transport.sample(dem);
         const double pc = stress.contactPressure() * scale;
         const double sxy = stress.total()(0, 1) * scale;
         const double temp = stress.granularTemperature / (gamma * gamma * d * d);
@@ -378,10 +342,9 @@ void ShearFlowRun::execute() {
         const bool regular = s % seriesSteps_ == 0;
         const bool last = s == totalSteps;
         if (regular || last) dem.requestStatistics();
-        if (liquid) liquid->beforeStep(dem);
+        transport.beforeStep(dem);
         dem.step();
-        if (liquid) liquid->afterStep(dem);
-        else heat->afterStep(dem);
+        transport.afterStep(dem);
         progress.update(dem.strain(), s);
         if (vtkSteps_ > 0 && s % vtkSteps_ == 0) out.writeSnapshot(dem, lp0);
         if (regular) {
@@ -464,22 +427,7 @@ void ShearFlowRun::execute() {
         summary[key] = a.mean();
         summary[key + "Error"] = a.error();
     }
-    if (liquid) {
-        summary["Gamma"] = gamma_;
-        summary["epsilon"] = epsilon_;
-        summary["referenceFilm"] = liquid->referenceFilm();
-        summary["liquidBalanceRelError"] = liquid->maxBalanceError();
-        summary["liquid"] = liquid->books(dem);
-        if (const auto rules = transfer::LiquidModelRegistry::bridgeRulesOf(*liquid_)) {
-            summary["bridgeLifetime"] = transfer::BridgeRules::name(rules->lifetime);
-            summary["mobileSharing"] = transfer::BridgeRules::name(rules->sharing);
-        }
-    } else {
-        summary["Pe"] = peclet_;
-        summary["conductivity"] = heat->conductivity();
-        summary["heatBalanceRelError"] = heat->maxBalanceError();
-        summary["heat"] = heat->books(dem);
-    }
+    transport.summarise(summary, dem);
     io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);
     std::cout << appName() << " (" << modelName << "): q*_cond = " << avg["qcondStar"].mean()
               << " ± " << avg["qcondStar"].error() << ", q*_conv = " << avg["qconvStar"].mean()

@@ -8,8 +8,8 @@
 
 #include "io/CaseDictionary.hpp"
 #include "io/CheckpointFile.hpp"
-#include "run/HeatTransport.hpp"
-#include "run/LiquidTransport.hpp"
+#include "run/Transport.hpp"
+#include "run/TransportRegistry.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/RunInputs.hpp"
 #include "run/RunOutputs.hpp"
@@ -34,8 +34,9 @@ namespace pendular::run {
 /// collections, io::VtkWriter, at the start and every interval), write.checkpointInterval
 /// [strain] (0: only at the end; checkpoint/state.h5, also on SIGINT/SIGTERM, which then stop
 /// the run; --restart continues bit-identically), write.progressInterval
-/// [s] (10), write.profileBins (15); liquid: the model keys of transfer::LiquidModelRegistry and
-/// liquid.layerThickness ℓ/d_p (1); heat: transfer::HeatModelRegistry and heat.layerThickness.
+/// [s] (10), write.profileBins (15); the keys of the transported quantity (LiquidTransport,
+/// HeatTransport) and its <section>.layerThickness ℓ/d_p (1): liquid.layerThickness,
+/// heat.layerThickness.
 /// Writes postProcessing/series.csv, series.h5 and summary.json.
 ///
 /// The constructor refuses, besides single bad values, combinations that would run but compute
@@ -61,34 +62,29 @@ namespace pendular::run {
 /// drops them again and continues exactly as a run that went straight to the new end.
 class ShearFlowRun {
 public:
-    enum class Transport { liquid, heat };
-
     /// Reads and validates the whole case (and, with restart, the checkpoint); nothing is
-    /// written.
+    /// written. transport names the transported quantity (TransportRegistry: liquid for
+    /// shearFlowLiquid, heat for shearFlowHeat).
     ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
-                 Transport transport, bool restart = false);
+                 std::string_view transport, bool restart = false);
     /// Derived parameters and expected cost (printed by --dry-run).
     const RunPlan& plan() const { return plan_; }
     void execute();
 
-    static std::string appName(Transport transport);
-
 private:
-    std::string appName() const { return appName(transport_); }
+    std::string appName() const;
     std::vector<RunOutputs::Column> columns() const;
     void checkCase(const io::CaseDictionary& dict, double particles);
     void makePlan(double particles);
 
     std::filesystem::path caseDir_;
-    Transport transport_;
+    const TransportRegistry::Entry* kind_;
     ParticleParameters params_;
     double volumeFraction_, boxLength_, endStrain_, averageFrom_, skin_, innerSkin_, seriesInterval_;
     double progressInterval_, layerThickness_, vtkInterval_, checkpointInterval_;
     bool restart_;
     long seed_, threads_, bins_;
-    std::optional<transfer::LiquidModel> liquid_;
-    std::optional<transfer::HeatModel> heat_;
-    double gamma_ = 0.0, epsilon_ = 0.0, peclet_ = 0.0;
+    std::unique_ptr<Transport> transport_;
     double strainPerStep_ = 0.0;
     bool steady_ = false;  ///< run.endStrain = auto (endStrain_ holds run.maxStrain)
     double steadyTolerance_ = 0.0, steadyMinStrain_ = 0.0;

@@ -2,6 +2,8 @@
 #include "run/SolverRegistry.hpp"
 
 #include "io/InputError.hpp"
+#include "run/HeatTransport.hpp"
+#include "run/LiquidTransport.hpp"
 #include "run/ShearFlowRun.hpp"
 #include "run/StaticBedRun.hpp"
 
@@ -9,10 +11,11 @@ namespace pendular::run {
 
 namespace {
 
-template <ShearFlowRun::Transport T>
+/// The shear flow carrying the quantity Transport (a TransportRegistry name).
+template <const std::string_view& Transport>
 RunPlan shearFlow(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
                   bool restart, bool execute) {
-    ShearFlowRun run(caseDir, dict, T, restart);
+    ShearFlowRun run(caseDir, dict, Transport, restart);
     if (execute) run.execute();
     return run.plan();
 }
@@ -26,8 +29,8 @@ RunPlan staticBed(const std::filesystem::path& caseDir, const io::CaseDictionary
 }
 
 constexpr SolverRegistry::Registration table[] = {
-    {"shearFlowLiquid", &shearFlow<ShearFlowRun::Transport::liquid>, true},
-    {"shearFlowHeat", &shearFlow<ShearFlowRun::Transport::heat>, true},
+    {"shearFlowLiquid", &shearFlow<LiquidTransport::kind>, true},
+    {"shearFlowHeat", &shearFlow<HeatTransport::kind>, true},
     {"staticBed", &staticBed, false},
 };
 

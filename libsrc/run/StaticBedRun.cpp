@@ -11,8 +11,7 @@
 #include "io/SeriesWriter.hpp"
 #include "io/SummaryWriter.hpp"
 #include "measure/BlockAverage.hpp"
-#include "run/HeatTransport.hpp"
-#include "run/LiquidTransport.hpp"
+#include "run/TransportRegistry.hpp"
 #include "run/CostModel.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
@@ -20,12 +19,20 @@
 #include "setup/OrderedChain.hpp"
 #include "setup/RandomPacking.hpp"
 #include "solver/DemSolver.hpp"
-#include "transfer/heat/HeatModelRegistry.hpp"
-#include "transfer/liquid/LiquidModelRegistry.hpp"
 
 namespace pendular::run {
 
 using core::Range;
+
+namespace {
+
+/// The contact model of a frozen bed: it only decides who touches (δ > 0).
+contact::LinearSpringDashpot frozenContact() {
+    return contact::LinearSpringDashpot(
+        {.kn = 1.0, .restitution = 1.0, .stiffnessRatio = 1.0, .friction = 0.0});
+}
+
+}  // namespace
 
 StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict)
     : caseDir_(caseDir), dict_(&dict) {
@@ -58,44 +65,53 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
     vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
     bins_ = dict.getInt("write.profileBins", 15, Range::atLeast(3));
 
-    if (!dict.contains("liquid.model") && !dict.contains("heat.model")) {
-        dict.require("liquid.model", "or heat.model: the model that moves liquid (A, B1, B2, C) "
-                                     "or heat (conduction) through the bed");
+    // The bed carries the one quantity whose model the case names (other than none).
+    const auto kinds = TransportRegistry::entries();
+    bool anyGiven = false;
+    std::string given, alternatives;
+    for (const auto& k : kinds) anyGiven = anyGiven || dict.contains(std::string(k.modelKey));
+    if (!anyGiven) {
+        for (std::size_t k = 1; k < kinds.size(); ++k)
+            alternatives += std::string(k == 1 ? "or " : ", or ") + std::string(kinds[k].modelKey);
+        dict.require(std::string(kinds[0].modelKey),
+                     alternatives + ": the model that moves " + std::string(kinds[0].name) +
+                         " (" + TransportRegistry::modelList(kinds[0]) + ") or the other "
+                         "quantity through the bed");
     }
-    const std::string liquidName =
-        dict.getWord("liquid.model", "none", transfer::LiquidModelRegistry::names());
-    const std::string heatName =
-        dict.getWord("heat.model", "none", transfer::HeatModelRegistry::names());
-    if ((liquidName == "none") == (heatName == "none"))
-        throw io::InputError(
-            "constant/transferProperties: staticBed needs exactly one of liquid.model and "
-            "heat.model other than none (got liquid.model = " +
-            liquidName + ", heat.model = " + heatName + ")");
-    const Range layerRange{0.0, false, 0.5 * std::max(boxLength_, 2.0) - 0.5, false};
-    if (liquidName != "none") {
-        transfer::LiquidContext context{0.0, diameter_, 0.5 * diameter_};
-        liquid_ = transfer::LiquidModelRegistry::create(dict, context);
-        referenceTime_ = dict.getReal("liquid.referenceTime", Range::positive());
-        if (dict.contains("liquid.epsilon"))
-            epsilon_ = dict.getReal("liquid.epsilon", Range::positive());
-        layerThickness_ =
-            bedType_ == "random" ? dict.getReal("liquid.layerThickness", 1.0, layerRange) : 0.0;
-    } else {
-        transfer::HeatContext context{0.0, diameter_, density_};
-        heat_ = transfer::HeatModelRegistry::create(dict, context);
-        layerThickness_ =
-            bedType_ == "random" ? dict.getReal("heat.layerThickness", 1.0, layerRange) : 0.0;
+    const TransportRegistry::Entry* chosen = nullptr;
+    int chosenCount = 0;
+    for (const auto& k : kinds) {
+        const auto names = k.modelNames();
+        const std::string name = dict.getWord(std::string(k.modelKey), names.front(), names);
+        given += (given.empty() ? "" : ", ") + std::string(k.modelKey) + " = " + name;
+        if (name != names.front()) {
+            chosen = &k;
+            ++chosenCount;
+        }
     }
+    if (chosenCount != 1) {
+        std::string keys;
+        for (std::size_t k = 0; k < kinds.size(); ++k)
+            keys += (k == 0 ? "" : k + 1 == kinds.size() ? " and " : ", ") +
+                    std::string(kinds[k].modelKey);
+        throw io::InputError("constant/transferProperties: staticBed needs exactly one of " + keys +
+                             " other than none (got " + given + ")");
+    }
+    transport_ = chosen->read(dict, {.shearRate = 0.0, .diameter = diameter_, .density = density_});
+    const std::string section(chosen->name);
+    layerThickness_ =
+        bedType_ == "random"
+            ? dict.getReal(section + ".layerThickness", 1.0,
+                           Range::open(0.0, 0.5 * std::max(boxLength_, 2.0) - 0.5))
+            : 0.0;
     // Coefficients of the models not chosen may stay in the case (sweeps switch models); the
-    // other transport's section may hold only its model, none.
+    // other quantities' sections may hold only their model, none.
     std::map<std::string, std::string> otherSection;
-    if (liquid_) {
-        for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
-        otherSection["heat"] = "this bed moves liquid; [heat] keys apply with heat.model = conduction";
-    } else {
-        for (const auto key : transfer::HeatModelRegistry::keys()) dict.markUsed(std::string(key));
-        otherSection["liquid"] = "this bed conducts heat; [liquid] keys apply with a liquid.model";
-    }
+    for (const auto& k : kinds)
+        if (&k != chosen)
+            otherSection[std::string(k.name)] = "this bed moves " + section + "; [" +
+                                                std::string(k.name) + "] keys apply with a " +
+                                                std::string(k.modelKey) + " other than none";
     dict.checkAllUsed(otherSection);
     const double particles =
         bedType_ == "chain" ? static_cast<double>(chainLength_)
@@ -130,14 +146,19 @@ void StaticBedRun::prepare() {
         const double y0 = chain.particles.position()[0].y();
         const double y1 = y0 + static_cast<double>(chainLength_ - 1) * chain.spacing;
         layers.emplace(y0 + 0.5 * d, y1 - 0.5 * d, false);
-        region = measure::AveragingRegion{y0 - 0.5 * d, y1 + 0.5 * d,
-                                          static_cast<double>(chainLength_) * d * d * d};
+        region = measure::AveragingRegion{.yLow = y0 - 0.5 * d,
+                                          .yHigh = y1 + 0.5 * d,
+                                          .volume = static_cast<double>(chainLength_) * d * d * d};
         distance = y1 - y0;
         particles = std::move(chain.particles);
         std::cout << "staticBed: chain of " << chainLength_ << " particles\n";
     } else {
-        setup::RandomPackingSettings ps{
-            volumeFraction_, d, boxLength_, density_, static_cast<std::uint64_t>(seed_), 0.05};
+        const setup::RandomPackingSettings ps{.volumeFraction = volumeFraction_,
+                                              .diameter = d,
+                                              .boxLengthInDiameters = boxLength_,
+                                              .density = density_,
+                                              .seed = static_cast<std::uint64_t>(seed_),
+                                              .maxOverlapFraction = 0.05};
         std::cout << "staticBed: packing phi = " << volumeFraction_ << " ..." << std::flush;
         auto packing = setup::RandomPacking::generate(ps);
         h = packing.boxLength;
@@ -145,47 +166,19 @@ void StaticBedRun::prepare() {
                   << packing.maxOverlap / d << " d_p\n";
         const double ell = layerThickness_ * d;
         layers.emplace(ell, h - ell);
-        region = measure::AveragingRegion{ell, h - ell, h * h * (h - 2.0 * ell)};
+        region = measure::AveragingRegion{
+            .yLow = ell, .yHigh = h - ell, .volume = h * h * (h - 2.0 * ell)};
         distance = h - 2.0 * ell;
         particles = std::move(packing.particles);
     }
     const std::size_t n = particles.size();
 
     // The bed is frozen: the contact model only decides who touches (δ > 0).
-    const double mass = density_ * std::numbers::pi * d * d * d / 6.0;
-    contact::LinearSpringDashpot contact({1.0, 1.0, 1.0, 0.0});
-    double timeScale = referenceTime_;
-    double rateScale = 0.0;
-    if (liquid_) {
-        if (const auto* a = std::get_if<transfer::ModelA>(&*liquid_))
-            rateScale = a->transferCoefficient();
-        else
-            rateScale = 1.0 / referenceTime_;
-    }
-    solver::DemSolver probe(particles, core::LeesEdwardsBox(h, 0.0), contact, {1.0, 0.2 * d, 0});
+    solver::DemSolver probe(particles, core::LeesEdwardsBox(h, 0.0), frozenContact(),
+                            {.timeStep = 1.0, .skin = 0.2 * d, .sortInterval = 0});
     probe.setFrozen(true);
     probe.step();
-    if (heat_) {
-        // Fastest relaxation: max_i Σ_j C K δ_ij / (m_i c_p).
-        const auto& c = std::get<transfer::HeatConduction>(*heat_);
-        std::vector<double> g(n, 0.0);
-        const auto off = probe.neighbours().offsets();
-        const auto nb = probe.neighbours().neighbours();
-        const auto& x = probe.particles().position();
-        for (std::size_t i = 0; i + 1 < off.size(); ++i)
-            for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
-                Vec3 dd = x[i] - x[nb[k]];
-                probe.box().minimumImage(dd);
-                const double delta = d - dd.norm();
-                if (delta > 0.0) {
-                    g[i] += c.conductance(delta);
-                    g[nb[k]] += c.conductance(delta);
-                }
-            }
-        const double gmax = *std::max_element(g.begin(), g.end());
-        if (!(gmax > 0.0)) throw std::runtime_error("staticBed: no particle touches another");
-        timeScale = mass * c.heatCapacity() / gmax;
-    }
+    const double timeScale = transport_->transferTime(probe);
     const double dt = timeScale / stepsPerTransfer_;
     const double endTime = endTime_.value_or(endTransferTimes_ * timeScale);
     const double averageFrom = averageFrom_.value_or(0.8 * endTime);
@@ -210,26 +203,29 @@ void StaticBedRun::prepare() {
             frames * static_cast<double>(n) * ResourceCheck::bytesPerSnapshotParticle,
             "write.vtkInterval", "VTK snapshots");
     }
-    bed_.emplace(Bed{probe.particles(), h, *layers, *region, distance, rateScale, dt, endTime,
-                     averageFrom, seriesInterval, totalSteps, seriesSteps, vtkSteps});
+    bed_.emplace(Bed{.particles = probe.particles(),
+                     .boxLength = h,
+                     .geometry = {.layers = *layers,
+                                  .region = *region,
+                                  .layerDistance = distance,
+                                  .profileBins = static_cast<std::size_t>(bins_)},
+                     .dt = dt,
+                     .endTime = endTime,
+                     .averageFrom = averageFrom,
+                     .seriesInterval = seriesInterval,
+                     .totalSteps = totalSteps,
+                     .seriesSteps = seriesSteps,
+                     .vtkSteps = vtkSteps});
 }
 
 RunPlan StaticBedRun::plan() {
     prepare();
     RunPlan p;
     p.application = "staticBed";
-    p.model = liquid_ ? std::string(transfer::LiquidModelRegistry::nameOf(*liquid_))
-                      : std::string(transfer::HeatModelRegistry::nameOf(*heat_));
+    p.model = std::string(transport_->modelName());
     const double n = static_cast<double>(bed_->particles.size());
     p.add("N", n, "", bedType_ == "chain" ? "chain" : "random packing");
-    if (liquid_) {
-        if (const auto* a = std::get_if<transfer::ModelA>(&*liquid_))
-            p.add("transferCoefficient", a->transferCoefficient(), "1/s", "h_c");
-        p.add("referenceTime", referenceTime_, "s", "t_ref (liquid.referenceTime)");
-    } else {
-        p.add("conductivity", std::get<transfer::HeatConduction>(*heat_).coefficients().conductivity,
-              "W/(m K)", "K");
-    }
+    transport_->describe(p);
     p.add("dt", bed_->dt, "s", "transfer time / run.stepsPerTransferTime");
     p.add("endTime", bed_->endTime, "s");
     p.totalSteps = static_cast<double>(bed_->totalSteps);
@@ -249,39 +245,23 @@ void StaticBedRun::execute() {
     const double dt = bed.dt;
     const double endTime = bed.endTime;
     const double averageFrom = bed.averageFrom;
-    const double rateScale = bed.rateScale;
-    const double distance = bed.distance;
     const auto totalSteps = bed.totalSteps;
     const auto seriesSteps = bed.seriesSteps;
     const auto vtkSteps = bed.vtkSteps;
-    const std::optional<boundary::FixedLayers> layers = bed.layers;
-    const std::optional<measure::AveragingRegion> region = bed.region;
-    const contact::LinearSpringDashpot contact({1.0, 1.0, 1.0, 0.0});
-    const std::string modelName = liquid_
-                                      ? std::string(transfer::LiquidModelRegistry::nameOf(*liquid_))
-                                      : std::string(transfer::HeatModelRegistry::nameOf(*heat_));
+    const std::string modelName(transport_->modelName());
 
-    solver::DemSolver dem(std::move(bed.particles), core::LeesEdwardsBox(h, 0.0), contact,
-                          {dt, 0.2 * d, 0, static_cast<int>(threads_)});
+    solver::DemSolver dem(std::move(bed.particles), core::LeesEdwardsBox(h, 0.0), frozenContact(),
+                          {.timeStep = dt,
+                           .skin = 0.2 * d,
+                           .sortInterval = 0,
+                           .threads = static_cast<int>(threads_)});
     dem.setFrozen(true);
+    Transport& transport = *transport_;
+    transport.start(dem, bed.geometry);
 
-    std::unique_ptr<LiquidTransport> liquid;
-    std::unique_ptr<HeatTransport> heat;
-    if (liquid_) {
-        const double lp0 = std::visit([](const auto& m) { return m.referenceFilm(); }, *liquid_);
-        liquid = std::make_unique<LiquidTransport>(
-            *liquid_, LiquidTransport::Settings{*layers, *region, lp0 / distance, rateScale, d,
-                                                static_cast<std::size_t>(bins_)});
-        liquid->initialise(dem);
-    } else {
-        heat = std::make_unique<HeatTransport>(
-            *heat_,
-            HeatTransport::Settings{*layers, *region, distance, static_cast<std::size_t>(bins_)});
-        heat->initialise(dem);
-    }
-
-    const std::string balanceKey = liquid ? "liquidBalanceRelError" : "heatBalanceRelError";
-    const std::string q = liquid ? "m/s" : "W/m^2";
+    const auto quantity = transport.quantity();
+    const std::string balanceKey = std::string(quantity.name) + "BalanceRelError";
+    const std::string q(quantity.fluxUnit);
     RunOutputs out(caseDir_,
                    {{"time", "s", "simulation time"},
                     {"qcondX", q, "conductive flux, x (Eq. 31)"},
@@ -291,25 +271,23 @@ void StaticBedRun::execute() {
                     {"qcondStar", "1", "scaled conductive flux (Eqs. 43-44 / 30)"},
                     {"qconvStar", "1", "scaled convective flux (Eqs. 43-44 / 30)"},
                     {"qcondStarFitted", "1", "scaled conductive flux, fitted gradient"},
-                    {"fittedGradient", liquid ? "m^3/m" : "K/m", "gradient of the binned profile"},
+                    {"fittedGradient", std::string(quantity.gradientUnit),
+                     "gradient of the binned profile"},
                     {"Zc", "1", "contact coordination number (Eq. 33)"},
                     {"Zb", "1", "bridge coordination number (Eq. 33)"},
                     {balanceKey, "1", "relative balance error"}});
     std::map<std::string, measure::BlockAverage> avg;
     ProgressReporter progress(std::cout, "time", endTime, progressInterval_, n);
-    const double lp0 = liquid ? liquid->referenceFilm() : 0.0;
+    const double lp0 = transport.referenceFilm();
     if (vtkSteps > 0) out.writeSnapshot(dem, lp0);
     for (long long s = 1; s <= totalSteps; ++s) {
-        if (liquid) liquid->beforeStep(dem);
+        transport.beforeStep(dem);
         dem.step();
-        if (liquid)
-            liquid->afterStep(dem);
-        else
-            heat->afterStep(dem);
+        transport.afterStep(dem);
         progress.update(dem.time(), s);
         if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps)) out.writeSnapshot(dem, lp0);
         if (s % seriesSteps != 0 && s != totalSteps) continue;
-        const TransportSample t = liquid ? liquid->sample(dem) : heat->sample(dem);
+        const TransportSample t = transport.sample(dem);
         out.writeRow({dem.time(), t.qCond.x(), t.qCond.y(), t.qCond.z(), t.qConv.y(), t.qCondStar,
                       t.qConvStar, t.qCondStarFitted, t.fittedGradient, t.Zc, t.Zb,
                       t.balanceRelError});
@@ -346,35 +324,11 @@ void StaticBedRun::execute() {
         summary[key] = a.mean();
         summary[key + "Error"] = a.error();
     }
-    if (liquid) {
-        summary["Gamma"] = 0.0;
-        summary["epsilon"] = epsilon_;
-        summary["referenceTime"] = referenceTime_;
-        summary["referenceFilm"] = liquid->referenceFilm();
-        summary["liquidBalanceRelError"] = liquid->maxBalanceError();
-        summary["liquid"] = liquid->books(dem);
-        if (const auto rules = transfer::LiquidModelRegistry::bridgeRulesOf(*liquid_)) {
-            summary["bridgeLifetime"] = transfer::BridgeRules::name(rules->lifetime);
-            summary["mobileSharing"] = transfer::BridgeRules::name(rules->sharing);
-        }
-        if (bedType_ == "chain") {
-            // Closed forms of physics.md §8 (Eqs. 45, 47) for comparison.
-            const double np = static_cast<double>(chainLength_);
-            const double phiMobile = 1.0 - std::sqrt(3.0) / 2.0;
-            if (modelName == "A") summary["qcondStarTheory"] = 1.0 - 1.0 / np;
-            if (modelName == "C") {
-                const auto& c = std::get<transfer::ModelC>(*liquid_);
-                summary["qcondStarTheory"] =
-                    (1.0 - 1.0 / np) * c.coefficients().fillingRate * phiMobile / 2.0;
-            }
-            if (modelName == "B1" || modelName == "B2") summary["qcondStarTheory"] = 0.0;
-        }
-    } else {
-        summary["Pe"] = 0.0;
-        summary["conductivity"] = heat->conductivity();
-        summary["heatBalanceRelError"] = heat->maxBalanceError();
-        summary["heat"] = heat->books(dem);
-    }
+    transport.summarise(summary, dem);
+    // The closed forms of physics.md §8 (Eqs. 45, 47) for comparison, where the model has one.
+    if (bedType_ == "chain")
+        if (const auto theory = transport.chainFlux(static_cast<double>(chainLength_)))
+            summary["qcondStarTheory"] = *theory;
     io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);
     std::cout << "staticBed (" << bedType_ << ", " << modelName
               << "): q*_cond = " << avg["qcondStar"].mean() << " ± " << avg["qcondStar"].error()

@@ -6,14 +6,13 @@
 #include <optional>
 #include <string>
 
-#include "boundary/FixedLayers.hpp"
+#include <memory>
+
 #include "core/Particles.hpp"
 #include "io/CaseDictionary.hpp"
-#include "measure/AveragingRegion.hpp"
 #include "run/RunInputs.hpp"
 #include "run/RunPlan.hpp"
-#include "transfer/heat/HeatModel.hpp"
-#include "transfer/liquid/LiquidModel.hpp"
+#include "run/Transport.hpp"
 
 namespace pendular::run {
 
@@ -52,10 +51,7 @@ private:
     struct Bed {
         core::Particles particles;
         double boxLength;
-        boundary::FixedLayers layers;
-        measure::AveragingRegion region;
-        double distance;  ///< between the held values [m]
-        double rateScale;
+        Transport::Geometry geometry;
         double dt, endTime, averageFrom, seriesInterval;
         long long totalSteps, seriesSteps, vtkSteps;
     };
@@ -70,9 +66,7 @@ private:
     double endTransferTimes_;
     std::optional<double> averageFrom_, seriesInterval_;
     double progressInterval_, vtkInterval_;
-    std::optional<transfer::LiquidModel> liquid_;
-    std::optional<transfer::HeatModel> heat_;
-    double referenceTime_ = 0.0, epsilon_ = 0.0;
+    std::unique_ptr<Transport> transport_;
     std::optional<RunInputs> inputs_;
     const io::CaseDictionary* dict_;  ///< for messages of prepare(); valid until execute()
     std::optional<Bed> bed_;

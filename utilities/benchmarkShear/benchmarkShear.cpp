@@ -273,7 +273,7 @@ int main(int argc, char** argv) {
             check("--warmup", static_cast<double>(warmup), core::Range::nonNegative());
         }
         check("--skin", skin, core::Range::positive());
-        check("--inner-skin", innerSkin, core::Range{0.0, true, skin, false});
+        check("--inner-skin", innerSkin, core::Range::rightOpen(0.0, skin));
         for (const auto& set : liquidSets)
             if (set.rfind("liquid.", 0) != 0 || set.find('=') == std::string::npos)
                 throw io::InputError("--set " + set + ": only liquid.key=value is allowed");
