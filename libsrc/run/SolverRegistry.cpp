@@ -2,6 +2,7 @@
 #include "run/SolverRegistry.hpp"
 
 #include "io/InputError.hpp"
+#include "run/BinaryCollisionRun.hpp"
 #include "run/HeatTransport.hpp"
 #include "run/LiquidTransport.hpp"
 #include "run/ShearFlowRun.hpp"
@@ -28,10 +29,18 @@ RunPlan staticBed(const std::filesystem::path& caseDir, const io::CaseDictionary
     return {};
 }
 
+RunPlan binaryCollision(const std::filesystem::path& caseDir, const io::CaseDictionary& dict, bool,
+                        bool execute) {
+    BinaryCollisionRun run(caseDir, dict);
+    if (execute) run.execute();
+    return run.plan();
+}
+
 constexpr SolverRegistry::Registration table[] = {
     {"shearFlowLiquid", &shearFlow<LiquidTransport::kind>, true},
     {"shearFlowHeat", &shearFlow<HeatTransport::kind>, true},
     {"staticBed", &staticBed, false},
+    {"binaryCollision", &binaryCollision, false},
 };
 
 }  // namespace
