@@ -15,7 +15,7 @@ namespace pendular::run {
 
 using core::Range;
 
-std::unique_ptr<Transport> HeatTransport::read(const io::CaseDictionary& dict,
+std::unique_ptr<HeatTransport> HeatTransport::read(const io::CaseDictionary& dict,
                                                const Context& context) {
     const transfer::HeatContext heatContext{.shearRate = context.shearRate,
                                             .diameter = context.diameter,

@@ -11,7 +11,7 @@
 
 namespace pendular::run {
 
-/// The heat of a run (physics.md §5): a transfer::HeatModel conducts it through the bed.
+/// The heat of a run (docs/physics.md §5): a transfer::HeatModel conducts it through the bed.
 /// Temperatures start on the linear profile between the cold bottom (θ = 0) and hot top (θ = 1)
 /// layers; after every DEM step conduction moves heat, the layers reset θ and the books are
 /// checked: Σ m c_p θ T_ref = initial + injected − removed. Samples give q_cond, q_conv
@@ -25,7 +25,7 @@ public:
     static constexpr std::string_view kind = "heat";
 
     /// Factory of TransportRegistry: reads heat.model and the model's keys.
-    static std::unique_ptr<Transport> read(const io::CaseDictionary& dict, const Context& context);
+    static std::unique_ptr<HeatTransport> read(const io::CaseDictionary& dict, const Context& context);
 
     HeatTransport(transfer::HeatModel model, const Context& context, double peclet);
 

@@ -15,7 +15,7 @@ namespace pendular::run {
 
 using core::Range;
 
-std::unique_ptr<Transport> LiquidTransport::read(const io::CaseDictionary& dict,
+std::unique_ptr<LiquidTransport> LiquidTransport::read(const io::CaseDictionary& dict,
                                                  const Context& context) {
     const transfer::LiquidContext liquidContext{.shearRate = context.shearRate,
                                                 .diameter = context.diameter,

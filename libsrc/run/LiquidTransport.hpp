@@ -11,7 +11,7 @@
 
 namespace pendular::run {
 
-/// The liquid of a run (physics.md §4): a transfer::LiquidModel moves it through the bed. Films
+/// The liquid of a run (docs/physics.md §4): a transfer::LiquidModel moves it through the bed. Films
 /// start on the imposed linear profile with no bridges; after every DEM step the transfer pass
 /// moves liquid, then the layers reset the top films to L_p,0 and dry the bottom layer, booking
 /// every reset. Every sample checks the books, films + bridges = initial + injected − removed,
@@ -30,7 +30,7 @@ public:
 
     /// Factory of TransportRegistry: reads liquid.model, the model's keys and (frozen bed)
     /// liquid.referenceTime.
-    static std::unique_ptr<Transport> read(const io::CaseDictionary& dict, const Context& context);
+    static std::unique_ptr<LiquidTransport> read(const io::CaseDictionary& dict, const Context& context);
 
     LiquidTransport(transfer::LiquidModel model, const Context& context, double referenceTime,
                     double gamma, double epsilon);

@@ -81,12 +81,12 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
                                    Range::open(0.0, 0.5 * boxLength_ - 0.5));
     // The sections of the other transported quantities belong to the other applications.
     std::map<std::string, std::string> otherSection;
-    for (const auto& other : TransportRegistry::entries())
-        if (other.name != kind_->name)
-            otherSection[std::string(other.name)] = "[" + std::string(other.name) +
-                                                    "] is read by " +
-                                                    std::string(other.shearApplication) +
-                                                    " and staticBed";
+    for (const auto& other : TransportRegistry::entries()) {
+        if (other.name == kind_->name) continue;
+        std::string hint = "[";
+        hint.append(other.name).append("] is read by ").append(other.shearApplication);
+        otherSection[std::string(other.name)] = hint + " and staticBed";
+    }
     dict.checkAllUsed(otherSection);
 
     const auto checkpointPath = caseDir_ / "checkpoint" / "state.h5";
@@ -253,11 +253,8 @@ void ShearFlowRun::execute() {
     const std::size_t n = dem.particles().size();
     const double h = dem.box().length();
     const double ell = layerThickness_ * d;
-    const Transport::Geometry geometry{
-        .layers = boundary::FixedLayers(ell, h - ell),
-        .region = {.yLow = ell, .yHigh = h - ell, .volume = h * h * (h - 2.0 * ell)},
-        .layerDistance = h - 2.0 * ell,
-        .profileBins = static_cast<std::size_t>(bins_)};
+    const auto geometry =
+        Transport::Geometry::betweenLayers(h, ell, static_cast<std::size_t>(bins_));
     Transport& transport = *transport_;
     const std::string section(transport.quantity().name);
     const std::string modelName(transport.modelName());

@@ -18,10 +18,11 @@
 namespace pendular::run {
 
 /// Packs the cubic box at φ_p (setup::RandomPacking), starts the particles on the imposed flow
-/// u(y) = γ (y − H/2) with small random fluctuations and shears to run.endStrain (physics.md
-/// §2). With liquid (shearFlowLiquid) or heat (shearFlowHeat), the wet/hot top layer and
-/// dry/cold bottom layer of thickness ℓ impose a gradient and the transfer model moves liquid or
-/// heat every step (§4–5). Every write.seriesInterval of strain it measures the stress (Eqs.
+/// u(y) = γ (y − H/2) with small random fluctuations and shears to run.endStrain
+/// (docs/physics.md §2). With liquid (shearFlowLiquid) or heat (shearFlowHeat), the wet/hot top
+/// layer and dry/cold bottom layer of thickness ℓ impose a gradient and the transfer model moves
+/// liquid or heat every step (§4–5); the run holds that quantity as a Transport
+/// (TransportRegistry) and never asks which it is. Every write.seriesInterval of strain it measures the stress (Eqs.
 /// 27–28: p_c* = p_c d_p/k_n, σ_xy* = σ_xy d_p/k_n), the granular temperature T* = T/(γ d_p)²,
 /// Z_c and Z_b (Eq. 33) and the fluxes q*_cond, q*_conv (Eqs. 29–32) in the region
 /// ℓ <= y < H − ℓ; it averages them after run.averageFromStrain with block-averaging errors.

@@ -67,36 +67,48 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
 
     // The bed carries the one quantity whose model the case names (other than none).
     const auto kinds = TransportRegistry::entries();
+    // "liquid.model and heat.model" (joint = " and "), "liquid (A, B1, B2 or C) or heat
+    // (conduction)": the quantities for messages.
+    const auto listOf = [&](auto item, std::string_view joint) {
+        std::string list;
+        for (std::size_t k = 0; k < kinds.size(); ++k) {
+            list += k == 0 ? "" : k + 1 == kinds.size() ? std::string(joint) : ", ";
+            list += item(kinds[k]);
+        }
+        return list;
+    };
+    const auto keyOf = [](const TransportRegistry::Entry& k) { return std::string(k.modelKey); };
     bool anyGiven = false;
-    std::string given, alternatives;
-    for (const auto& k : kinds) anyGiven = anyGiven || dict.contains(std::string(k.modelKey));
+    for (const auto& k : kinds) anyGiven = anyGiven || dict.contains(keyOf(k));
     if (!anyGiven) {
+        std::string alternatives;
         for (std::size_t k = 1; k < kinds.size(); ++k)
-            alternatives += std::string(k == 1 ? "or " : ", or ") + std::string(kinds[k].modelKey);
-        dict.require(std::string(kinds[0].modelKey),
-                     alternatives + ": the model that moves " + std::string(kinds[0].name) +
-                         " (" + TransportRegistry::modelList(kinds[0]) + ") or the other "
-                         "quantity through the bed");
+            alternatives += (k == 1 ? "or " : ", or ") + keyOf(kinds[k]);
+        dict.require(keyOf(kinds[0]),
+                     alternatives + ": the model that moves " +
+                         listOf(
+                             [](const TransportRegistry::Entry& k) {
+                                 return std::string(k.name) + " (" +
+                                        TransportRegistry::modelList(k, false) + ")";
+                             },
+                             " or ") +
+                         " through the bed");
     }
     const TransportRegistry::Entry* chosen = nullptr;
     int chosenCount = 0;
+    std::string given;
     for (const auto& k : kinds) {
         const auto names = k.modelNames();
-        const std::string name = dict.getWord(std::string(k.modelKey), names.front(), names);
-        given += (given.empty() ? "" : ", ") + std::string(k.modelKey) + " = " + name;
+        const std::string name = dict.getWord(keyOf(k), names.front(), names);
+        given += (given.empty() ? "" : ", ") + keyOf(k) + " = " + name;
         if (name != names.front()) {
             chosen = &k;
             ++chosenCount;
         }
     }
-    if (chosenCount != 1) {
-        std::string keys;
-        for (std::size_t k = 0; k < kinds.size(); ++k)
-            keys += (k == 0 ? "" : k + 1 == kinds.size() ? " and " : ", ") +
-                    std::string(kinds[k].modelKey);
-        throw io::InputError("constant/transferProperties: staticBed needs exactly one of " + keys +
-                             " other than none (got " + given + ")");
-    }
+    if (chosenCount != 1)
+        throw io::InputError("constant/transferProperties: staticBed needs exactly one of " +
+                             listOf(keyOf, " and ") + " other than none (got " + given + ")");
     transport_ = chosen->read(dict, {.shearRate = 0.0, .diameter = diameter_, .density = density_});
     const std::string section(chosen->name);
     layerThickness_ =
@@ -110,8 +122,9 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
     for (const auto& k : kinds)
         if (&k != chosen)
             otherSection[std::string(k.name)] = "this bed moves " + section + "; [" +
-                                                std::string(k.name) + "] keys apply with a " +
-                                                std::string(k.modelKey) + " other than none";
+                                                std::string(k.name) + "] keys apply with " +
+                                                keyOf(k) + " = " +
+                                                TransportRegistry::modelList(k, false);
     dict.checkAllUsed(otherSection);
     const double particles =
         bedType_ == "chain" ? static_cast<double>(chainLength_)
@@ -136,20 +149,21 @@ void StaticBedRun::prepare() {
     const double d = diameter_;
     core::Particles particles;
     double h;
-    std::optional<boundary::FixedLayers> layers;
-    std::optional<measure::AveragingRegion> region;
-    double distance;  // between the held values
+    std::optional<Transport::Geometry> geometry;
     if (bedType_ == "chain") {
         auto chain =
             setup::OrderedChain::generate(static_cast<std::size_t>(chainLength_), d, density_);
         h = chain.boxLength;
         const double y0 = chain.particles.position()[0].y();
         const double y1 = y0 + static_cast<double>(chainLength_ - 1) * chain.spacing;
-        layers.emplace(y0 + 0.5 * d, y1 - 0.5 * d, false);
-        region = measure::AveragingRegion{.yLow = y0 - 0.5 * d,
-                                          .yHigh = y1 + 0.5 * d,
-                                          .volume = static_cast<double>(chainLength_) * d * d * d};
-        distance = y1 - y0;
+        // The end particles are held; the whole chain is the region (docs/physics.md §8).
+        geometry = Transport::Geometry{
+            .layers = boundary::FixedLayers(y0 + 0.5 * d, y1 - 0.5 * d, false),
+            .region = {.yLow = y0 - 0.5 * d,
+                       .yHigh = y1 + 0.5 * d,
+                       .volume = static_cast<double>(chainLength_) * d * d * d},
+            .layerDistance = y1 - y0,
+            .profileBins = static_cast<std::size_t>(bins_)};
         particles = std::move(chain.particles);
         std::cout << "staticBed: chain of " << chainLength_ << " particles\n";
     } else {
@@ -164,11 +178,8 @@ void StaticBedRun::prepare() {
         h = packing.boxLength;
         std::cout << " N = " << packing.particles.size() << ", max overlap "
                   << packing.maxOverlap / d << " d_p\n";
-        const double ell = layerThickness_ * d;
-        layers.emplace(ell, h - ell);
-        region = measure::AveragingRegion{
-            .yLow = ell, .yHigh = h - ell, .volume = h * h * (h - 2.0 * ell)};
-        distance = h - 2.0 * ell;
+        geometry = Transport::Geometry::betweenLayers(h, layerThickness_ * d,
+                                                      static_cast<std::size_t>(bins_));
         particles = std::move(packing.particles);
     }
     const std::size_t n = particles.size();
@@ -205,10 +216,7 @@ void StaticBedRun::prepare() {
     }
     bed_.emplace(Bed{.particles = probe.particles(),
                      .boxLength = h,
-                     .geometry = {.layers = *layers,
-                                  .region = *region,
-                                  .layerDistance = distance,
-                                  .profileBins = static_cast<std::size_t>(bins_)},
+                     .geometry = *geometry,
                      .dt = dt,
                      .endTime = endTime,
                      .averageFrom = averageFrom,
@@ -325,7 +333,7 @@ void StaticBedRun::execute() {
         summary[key + "Error"] = a.error();
     }
     transport.summarise(summary, dem);
-    // The closed forms of physics.md §8 (Eqs. 45, 47) for comparison, where the model has one.
+    // The closed forms of docs/physics.md §8 (Eqs. 45, 47) for comparison, where the model has one.
     if (bedType_ == "chain")
         if (const auto theory = transport.chainFlux(static_cast<double>(chainLength_)))
             summary["qcondStarTheory"] = *theory;

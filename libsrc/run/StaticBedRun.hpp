@@ -2,11 +2,10 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <memory>
 
 #include "core/Particles.hpp"
 #include "io/CaseDictionary.hpp"
@@ -16,7 +15,7 @@
 
 namespace pendular::run {
 
-/// A bed that does not move (physics.md §8, the study's Section 4.2): either an ordered chain of
+/// A bed that does not move (docs/physics.md §8, the study's Section 4.2): either an ordered chain of
 /// N_p touching spheres along y (centre spacing d_p(1 − 10⁻⁶)) whose end particles are held at
 /// L_p,0 (θ = 1) and 0, averaged over the whole chain (V = N_p d_p³, gradient from the end
 /// values), or a random packing at φ_p between a wet top and a dry bottom layer of thickness ℓ
@@ -36,7 +35,8 @@ namespace pendular::run {
 /// none), write.progressInterval [s] (10), write.profileBins. run.endTime and
 /// run.endTransferTimes exclude each other; the keys of the transport not chosen ([heat] with a
 /// liquid model, [liquid] with heat) are errors, and exactly one of liquid.model and heat.model
-/// must be given.
+/// must be given. The quantity is a Transport (TransportRegistry), which the run never asks
+/// which it is: it gives the time scale, the flux scaling, the books and the summary entries.
 class StaticBedRun {
 public:
     /// Reads and validates the case; nothing is written and no bed is built.

@@ -9,6 +9,15 @@
 
 namespace pendular::run {
 
+Transport::Geometry Transport::Geometry::betweenLayers(double boxLength, double layerThickness,
+                                                      std::size_t profileBins) {
+    const double h = boxLength, ell = layerThickness;
+    return {.layers = boundary::FixedLayers(ell, h - ell),
+            .region = {.yLow = ell, .yHigh = h - ell, .volume = h * h * (h - 2.0 * ell)},
+            .layerDistance = h - 2.0 * ell,
+            .profileBins = profileBins};
+}
+
 void Transport::start(solver::DemSolver& dem, const Geometry& geometry) {
     geometry_ = geometry;
     initialise(dem);

@@ -24,8 +24,8 @@ namespace pendular::run {
 /// Life of a transport: built from the case by its registry factory (reads and validates its
 /// keys; nothing else), then start() (fresh run) or resume() (restart) once the bed is built,
 /// then per step beforeStep(), the DEM step, afterStep(), and sample() at the output steps; at
-/// the end summarise(). Each sample checks the books, total = initial + injected − removed
-/// (physics.md §4–5); the largest relative error is maxBalanceError().
+/// the end summarise(). The books are checked, total = initial + injected − removed
+/// (docs/physics.md §4, §5); the largest relative error is maxBalanceError().
 class Transport {
 public:
     /// What the run tells a transport when the case is read.
@@ -40,6 +40,12 @@ public:
         measure::AveragingRegion region;  ///< where fluxes and coordination are averaged
         double layerDistance = 0.0;       ///< distance between the held values [m]
         std::size_t profileBins = 0;      ///< bins of the profile the fitted gradient comes from
+
+        /// A box of height H [m] with layers of thickness ℓ [m] at its bottom and top, held at
+        /// y < ℓ and y >= H − ℓ; the region between them, ℓ <= y < H − ℓ (shear flow, a random
+        /// static bed).
+        static Geometry betweenLayers(double boxLength, double layerThickness,
+                                      std::size_t profileBins);
     };
     /// The words and units of the quantity in the series and the summary.
     struct Quantity {
@@ -76,7 +82,7 @@ public:
     /// time step: t_ref (liquid), the fastest thermal relaxation (heat).
     virtual double transferTime(const solver::DemSolver& frozenBed) const = 0;
     /// q* of the steady flux through an ordered chain of the given length in closed form
-    /// (physics.md §8, Eqs. 45, 47), where the model has one.
+    /// (docs/physics.md §8, Eqs. 45, 47), where the model has one.
     virtual std::optional<double> chainFlux(double chainLength) const;
 
     /// Largest relative balance error of the run so far.

@@ -12,12 +12,25 @@ namespace pendular::run {
 
 namespace {
 
+/// The factory of the registry for a Transport class T with a static read().
+template <class T>
+std::unique_ptr<Transport> readAs(const io::CaseDictionary& dict,
+                                  const Transport::Context& context) {
+    return T::read(dict, context);
+}
+
 // One row per transported scalar.
 const TransportRegistry::Entry table[] = {
-    {LiquidTransport::kind, transfer::LiquidModelKind::modelKey,
-     &transfer::LiquidModelRegistry::names, "shearFlowLiquid", &LiquidTransport::read},
-    {HeatTransport::kind, transfer::HeatModelKind::modelKey, &transfer::HeatModelRegistry::names,
-     "shearFlowHeat", &HeatTransport::read},
+    {.name = LiquidTransport::kind,
+     .modelKey = transfer::LiquidModelKind::modelKey,
+     .modelNames = &transfer::LiquidModelRegistry::names,
+     .shearApplication = "shearFlowLiquid",
+     .read = &readAs<LiquidTransport>},
+    {.name = HeatTransport::kind,
+     .modelKey = transfer::HeatModelKind::modelKey,
+     .modelNames = &transfer::HeatModelRegistry::names,
+     .shearApplication = "shearFlowHeat",
+     .read = &readAs<HeatTransport>},
 };
 
 }  // namespace
@@ -34,8 +47,9 @@ const TransportRegistry::Entry& TransportRegistry::find(std::string_view name) {
                                 "' (valid: " + list + ")");
 }
 
-std::string TransportRegistry::modelList(const Entry& entry) {
-    const auto names = entry.modelNames();
+std::string TransportRegistry::modelList(const Entry& entry, bool withNone) {
+    auto names = entry.modelNames();
+    if (!withNone && !names.empty()) names.erase(names.begin());
     std::string list;
     for (std::size_t k = 0; k < names.size(); ++k)
         list += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];

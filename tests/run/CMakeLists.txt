@@ -4,5 +4,6 @@ pendular_add_test_binary(runTests
     ParticleParametersTest.cpp
     RunInputsTest.cpp
     RunPlanTest.cpp
+    TransportTest.cpp
   LIBS pendular::pendularIO GTest::gmock)
 target_include_directories(runTests PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)

@@ -40,18 +40,15 @@
 #include <string>
 #include <vector>
 
-#include "boundary/FixedLayers.hpp"
 #include "core/Range.hpp"
 #include "core/Version.hpp"
 #include "io/Application.hpp"
 #include "io/CaseDictionary.hpp"
 #include "io/CommandLine.hpp"
 #include "io/InputError.hpp"
-#include "measure/AveragingRegion.hpp"
 #include "run/LiquidTransport.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/ShearSetup.hpp"
-#include "transfer/liquid/LiquidModelRegistry.hpp"
 
 namespace {
 
@@ -323,20 +320,11 @@ int main(int argc, char** argv) {
             // The liquid side exactly as shearFlowLiquid couples it (layers of 1 d_p).
             std::unique_ptr<run::LiquidTransport> liquid;
             if (!c->liquid.empty()) {
-                const double d = params.diameter;
-                const transfer::LiquidContext context{params.shearRate, d, 0.5 * d};
-                const transfer::LiquidModel model =
-                    transfer::LiquidModelRegistry::create(dict, context);
-                const double h = dem.box().length();
-                const double ell = d;
-                const double lp0 =
-                    std::visit([](const auto& m) { return m.referenceFilm(); }, model);
-                liquid = std::make_unique<run::LiquidTransport>(
-                    model, run::LiquidTransport::Settings{
-                               boundary::FixedLayers(ell, h - ell),
-                               measure::AveragingRegion{ell, h - ell, h * h * (h - 2.0 * ell)},
-                               lp0 / (h - 2.0 * ell), params.shearRate, d, 15});
-                liquid->initialise(dem);
+                liquid = run::LiquidTransport::read(dict, {.shearRate = params.shearRate,
+                                                           .diameter = params.diameter,
+                                                           .density = params.density});
+                liquid->start(dem, run::Transport::Geometry::betweenLayers(
+                                       dem.box().length(), params.diameter, 15));
             }
             auto advance = [&] {
                 if (liquid) liquid->beforeStep(dem);

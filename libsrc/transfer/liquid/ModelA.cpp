@@ -20,4 +20,6 @@ ModelA ModelA::read(const core::Dictionary& dict, const LiquidContext& context) 
 
 double ModelA::interactionRange(const core::Particles&) const { return 0.0; }
 
+double ModelA::chainFlux(double chainLength) const { return 1.0 - 1.0 / chainLength; }
+
 }  // namespace pendular::transfer

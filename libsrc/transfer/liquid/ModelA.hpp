@@ -43,6 +43,9 @@ public:
     double transferCoefficient() const { return c_.transferCoefficient; }
     /// Only touching pairs exchange: 0.
     double interactionRange(const core::Particles& particles) const;
+    /// q* = 1 − 1/N_p of the steady flux through a static ordered chain of N_p particles
+    /// (Eq. 45, docs/physics.md §8).
+    double chainFlux(double chainLength) const;
 
     /// Q_i [m³/s] into i from a touching pair (Eq. 11); Q_j = −Q_i.
     double rate(double filmI, double filmJ) const {

@@ -40,6 +40,9 @@ public:
     double referenceFilm() const { return c_.referenceFilm; }
     /// Only pairs in contact exchange: 0.
     double interactionRange(const core::Particles& particles) const;
+    /// q* of the steady flux through a static ordered chain (docs/physics.md §8): exactly 0,
+    /// as nothing in the chain ever separates.
+    double chainFlux(double) const { return 0.0; }
 
 private:
     Coefficients c_;

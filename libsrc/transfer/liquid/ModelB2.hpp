@@ -54,6 +54,9 @@ public:
     const BridgeRules& rules() const { return c_.rules; }
     /// 2 max_i h_i [m]: surface separation up to which films can touch and bridges form.
     double interactionRange(const core::Particles& particles) const;
+    /// q* of the steady flux through a static ordered chain (docs/physics.md §8): exactly 0,
+    /// as nothing in the chain ever separates.
+    double chainFlux(double) const { return 0.0; }
 
     /// s_r(V_b) [m] (Eq. 17).
     double ruptureDistance(double bridgeVolume) const {

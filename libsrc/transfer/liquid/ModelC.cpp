@@ -1,6 +1,7 @@
 // Liquid model "C": bridges that fill at a finite rate, with backflow (Eqs. 19–23).
 #include "transfer/liquid/ModelC.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
@@ -27,6 +28,12 @@ ModelC ModelC::read(const core::Dictionary& dict, const LiquidContext& context) 
 
 double ModelC::interactionRange(const core::Particles& particles) const {
     return 2.0 * LiquidBridge::maxFilmThickness(particles);
+}
+
+double ModelC::chainFlux(double chainLength) const {
+    // Mobile fraction of a film between two touching equal spheres.
+    const double phiMobile = 1.0 - std::sqrt(3.0) / 2.0;
+    return (1.0 - 1.0 / chainLength) * c_.fillingRate * phiMobile / 2.0;
 }
 
 }  // namespace pendular::transfer

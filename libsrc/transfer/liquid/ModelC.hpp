@@ -67,6 +67,9 @@ public:
     double rateConstant() const { return k_; }
     /// 2 max_i h_i [m]: surface separation up to which films can touch and bridges form.
     double interactionRange(const core::Particles& particles) const;
+    /// q* = (1 − 1/N_p) c_f φ_mobile/2 of the steady flux through a static ordered chain of N_p
+    /// touching particles, φ_mobile = 1 − √3/2 (Eq. 47, docs/physics.md §8).
+    double chainFlux(double chainLength) const;
 
     /// s_r(V_b) [m] (Eq. 17).
     double ruptureDistance(double bridgeVolume) const {
