@@ -14,9 +14,9 @@ int main(int argc, char** argv) {
         "and measures the conductive and convective heat fluxes.",
         {.restart = true, .dryRun = true}, [](const io::CommandLineOptions& options) {
             const auto dict = io::CaseDictionary::read(options.caseDir, options.overrides);
-            run::ShearFlowRun run(options.caseDir, dict, "heat",
-                                  options.restart);
-            run::CaseRunner::run(options, "shearFlowHeat", [&] { return run.plan(); }, [&] { run.execute(); },
-                                 std::cout);
+            run::ShearFlowRun run(options.caseDir, dict, "heat", options.restart);
+            run::CaseRunner::run(
+                options, "shearFlowHeat", [&] { return run.plan(); }, [&] { run.execute(); },
+                std::cout);
         });
 }

@@ -14,9 +14,9 @@ int main(int argc, char** argv) {
         "liquid fluxes.",
         {.restart = true, .dryRun = true}, [](const io::CommandLineOptions& options) {
             const auto dict = io::CaseDictionary::read(options.caseDir, options.overrides);
-            run::ShearFlowRun run(options.caseDir, dict, "liquid",
-                                  options.restart);
-            run::CaseRunner::run(options, "shearFlowLiquid", [&] { return run.plan(); }, [&] { run.execute(); },
-                                 std::cout);
+            run::ShearFlowRun run(options.caseDir, dict, "liquid", options.restart);
+            run::CaseRunner::run(
+                options, "shearFlowLiquid", [&] { return run.plan(); }, [&] { run.execute(); },
+                std::cout);
         });
 }

@@ -16,10 +16,9 @@ namespace pendular::run {
 using core::Range;
 
 std::unique_ptr<HeatTransport> HeatTransport::read(const io::CaseDictionary& dict,
-                                               const Context& context) {
-    const transfer::HeatContext heatContext{.shearRate = context.shearRate,
-                                            .diameter = context.diameter,
-                                            .density = context.density};
+                                                   const Context& context) {
+    const transfer::HeatContext heatContext{
+        .shearRate = context.shearRate, .diameter = context.diameter, .density = context.density};
     auto model = transfer::HeatModelRegistry::create(dict, heatContext);
     double peclet = 0.0;
     if (context.shearRate != 0.0 && dict.contains("heat.Pe"))
@@ -52,8 +51,8 @@ void HeatTransport::initialise(solver::DemSolver& dem) {
     for (std::size_t i = 0; i < p.size(); ++i)
         p.temperature()[i] = layers.linearProfile(p.position()[i].y(), 1.0);
     layers.applyTemperature(p, heatCapacity_, referenceTemperature_);
-    books_ = {.initial = transfer::HeatTransfer::thermalEnergy(p, heatCapacity_,
-                                                              referenceTemperature_)};
+    books_ = {.initial =
+                  transfer::HeatTransfer::thermalEnergy(p, heatCapacity_, referenceTemperature_)};
 }
 
 void HeatTransport::afterStep(solver::DemSolver& dem) {
@@ -63,8 +62,8 @@ void HeatTransport::afterStep(solver::DemSolver& dem) {
     // From the next step on the force loop lists the pairs near contact: the pass then need
     // not screen every listed pair again.
     dem.setNearPairsWanted(true);
-    const auto b = geometry().layers.applyTemperature(dem.particles(), heatCapacity_,
-                                                      referenceTemperature_);
+    const auto b =
+        geometry().layers.applyTemperature(dem.particles(), heatCapacity_, referenceTemperature_);
     books_.injected += b.injected;
     books_.removed += b.removed;
     books_.maxBalanceError = std::max(books_.maxBalanceError, balanceError(dem));
@@ -84,8 +83,9 @@ TransportSample HeatTransport::sample(const solver::DemSolver& dem) {
     TransportSample t;
     if (rates.size() == dem.neighbours().pairCount())
         t.qCond = TransportMeasurement::conductiveFlux(
-            p, dem.box(), dem.neighbours(), g.region,
-            [&](std::size_t k) { return std::pair<double, double>{rates[k], -rates[k]}; });
+            p, dem.box(), dem.neighbours(), g.region, [&](std::size_t k) {
+                return std::pair<double, double>{rates[k], -rates[k]};
+            });
     const auto content = TransportMeasurement::heatContent(p, heatCapacity_, referenceTemperature_);
     t.qConv = TransportMeasurement::convectiveFlux(p, content, g.region);
     const double gradient = referenceTemperature_ / g.layerDistance;
@@ -130,7 +130,8 @@ double HeatTransport::transferTime(const solver::DemSolver& bed) const {
                         }
                     }
                 const double gmax = *std::max_element(g.begin(), g.end());
-                if (!(gmax > 0.0)) throw std::runtime_error("staticBed: no particle touches another");
+                if (!(gmax > 0.0))
+                    throw std::runtime_error("staticBed: no particle touches another");
                 return mass * m.heatCapacity() / gmax;
             } else {
                 throw std::invalid_argument("heat model " + std::string(modelName()) +

@@ -25,7 +25,8 @@ public:
     static constexpr std::string_view kind = "heat";
 
     /// Factory of TransportRegistry: reads heat.model and the model's keys.
-    static std::unique_ptr<HeatTransport> read(const io::CaseDictionary& dict, const Context& context);
+    static std::unique_ptr<HeatTransport> read(const io::CaseDictionary& dict,
+                                               const Context& context);
 
     HeatTransport(transfer::HeatModel model, const Context& context, double peclet);
 

@@ -16,7 +16,7 @@ namespace pendular::run {
 using core::Range;
 
 std::unique_ptr<LiquidTransport> LiquidTransport::read(const io::CaseDictionary& dict,
-                                                 const Context& context) {
+                                                       const Context& context) {
     const transfer::LiquidContext liquidContext{.shearRate = context.shearRate,
                                                 .diameter = context.diameter,
                                                 .effectiveRadius = 0.5 * context.diameter};
@@ -27,7 +27,8 @@ std::unique_ptr<LiquidTransport> LiquidTransport::read(const io::CaseDictionary&
     } else if (dict.contains("liquid.Gamma")) {
         gamma = dict.getReal("liquid.Gamma", Range::positive());
     }
-    if (dict.contains("liquid.epsilon")) epsilon = dict.getReal("liquid.epsilon", Range::positive());
+    if (dict.contains("liquid.epsilon"))
+        epsilon = dict.getReal("liquid.epsilon", Range::positive());
     // Coefficients of the liquid models not chosen may stay (sweeps switch models).
     for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
     return std::make_unique<LiquidTransport>(std::move(model), context, referenceTime, gamma,
@@ -80,8 +81,8 @@ void LiquidTransport::afterStep(solver::DemSolver& dem) {
     const auto near = dem.nearPairs();
     transfer_.apply(model_, dem.particles(), dem.box(), dem.neighbours(), dem.timeStep(),
                     near ? &*near : nullptr);
-    const auto b = geometry().layers.applyLiquid(dem.particles(), dem.neighbours(),
-                                                 referenceFilm_, transfer_.trackedPairs());
+    const auto b = geometry().layers.applyLiquid(dem.particles(), dem.neighbours(), referenceFilm_,
+                                                 transfer_.trackedPairs());
     books_.injected += b.injected;
     books_.removed += b.removed;
 }
@@ -110,8 +111,8 @@ TransportSample LiquidTransport::sample(const solver::DemSolver& dem) {
     const double d = context_.diameter;
     // No liquid (model none): nothing to scale with, the fluxes are zero.
     const double scale = -rateScale_ * (referenceFilm_ / g.layerDistance) / d;
-    const auto profile = TransportMeasurement::profile(p, p.liquid(), dem.box().length(),
-                                                       g.profileBins, g.region);
+    const auto profile =
+        TransportMeasurement::profile(p, p.liquid(), dem.box().length(), g.profileBins, g.region);
     t.fittedGradient = profile.slope;
     finishSample(t, dem, scale, -rateScale_ * profile.slope / d);
     t.balanceRelError = balanceError(dem);
@@ -139,8 +140,10 @@ double LiquidTransport::transferTime(const solver::DemSolver&) const { return re
 std::optional<double> LiquidTransport::chainFlux(double chainLength) const {
     return std::visit(
         [&](const auto& m) -> std::optional<double> {
-            if constexpr (requires { m.chainFlux(chainLength); }) return m.chainFlux(chainLength);
-            else return std::nullopt;
+            if constexpr (requires { m.chainFlux(chainLength); })
+                return m.chainFlux(chainLength);
+            else
+                return std::nullopt;
         },
         model_);
 }

@@ -11,11 +11,11 @@
 
 namespace pendular::run {
 
-/// The liquid of a run (docs/physics.md §4): a transfer::LiquidModel moves it through the bed. Films
-/// start on the imposed linear profile with no bridges; after every DEM step the transfer pass
-/// moves liquid, then the layers reset the top films to L_p,0 and dry the bottom layer, booking
-/// every reset. Every sample checks the books, films + bridges = initial + injected − removed,
-/// and keeps the largest relative error; a negative film or bridge stops the run there.
+/// The liquid of a run (docs/physics.md §4): a transfer::LiquidModel moves it through the bed.
+/// Films start on the imposed linear profile with no bridges; after every DEM step the transfer
+/// pass moves liquid, then the layers reset the top films to L_p,0 and dry the bottom layer,
+/// booking every reset. Every sample checks the books, films + bridges = initial + injected −
+/// removed, and keeps the largest relative error; a negative film or bridge stops the run there.
 /// (Taking stock walks every pair, so it is not done every step.) Samples give q_cond, q_conv,
 /// their scaled forms q* = q_y/(−rate ∇_y L/d_p) with ∇_y L = L_p,0 / layer distance and rate
 /// = γ (shear, Eq. 32) or 1/t_ref (a frozen bed; model A h_c = 1/t_ref, Eq. 43; C Eq. 44), the
@@ -30,7 +30,8 @@ public:
 
     /// Factory of TransportRegistry: reads liquid.model, the model's keys and (frozen bed)
     /// liquid.referenceTime.
-    static std::unique_ptr<LiquidTransport> read(const io::CaseDictionary& dict, const Context& context);
+    static std::unique_ptr<LiquidTransport> read(const io::CaseDictionary& dict,
+                                                 const Context& context);
 
     LiquidTransport(transfer::LiquidModel model, const Context& context, double referenceTime,
                     double gamma, double epsilon);

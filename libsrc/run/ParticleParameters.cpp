@@ -84,8 +84,8 @@ void ParticleParameters::checkRestitutionResolved(const io::CaseDictionary& dict
     const double c = maxDampingPerStep * n / std::numbers::pi;
     const double beta2 = c * c / (1.0 + 0.25 * c * c);
     const double minRestitution = std::exp(-std::numbers::pi / std::sqrt(4.0 / beta2 - 1.0));
-    const double minSteps =
-        std::ceil(std::numbers::pi * beta / (maxDampingPerStep * std::sqrt(1.0 - 0.25 * beta * beta)));
+    const double minSteps = std::ceil(std::numbers::pi * beta /
+                                      (maxDampingPerStep * std::sqrt(1.0 - 0.25 * beta * beta)));
     char buf[320];
     std::snprintf(buf, sizeof buf,
                   "is not resolved at run.stepsPerContactTime = %ld: one step of the dashpot "

@@ -9,19 +9,19 @@
 #include <map>
 #include <optional>
 
+#include "io/Interrupted.hpp"
 #include "io/SeriesWriter.hpp"
 #include "io/SummaryWriter.hpp"
-#include "io/Interrupted.hpp"
-#include "run/RunOutputs.hpp"
+#include "measure/BlockAverage.hpp"
+#include "measure/SteadyState.hpp"
+#include "measure/StressTensor.hpp"
 #include "run/CostModel.hpp"
+#include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
+#include "run/RunOutputs.hpp"
+#include "run/ShearSetup.hpp"
 #include "run/StateCheckpoint.hpp"
 #include "run/StopRequest.hpp"
-#include "measure/BlockAverage.hpp"
-#include "measure/StressTensor.hpp"
-#include "measure/SteadyState.hpp"
-#include "run/ProgressReporter.hpp"
-#include "run/ShearSetup.hpp"
 #include "setup/RandomPacking.hpp"
 
 namespace pendular::run {
@@ -51,7 +51,8 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
         endStrain_ = dict.getReal("run.maxStrain", 20.0, Range::positive());
         steadyTolerance_ = dict.getReal("run.steadyTolerance", 0.05, Range::open(0.0, 1.0));
         steadyMinStrain_ = dict.getReal("run.steadyMinStrain", 5.0, Range::nonNegative());
-        averageFrom_ = dict.getReal("run.averageFromStrain", 0.0, Range::rightOpen(0.0, endStrain_));
+        averageFrom_ =
+            dict.getReal("run.averageFromStrain", 0.0, Range::rightOpen(0.0, endStrain_));
     } else {
         // The keys of run.endStrain = auto may stay in a case run to a fixed strain (as the
         // coefficients of unused models do); summary.json lists them under unusedInputs.
@@ -64,21 +65,21 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
     seed_ = dict.getInt("run.seed", 1, Range::nonNegative());
     threads_ = dict.getInt("run.threads", 1, Range::atLeast(1));
     skin_ = dict.getReal("run.neighbourSkin", 0.2, Range::open(0.0, 1.0));
-    innerSkin_ = dict.getReal("run.innerSkin", ShearSetup::defaultInnerSkin,
-                              Range::rightOpen(0.0, skin_));
+    innerSkin_ =
+        dict.getReal("run.innerSkin", ShearSetup::defaultInnerSkin, Range::rightOpen(0.0, skin_));
     seriesInterval_ = dict.getReal("write.seriesInterval", 0.01, Range::positive());
     vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
     checkpointInterval_ = dict.getReal("write.checkpointInterval", 0.0, Range::nonNegative());
     progressInterval_ = dict.getReal("write.progressInterval", 10.0, Range::nonNegative());
     bins_ = dict.getInt("write.profileBins", 15, Range::atLeast(3));
     const std::string section(kind_->name);
-    dict.require(std::string(kind_->modelKey), TransportRegistry::modelList(*kind_) +
-                                                   "; none shears the bed without " + section);
-    transport_ = kind_->read(dict, {.shearRate = params_.shearRate,
-                                    .diameter = params_.diameter,
-                                    .density = params_.density});
-    layerThickness_ = dict.getReal(section + ".layerThickness", 1.0,
-                                   Range::open(0.0, 0.5 * boxLength_ - 0.5));
+    dict.require(std::string(kind_->modelKey),
+                 TransportRegistry::modelList(*kind_) + "; none shears the bed without " + section);
+    transport_ = kind_->read(
+        dict,
+        {.shearRate = params_.shearRate, .diameter = params_.diameter, .density = params_.density});
+    layerThickness_ =
+        dict.getReal(section + ".layerThickness", 1.0, Range::open(0.0, 0.5 * boxLength_ - 0.5));
     // The sections of the other transported quantities belong to the other applications.
     std::map<std::string, std::string> otherSection;
     for (const auto& other : TransportRegistry::entries()) {
@@ -141,10 +142,13 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
     const auto minWindow = static_cast<long long>(steadyWindowSamples());
     if (steady_ && samples < minWindow) {
         dict.reject("run.maxStrain",
-                    "leaves " + std::to_string(samples) + " samples after run.averageFromStrain at "
-                    "write.seriesInterval = " + std::to_string(seriesInterval_) +
-                    "; the steady-state rule of run.endStrain = auto needs at least " +
-                    std::to_string(minWindow) + ": raise run.maxStrain or lower write.seriesInterval");
+                    "leaves " + std::to_string(samples) +
+                        " samples after run.averageFromStrain at "
+                        "write.seriesInterval = " +
+                        std::to_string(seriesInterval_) +
+                        "; the steady-state rule of run.endStrain = auto needs at least " +
+                        std::to_string(minWindow) +
+                        ": raise run.maxStrain or lower write.seriesInterval");
     }
     if (samples < 2) {
         dict.reject("run.averageFromStrain",
@@ -166,12 +170,13 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
     }
     ResourceCheck::checkParticles(dict, particles, "particles.boxLength");
     const double rows = static_cast<double>(totalSteps_) / static_cast<double>(seriesSteps_) + 2.0;
-    ResourceCheck::checkOutput(dict, caseDir_,
-                               rows * static_cast<double>(columns().size()) *
-                                   ResourceCheck::bytesPerSeriesCell,
-                               "write.seriesInterval", "postProcessing/series.csv and series.h5");
+    ResourceCheck::checkOutput(
+        dict, caseDir_,
+        rows * static_cast<double>(columns().size()) * ResourceCheck::bytesPerSeriesCell,
+        "write.seriesInterval", "postProcessing/series.csv and series.h5");
     if (vtkSteps_ > 0) {
-        const double frames = static_cast<double>(totalSteps_) / static_cast<double>(vtkSteps_) + 2.0;
+        const double frames =
+            static_cast<double>(totalSteps_) / static_cast<double>(vtkSteps_) + 2.0;
         ResourceCheck::checkOutput(dict, caseDir_,
                                    frames * particles * ResourceCheck::bytesPerSnapshotParticle,
                                    "write.vtkInterval", "VTK snapshots");
@@ -189,11 +194,12 @@ void ShearFlowRun::makePlan(double particles) {
     plan_.add("stepsPerUnitStrain", 1.0 / strainPerStep_);
     const long long done = checkpoint_ ? checkpoint_->int64Attribute("solver/step") : 0;
     if (checkpoint_) plan_.add("restartStep", static_cast<double>(done), "", "from the checkpoint");
-    if (steady_) plan_.add("maxStrain", endStrain_, "", "run.endStrain = auto: steps and cost at most");
+    if (steady_)
+        plan_.add("maxStrain", endStrain_, "", "run.endStrain = auto: steps and cost at most");
     plan_.totalSteps = static_cast<double>(totalSteps_);
     plan_.particleSteps = static_cast<double>(totalSteps_ - done) * particles;
-    plan_.particleStepsPerSecond = CostModel::particleStepsPerSecond(
-        volumeFraction_, plan_.model, static_cast<int>(threads_));
+    plan_.particleStepsPerSecond =
+        CostModel::particleStepsPerSecond(volumeFraction_, plan_.model, static_cast<int>(threads_));
 }
 
 std::size_t ShearFlowRun::steadyWindowSamples() const {
@@ -240,13 +246,17 @@ void ShearFlowRun::execute() {
     const std::filesystem::path checkpointPath = caseDir_ / "checkpoint" / "state.h5";
 
     // Everything is read (and a bad checkpoint refused) before any file is written.
-    ShearSetup setup{volumeFraction_, boxLength_, static_cast<std::uint64_t>(seed_), skin_,
-                     static_cast<int>(threads_), innerSkin_};
+    ShearSetup setup{volumeFraction_,
+                     boxLength_,
+                     static_cast<std::uint64_t>(seed_),
+                     skin_,
+                     static_cast<int>(threads_),
+                     innerSkin_};
     std::cout << appName() << ": ";
-    solver::DemSolver dem =
-        checkpoint_ ? StateCheckpoint::loadSolver(*checkpoint_, params_.contactModel(), gamma,
-                                                  setup.settings(params_))
-                    : setup.build(params_, &std::cout);
+    solver::DemSolver dem = checkpoint_
+                                ? StateCheckpoint::loadSolver(*checkpoint_, params_.contactModel(),
+                                                              gamma, setup.settings(params_))
+                                : setup.build(params_, &std::cout);
     if (checkpoint_)
         std::cout << "restart from " << checkpointPath.string() << " at strain " << dem.strain()
                   << " (step " << dem.stepCount() << ")" << std::endl;
@@ -258,8 +268,10 @@ void ShearFlowRun::execute() {
     Transport& transport = *transport_;
     const std::string section(transport.quantity().name);
     const std::string modelName(transport.modelName());
-    if (checkpoint_) transport.resume(geometry, StateCheckpoint::loadBooks(*checkpoint_, section));
-    else transport.start(dem, geometry);
+    if (checkpoint_)
+        transport.resume(geometry, StateCheckpoint::loadBooks(*checkpoint_, section));
+    else
+        transport.start(dem, geometry);
     std::map<std::string, measure::BlockAverage> avg;
     if (checkpoint_) avg = StateCheckpoint::loadAverages(*checkpoint_);
     RunOutputs out = checkpoint_ ? RunOutputs(caseDir_, columns(), *checkpoint_)
@@ -288,10 +300,26 @@ void ShearFlowRun::execute() {
         const double pc = stress.contactPressure() * scale;
         const double sxy = stress.total()(0, 1) * scale;
         const double temp = stress.granularTemperature / (gamma * gamma * d * d);
-        out.writeRow({dem.time(), dem.strain(), t.qCond.x(), t.qCond.y(), t.qCond.z(),
-                      t.qConv.x(), t.qConv.y(), t.qConv.z(), t.qCondStar, t.qConvStar,
-                      t.qCondStarFitted, t.qConvStarFitted, t.fittedGradient, t.Zc, t.Zb, pc,
-                      stress.kineticPressure() * scale, sxy, temp, t.balanceRelError,
+        out.writeRow({dem.time(),
+                      dem.strain(),
+                      t.qCond.x(),
+                      t.qCond.y(),
+                      t.qCond.z(),
+                      t.qConv.x(),
+                      t.qConv.y(),
+                      t.qConv.z(),
+                      t.qCondStar,
+                      t.qConvStar,
+                      t.qCondStarFitted,
+                      t.qConvStarFitted,
+                      t.fittedGradient,
+                      t.Zc,
+                      t.Zb,
+                      pc,
+                      stress.kineticPressure() * scale,
+                      sxy,
+                      temp,
+                      t.balanceRelError,
                       st.maxOverlap / d});
         if (dem.strain() >= averageFrom_ - 1e-12) {
             avg["qcondStar"].add(t.qCondStar);
@@ -389,27 +417,28 @@ void ShearFlowRun::execute() {
                       << "); the averages below are flagged (endCriterion = maxStrain)\n";
     }
 
-    nlohmann::json summary = {{"application", appName()},
-                              {"model", modelName},
-                              {"inputs", inputs_->summaryEntries()},
-                              {"defaultedInputs", inputs_->defaultedKeys()},
-                              {"unusedInputs", inputs_->unusedKeys()},
-                              {"parameters", params_.toJson()},
-                              {"N", n},
-                              {"phi", volumeFraction_},
-                              {"boxLengthOverDiameter", h / d},
-                              {"layerThicknessOverDiameter", layerThickness_},
-                              {"gammaStar", params_.gammaStar},
-                              {"endStrain", dem.strain()},
-                              {"averageFromStrain", averagedFrom},
-                              {"endCriterion", !steady ? "fixed" : (converged ? "converged" : "maxStrain")},
-                              {"samples", avg["Zc"].count()},
-                              {"steps", stepsRun},
-                              {"particleSteps", static_cast<double>(stepsRun) * static_cast<double>(n)},
-                              {"threads", threads_},
-                              {"neighbourBuilds", dem.neighbours().buildCount()},
-                              {"wallTime", progress.elapsedSeconds()},
-                              {"particleStepsPerSecond", progress.rate(stepsRun)}};
+    nlohmann::json summary = {
+        {"application", appName()},
+        {"model", modelName},
+        {"inputs", inputs_->summaryEntries()},
+        {"defaultedInputs", inputs_->defaultedKeys()},
+        {"unusedInputs", inputs_->unusedKeys()},
+        {"parameters", params_.toJson()},
+        {"N", n},
+        {"phi", volumeFraction_},
+        {"boxLengthOverDiameter", h / d},
+        {"layerThicknessOverDiameter", layerThickness_},
+        {"gammaStar", params_.gammaStar},
+        {"endStrain", dem.strain()},
+        {"averageFromStrain", averagedFrom},
+        {"endCriterion", !steady ? "fixed" : (converged ? "converged" : "maxStrain")},
+        {"samples", avg["Zc"].count()},
+        {"steps", stepsRun},
+        {"particleSteps", static_cast<double>(stepsRun) * static_cast<double>(n)},
+        {"threads", threads_},
+        {"neighbourBuilds", dem.neighbours().buildCount()},
+        {"wallTime", progress.elapsedSeconds()},
+        {"particleStepsPerSecond", progress.rate(stepsRun)}};
     if (steady) {
         nlohmann::json st = {{"tolerance", steadyTolerance_},
                              {"minStrain", steadyMinStrain_},
@@ -419,7 +448,8 @@ void ShearFlowRun::execute() {
                              {"windowSamples", steadyResult.window},
                              {"reason", steadyResult.reason}};
         for (const auto& sr : steadyResult.series)
-            st[sr.name] = {{"relativeError", sr.relativeError}, {"halvesDistance", sr.halvesDistance}};
+            st[sr.name] = {{"relativeError", sr.relativeError},
+                           {"halvesDistance", sr.halvesDistance}};
         summary["steadyState"] = st;
     }
     for (auto& [key, a] : avg) {

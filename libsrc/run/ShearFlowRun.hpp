@@ -8,12 +8,12 @@
 
 #include "io/CaseDictionary.hpp"
 #include "io/CheckpointFile.hpp"
-#include "run/Transport.hpp"
-#include "run/TransportRegistry.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/RunInputs.hpp"
 #include "run/RunOutputs.hpp"
 #include "run/RunPlan.hpp"
+#include "run/Transport.hpp"
+#include "run/TransportRegistry.hpp"
 
 namespace pendular::run {
 
@@ -22,10 +22,10 @@ namespace pendular::run {
 /// (docs/physics.md §2). With liquid (shearFlowLiquid) or heat (shearFlowHeat), the wet/hot top
 /// layer and dry/cold bottom layer of thickness ℓ impose a gradient and the transfer model moves
 /// liquid or heat every step (§4–5); the run holds that quantity as a Transport
-/// (TransportRegistry) and never asks which it is. Every write.seriesInterval of strain it measures the stress (Eqs.
-/// 27–28: p_c* = p_c d_p/k_n, σ_xy* = σ_xy d_p/k_n), the granular temperature T* = T/(γ d_p)²,
-/// Z_c and Z_b (Eq. 33) and the fluxes q*_cond, q*_conv (Eqs. 29–32) in the region
-/// ℓ <= y < H − ℓ; it averages them after run.averageFromStrain with block-averaging errors.
+/// (TransportRegistry) and never asks which it is. Every write.seriesInterval of strain it measures
+/// the stress (Eqs. 27–28: p_c* = p_c d_p/k_n, σ_xy* = σ_xy d_p/k_n), the granular temperature T* =
+/// T/(γ d_p)², Z_c and Z_b (Eq. 33) and the fluxes q*_cond, q*_conv (Eqs. 29–32) in the region ℓ <=
+/// y < H − ℓ; it averages them after run.averageFromStrain with block-averaging errors.
 ///
 /// Keys besides ParticleParameters (stiffness from shear.gammaStar): particles.volumeFraction φ_p
 /// (required, 0 < φ < 0.7), particles.boxLength H/d_p (15, >= 4); run.endStrain (required),
@@ -81,7 +81,8 @@ private:
     std::filesystem::path caseDir_;
     const TransportRegistry::Entry* kind_;
     ParticleParameters params_;
-    double volumeFraction_, boxLength_, endStrain_, averageFrom_, skin_, innerSkin_, seriesInterval_;
+    double volumeFraction_, boxLength_, endStrain_, averageFrom_, skin_, innerSkin_,
+        seriesInterval_;
     double progressInterval_, layerThickness_, vtkInterval_, checkpointInterval_;
     bool restart_;
     long seed_, threads_, bins_;

@@ -11,11 +11,11 @@
 #include "io/SeriesWriter.hpp"
 #include "io/SummaryWriter.hpp"
 #include "measure/BlockAverage.hpp"
-#include "run/TransportRegistry.hpp"
 #include "run/CostModel.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
 #include "run/RunOutputs.hpp"
+#include "run/TransportRegistry.hpp"
 #include "setup/OrderedChain.hpp"
 #include "setup/RandomPacking.hpp"
 #include "solver/DemSolver.hpp"
@@ -84,15 +84,15 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
         std::string alternatives;
         for (std::size_t k = 1; k < kinds.size(); ++k)
             alternatives += (k == 1 ? "or " : ", or ") + keyOf(kinds[k]);
-        dict.require(keyOf(kinds[0]),
-                     alternatives + ": the model that moves " +
-                         listOf(
-                             [](const TransportRegistry::Entry& k) {
-                                 return std::string(k.name) + " (" +
-                                        TransportRegistry::modelList(k, false) + ")";
-                             },
-                             " or ") +
-                         " through the bed");
+        dict.require(keyOf(kinds[0]), alternatives + ": the model that moves " +
+                                          listOf(
+                                              [](const TransportRegistry::Entry& k) {
+                                                  return std::string(k.name) + " (" +
+                                                         TransportRegistry::modelList(k, false) +
+                                                         ")";
+                                              },
+                                              " or ") +
+                                          " through the bed");
     }
     const TransportRegistry::Entry* chosen = nullptr;
     int chosenCount = 0;
@@ -111,24 +111,22 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
                              listOf(keyOf, " and ") + " other than none (got " + given + ")");
     transport_ = chosen->read(dict, {.shearRate = 0.0, .diameter = diameter_, .density = density_});
     const std::string section(chosen->name);
-    layerThickness_ =
-        bedType_ == "random"
-            ? dict.getReal(section + ".layerThickness", 1.0,
-                           Range::open(0.0, 0.5 * std::max(boxLength_, 2.0) - 0.5))
-            : 0.0;
+    layerThickness_ = bedType_ == "random"
+                          ? dict.getReal(section + ".layerThickness", 1.0,
+                                         Range::open(0.0, 0.5 * std::max(boxLength_, 2.0) - 0.5))
+                          : 0.0;
     // Coefficients of the models not chosen may stay in the case (sweeps switch models); the
     // other quantities' sections may hold only their model, none.
     std::map<std::string, std::string> otherSection;
     for (const auto& k : kinds)
         if (&k != chosen)
-            otherSection[std::string(k.name)] = "this bed moves " + section + "; [" +
-                                                std::string(k.name) + "] keys apply with " +
-                                                keyOf(k) + " = " +
-                                                TransportRegistry::modelList(k, false);
+            otherSection[std::string(k.name)] =
+                "this bed moves " + section + "; [" + std::string(k.name) + "] keys apply with " +
+                keyOf(k) + " = " + TransportRegistry::modelList(k, false);
     dict.checkAllUsed(otherSection);
-    const double particles =
-        bedType_ == "chain" ? static_cast<double>(chainLength_)
-                            : setup::RandomPacking::particleCount(volumeFraction_, boxLength_);
+    const double particles = bedType_ == "chain"
+                                 ? static_cast<double>(chainLength_)
+                                 : setup::RandomPacking::particleCount(volumeFraction_, boxLength_);
     ResourceCheck::checkParticles(dict, particles,
                                   bedType_ == "chain" ? "bed.chainLength" : "particles.boxLength");
     if (bedType_ == "random") {
@@ -157,13 +155,13 @@ void StaticBedRun::prepare() {
         const double y0 = chain.particles.position()[0].y();
         const double y1 = y0 + static_cast<double>(chainLength_ - 1) * chain.spacing;
         // The end particles are held; the whole chain is the region (docs/physics.md §8).
-        geometry = Transport::Geometry{
-            .layers = boundary::FixedLayers(y0 + 0.5 * d, y1 - 0.5 * d, false),
-            .region = {.yLow = y0 - 0.5 * d,
-                       .yHigh = y1 + 0.5 * d,
-                       .volume = static_cast<double>(chainLength_) * d * d * d},
-            .layerDistance = y1 - y0,
-            .profileBins = static_cast<std::size_t>(bins_)};
+        geometry =
+            Transport::Geometry{.layers = boundary::FixedLayers(y0 + 0.5 * d, y1 - 0.5 * d, false),
+                                .region = {.yLow = y0 - 0.5 * d,
+                                           .yHigh = y1 + 0.5 * d,
+                                           .volume = static_cast<double>(chainLength_) * d * d * d},
+                                .layerDistance = y1 - y0,
+                                .profileBins = static_cast<std::size_t>(bins_)};
         particles = std::move(chain.particles);
         std::cout << "staticBed: chain of " << chainLength_ << " particles\n";
     } else {
@@ -204,8 +202,9 @@ void StaticBedRun::prepare() {
     // Outputs within the free disk space (12 series columns).
     const double rows = static_cast<double>(totalSteps) / static_cast<double>(seriesSteps) + 2.0;
     ResourceCheck::checkOutput(*dict_, caseDir_, rows * 12.0 * ResourceCheck::bytesPerSeriesCell,
-                               seriesInterval_ ? "write.seriesInterval"
-                                               : (endTime_ ? "run.endTime" : "run.endTransferTimes"),
+                               seriesInterval_
+                                   ? "write.seriesInterval"
+                                   : (endTime_ ? "run.endTime" : "run.endTransferTimes"),
                                "postProcessing/series.csv and series.h5");
     if (vtkSteps > 0) {
         const double frames = static_cast<double>(totalSteps) / static_cast<double>(vtkSteps) + 2.0;
@@ -238,9 +237,8 @@ RunPlan StaticBedRun::plan() {
     p.add("endTime", bed_->endTime, "s");
     p.totalSteps = static_cast<double>(bed_->totalSteps);
     p.particleSteps = p.totalSteps * n;
-    p.particleStepsPerSecond =
-        CostModel::particleStepsPerSecond(bedType_ == "chain" ? 0.3 : volumeFraction_, p.model,
-                                          static_cast<int>(threads_), true);
+    p.particleStepsPerSecond = CostModel::particleStepsPerSecond(
+        bedType_ == "chain" ? 0.3 : volumeFraction_, p.model, static_cast<int>(threads_), true);
     return p;
 }
 
@@ -270,20 +268,19 @@ void StaticBedRun::execute() {
     const auto quantity = transport.quantity();
     const std::string balanceKey = std::string(quantity.name) + "BalanceRelError";
     const std::string q(quantity.fluxUnit);
-    RunOutputs out(caseDir_,
-                   {{"time", "s", "simulation time"},
-                    {"qcondX", q, "conductive flux, x (Eq. 31)"},
-                    {"qcondY", q, "conductive flux, y (Eq. 31)"},
-                    {"qcondZ", q, "conductive flux, z (Eq. 31)"},
-                    {"qconvY", q, "convective flux, y"},
-                    {"qcondStar", "1", "scaled conductive flux (Eqs. 43-44 / 30)"},
-                    {"qconvStar", "1", "scaled convective flux (Eqs. 43-44 / 30)"},
-                    {"qcondStarFitted", "1", "scaled conductive flux, fitted gradient"},
-                    {"fittedGradient", std::string(quantity.gradientUnit),
-                     "gradient of the binned profile"},
-                    {"Zc", "1", "contact coordination number (Eq. 33)"},
-                    {"Zb", "1", "bridge coordination number (Eq. 33)"},
-                    {balanceKey, "1", "relative balance error"}});
+    RunOutputs out(caseDir_, {{"time", "s", "simulation time"},
+                              {"qcondX", q, "conductive flux, x (Eq. 31)"},
+                              {"qcondY", q, "conductive flux, y (Eq. 31)"},
+                              {"qcondZ", q, "conductive flux, z (Eq. 31)"},
+                              {"qconvY", q, "convective flux, y"},
+                              {"qcondStar", "1", "scaled conductive flux (Eqs. 43-44 / 30)"},
+                              {"qconvStar", "1", "scaled convective flux (Eqs. 43-44 / 30)"},
+                              {"qcondStarFitted", "1", "scaled conductive flux, fitted gradient"},
+                              {"fittedGradient", std::string(quantity.gradientUnit),
+                               "gradient of the binned profile"},
+                              {"Zc", "1", "contact coordination number (Eq. 33)"},
+                              {"Zb", "1", "bridge coordination number (Eq. 33)"},
+                              {balanceKey, "1", "relative balance error"}});
     std::map<std::string, measure::BlockAverage> avg;
     ProgressReporter progress(std::cout, "time", endTime, progressInterval_, n);
     const double lp0 = transport.referenceFilm();
@@ -309,25 +306,26 @@ void StaticBedRun::execute() {
     }
     progress.finish(dem.time(), totalSteps);
 
-    nlohmann::json summary = {{"application", "staticBed"},
-                              {"bed", bedType_},
-                              {"model", modelName},
-                              {"inputs", inputs_->summaryEntries()},
-                              {"defaultedInputs", inputs_->defaultedKeys()},
-                              {"unusedInputs", inputs_->unusedKeys()},
-                              {"N", n},
-                              {"threads", threads_},
-                              {"phi", bedType_ == "random" ? volumeFraction_ : 0.0},
-                              {"gammaStar", 0.0},
-                              {"pcStar", 0.0},
-                              {"dt", dt},
-                              {"endTime", dem.time()},
-                              {"averageFromTime", averageFrom},
-                              {"steps", totalSteps},
-                              {"particleSteps", static_cast<double>(totalSteps) * static_cast<double>(n)},
-                              {"samples", avg["Zc"].count()},
-                              {"wallTime", progress.elapsedSeconds()},
-                              {"particleStepsPerSecond", progress.rate(totalSteps)}};
+    nlohmann::json summary = {
+        {"application", "staticBed"},
+        {"bed", bedType_},
+        {"model", modelName},
+        {"inputs", inputs_->summaryEntries()},
+        {"defaultedInputs", inputs_->defaultedKeys()},
+        {"unusedInputs", inputs_->unusedKeys()},
+        {"N", n},
+        {"threads", threads_},
+        {"phi", bedType_ == "random" ? volumeFraction_ : 0.0},
+        {"gammaStar", 0.0},
+        {"pcStar", 0.0},
+        {"dt", dt},
+        {"endTime", dem.time()},
+        {"averageFromTime", averageFrom},
+        {"steps", totalSteps},
+        {"particleSteps", static_cast<double>(totalSteps) * static_cast<double>(n)},
+        {"samples", avg["Zc"].count()},
+        {"wallTime", progress.elapsedSeconds()},
+        {"particleStepsPerSecond", progress.rate(totalSteps)}};
     for (auto& [key, a] : avg) {
         summary[key] = a.mean();
         summary[key + "Error"] = a.error();

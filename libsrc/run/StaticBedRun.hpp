@@ -15,8 +15,8 @@
 
 namespace pendular::run {
 
-/// A bed that does not move (docs/physics.md §8, the study's Section 4.2): either an ordered chain of
-/// N_p touching spheres along y (centre spacing d_p(1 − 10⁻⁶)) whose end particles are held at
+/// A bed that does not move (docs/physics.md §8, the study's Section 4.2): either an ordered chain
+/// of N_p touching spheres along y (centre spacing d_p(1 − 10⁻⁶)) whose end particles are held at
 /// L_p,0 (θ = 1) and 0, averaged over the whole chain (V = N_p d_p³, gradient from the end
 /// values), or a random packing at φ_p between a wet top and a dry bottom layer of thickness ℓ
 /// like the shear box. Liquid (liquid.model, models A–C) or heat (heat.model = conduction) moves

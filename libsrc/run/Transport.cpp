@@ -10,7 +10,7 @@
 namespace pendular::run {
 
 Transport::Geometry Transport::Geometry::betweenLayers(double boxLength, double layerThickness,
-                                                      std::size_t profileBins) {
+                                                       std::size_t profileBins) {
     const double h = boxLength, ell = layerThickness;
     return {.layers = boundary::FixedLayers(ell, h - ell),
             .region = {.yLow = ell, .yHigh = h - ell, .volume = h * h * (h - 2.0 * ell)},
@@ -42,14 +42,14 @@ double Transport::balanceError(double total, double scale) const {
     return std::abs(total - expected) / scale;
 }
 
-void Transport::finishSample(TransportSample& t, const solver::DemSolver& dem,
-                             double imposedScale, double fittedScale) const {
+void Transport::finishSample(TransportSample& t, const solver::DemSolver& dem, double imposedScale,
+                             double fittedScale) const {
     t.qCondStar = imposedScale != 0.0 ? t.qCond.y() / imposedScale : 0.0;
     t.qConvStar = imposedScale != 0.0 ? t.qConv.y() / imposedScale : 0.0;
     t.qCondStarFitted = fittedScale != 0.0 ? t.qCond.y() / fittedScale : 0.0;
     t.qConvStarFitted = fittedScale != 0.0 ? t.qConv.y() / fittedScale : 0.0;
     const auto z = measure::TransportMeasurement::coordination(dem.particles(), dem.box(),
-                                                              dem.neighbours(), geometry().region);
+                                                               dem.neighbours(), geometry().region);
     t.Zc = z.contacts;
     t.Zb = z.bridges;
 }

@@ -87,9 +87,9 @@ TEST(TransportTest, ANewScalarGetsItsBooksSamplesAndSummaryFromTheBase) {
     tracer.start(dem, chainGeometry(dem, 4));
     for (int s = 0; s < 3; ++s) tracer.afterStep(dem);
     const auto t = tracer.sample(dem);
-    EXPECT_DOUBLE_EQ(t.qCondStar, 0.5);        // q_y / imposed scale
-    EXPECT_EQ(t.qCondStarFitted, 0.0);         // a zero scale gives 0, not a division
-    EXPECT_DOUBLE_EQ(t.Zc, 1.5);               // 3 contacts of 4 particles, counted twice
+    EXPECT_DOUBLE_EQ(t.qCondStar, 0.5);  // q_y / imposed scale
+    EXPECT_EQ(t.qCondStarFitted, 0.0);   // a zero scale gives 0, not a division
+    EXPECT_DOUBLE_EQ(t.Zc, 1.5);         // 3 contacts of 4 particles, counted twice
     EXPECT_EQ(t.balanceRelError, 0.0);
     EXPECT_FALSE(tracer.chainFlux(4.0).has_value());
 

@@ -153,7 +153,6 @@ std::string roundTripText(double ns) {
     return os.str();
 }
 
-
 /// The dry state of a case as a LAMMPS data file (atom_style sphere, triclinic box whose tilt
 /// is the Lees–Edwards offset in [−H/2, H/2), lab-frame velocities) and the pair coefficients
 /// of gran/hooke/history with the same contact law (γ_n = η_n/m_eff; k_t, γ_t by the stiffness
@@ -323,8 +322,8 @@ int main(int argc, char** argv) {
                 liquid = run::LiquidTransport::read(dict, {.shearRate = params.shearRate,
                                                            .diameter = params.diameter,
                                                            .density = params.density});
-                liquid->start(dem, run::Transport::Geometry::betweenLayers(
-                                       dem.box().length(), params.diameter, 15));
+                liquid->start(dem, run::Transport::Geometry::betweenLayers(dem.box().length(),
+                                                                           params.diameter, 15));
             }
             auto advance = [&] {
                 if (liquid) liquid->beforeStep(dem);
@@ -367,8 +366,8 @@ int main(int argc, char** argv) {
                           << (sec - tm.motion - tm.neighbours - tm.pairs) * perStep
                           << "; list builds " << dem.neighbours().buildCount() - builds0 << " in "
                           << timed << " steps, inner pairs selected "
-                          << dem.innerSelectionCount() - selections0
-                          << " times; per step " << dem.neighbours().pairCount()
+                          << dem.innerSelectionCount() - selections0 << " times; per step "
+                          << dem.neighbours().pairCount()
                           << " listed pairs (last), liquid candidates "
                           << candidates / static_cast<double>(timed) << ", exchanging "
                           << exchanging / static_cast<double>(timed) << ", bridges formed "

@@ -10,8 +10,8 @@
 #include "core/Particles.hpp"
 #include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
-#include "transfer/heat/HeatModel.hpp"
 #include "transfer/PassThreads.hpp"
+#include "transfer/heat/HeatModel.hpp"
 
 namespace pendular::transfer {
 
@@ -21,8 +21,8 @@ namespace pendular::transfer {
 /// m_i c_p T_ref dθ_i/dt = Σ_j Q_i (Eqs. 24–25).
 ///
 /// Integrated like liquid model A (LiquidTransfer): contact graph frozen over the step,
-/// n_sub = max(1, ceil(Δt λ_max / 0.5)) sub-steps (SspRk2) with λ_max = max_i Σ_j C K δ_ij/(m_i c_p)
-/// [1/s], each an SSP-RK2 (Heun) step, so temperatures stay within the range of their inputs
+/// n_sub = max(1, ceil(Δt λ_max / 0.5)) sub-steps (SspRk2) with λ_max = max_i Σ_j C K δ_ij/(m_i
+/// c_p) [1/s], each an SSP-RK2 (Heun) step, so temperatures stay within the range of their inputs
 /// and Σ_i m_i c_p θ_i T_ref is conserved to round-off (pair exchanges are antisymmetric).
 ///
 /// The contacts are found among all listed pairs, or among the pairs near contact if the caller

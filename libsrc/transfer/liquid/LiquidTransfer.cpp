@@ -558,7 +558,8 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
             shared = model.rules().sharing == BridgeRules::Sharing::sharedAmongBridges;
         }
         if (filmContact) {
-            if constexpr (Model::formsBridges) classify<Model, true>(model, p, box, list, threads, uniform);
+            if constexpr (Model::formsBridges)
+                classify<Model, true>(model, p, box, list, threads, uniform);
         } else {
             classify<Model, false>(model, p, box, list, threads, uniform);
         }

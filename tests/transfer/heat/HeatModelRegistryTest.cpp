@@ -75,18 +75,14 @@ TEST(HeatModelRegistry, ValidatesKeys) {
     EXPECT_THROW(HeatModelRegistry::create(bad, sheared), std::invalid_argument);
 }
 
-
 TEST(HeatModelRegistry, KeysListsEveryKeyAModelReads) {
     const auto keys = HeatModelRegistry::keys();
     const HeatContext frozen{0.0, 1e-3, 1000.0};
     for (const auto* context : {&sheared, &frozen}) {
         for (const auto& name : HeatModelRegistry::names()) {
-            MapDictionary d{{"heat.model", name},
-                            {"heat.Pe", "0.01"},
-                            {"heat.conductivity", "2"},
-                            {"heat.conductanceConstant", "1"},
-                            {"heat.heatCapacity", "800"},
-                            {"heat.referenceTemperature", "2"}};
+            MapDictionary d{{"heat.model", name},         {"heat.Pe", "0.01"},
+                            {"heat.conductivity", "2"},   {"heat.conductanceConstant", "1"},
+                            {"heat.heatCapacity", "800"}, {"heat.referenceTemperature", "2"}};
             HeatModelRegistry::create(d, *context);
             for (const auto& k : d.readKeys())
                 EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end())

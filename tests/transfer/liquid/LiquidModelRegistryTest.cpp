@@ -121,17 +121,20 @@ TEST(LiquidModelRegistry, ValidatesKeys) {
     EXPECT_EQ(none.readKeys().size(), 1u);
 }
 
-
 TEST(LiquidModelRegistry, KeysListsEveryKeyAModelReads) {
     const auto keys = LiquidModelRegistry::keys();
     const LiquidContext collision{0.0, 1e-3, 0.5e-3, 1e-4};
     for (const auto* context : {&sheared, &staticBed, &collision}) {
         for (const auto& name : LiquidModelRegistry::names()) {
-            MapDictionary d{{"liquid.model", name},        {"liquid.epsilon", "1e-3"},
-                            {"liquid.Gamma", "0.1"},       {"liquid.fillingRate", "1.5"},
+            MapDictionary d{{"liquid.model", name},
+                            {"liquid.epsilon", "1e-3"},
+                            {"liquid.Gamma", "0.1"},
+                            {"liquid.fillingRate", "1.5"},
                             {"liquid.contactAngle", "0.1"}};
-            if (context == &collision) d.set("liquid.referenceTimeOverContactTime", "6.25");
-            else d.set("liquid.referenceTime", "1e-3");
+            if (context == &collision)
+                d.set("liquid.referenceTimeOverContactTime", "6.25");
+            else
+                d.set("liquid.referenceTime", "1e-3");
             LiquidModelRegistry::create(d, *context);
             for (const auto& k : d.readKeys())
                 EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end())

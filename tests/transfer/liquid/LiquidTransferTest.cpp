@@ -357,7 +357,8 @@ TEST(PairOrder, BridgeRulesIndependentOfOrdering) {
     for (const auto lifetime : {BridgeRules::Lifetime::lian, BridgeRules::Lifetime::filmContact})
         for (const auto sharing :
              {BridgeRules::Sharing::perBridge, BridgeRules::Sharing::sharedAmongBridges}) {
-            if (lifetime == BridgeRules::Lifetime::lian && sharing == BridgeRules::Sharing::perBridge)
+            if (lifetime == BridgeRules::Lifetime::lian &&
+                sharing == BridgeRules::Sharing::perBridge)
                 continue;  // the tests above
             expectOrderIndependent(ModelB2({lp0, 0.0, {lifetime, sharing}}), 1e-5);
             expectOrderIndependent(ModelC({lp0, 2e-5, 1.0, 0.0, {lifetime, sharing}}), 1e-5);
