@@ -1,4 +1,5 @@
-// Particle and contact inputs of a case and the coefficients derived from them (physics.md §1, §7).
+// Particle and contact inputs of a case and the coefficients derived from them
+// (docs/physics.md §1, §7).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// Progress lines of long runs at a fixed wall-clock interval (design.md "What a run writes").
+// Progress lines of long runs at a fixed wall-clock interval.
 #pragma once
 
 #include <chrono>

@@ -9,7 +9,7 @@
 
 namespace pendular::run {
 
-/// Builds the DemSolver of a homogeneous shear run (physics.md §2): a random packing at φ_p
+/// Builds the DemSolver of a homogeneous shear run (docs/physics.md §2): a random packing at φ_p
 /// (setup::RandomPacking, exact φ, overlaps below 5 % d_p), a Lees–Edwards box at γ, velocities
 /// u(y) = γ (y − H/2) e_x plus Gaussian fluctuations of standard deviation 0.1 γ d_p per
 /// component, and the forces of the initial state. Shared by shearFlowLiquid and the benchmark.

@@ -1,4 +1,4 @@
-// Saving and restoring the state of a run in checkpoint/state.h5 (design.md "What a run writes").
+// Saving and restoring the state of a run in checkpoint/state.h5.
 #include "run/StateCheckpoint.hpp"
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// One sample of the transport measurements of a liquid or heat run (physics.md §6).
+// One sample of the transport measurements of a liquid or heat run (docs/physics.md §6).
 #pragma once
 
 #include "core/Vector.hpp"
@@ -7,7 +7,7 @@ namespace pendular::run {
 
 /// Fluxes, their scaled y components and the coordination numbers at one output step.
 /// Liquid: q in m³/(m² s) = m/s; heat: W/m². Scaled fluxes q* = q_y / (−rate ∇_y c), with the
-/// imposed gradient or the gradient fitted to the binned mean profile (physics.md §6).
+/// imposed gradient or the gradient fitted to the binned mean profile (docs/physics.md §6).
 struct TransportSample {
     Vec3 qCond = Vec3::Zero();
     Vec3 qConv = Vec3::Zero();

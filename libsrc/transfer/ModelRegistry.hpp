@@ -16,13 +16,12 @@
 
 namespace pendular::transfer {
 
-/// The registry of one kind of transfer model (conventions.md item 2, design.md "Models plug in
-/// by name"). The registration table is the kind's std::variant of model classes, in order, with
-/// `none` first: one alternative per model, no macros, no self-registering statics, and the
-/// same list the pass dispatches on, so the two cannot disagree. Each model class has
-/// `static constexpr std::string_view typeName` (the word of the case file) and the factory
-/// `static M read(const core::Dictionary&, const Context&)`, which reads and validates its own
-/// coefficients.
+/// The registry of one kind of transfer model. The registration table is the kind's
+/// std::variant of model classes, in order, with `none` first: one alternative per model, no
+/// macros, no self-registering statics, and the same list the pass dispatches on, so the two cannot
+/// disagree. Each model class has `static constexpr std::string_view typeName` (the word of the
+/// case file) and the factory `static M read(const core::Dictionary&, const Context&)`, which reads
+/// and validates its own coefficients.
 ///
 /// Kind supplies:
 ///  - `Model`, the variant; `Context`, what the run tells a factory (LiquidContext, HeatContext);

@@ -7,7 +7,7 @@ namespace pendular::transfer {
 
 /// Integrates a linear exchange between the two particles of every active pair (liquid models
 /// A and C, LiquidTransfer; heat conduction, HeatTransfer) over one time step Δt with the contact
-/// graph frozen. The exchange is stiff (h_c Δt up to ≈ 32, physics.md §4 "Stiffness"), so the
+/// graph frozen. The exchange is stiff (h_c Δt up to ≈ 32, docs/physics.md §4 "Stiffness"), so the
 /// step is cut into n_sub = max(1, ceil(Δt λ_max / stageLimit)) sub-steps of τ = Δt/n_sub, with
 /// λ_max [1/s] the pass's bound on the largest diagonal rate. Each sub-step is SSP-RK2 (Heun:
 /// the mean of two forward-Euler stages); a forward-Euler stage keeps every content non-negative

@@ -1,4 +1,4 @@
-// The per-step heat conduction pass over the neighbour list (physics.md §5).
+// The per-step heat conduction pass over the neighbour list (docs/physics.md §5).
 #pragma once
 
 #include <cstdint>

@@ -9,7 +9,7 @@
 namespace pendular::transfer {
 
 /// Heat model `none`: temperatures stay as they are and the pair heat rates are zero. The
-/// `none` entry of the heat kind (conventions.md item 2).
+/// `none` entry of the heat kind.
 ///
 /// Case keys (constant/transferProperties): heat.model = none (the default); no coefficients.
 class NoHeat {

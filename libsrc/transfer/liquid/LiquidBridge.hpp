@@ -8,10 +8,10 @@
 
 namespace pendular::transfer {
 
-/// Closed forms shared by the liquid models (physics.md §4), inline so that the pair loop
+/// Closed forms shared by the liquid models (docs/physics.md §4), inline so that the pair loop
 /// inlines them. SI units: radii [m], volumes [m³], lengths [m].
 ///
-/// Redistribution ratio (**Decision** of physics.md §4, made precise here): the share of a
+/// Redistribution ratio (**Decision** of docs/physics.md §4, made precise here): the share of a
 /// bridge that goes to particle i is n_i = V_b,i/(V_b,i + V_b,j) evaluated for films of equal
 /// thickness, i.e. n_i = r_i² φ_i / (r_i² φ_i + r_j² φ_j). It is 0.5 for equal spheres (Eqs. 12,
 /// 16) and depends on the radii only. Evaluating it with the actual films instead would return

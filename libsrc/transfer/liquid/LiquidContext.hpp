@@ -6,7 +6,7 @@
 namespace pendular::transfer {
 
 /// Run quantities the caller hands to a liquid model's factory (LiquidModelRegistry), so the
-/// model can derive its own coefficients from the dimensionless case keys (physics.md §4, §7).
+/// model can derive its own coefficients from the dimensionless case keys (docs/physics.md §4, §7).
 ///
 /// Units: shear rate γ [1/s] (0 for a static bed), diameter d_p [m], effective radius
 /// r_eff [m] (Eq. 21; d_p/2 for equal spheres, Eq. 42).

@@ -1,4 +1,4 @@
-// Bookkeeping of the liquid in a system: films plus bridges (physics.md §4 liquid balance).
+// Bookkeeping of the liquid in a system: films plus bridges (docs/physics.md §4 liquid balance).
 #include "transfer/liquid/LiquidInventory.hpp"
 
 #include <algorithm>

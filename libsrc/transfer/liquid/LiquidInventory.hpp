@@ -1,4 +1,4 @@
-// Bookkeeping of the liquid in a system: films plus bridges (physics.md §4 liquid balance).
+// Bookkeeping of the liquid in a system: films plus bridges (docs/physics.md §4 liquid balance).
 #pragma once
 
 #include <cstddef>
@@ -10,7 +10,7 @@ namespace pendular::transfer {
 
 /// Total liquid volume [m³] held by the films (Particles::liquid()) and by the bridges of the
 /// neighbour list (PairHistory::bridgeVolume where hasBridge), for the liquid balance
-/// "films + bridges = initial + injected − removed" of physics.md §4. Sums are compensated
+/// "films + bridges = initial + injected − removed" of docs/physics.md §4. Sums are compensated
 /// (Neumaier), so the balance can be checked to round-off of the individual volumes.
 struct LiquidInventory {
     double film = 0.0;        ///< Σ_i L_i [m³]

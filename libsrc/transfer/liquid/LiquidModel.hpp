@@ -11,8 +11,8 @@
 
 namespace pendular::transfer {
 
-/// One of the liquid models of physics.md §4. The transfer pass visits it once per step and
-/// runs a pair loop compiled for the concrete model (design.md "Models plug in by name"); a new
+/// One of the liquid models of docs/physics.md §4. The transfer pass visits it once per step and
+/// runs a pair loop compiled for the concrete model; a new
 /// model adds one alternative here, which is also its row in LiquidModelRegistry (ModelRegistry
 /// builds its table from this list; a key the model reads goes into LiquidModelKind::keys).
 using LiquidModel = std::variant<NoLiquid, ModelA, ModelB1, ModelB2, ModelC>;

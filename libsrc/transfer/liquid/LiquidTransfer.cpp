@@ -1,4 +1,4 @@
-// The per-step liquid transfer pass over the neighbour list (physics.md §4).
+// The per-step liquid transfer pass over the neighbour list (docs/physics.md §4).
 #include "transfer/liquid/LiquidTransfer.hpp"
 
 #include <omp.h>
@@ -103,7 +103,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                 if (h.hasBridge) {
                     // BridgeRules::Lifetime. filmContact: rupture as soon as the films no
                     // longer touch. lian: rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17,
-                    // physics.md §4 Decision); s_r = c V_b^{1/3} needs a cube root: compare
+                    // docs/physics.md §4 Decision); s_r = c V_b^{1/3} needs a cube root: compare
                     // cubes, and ask the model only when they are within round-off of each
                     // other.
                     if constexpr (FilmContact) {

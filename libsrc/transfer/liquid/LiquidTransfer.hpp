@@ -1,4 +1,4 @@
-// The per-step liquid transfer pass over the neighbour list (physics.md §4).
+// The per-step liquid transfer pass over the neighbour list (docs/physics.md §4).
 #pragma once
 
 #include <cstdint>
@@ -32,19 +32,19 @@ namespace pendular::transfer {
 ///     negative. (B2 with sharedAmongBridges divides particle i's takings by n_b,i, its bridges
 ///     after the step's events.)
 ///  2. Continuous exchange (A: touching pairs, Eq. 11; C: bridged pairs, Eqs. 19–23), integrated
-///     over Δt with the contact graph frozen. The system is stiff (h_c Δt up to ≈ 32, physics.md
-///     §4 "Stiffness"), so it is sub-cycled (SspRk2): n_sub = max(1, ceil(Δt λ_max / 0.5)) with
-///     λ_max a bound on the largest diagonal rate (A: h_c max_i Z_i; C: (c_f/t_ref) max(2, max_i
-///     Σ_j φ_mobile,ij); C with sharedAmongBridges, where i's terms are φ_mobile,ij / n_b,i and
-///     their sum is at most max_j φ_mobile,ij < 1: 2 c_f/t_ref). Each sub-step is SSP-RK2 (Heun:
-///     the mean of two forward-Euler stages), which keeps every film and bridge non-negative (and
-///     model A within the range of its inputs) because each Euler stage does at τ λ_max <= 1, and
-///     conserves liquid to round-off because every pair exchange is antisymmetric (C: what the
+///     over Δt with the contact graph frozen. The system is stiff (h_c Δt up to ≈ 32,
+///     docs/physics.md §4 "Stiffness"), so it is sub-cycled (SspRk2): n_sub = max(1, ceil(Δt λ_max
+///     / 0.5)) with λ_max a bound on the largest diagonal rate (A: h_c max_i Z_i; C: (c_f/t_ref)
+///     max(2, max_i Σ_j φ_mobile,ij); C with sharedAmongBridges, where i's terms are φ_mobile,ij /
+///     n_b,i and their sum is at most max_j φ_mobile,ij < 1: 2 c_f/t_ref). Each sub-step is SSP-RK2
+///     (Heun: the mean of two forward-Euler stages), which keeps every film and bridge non-negative
+///     (and model A within the range of its inputs) because each Euler stage does at τ λ_max <= 1,
+///     and conserves liquid to round-off because every pair exchange is antisymmetric (C: what the
 ///     films lose the bridge gains). Stage rates are computed for all pairs from one state; each
 ///     film then adds the changes of its pairs in a fixed order (its row of the list, then its
 ///     column), so the result is deterministic.
 ///  3. PairHistory::rateI/rateJ = volume actually moved into i / j by this pair over the step
-///     (events included) / Δt [m³/s] (physics.md §6); PairHistory::transferContact = (δ > 0).
+///     (events included) / Δt [m³/s] (docs/physics.md §6); PairHistory::transferContact = (δ > 0).
 /// Model `none` only clears the rates.
 ///
 /// Speed (docs/performance.md): one pass classifies the candidate pairs (distances squared,

@@ -14,7 +14,7 @@ namespace pendular::transfer {
 ///   Q_i = h_c (L_j − L_i),  Q_j = −Q_i   [m³/s],
 /// with a transfer coefficient h_c [1/s]; time scale t_ref = 1/h_c, Γ = γ/h_c. No bridge, no
 /// rupture distance, nothing beyond contact (interaction range 0). The pass integrates it over
-/// the step with the contact graph frozen (LiquidTransfer; physics.md §4 "Stiffness").
+/// the step with the contact graph frozen (LiquidTransfer; docs/physics.md §4 "Stiffness").
 ///
 /// Case keys (constant/transferProperties):
 ///  - liquid.model = A

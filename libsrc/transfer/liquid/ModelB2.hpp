@@ -18,7 +18,7 @@ namespace pendular::transfer {
 ///    liquid.mobileSharing = sharedAmongBridges, V_b,i = L_i φ_mobile,i / (2 n_b,i), n_b,i the
 ///    bridges i holds after the step's events (BridgeRules);
 ///  - rupture (BridgeRules::Lifetime): `lian`, at the first step with s_c > max(s_r(V_b),
-///    h_i + h_j), s_r = (1 + θ_c/2) V_b^{1/3} (Eq. 17 and the Decision of physics.md §4);
+///    h_i + h_j), s_r = (1 + θ_c/2) V_b^{1/3} (Eq. 17 and the Decision of docs/physics.md §4);
 ///    `filmContact`, at the first step with s_c > h_i + h_j. Then n_i V_b goes to i,
 ///    (1 − n_i) V_b to j (Eq. 16).
 /// Volumes in m³, lengths in m. Interaction range: 2 max_i h_i (where films can first touch);

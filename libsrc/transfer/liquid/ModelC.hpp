@@ -20,7 +20,7 @@ namespace pendular::transfer {
 ///    Q is positive when liquid flows back from the bridge to the film; with
 ///    liquid.mobileSharing = sharedAmongBridges, L_i φ_mobile,i becomes L_i φ_mobile,i / n_b,i,
 ///    n_b,i the bridges i holds in the step (BridgeRules);
-///  - rupture and redistribution as in model B2 (Eqs. 16–17, physics.md §4 Decision; the rule
+///  - rupture and redistribution as in model B2 (Eqs. 16–17, docs/physics.md §4 Decision; the rule
 ///    liquid.bridgeLifetime, BridgeRules).
 /// Volumes in m³, rates in m³/s. Time scale t_ref = r_eff μ_l/σ_l (Eq. 21) enters through
 /// Γ = γ t_ref (Eq. 36). Interaction range: 2 max_i h_i.

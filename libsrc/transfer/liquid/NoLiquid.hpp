@@ -10,7 +10,7 @@
 namespace pendular::transfer {
 
 /// Liquid model `none`: the particles carry no liquid and the transfer pass only clears the
-/// pair rates. The `none` entry of the liquid kind (conventions.md item 2), so callers never
+/// pair rates. The `none` entry of the liquid kind, so callers never
 /// test for a missing model.
 ///
 /// Case keys (constant/transferProperties): liquid.model = none (the default); no coefficients.

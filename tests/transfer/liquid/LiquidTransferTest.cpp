@@ -168,7 +168,7 @@ TEST(Rupture, DryPairBridgeLivesWhileInContactUnderBothRules) {
     }
 }
 
-// ---- Stiff transfer in a dense packing (physics.md §4 "Stiffness") ---------------------------
+// ---- Stiff transfer in a dense packing (docs/physics.md §4 "Stiffness") ---------------------
 
 struct Packing {
     core::Particles particles;

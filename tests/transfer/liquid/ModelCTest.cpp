@@ -27,7 +27,7 @@ void PrintTo(const FillingCase& c, std::ostream* os) {
 
 class ModelCFilling : public ::testing::TestWithParam<FillingCase> {};
 
-// Two equal particles held in contact, both films L_p,0, V_b,0 = 0 (physics.md §8):
+// Two equal particles held in contact, both films L_p,0, V_b,0 = 0 (docs/physics.md §8):
 //   V_b* = 2φ/(2+φ) (1 − exp(−c_f (φ+2) T*)),  L* = 1 − φ/(2+φ) (1 − exp(−c_f (φ+2) T*)).
 TEST_P(ModelCFilling, FollowsEquations40And41) {
     const auto [cf, steps] = GetParam();
