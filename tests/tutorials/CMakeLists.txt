@@ -16,12 +16,15 @@ pendular_tutorial_test(shearFlowLiquid.dry ${run} shearFlowLiquid/dry "${shearOu
 pendular_tutorial_test(shearFlowLiquid.modelC ${run} shearFlowLiquid/modelC "${shearOut}" ${tiny})
 pendular_tutorial_test(shearFlowLiquid.denseModelC ${run} shearFlowLiquid/denseModelC
   "${shearOut} VTK/particles.pvd VTK/particles_0.vtp VTK/bridges.pvd checkpoint/state.h5" ${tiny})
-pendular_tutorial_test(shearFlowLiquid.sweepPhi env "SWEEP_PHIS=0.5 0.64" ${run}
-  shearFlowLiquid/sweepPhi
-  "postProcessing/sweep.csv postProcessing/sweep-qcond.png postProcessing/sweep-qconv.png" ${tiny})
+pendular_tutorial_test(shearFlowLiquid.sweepPhi
+  env SWEEP_DICT=${CMAKE_CURRENT_SOURCE_DIR}/sweeps/sweepPhiLiquid.sweepDict JOBS=2
+  ${run} shearFlowLiquid/sweepPhi
+  "postProcessing/sweep*.csv postProcessing/sweep-qcond.png postProcessing/sweep-qconv.png")
 pendular_tutorial_test(shearFlowHeat.conduction ${run} shearFlowHeat/conduction "${shearOut}" ${tiny})
-pendular_tutorial_test(shearFlowHeat.sweepPhi env "SWEEP_PHIS=0.5 0.64" ${run} shearFlowHeat/sweepPhi
-  "postProcessing/sweep.csv postProcessing/sweep.png" ${tiny})
+pendular_tutorial_test(shearFlowHeat.sweepPhi
+  env SWEEP_DICT=${CMAKE_CURRENT_SOURCE_DIR}/sweeps/sweepPhiHeat.sweepDict JOBS=2
+  ${run} shearFlowHeat/sweepPhi
+  "postProcessing/sweep*.csv postProcessing/sweep-qcond.png postProcessing/sweep-qconv.png")
 pendular_tutorial_test(staticBed.chainModelA ${run} staticBed/chainModelA
   "postProcessing/summary.json postProcessing/series.h5 postProcessing/timeSeries.csv postProcessing/plots/*.png"
   --set run.endTransferTimes=20)

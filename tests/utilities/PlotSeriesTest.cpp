@@ -34,16 +34,6 @@ std::string shearSeries() {
     return s.str();
 }
 
-std::string sweepTable() {
-    return "series,x,y,yerr\n"
-           "A,0.64,0.31,0.02\n"
-           "A,0.5,0.12,0.01\n"
-           "A,0.58,0.2,0.015\n"
-           "C,0.5,0.05,0.005\n"
-           "C,0.58,0.09,nan\n"
-           "C,0.64,0.16,0.01\n";
-}
-
 class PlotSeriesTest : public ::testing::Test {
 protected:
     void SetUp() override { dir.write("postProcessing/series.csv", shearSeries()); }
@@ -98,49 +88,6 @@ TEST_F(PlotSeriesTest, TimeIsTheAxisWithoutStrainAndOtherColumnsAreTheDefault) {
               std::string::npos);
 }
 
-TEST_F(PlotSeriesTest, SweepDrawsEverySeriesWithErrorBarsInOnePng) {
-    REQUIRE_GNUPLOT();
-    dir.write("sweep/qcond.csv", sweepTable());
-    const auto png = dir.path() / "sweep.png";
-    const auto r =
-        runUtility("plotSeries", "--sweep " + dir.quoted("sweep/qcond.csv") +
-                                     " --x phi --y 'q*_cond' --output '" + png.string() + "'");
-    ASSERT_EQ(r.status, 0) << r.output;
-    expectPng(png);
-    const std::string script = TempCase::read(dir.path() / "sweep.gp");
-    EXPECT_NE(script.find("yerrorlines"), std::string::npos) << script;
-    EXPECT_NE(script.find("title 'A'"), std::string::npos) << script;
-    EXPECT_NE(script.find("title 'C'"), std::string::npos) << script;
-    EXPECT_NE(script.find("set xlabel 'phi'"), std::string::npos) << script;
-    // Points sorted by x within a series; a nan error becomes no bar.
-    EXPECT_NE(script.find("0.5 0.12 0.01\n0.58 0.2 0.015\n0.64 0.31 0.02\n"), std::string::npos)
-        << script;
-    EXPECT_NE(script.find("0.58 0.09 0\n"), std::string::npos) << script;
-}
-
-TEST_F(PlotSeriesTest, SweepLinesAndLogAxes) {
-    REQUIRE_GNUPLOT();
-    dir.write("curves.csv", sweepTable());
-    const auto r = runUtility("plotSeries", "--sweep " + dir.quoted("curves.csv") +
-                                                " --lines --logx --logy --title \"it's\"");
-    ASSERT_EQ(r.status, 0) << r.output;
-    expectPng(dir.path() / "curves.png");
-    const std::string script = TempCase::read(dir.path() / "curves.gp");
-    EXPECT_NE(script.find("using 1:2 with lines"), std::string::npos) << script;
-    EXPECT_EQ(script.find("yerrorlines"), std::string::npos) << script;
-    EXPECT_NE(script.find("set logscale x\nset logscale y\n"), std::string::npos) << script;
-    EXPECT_NE(script.find("set title 'it''s'"), std::string::npos) << script;  // quote doubled
-}
-
-TEST_F(PlotSeriesTest, SweepDefaultOutputIsBesideTheTable) {
-    REQUIRE_GNUPLOT();
-    dir.write("qcond.csv", sweepTable());
-    const auto r = runUtility("plotSeries", "--sweep " + dir.quoted("qcond.csv"));
-    ASSERT_EQ(r.status, 0) << r.output;
-    expectPng(dir.path() / "qcond.png");
-    EXPECT_TRUE(fs::exists(dir.path() / "qcond.gp"));
-}
-
 TEST_F(PlotSeriesTest, MissingGnuplotIsStatusOneWithAClearMessage) {
     const auto r = run("--gnuplot /nonexistent/gnuplot");
     EXPECT_EQ(r.status, 1) << r.output;
@@ -163,28 +110,16 @@ TEST_F(PlotSeriesTest, ScriptOnlyDoesNotNeedGnuplot) {
 }
 
 TEST_F(PlotSeriesTest, BadInputIsStatusTwo) {
-    dir.write("bad.csv", "model,x,y\nA,1,2\n");
-    dir.write("table.csv", sweepTable());
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"--columns Zc,nope", "unknown column 'nope'"},
         {"--over shear", "unknown column 'shear'"},
         {"--columns qconvStar", "nothing to plot"},
-        {"--output x.png", "--sweep"},
-        {"--logx", "--sweep"},
+        {"--sweep table.csv", "unrecognised option '--sweep'"},  // plotSweep's now
+        {"--logx", "unrecognised option '--logx'"},
         {"--colums Zc", "colums"},
     };
     for (const auto& [args, expect] : cases) {
         const auto r = run(args);
-        EXPECT_EQ(r.status, 2) << args << ": " << r.output;
-        EXPECT_NE(r.output.find(expect), std::string::npos) << args << ": " << r.output;
-    }
-    const std::vector<std::pair<std::string, std::string>> sweepCases = {
-        {"--sweep " + dir.quoted("missing.csv"), "does not exist"},
-        {"--sweep " + dir.quoted("bad.csv"), "no column 'series'"},
-        {"--sweep " + dir.quoted("table.csv") + " --columns Zc", "cannot be used with --sweep"},
-    };
-    for (const auto& [args, expect] : sweepCases) {
-        const auto r = runUtility("plotSeries", args);
         EXPECT_EQ(r.status, 2) << args << ": " << r.output;
         EXPECT_NE(r.output.find(expect), std::string::npos) << args << ": " << r.output;
     }
@@ -199,11 +134,11 @@ TEST(PlotSeriesInput, MissingSeriesFileIsStatusTwo) {
     EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
 }
 
-TEST(PlotSeriesInput, HelpNamesBothModes) {
+TEST(PlotSeriesInput, HelpNamesItsOptionsAndPointsToPlotSweepForTables) {
     const auto r = runUtility("plotSeries", "--help");
     EXPECT_EQ(r.status, 0);
-    for (const char* s : {"Usage: plotSeries", "--sweep", "series,x,y,yerr", "--x", "--output",
-                          "--columns", "--output-dir", "--case", "pngcairo"}) {
+    for (const char* s : {"Usage: plotSeries", "--columns", "--over", "--output-dir", "--case",
+                          "pngcairo", "plotSweep"}) {
         EXPECT_NE(r.output.find(s), std::string::npos) << s;
     }
 }

@@ -106,6 +106,26 @@ TEST_F(PlotSweepTest, RatioPropagatesErrorsAndLogAxesDropNonPositiveValues) {
     EXPECT_EQ(TempCase::read(out("log.gp")).find("0.5 0 0.001"), std::string::npos);
 }
 
+TEST_F(PlotSweepTest, AnyTableWithLinesAndAxisLabels) {
+    // A table that is not a sweep (no status column): a time series per run, as the
+    // binaryCollision/modelsB2vsC tutorial writes it; points sorted by x within a line.
+    dir.write("curves.csv",
+              "run,timeOverContactTime,bridgeVolumeStar\nB2,0.5,0.13\nB2,0,0\nC,0,0\n"
+              "C,0.5,0.05\nC,1,0.08\n");
+    const auto r = runUtility("plotSweep", "--table " + dir.quoted("curves.csv") +
+                                               " --x timeOverContactTime --y bridgeVolumeStar "
+                                               "--group run --lines --xlabel t/t_c --ylabel "
+                                               "'V_b/L_p,0' --script-only");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::string script = TempCase::read(out("curves_bridgeVolumeStar_vs_timeOverContactTime.gp"));
+    EXPECT_NE(script.find("# curve run=B2\n$data1 << EOD\n0 0 0\n0.5 0.13 0\nEOD\n"), std::string::npos)
+        << script;
+    EXPECT_NE(script.find("with lines"), std::string::npos) << script;
+    EXPECT_EQ(script.find("errorlines"), std::string::npos) << script;
+    EXPECT_NE(script.find("set xlabel 't/t_c'\nset ylabel 'V_b/L_p,0'"), std::string::npos) << script;
+    EXPECT_NE(r.output.find("no status column"), std::string::npos) << r.output;
+}
+
 TEST_F(PlotSweepTest, BadInputIsStatusTwoAndWritesNothing) {
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"--x phi --y qcondstar", "unknown column 'qcondstar'"},

@@ -1,9 +1,9 @@
-// plotSeries: PNG plots of postProcessing/series.csv, or of a parameter-sweep table, via gnuplot.
+// plotSeries: PNG plots of a run's postProcessing/series.csv via gnuplot.
 //
-// Writes a gnuplot script (pngcairo terminal) next to the PNGs and runs `gnuplot <script>`.
-// Series mode: one PNG per quantity against strain (or time), by default the scaled fluxes
-// qcondStar and qconvStar, Zc, Zb and pcStar, as far as the series has them. Sweep mode
-// (--sweep FILE): one PNG with a line and error bars per series of a table series,x,y,yerr.
+// Writes a gnuplot script (pngcairo terminal) next to the PNGs and runs `gnuplot <script>`:
+// one PNG per quantity against strain (or time), by default the scaled fluxes qcondStar and
+// qconvStar, Zc, Zb and pcStar, as far as the series has them. Tables of many runs (a sweep, a
+// curve per run) are plotSweep's.
 #include <algorithm>
 #include <boost/program_options.hpp>
 #include <cmath>
@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <map>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -60,25 +59,15 @@ struct Options {
     std::string columns;
     std::optional<std::string> over;
     std::optional<fs::path> outputDir;
-    std::optional<fs::path> sweep;
-    std::string xLabel = "x";
-    std::string yLabel = "y";
-    std::string title;
-    std::optional<fs::path> output;
     std::string gnuplot = "gnuplot";
     bool scriptOnly = false;
-    bool lines = false;
-    bool logx = false;
-    bool logy = false;
 };
 
 const char* usage =
-    "Usage: plotSeries [--case DIR] [--columns a,b,...] [--over COLUMN] [--output-dir DIR]\n"
-    "       plotSeries --sweep FILE.csv [--x LABEL] [--y LABEL] [--title TEXT] [--lines]\n"
-    "                  [--logx] [--logy] [--output FILE.png]\n";
+    "Usage: plotSeries [--case DIR] [--columns a,b,...] [--over COLUMN] [--output-dir DIR]\n";
 
 std::optional<Options> parse(int argc, char** argv) {
-    po::options_description series("Series mode (default): plots of DIR/postProcessing/series.csv",
+    po::options_description series("Options: plots of DIR/postProcessing/series.csv",
                                    100, 50);
     // clang-format off
     series.add_options()
@@ -92,46 +81,28 @@ std::optional<Options> parse(int argc, char** argv) {
         ("output-dir", po::value<std::string>()->value_name("DIR"),
          "where the PNGs <column>.png and the script plotSeries.gp go "
          "(default: <case>/postProcessing/plots)");
-    po::options_description sweep("Sweep mode: one PNG of y against x with error bars, a line per series", 100, 50);
-    sweep.add_options()
-        ("sweep", po::value<std::string>()->value_name("FILE.csv"),
-         "table with the header series,x,y,yerr, one line per point (series: e.g. the model "
-         "name); yerr is optional. Points are sorted by x within a series; rows with a "
-         "non-finite x or y are left out, a non-finite yerr draws no bar")
-        ("x", po::value<std::string>()->value_name("LABEL"),
-         "x-axis label, e.g. phi (default: x); if the table has a column of that name it is "
-         "used instead of column x")
-        ("y", po::value<std::string>()->value_name("LABEL"),
-         "y-axis label, e.g. q*_cond (default: y); if the table has a column of that name it is "
-         "used instead of column y")
-        ("title", po::value<std::string>()->value_name("TEXT"), "plot title (default: none)")
-        ("lines", po::bool_switch(), "plain lines, no points or error bars (dense curves, e.g. "
-         "a series per run)")
-        ("logx", po::bool_switch(), "logarithmic x axis")
-        ("logy", po::bool_switch(), "logarithmic y axis")
-        ("output", po::value<std::string>()->value_name("FILE.png"),
-         "the PNG (default: FILE with extension .png); the script goes beside it as .gp");
     po::options_description general("General", 100, 50);
     general.add_options()
         ("help", "print this help and exit")
         ("version", "print the version and exit");
     // clang-format on
     po::options_description all(100, 50);
-    all.add(series).add(sweep).add(GnuplotScript::options()).add(general);
+    all.add(series).add(GnuplotScript::options()).add(general);
 
     po::variables_map vm;
     pendular::io::CommandLine::store(argc, argv, appName, all, vm);
     if (vm.count("help") != 0) {
         std::cout
             << usage
-            << "\nWrites PNG plots with gnuplot's pngcairo terminal. It writes a gnuplot script\n"
-               "next to the PNGs (rerun or edit it with `gnuplot SCRIPT`) and runs it.\n"
+            << "\nWrites PNG plots of a run's series with gnuplot's pngcairo terminal. It writes a\n"
+               "gnuplot script next to the PNGs (rerun or edit it with `gnuplot SCRIPT`) and runs\n"
+               "it. Tables of many runs (a sweep, a curve per run): plotSweep.\n"
             << all
             << "\nExit status: 0 on success; 2 for bad input (unknown option or column, missing\n"
                "or malformed file, nothing to plot); 1 if gnuplot is missing or fails.\n"
                "\nExamples:\n"
                "  plotSeries --case tutorials/shearFlowLiquid/modelC\n"
-               "  plotSeries --sweep qcond.csv --x phi --y 'q*_cond' --output sweep.png\n";
+               "  plotSeries --case . --columns Zc,Zb --output-dir plots\n";
         return std::nullopt;
     }
     if (vm.count("version") != 0) {
@@ -143,32 +114,6 @@ std::optional<Options> parse(int argc, char** argv) {
     o.caseDir = vm["case"].as<std::string>();
     o.gnuplot = vm["gnuplot"].as<std::string>();
     o.scriptOnly = vm["script-only"].as<bool>();
-    if (vm.count("sweep") != 0) {
-        o.sweep = fs::path(vm["sweep"].as<std::string>());
-        for (const char* seriesOnly : {"columns", "over", "output-dir"}) {
-            if (vm.count(seriesOnly) != 0) {
-                throw InputError(std::string("--") + seriesOnly + " cannot be used with --sweep");
-            }
-        }
-        if (!vm["case"].defaulted()) throw InputError("--case cannot be used with --sweep");
-        if (vm.count("x") != 0) o.xLabel = vm["x"].as<std::string>();
-        if (vm.count("y") != 0) o.yLabel = vm["y"].as<std::string>();
-        if (vm.count("title") != 0) o.title = vm["title"].as<std::string>();
-        o.lines = vm["lines"].as<bool>();
-        o.logx = vm["logx"].as<bool>();
-        o.logy = vm["logy"].as<bool>();
-        if (vm.count("output") != 0) o.output = fs::path(vm["output"].as<std::string>());
-        if (o.output && o.output->filename().empty()) {
-            throw InputError("--output '" + o.output->string() + "' is not a file name");
-        }
-        return o;
-    }
-    for (const char* sweepOnly : {"x", "y", "title", "output", "lines", "logx", "logy"}) {
-        if (vm.count(sweepOnly) != 0 && !vm[sweepOnly].defaulted()) {
-            throw InputError(std::string("--") + sweepOnly + " needs --sweep (see " + appName +
-                             " --help)");
-        }
-    }
     if (vm.count("columns") != 0) o.columns = vm["columns"].as<std::string>();
     if (vm.count("over") != 0) o.over = vm["over"].as<std::string>();
     if (vm.count("output-dir") != 0) o.outputDir = fs::path(vm["output-dir"].as<std::string>());
@@ -264,61 +209,12 @@ void plotSeriesFile(const Options& o) {
     script.writeAndRun(dir / "plotSeries.gp", o.gnuplot, o.scriptOnly, std::cout);
 }
 
-void plotSweep(const Options& o) {
-    const SeriesReader table(*o.sweep);
-    const std::string xColumn = table.hasColumn(o.xLabel) ? o.xLabel : "x";
-    const std::string yColumn = table.hasColumn(o.yLabel) ? o.yLabel : "y";
-    for (const auto& required : {std::string("series"), xColumn, yColumn}) {
-        if (!table.hasColumn(required)) {
-            std::string columns;
-            for (const auto& c : table.columnNames()) columns += (columns.empty() ? "" : ",") + c;
-            throw InputError("sweep file '" + o.sweep->string() + "' has no column '" + required +
-                             "' (expected the header series,x,y,yerr; it has " + columns + ")");
-        }
-    }
-    const auto names = table.text("series");
-    const auto x = table.numbers(xColumn);
-    const auto y = table.numbers(yColumn);
-    const bool hasErrors = table.hasColumn("yerr");
-    const auto yerr = hasErrors ? table.numbers("yerr") : std::vector<double>(x.size(), 0.0);
-    if (table.rows() == 0) throw InputError("sweep file '" + o.sweep->string() + "' has no rows");
-
-    using Style = GnuplotScript::Style;
-    const Style style = o.lines ? Style::lines : hasErrors ? Style::errorLines : Style::linesPoints;
-    std::vector<GnuplotScript::Curve> curves;
-    std::map<std::string, std::size_t> curveOf;
-    for (std::size_t r = 0; r < table.rows(); ++r) {
-        if (!std::isfinite(x[r]) || !std::isfinite(y[r])) continue;
-        const auto [it, added] = curveOf.emplace(names[r], curves.size());
-        if (added) curves.push_back({names[r], {}, style, 0, 0});
-        curves[it->second].points.push_back({x[r], y[r], std::isfinite(yerr[r]) ? yerr[r] : 0.0});
-    }
-    if (curves.empty()) {
-        throw InputError("nothing to plot in " + o.sweep->string() +
-                         ": no row has a finite x and y");
-    }
-
-    const fs::path png =
-        fs::absolute(o.output.value_or(fs::path(*o.sweep).replace_extension(".png")))
-            .lexically_normal();
-    GnuplotScript script(appName, fs::absolute(*o.sweep).lexically_normal().string());
-    GnuplotScript::Axes axes{o.xLabel, o.yLabel, o.title, o.logx, o.logy};
-    std::cout << appName << ": " << curves.size() << " series\n";
-    script.plotCurves(png, axes, std::move(curves));
-    script.writeAndRun(fs::path(png).replace_extension(".gp"), o.gnuplot, o.scriptOnly, std::cout);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
     return pendular::io::runGuarded(appName, [&] {
         const auto options = parse(argc, argv);
-        if (!options) return 0;
-        if (options->sweep) {
-            plotSweep(*options);
-        } else {
-            plotSeriesFile(*options);
-        }
+        if (options) plotSeriesFile(*options);
         return 0;
     });
 }

@@ -39,8 +39,8 @@ struct Options {
     std::vector<std::string> group;
     pendular::io::RowFilter where;
     std::optional<fs::path> output;
-    std::string title, gnuplot;
-    bool logx = false, logy = false, scriptOnly = false;
+    std::string title, gnuplot, xLabel, yLabel;
+    bool logx = false, logy = false, lines = false, scriptOnly = false;
 };
 
 std::vector<std::string> splitList(const std::string& list, const std::string& what) {
@@ -65,21 +65,26 @@ std::string help(const po::options_description& options) {
     std::ostringstream s;
     s << "Usage: plotSweep [--case DIR | --table FILE] --x COLUMN (--y COLUMN | --ratio A/B)\n"
          "                 [--group a,b] [--where column=value]... [--logx] [--logy]\n"
-         "                 [--title TEXT] [--output FILE.png]\n\n"
+         "                 [--lines] [--xlabel TEXT] [--ylabel TEXT] [--title TEXT]\n"
+         "                 [--output FILE.png]\n\n"
          "Plots one column of a parameter-sweep table against another, one line per distinct\n"
          "combination of the --group columns, with error bars from the column <y>Error if the\n"
          "table has it (for --ratio A/B, propagated from AError and BError when both exist).\n"
          "Only rows whose status is done are used (all rows if the table has no status\n"
          "column). Rows with a non-finite x or y are left out, and so are values <= 0 on a\n"
-         "logarithmic axis, each with a note. It writes a gnuplot script beside the PNG\n"
-         "(rerun or edit it with `gnuplot SCRIPT`) and runs it.\n"
+         "logarithmic axis, each with a note. Points are sorted by x within a line. It\n"
+         "writes a gnuplot script beside the PNG (rerun or edit it with `gnuplot SCRIPT`)\n"
+         "and runs it. Any CSV table with one header line can be plotted, e.g. a time\n"
+         "series per run with --group run --lines.\n"
       << options
       << "\nExit status: 0 on success; 2 for bad input (unknown option or column, a malformed\n"
          "--where or --ratio, no row to plot); 1 if gnuplot is missing or fails.\n"
          "\nExamples:\n"
          "  plotSweep --case . --x phi --y qcondStar --group model,Gamma --where gammaStar=1e-4 "
          "--logy\n"
-         "  plotSweep --table sweep.csv --x phi --ratio Zb/Zc --group epsilon --where model=C\n";
+         "  plotSweep --table sweep.csv --x phi --ratio Zb/Zc --group epsilon --where model=C\n"
+         "  plotSweep --table curves.csv --x timeOverContactTime --y bridgeVolumeStar --group run "
+         "--lines --xlabel t/t_c\n";
     return s.str();
 }
 
@@ -99,6 +104,12 @@ std::optional<Options> parse(int argc, char** argv) {
          "compared to a relative 1e-9, text exactly")
         ("logx", po::bool_switch(), "logarithmic x axis")
         ("logy", po::bool_switch(), "logarithmic y axis")
+        ("lines", po::bool_switch(), "plain lines, no points or error bars (dense curves, e.g. "
+         "a time series per group)")
+        ("xlabel", po::value<std::string>()->value_name("TEXT"),
+         "x-axis label (default: the --x column)")
+        ("ylabel", po::value<std::string>()->value_name("TEXT"),
+         "y-axis label (default: the --y column, or A/B)")
         ("title", po::value<std::string>()->value_name("TEXT"), "plot title (default: none)")
         ("output", po::value<std::string>()->value_name("FILE.png"),
          "the PNG (default: beside the table, <table>_<y>_vs_<x>.png); the script goes beside "
@@ -133,6 +144,9 @@ std::optional<Options> parse(int argc, char** argv) {
         o.where = pendular::io::RowFilter(vm["where"].as<std::vector<std::string>>());
     o.logx = vm["logx"].as<bool>();
     o.logy = vm["logy"].as<bool>();
+    o.lines = vm["lines"].as<bool>();
+    o.xLabel = vm.count("xlabel") != 0 ? vm["xlabel"].as<std::string>() : o.x;
+    o.yLabel = vm.count("ylabel") != 0 ? vm["ylabel"].as<std::string>() : o.y;
     if (vm.count("title") != 0) o.title = vm["title"].as<std::string>();
     if (vm.count("output") != 0) {
         o.output = fs::path(vm["output"].as<std::string>());
@@ -226,7 +240,9 @@ void run(const Options& o) {
             for (std::size_t k = 0; k < key.size(); ++k) {
                 title += (k ? ", " : "") + o.group[k] + "=" + key[k].text;
             }
-            groups.push_back({key, {title, {}, GnuplotScript::Style::automatic, 0, 0}});
+            const auto style =
+                o.lines ? GnuplotScript::Style::lines : GnuplotScript::Style::automatic;
+            groups.push_back({key, {title, {}, style, 0, 0}});
             g = groups.end() - 1;
         }
         g->curve.points.push_back({x, y, std::isfinite(error) ? error : 0.0});
@@ -264,7 +280,7 @@ void run(const Options& o) {
             .lexically_normal();
     GnuplotScript script(appName, fs::absolute(o.table).lexically_normal().string());
     std::cout << appName << ": " << groups.size() << " lines, " << points << " points\n";
-    script.plotCurves(png, {o.x, o.y, o.title, o.logx, o.logy}, std::move(curves));
+    script.plotCurves(png, {o.xLabel, o.yLabel, o.title, o.logx, o.logy}, std::move(curves));
     script.writeAndRun(fs::path(png).replace_extension(".gp"), o.gnuplot, o.scriptOnly, std::cout);
 }
 
