@@ -11,6 +11,7 @@ pendular_add_test_binary(ioTests
     IniFileTest.cpp
     OutputFileTest.cpp
     SeriesH5WriterTest.cpp
+    SeriesReaderTest.cpp
     SeriesWriterResumeTest.cpp
     SeriesWriterTest.cpp
     SummaryWriterTest.cpp

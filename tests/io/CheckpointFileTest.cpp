@@ -14,6 +14,7 @@
 
 #include "CheckpointTestData.hpp"
 #include "TempDirectory.hpp"
+#include "support/ExpectInputError.hpp"
 #include "io/CheckpointFile.hpp"
 #include "io/CheckpointWriter.hpp"
 #include "io/InputError.hpp"
@@ -22,18 +23,7 @@
 namespace pendular::io {
 namespace {
 
-/// Expects an InputError whose message names the file and contains part.
-template <class F>
-void expectInputErrorNaming(F&& f, const std::filesystem::path& path, const std::string& part) {
-    try {
-        f();
-        ADD_FAILURE() << "no InputError";
-    } catch (const InputError& e) {
-        const std::string message = e.what();
-        EXPECT_NE(message.find(path.string()), std::string::npos) << message;
-        EXPECT_NE(message.find(part), std::string::npos) << message;
-    }
-}
+using pendular::test::expectInputErrorNaming;
 
 /// Bytes and modification time, to show a refused read changed nothing.
 struct Snapshot {

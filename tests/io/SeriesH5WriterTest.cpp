@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "TempDirectory.hpp"
+#include "support/ExpectInputError.hpp"
 #include "io/InputError.hpp"
 #include "io/SeriesH5Writer.hpp"
 #include "io/SeriesWriter.hpp"
@@ -107,17 +108,7 @@ std::vector<double> column(const std::vector<std::vector<double>>& rows, std::si
     return out;
 }
 
-template <class F>
-void expectInputErrorNaming(F&& f, const std::filesystem::path& path, const std::string& part) {
-    try {
-        f();
-        ADD_FAILURE() << "no InputError";
-    } catch (const InputError& e) {
-        const std::string message = e.what();
-        EXPECT_NE(message.find(path.string()), std::string::npos) << message;
-        EXPECT_NE(message.find(part), std::string::npos) << message;
-    }
-}
+using pendular::test::expectInputErrorNaming;
 
 TEST(SeriesH5WriterTest, EveryColumnIsAnExtendibleDoubleDatasetWithAttributes) {
     test::TempDirectory dir;

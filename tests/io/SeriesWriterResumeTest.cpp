@@ -7,23 +7,14 @@
 #include <vector>
 
 #include "TempDirectory.hpp"
+#include "support/ExpectInputError.hpp"
 #include "io/InputError.hpp"
 #include "io/SeriesWriter.hpp"
 
 namespace pendular::io {
 namespace {
 
-template <class F>
-void expectInputErrorNaming(F&& f, const std::filesystem::path& path, const std::string& part) {
-    try {
-        f();
-        ADD_FAILURE() << "no InputError";
-    } catch (const InputError& e) {
-        const std::string message = e.what();
-        EXPECT_NE(message.find(path.string()), std::string::npos) << message;
-        EXPECT_NE(message.find(part), std::string::npos) << message;
-    }
-}
+using pendular::test::expectInputErrorNaming;
 
 TEST(SeriesWriterResumeTest, KeepsTheFirstRowsCutsTheRestAndAppends) {
     test::TempDirectory dir;

@@ -4,14 +4,14 @@
 #include <cmath>
 #include <string>
 
-#include "RunUtility.hpp"
+#include "TempDirectory.hpp"
 #include "io/InputError.hpp"
 #include "io/SeriesReader.hpp"
 
 namespace pendular::io {
 namespace {
 
-using utilities::test::TempCase;
+using test::TempDirectory;
 
 template <class F>
 std::string inputErrorOf(F&& f) {
@@ -25,7 +25,7 @@ std::string inputErrorOf(F&& f) {
 }
 
 TEST(SeriesReaderTest, ReadsHeaderNumbersAndText) {
-    TempCase dir;
+    TempDirectory dir;
     dir.write("t.csv", "series, x ,y\r\nA,0.5,1e-3\r\n\nB,-inf,nan\r\n");
     const SeriesReader t(dir.path() / "t.csv");
     EXPECT_EQ(t.columnNames(), (std::vector<std::string>{"series", "x", "y"}));
@@ -43,7 +43,7 @@ TEST(SeriesReaderTest, ReadsHeaderNumbersAndText) {
 }
 
 TEST(SeriesReaderTest, SelectColumns) {
-    TempCase dir;
+    TempDirectory dir;
     dir.write("s.csv", "time,strain,Zc\n0,0,1\n");
     const SeriesReader s(dir.path() / "s.csv");
     EXPECT_EQ(s.selectColumns(""), s.columnNames());
@@ -57,7 +57,7 @@ TEST(SeriesReaderTest, SelectColumns) {
 
 TEST(SeriesReaderTest, SingleCellsOfRowsInUse) {
     // A sweep table: the failed run's row has no numbers, which only matters when it is read.
-    TempCase dir;
+    TempDirectory dir;
     dir.write("sweep.csv", "status,phi,qcondStar\ndone,0.5,1e-3\nfailed,0.6,\n\ndone,0.64,2\n");
     const SeriesReader t(dir.path() / "sweep.csv");
     EXPECT_EQ(t.cell(1, "status"), "failed");
@@ -77,7 +77,7 @@ TEST(SeriesReaderTest, SingleCellsOfRowsInUse) {
 }
 
 TEST(SeriesReaderTest, InputErrorsNameFileAndLine) {
-    TempCase dir;
+    TempDirectory dir;
     const auto missing = inputErrorOf([&] { SeriesReader(dir.path() / "none.csv"); });
     EXPECT_NE(missing.find("none.csv' does not exist"), std::string::npos) << missing;
 
