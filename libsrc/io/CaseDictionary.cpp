@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "io/IniFile.hpp"
+#include "io/NumberText.hpp"
 
 namespace pendular::io {
 
@@ -100,12 +101,7 @@ bool isKeyName(std::string_view s) {
     });
 }
 
-std::string formatNumber(double v) {
-    std::array<char, 64> buf{};
-    const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-    if (ec != std::errc()) return std::to_string(v);
-    return std::string(buf.data(), end);
-}
+std::string formatNumber(double v) { return exactText(v); }
 
 // Parses the whole string as a finite double; std::from_chars is locale-independent.
 std::optional<double> parseReal(const std::string& text) {

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include <system_error>
 
 #include "core/Version.hpp"
+#include "io/NumberText.hpp"
 
 extern char** environ;
 
@@ -69,10 +69,7 @@ std::string GnuplotScript::quoted(const std::string& text) {
 std::string GnuplotScript::number(double v) {
     if (std::isnan(v)) return "NaN";
     if (std::isinf(v)) return v > 0 ? "Inf" : "-Inf";
-    char buf[32];
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    if (ec != std::errc()) throw std::runtime_error("cannot format a value");
-    return {buf, end};
+    return exactText(v);
 }
 
 std::string GnuplotScript::addData(const std::vector<std::vector<double>>& rows,

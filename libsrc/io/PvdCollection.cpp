@@ -2,26 +2,20 @@
 #include "io/PvdCollection.hpp"
 
 #include "io/AtomicFile.hpp"
+#include "io/NumberText.hpp"
 
 #include <algorithm>
 #include <bit>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
-#include <system_error>
 #include <utility>
 
 namespace pendular::io {
 
 namespace {
 
-// Shortest text that reads back to the same double.
-std::string formatTime(double t) {
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, t);
-    return std::string(buffer, result.ptr);
-}
+std::string formatTime(double t) { return exactText(t); }
 
 void checkEntry(int index, double time, const std::filesystem::path& file) {
     if (index < 0) {

@@ -1,8 +1,6 @@
 // CSV time-series writer (postProcessing/series.csv).
 #include "io/SeriesWriter.hpp"
 
-#include <array>
-#include <charconv>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -10,6 +8,7 @@
 #include <utility>
 
 #include "io/InputError.hpp"
+#include "io/NumberText.hpp"
 
 namespace pendular::io {
 
@@ -108,12 +107,9 @@ void SeriesWriter::writeRow(const std::vector<double>& values) {
                                     std::to_string(columnNames_.size()));
     }
     std::string line;
-    std::array<char, 32> buf{};
     for (std::size_t i = 0; i < values.size(); ++i) {
         if (i != 0) line += ',';
-        const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), values[i]);
-        if (ec != std::errc()) throw std::runtime_error("SeriesWriter: cannot format a value");
-        line.append(buf.data(), end);
+        line += exactText(values[i]);
     }
     line += '\n';
     out_.write(line);

@@ -3,8 +3,6 @@
 
 #include <hdf5.h>
 
-#include <array>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <system_error>
@@ -12,17 +10,13 @@
 #include "io/AtomicFile.hpp"
 #include "io/H5ErrorScope.hpp"
 #include "io/H5Handle.hpp"
+#include "io/NumberText.hpp"
 
 namespace pendular::io {
 
 namespace {
 
-std::string number(double v) {
-    if (std::isnan(v)) return "nan";
-    std::array<char, 64> buf{};
-    const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-    return ec == std::errc() ? std::string(buf.data(), end) : std::to_string(v);
-}
+std::string number(double v) { return std::isnan(v) ? "nan" : exactText(v); }
 
 }  // namespace
 

@@ -6,7 +6,6 @@
 // number of samples, the minimum and the maximum. By default the window starts where the solver's
 // own averages start (averageFromStrain/averageFromTime of summary.json).
 #include <boost/program_options.hpp>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -24,6 +23,7 @@
 #include "io/Application.hpp"
 #include "io/CommandLine.hpp"
 #include "io/InputError.hpp"
+#include "io/NumberText.hpp"
 #include "io/SeriesReader.hpp"
 #include "measure/BlockAverage.hpp"
 
@@ -52,12 +52,7 @@ struct ColumnStats {
     double max = std::numeric_limits<double>::quiet_NaN();
 };
 
-std::string exact(double v) {
-    char buf[32];
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    if (ec != std::errc()) throw std::runtime_error("cannot format a value");
-    return {buf, end};
-}
+using pendular::io::exactText;
 
 std::string brief(double v) {
     char buf[32];
@@ -125,8 +120,8 @@ std::optional<Options> parse(int argc, char** argv) {
         throw InputError("case directory '" + o.caseDir.string() + "' does not exist");
     }
     if (o.from && o.to && *o.from > *o.to) {
-        throw InputError("empty window: --from " + exact(*o.from) + " is after --to " +
-                         exact(*o.to));
+        throw InputError("empty window: --from " + exactText(*o.from) + " is after --to " +
+                         exactText(*o.to));
     }
     if ((o.from && !std::isfinite(*o.from)) || (o.to && !std::isfinite(*o.to))) {
         throw InputError("--from and --to must be finite numbers");
@@ -192,8 +187,8 @@ void run(const Options& o) {
             if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
         }
         throw InputError("empty window: no row of " + series.path().string() + " has " + over +
-                         " in [" + exact(from) + ", " + exact(to) + "] (" + over + " runs from " +
-                         exact(lo) + " to " + exact(hi) + ")");
+                         " in [" + exactText(from) + ", " + exactText(to) + "] (" + over + " runs from " +
+                         exactText(lo) + " to " + exactText(hi) + ")");
     }
 
     std::vector<ColumnStats> stats;
@@ -223,8 +218,8 @@ void run(const Options& o) {
     if (!out) throw std::runtime_error("cannot create " + output.string());
     out << "column,mean,error,samples,min,max\n";
     for (const auto& s : stats) {
-        out << s.name << ',' << exact(s.mean) << ',' << exact(s.error) << ',' << s.samples << ','
-            << exact(s.min) << ',' << exact(s.max) << '\n';
+        out << s.name << ',' << exactText(s.mean) << ',' << exactText(s.error) << ',' << s.samples << ','
+            << exactText(s.min) << ',' << exactText(s.max) << '\n';
     }
     out.close();
     if (!out) throw std::runtime_error("cannot write " + output.string());

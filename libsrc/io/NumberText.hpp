@@ -1,0 +1,13 @@
+// exactText: the text of a double that every pendular output writes, so that files keep all bits.
+#pragma once
+
+#include <string>
+
+namespace pendular::io {
+
+/// The shortest text that reads back as exactly v (std::to_chars, locale-independent): 0.1,
+/// 1e-05, 6.02e+23; non-finite values as std::to_chars writes them (nan, -nan, inf, -inf).
+/// Used by the series, tables, summaries of inputs, PVD collections and gnuplot scripts.
+std::string exactText(double v);
+
+}  // namespace pendular::io
