@@ -12,11 +12,11 @@
 #include <iostream>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
 
-#include "core/Version.hpp"
 #include "io/Application.hpp"
 #include "io/CommandLine.hpp"
 #include "io/GnuplotScript.hpp"
@@ -81,19 +81,13 @@ std::optional<Options> parse(int argc, char** argv) {
         ("output-dir", po::value<std::string>()->value_name("DIR"),
          "where the PNGs <column>.png and the script plotSeries.gp go "
          "(default: <case>/postProcessing/plots)");
-    po::options_description general("General", 100, 50);
-    general.add_options()
-        ("help", "print this help and exit")
-        ("version", "print the version and exit");
     // clang-format on
-    po::options_description all(100, 50);
-    all.add(series).add(GnuplotScript::options()).add(general);
+    po::options_description options(100, 50);
+    options.add(series).add(GnuplotScript::options());
 
-    po::variables_map vm;
-    pendular::io::CommandLine::store(argc, argv, appName, all, vm);
-    if (vm.count("help") != 0) {
-        std::cout
-            << usage
+    const auto help = [](const po::options_description& all) {
+        std::ostringstream text;
+        text << usage
             << "\nWrites PNG plots of a run's series with gnuplot's pngcairo terminal. It writes a\n"
                "gnuplot script next to the PNGs (rerun or edit it with `gnuplot SCRIPT`) and runs\n"
                "it. Tables of many runs (a sweep, a curve per run): plotSweep.\n"
@@ -103,10 +97,10 @@ std::optional<Options> parse(int argc, char** argv) {
                "\nExamples:\n"
                "  plotSeries --case tutorials/shearFlowLiquid/modelC\n"
                "  plotSeries --case . --columns Zc,Zb --output-dir plots\n";
-        return std::nullopt;
-    }
-    if (vm.count("version") != 0) {
-        std::cout << appName << " (pendular " << pendular::version << ")\n";
+        return text.str();
+    };
+    po::variables_map vm;
+    if (!pendular::io::CommandLine::storeTool(argc, argv, appName, options, help, vm, std::cout)) {
         return std::nullopt;
     }
 

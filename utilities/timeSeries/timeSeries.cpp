@@ -15,11 +15,11 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
 
-#include "core/Version.hpp"
 #include "io/Application.hpp"
 #include "io/CommandLine.hpp"
 #include "io/InputError.hpp"
@@ -78,16 +78,12 @@ std::optional<Options> parse(int argc, char** argv) {
         ("columns", po::value<std::string>()->value_name("a,b,..."),
          "columns to average (default: every column)")
         ("output", po::value<std::string>()->value_name("FILE"),
-         "CSV to write (default: DIR/postProcessing/timeSeries.csv)")
-        ("help", "print this help and exit")
-        ("version", "print the version and exit");
+         "CSV to write (default: DIR/postProcessing/timeSeries.csv)");
     // clang-format on
 
-    po::variables_map vm;
-    pendular::io::CommandLine::store(argc, argv, appName, desc, vm);
-    if (vm.count("help") != 0) {
-        std::cout
-            << "Usage: timeSeries [--case DIR] [--from X] [--to Y] [--over COLUMN]\n"
+    const auto help = [](const po::options_description& all) {
+        std::ostringstream text;
+        text << "Usage: timeSeries [--case DIR] [--from X] [--to Y] [--over COLUMN]\n"
                "                  [--columns a,b,...] [--output FILE]\n\n"
                "Averages the columns of DIR/postProcessing/series.csv over the rows whose\n"
                "--over value lies in [X, Y]. Per column it prints and writes the mean, its\n"
@@ -97,14 +93,14 @@ std::optional<Options> parse(int argc, char** argv) {
                "of a column's statistics; a column without finite values gets nan and 0 "
                "samples.\nBy default the window is the one the solver averaged over for\n"
                "summary.json; --from 0 takes the whole series.\n\n"
-            << desc
-            << "\nExit status: 0 on success; 2 for bad input (unknown option or column, missing\n"
-               "series file, empty window); 1 for any other error (e.g. output not writable).\n"
-               "\nExample: timeSeries --case . --from 2 --columns qcondStar,Zc,Zb\n";
-        return std::nullopt;
-    }
-    if (vm.count("version") != 0) {
-        std::cout << appName << " (pendular " << pendular::version << ")\n";
+             << all
+             << "\nExit status: 0 on success; 2 for bad input (unknown option or column, missing\n"
+                "series file, empty window); 1 for any other error (e.g. output not writable).\n"
+                "\nExample: timeSeries --case . --from 2 --columns qcondStar,Zc,Zb\n";
+        return text.str();
+    };
+    po::variables_map vm;
+    if (!pendular::io::CommandLine::storeTool(argc, argv, appName, desc, help, vm, std::cout)) {
         return std::nullopt;
     }
     Options o;
