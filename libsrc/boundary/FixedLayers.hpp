@@ -1,4 +1,4 @@
-// Wet/dry (hot/cold) boundary layers that impose the gradient (physics.md §4, §5; Section 5.1).
+// Wet/dry (hot/cold) boundary layers that impose the gradient (docs/physics.md §4, §5; Section 5.1).
 #pragma once
 
 #include <cstdint>
@@ -23,7 +23,7 @@ struct LayerBooking {
 ///
 /// Shear boxes use bottomEnd = ℓ, topStart = H − ℓ (ℓ = liquid.layerThickness d_p, default
 /// 1 d_p). A static chain uses slabs that hold exactly its end particles, and only their films:
-/// the chain of physics.md §8 holds the end values, and its end bridge keeps the steady volume
+/// the chain of docs/physics.md §8 holds the end values, and its end bridge keeps the steady volume
 /// (L_0 + L_1) φ/2 of Eq. 46 (dryBridges = false).
 class FixedLayers {
 public:

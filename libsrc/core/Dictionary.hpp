@@ -8,7 +8,7 @@
 
 namespace pendular::core {
 
-/// Where models read their own coefficients from (conventions.md item 2): typed getters that
+/// Where models read their own coefficients from (each model reads its own keys): typed getters that
 /// validate the value and throw (io::InputError from the case reader) with a message naming the
 /// file, key, value and allowed range. Virtual, but used only while a run is set up.
 class Dictionary {

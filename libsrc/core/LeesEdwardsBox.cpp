@@ -1,4 +1,4 @@
-// Cubic periodic box with Lees–Edwards shear boundaries in y (physics.md §2).
+// Cubic periodic box with Lees–Edwards shear boundaries in y (docs/physics.md §2).
 #include "core/LeesEdwardsBox.hpp"
 
 #include <cmath>

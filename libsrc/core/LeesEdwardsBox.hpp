@@ -1,11 +1,11 @@
-// Cubic periodic box with Lees–Edwards shear boundaries in y (physics.md §2).
+// Cubic periodic box with Lees–Edwards shear boundaries in y (docs/physics.md §2).
 #pragma once
 
 #include "core/Vector.hpp"
 
 namespace pendular::core {
 
-/// Fully periodic cube of edge H in which the images above and below move (physics.md §2,
+/// Fully periodic cube of edge H in which the images above and below move (docs/physics.md §2,
 /// Section 2.4 of the study). Flow x, gradient y, vorticity z; imposed mean flow
 /// u(y) = γ (y − H/2) e_x. The image at y + H is displaced by +Δ(t) = γ H t (mod H) in x and
 /// moves with +γH. With γ = 0 it is an ordinary periodic box.

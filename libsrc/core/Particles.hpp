@@ -12,7 +12,7 @@ namespace pendular::core {
 /// Spheres stored as a structure of arrays (one std::vector per quantity, all of one length).
 ///
 /// Units are SI: radius [m], density [kg/m^3], position [m], velocity [m/s], angular velocity
-/// [rad/s], force [N], torque [N m], film liquid L_i [m^3] (physics.md §4), temperature θ_i
+/// [rad/s], force [N], torque [N m], film liquid L_i [m^3] (docs/physics.md §4), temperature θ_i
 /// (dimensionless, §5). Mass and moment of inertia (solid sphere, (2/5) m r^2, §1) follow from
 /// radius and density and are kept consistent by setRadius(). Each particle has a global id that
 /// does not change when the arrays are reordered (pair history is keyed by it).

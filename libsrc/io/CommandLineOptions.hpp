@@ -8,7 +8,7 @@
 
 namespace pendular::io {
 
-/// The parsed common command line of a pendular application (design.md "Case directories").
+/// The parsed common command line of a pendular application (docs/cases.md).
 struct CommandLineOptions {
     /// Case directory (--case DIR, default "."); checked to exist.
     std::filesystem::path caseDir = ".";

@@ -18,7 +18,7 @@ namespace pendular::io {
 ///   (the in-memory order changes with spatial sorting, so files are comparable between
 ///   steps), with point data
 ///     id (Int64), radius [m], velocity [m/s] (3), fluctuatingVelocity v − u(y) e_x [m/s] (3;
-///     u(y) = γ (y − H/2), physics.md §2), angularVelocity [rad/s] (3), liquid (film L_i, m³),
+///     u(y) = γ (y − H/2), docs/physics.md §2), angularVelocity [rad/s] (3), liquid (film L_i, m³),
 ///     liquidRelative (L_i / L_p,0; 0 when L_p,0 = 0), liquidWithBridges (L_i plus the shares
 ///     of its bridges: a bridge of volume V_b with ratio n gives n V_b to the lower-index
 ///     particle i of its list pair and (1 − n) V_b to j, as at rupture, Eq. 16), temperature

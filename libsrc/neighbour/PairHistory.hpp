@@ -6,17 +6,17 @@
 namespace pendular::neighbour {
 
 /// Per-pair history, stored in an array aligned with the Verlet list and carried to the new
-/// list at every rebuild by particle id (design.md "Per-pair state").
+/// list at every rebuild by particle id.
 struct PairHistory {
     /// Tangential spring u_t [m] (Eq. 3), kept in the current tangent plane.
     Vec3 springT = Vec3::Zero();
     /// Liquid bridge volume V_b [m^3] (Eqs. 14–23); meaningful only when hasBridge.
     double bridgeVolume = 0.0;
     /// Share n of the bridge that goes back to the lower-index particle of the pair at rupture
-    /// (Eqs. 12, 16); stored at formation (physics.md §4 Decision for unequal spheres).
+    /// (Eqs. 12, 16); stored at formation (docs/physics.md §4 Decision for unequal spheres).
     double bridgeRatio = 0.5;
     /// Liquid rates Q_i, Q_j [m^3/s] into the lower- and higher-index particle of the pair in
-    /// the last step: volume actually moved divided by Δt (physics.md §4, §6).
+    /// the last step: volume actually moved divided by Δt (docs/physics.md §4, §6).
     double rateI = 0.0;
     double rateJ = 0.0;
     /// Surfaces touched (δ > 0) at the last force evaluation (owned by the contact loop).

@@ -21,7 +21,7 @@ namespace pendular::neighbour {
 /// which pairs start to interact (0 dry; h_i + h_j when films can touch). Pairs that hold a
 /// liquid bridge are kept in the list, however far apart, until the bridge ruptures.
 ///
-/// Rebuild test (physics.md §2 pitfall). Let a_i be the displacement of particle i since the
+/// Rebuild test (docs/physics.md §2 pitfall). Let a_i be the displacement of particle i since the
 /// build relative to the affine shear flow, a_i = x_i(t) − x_i(t_0) − γ (y_i(t_0) − H/2)(t − t_0)
 /// e_x, taken as a minimum Lees–Edwards image (so it is correct for particles that crossed the y
 /// boundary). Two particles whose y separation at build was |Δy_0| move apart affinely by at most

@@ -1,4 +1,4 @@
-// A straight chain of equal touching spheres along y (the static-chain test of physics.md §8).
+// A straight chain of equal touching spheres along y (the static-chain test of docs/physics.md §8).
 #include "setup/OrderedChain.hpp"
 
 #include <algorithm>

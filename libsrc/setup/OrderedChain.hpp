@@ -1,4 +1,4 @@
-// A straight chain of equal touching spheres along y (the static-chain test of physics.md §8).
+// A straight chain of equal touching spheres along y (the static-chain test of docs/physics.md §8).
 #pragma once
 
 #include <cstddef>
@@ -17,7 +17,7 @@ struct OrderedChainResult {
 
 /// N_p equal spheres of diameter d_p on a straight line along y with centre spacing s, by
 /// default s = d_p (1 − 10⁻⁶) so that every neighbour pair overlaps by δ = 10⁻⁶ d_p and is in
-/// contact (physics.md §8, "static ordered chain"). SI units.
+/// contact (docs/physics.md §8, "static ordered chain"). SI units.
 ///
 /// Guarantees: the chain is centred in the cube, x = z = H/2, y_k = H/2 + (k − (N_p−1)/2) s for
 /// id k, so index = id; the box edge is H = max((N_p + 3) d_p, (N_p − 1) s + 4 d_p), leaving a
@@ -27,7 +27,7 @@ struct OrderedChainResult {
 /// Invalid arguments throw std::invalid_argument.
 class OrderedChain {
 public:
-    /// s / d_p of the study's chain (physics.md §8).
+    /// s / d_p of the study's chain (docs/physics.md §8).
     static constexpr double defaultSpacingFactor = 1.0 - 1e-6;
 
     /// count = N_p >= 1; spacing s [m] in (d_p/2, ∞), default d_p · defaultSpacingFactor.

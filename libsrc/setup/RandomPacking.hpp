@@ -11,7 +11,7 @@ namespace pendular::setup {
 struct RandomPackingSettings {
     double volumeFraction;             ///< target φ_p = N (π d³/6) / H³, in (0, 0.7)
     double diameter;                   ///< d_p [m], > 0
-    double boxLengthInDiameters = 15;  ///< nominal H/d_p (physics.md §2), >= 3
+    double boxLengthInDiameters = 15;  ///< nominal H/d_p (docs/physics.md §2), >= 3
     double density;                    ///< ρ_p [kg/m³], > 0
     std::uint64_t seed = 1;            ///< seed of std::mt19937_64 (`run.seed`)
     double maxOverlapFraction = 0.05;  ///< bound on the largest overlap, as a fraction of d_p
@@ -26,7 +26,7 @@ struct RandomPackingResult {
     int iterations;             ///< relaxation (FIRE) steps taken in total
 };
 
-/// Random packing of N equal spheres of diameter d_p in a fully periodic cube (physics.md §2:
+/// Random packing of N equal spheres of diameter d_p in a fully periodic cube (docs/physics.md §2:
 /// "reaching 0.64 needs a packing step ... insert small and grow the radii").
 ///
 /// N = round(φ H0³ / (π d³/6)) with H0 = boxLengthInDiameters · d, then the edge is set to

@@ -1,4 +1,4 @@
-// End-to-end: staticBed chains reproduce the closed forms of physics.md §8 (Eqs. 45–47).
+// End-to-end: staticBed chains reproduce the closed forms of docs/physics.md §8 (Eqs. 45–47).
 #include <gtest/gtest.h>
 
 #include <cmath>

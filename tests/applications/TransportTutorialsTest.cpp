@@ -83,7 +83,7 @@ TEST(TransportTutorials, BridgeRulesConserveLiquid) {
 }
 
 TEST(TransportTutorials, StiffTransferStaysBoundedAndConservative) {
-    // γ* = 1 and Γ = 10⁻³: h_c Δt ≈ 32 per step (physics.md §4 "Stiffness").
+    // γ* = 1 and Γ = 10⁻³: h_c Δt ≈ 32 per step (docs/physics.md §4 "Stiffness").
     for (const char* m : {"A", "C"}) {
         CaseCopy c("shearFlowLiquid/modelC");
         const auto r = runApplication(

@@ -26,7 +26,7 @@ TEST(Particles, AddSetsMassInverseMassAndSolidSphereInertia) {
         const double m = sphereMass(r, rho);
         EXPECT_NEAR(p.mass()[i], m, 1e-15 * m);
         EXPECT_NEAR(p.inverseMass()[i] * m, 1.0, 1e-15);
-        // I = (2/5) m r² (physics.md §1).
+        // I = (2/5) m r² (docs/physics.md §1).
         EXPECT_NEAR(p.inverseInertia()[i] * 0.4 * m * r * r, 1.0, 1e-15);
         EXPECT_EQ(p.velocity()[i], Vec3::Zero());
         EXPECT_EQ(p.angularVelocity()[i], Vec3::Zero());

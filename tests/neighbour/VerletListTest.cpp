@@ -1,5 +1,5 @@
 // Tests of neighbour::VerletList: the listed pairs, pair history carried by id across rebuilds
-// and reordering, bridged pairs kept, and the Lees–Edwards-aware rebuild test (physics.md §2).
+// and reordering, bridged pairs kept, and the Lees–Edwards-aware rebuild test (docs/physics.md §2).
 #include <gtest/gtest.h>
 
 #include <algorithm>
