@@ -3,37 +3,55 @@ set(run ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR} ${PROJE
 set(tiny --set particles.boxLength=5 --set run.endStrain=0.05 --set run.averageFromStrain=0.02)
 set(shearOut "postProcessing/summary.json postProcessing/series.csv postProcessing/series.h5 postProcessing/timeSeries.csv postProcessing/plots/*.png")
 
+# TUTORIAL_CHECKS (runTutorial.sh): the physics figure of each tutorial that its README states.
+set(summary postProcessing/summary.json)
+set(roundOff 1e-12)
+
 function(pendular_tutorial_test name)
   add_test(NAME tutorial.${name} COMMAND ${ARGN})
   set_tests_properties(tutorial.${name} PROPERTIES LABELS tutorial TIMEOUT 600)
 endfunction()
 
-pendular_tutorial_test(binaryCollision.headOn ${run} binaryCollision/headOn
+pendular_tutorial_test(binaryCollision.headOn
+  env "TUTORIAL_CHECKS=json ${summary} restitutionMeasured 0.9 0.01" ${run} binaryCollision/headOn
   "postProcessing/summary.json postProcessing/series.csv postProcessing/series.h5")
-pendular_tutorial_test(binaryCollision.modelsB2vsC ${run} binaryCollision/modelsB2vsC
+pendular_tutorial_test(binaryCollision.modelsB2vsC
+  env "TUTORIAL_CHECKS=csv postProcessing/bridgeVolume.csv max bridgeVolumeStar 0.134 0.002"
+  ${run} binaryCollision/modelsB2vsC
   "postProcessing/bridgeVolume.png postProcessing/bridgeVolume.csv runs/B2/postProcessing/summary.json")
-pendular_tutorial_test(shearFlowLiquid.dry ${run} shearFlowLiquid/dry "${shearOut}" ${tiny})
-pendular_tutorial_test(shearFlowLiquid.modelC ${run} shearFlowLiquid/modelC "${shearOut}" ${tiny})
-pendular_tutorial_test(shearFlowLiquid.denseModelC ${run} shearFlowLiquid/denseModelC
+pendular_tutorial_test(shearFlowLiquid.dry env "TUTORIAL_CHECKS=json ${summary} N 119 0"
+  ${run} shearFlowLiquid/dry "${shearOut}" ${tiny})
+set(liquidConserved "TUTORIAL_CHECKS=jsonBelow ${summary} liquidBalanceRelError ${roundOff}")
+pendular_tutorial_test(shearFlowLiquid.modelC env "${liquidConserved}"
+  ${run} shearFlowLiquid/modelC "${shearOut}" ${tiny})
+pendular_tutorial_test(shearFlowLiquid.denseModelC env "${liquidConserved}"
+  ${run} shearFlowLiquid/denseModelC
   "${shearOut} VTK/particles.pvd VTK/particles_0.vtp VTK/bridges.pvd checkpoint/state.h5" ${tiny})
 pendular_tutorial_test(shearFlowLiquid.sweepPhi
   env SWEEP_DICT=${CMAKE_CURRENT_SOURCE_DIR}/sweeps/sweepPhiLiquid.sweepDict JOBS=2
+  "TUTORIAL_CHECKS=csvBelow postProcessing/sweep.sweepPhiLiquid.sweepDict.csv max liquidBalanceRelError ${roundOff}"
   ${run} shearFlowLiquid/sweepPhi
   "postProcessing/sweep*.csv postProcessing/sweep-qcond.png postProcessing/sweep-qconv.png")
-pendular_tutorial_test(shearFlowHeat.conduction ${run} shearFlowHeat/conduction "${shearOut}" ${tiny})
+pendular_tutorial_test(shearFlowHeat.conduction
+  env "TUTORIAL_CHECKS=jsonBelow ${summary} heatBalanceRelError ${roundOff}"
+  ${run} shearFlowHeat/conduction "${shearOut}" ${tiny})
 pendular_tutorial_test(shearFlowHeat.sweepPhi
   env SWEEP_DICT=${CMAKE_CURRENT_SOURCE_DIR}/sweeps/sweepPhiHeat.sweepDict JOBS=2
+  "TUTORIAL_CHECKS=csvBelow postProcessing/sweep.sweepPhiHeat.sweepDict.csv max heatBalanceRelError ${roundOff}"
   ${run} shearFlowHeat/sweepPhi
   "postProcessing/sweep*.csv postProcessing/sweep-qcond.png postProcessing/sweep-qconv.png")
-pendular_tutorial_test(staticBed.chainModelA ${run} staticBed/chainModelA
+pendular_tutorial_test(staticBed.chainModelA
+  env "TUTORIAL_CHECKS=json ${summary} qcondStar 0.95 0.002" ${run} staticBed/chainModelA
   "postProcessing/summary.json postProcessing/series.h5 postProcessing/timeSeries.csv postProcessing/plots/*.png"
   --set run.endTransferTimes=20)
-pendular_tutorial_test(staticBed.chainModelC ${run} staticBed/chainModelC
+pendular_tutorial_test(staticBed.chainModelC
+  env "TUTORIAL_CHECKS=json ${summary} qcondStar 0.0636 0.002" ${run} staticBed/chainModelC
   "postProcessing/summary.json postProcessing/series.h5 postProcessing/timeSeries.csv postProcessing/plots/*.png"
   --set run.endTransferTimes=20)
-pendular_tutorial_test(staticBed.denseModelAC env "TABLE4_RATIOS=6.25 0.625" ${run} staticBed/denseModelAC
-  "postProcessing/table4.csv postProcessing/table4.png"
-  --set particles.boxLength=5 --set run.endTransferTimes=2)
+# The README's box (8 d_p) at the cheapest ratio.
+pendular_tutorial_test(staticBed.denseModelAC
+  env TABLE4_RATIOS=0.625 "TUTORIAL_CHECKS=csv postProcessing/table4.csv model=C qcondStar 0.076 0.01"
+  ${run} staticBed/denseModelAC "postProcessing/table4.csv postProcessing/table4.png")
 
 # How the Allrun scripts find the binaries: etc/bashrc, PATH, PENDULAR_BIN, and the message when
 # they cannot (etc/pendularFunctions).
@@ -44,10 +62,19 @@ set_tests_properties(tutorial.findBinaries PROPERTIES LABELS tutorial TIMEOUT 30
                      SKIP_RETURN_CODE 77)
 
 # The regime-map tutorials on tiny grids (SWEEP_DICT: tests/tutorials/sweeps/<name>.sweepDict).
+# Their READMEs' figures need the full grids; what a tiny grid can check is the balance of every
+# point, which their READMEs state as well.
 foreach(name thinFilmC models filmThickness heat table4)
+  set(column liquidBalanceRelError)
+  if(name STREQUAL heat)
+    set(column heatBalanceRelError)
+  endif()
   pendular_tutorial_test(regimeMap.${name}
     env SWEEP_DICT=${CMAKE_CURRENT_SOURCE_DIR}/sweeps/${name}.sweepDict JOBS=2
+    "TUTORIAL_CHECKS=csvBelow postProcessing/sweep.${name}.sweepDict.csv max ${column} ${roundOff}"
     ${run} regimeMap/${name} "postProcessing/sweep*.csv postProcessing/sweep*.h5")
 endforeach()
-pendular_tutorial_test(regimeMap.table3 ${run} regimeMap/table3
+pendular_tutorial_test(regimeMap.table3
+  env "TUTORIAL_CHECKS=csv postProcessing/sweep.csv point=A_lian_referenceTimeOverContactTime6.25e-3 movedToSphere1Star 0.5 0.001|csv postProcessing/sweep.csv point=B2_lian_referenceTimeOverContactTime6.25e-3 movedToSphere1Star 0.0335 0.002"
+  ${run} regimeMap/table3
   "postProcessing/sweep*.csv postProcessing/sweep*.h5")
