@@ -99,12 +99,17 @@ void GnuplotScript::plotCurves(const fs::path& png, const Axes& axes, std::vecto
                                 [](const Curve& c) { return c.points.empty(); }),
                  curves.end());
     if (curves.empty()) throw std::invalid_argument("GnuplotScript::plotCurves: no points");
-    if (!outputs_.empty()) text_ += "\nunset logscale\nunset title\nset offsets 0, 0, 0, 0\n";
+    if (!outputs_.empty()) {
+        text_ += "\nunset logscale\nunset title\nset offsets 0, 0, 0, 0\nset format x\nset format y\n";
+    }
     text_ += "\nset key " + axes.key + "\nset xlabel " + quoted(axes.xLabel) + "\nset ylabel " +
              quoted(axes.yLabel) + "\n";
     if (!axes.title.empty()) text_ += "set title " + quoted(axes.title) + "\n";
     if (axes.logx) text_ += "set logscale x\n";
     if (axes.logy) text_ += "set logscale y\n";
+    // Decades as 0.001 or 1e-06, not gnuplot's fixed 0.0010000 of a log axis.
+    if (axes.logx) text_ += "set format x '%g'\n";
+    if (axes.logy) text_ += "set format y '%g'\n";
     // A margin inside the axes, so that points on the edge of the range stay whole.
     text_ += "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n";
     std::string plot = "plot ";

@@ -52,11 +52,14 @@ TEST(GnuplotScript, CurvesAreSortedStyledAndTitled) {
     EXPECT_EQ(t.find("'empty'"), std::string::npos) << t;  // a curve without points is left out
     EXPECT_NE(t.find("set logscale y\n"), std::string::npos);
     EXPECT_EQ(t.find("set logscale x\n"), std::string::npos);
+    EXPECT_NE(t.find("set format y '%g'\n"), std::string::npos);  // decades, not 0.0010000
+    EXPECT_EQ(t.find("set format x '%g'\n"), std::string::npos);
     EXPECT_NE(t.find("set output '/tmp/a.png'\nplot "), std::string::npos) << t;
     ASSERT_EQ(s.outputs().size(), 1u);
     // A second plot starts from clean axis settings.
     s.plotCurves("/tmp/b.png", {}, {{"x", {{1, 1}}, GnuplotScript::Style::points}});
     EXPECT_NE(s.text().find("unset logscale\n"), std::string::npos);
+    EXPECT_NE(s.text().find("set format x\nset format y\n"), std::string::npos);
     EXPECT_EQ(s.outputs().size(), 2u);
     EXPECT_THROW(s.plotCurves("/tmp/c.png", {}, {{"none", {}, GnuplotScript::Style::lines}}),
                  std::invalid_argument);
