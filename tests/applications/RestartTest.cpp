@@ -20,6 +20,7 @@ extern char** environ;
 
 using pendular::test::CaseCopy;
 using pendular::test::runApplication;
+using pendular::test::spawnApplication;
 
 namespace {
 
@@ -53,21 +54,7 @@ nlohmann::json comparable(nlohmann::json s) {
 
 /// Starts shearFlowLiquid on the case in the background; returns its pid.
 pid_t spawnRun(const std::filesystem::path& caseDir) {
-    std::vector<std::string> args = {std::string(PENDULAR_BIN_DIR) + "/shearFlowLiquid", "--case",
-                                     caseDir.string()};
-    args.insert(args.end(), shortRun.begin(), shortRun.end());
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    const std::string log = (caseDir / "log.first").string();
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    pid_t pid = -1;
-    posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    return pid;
+    return spawnApplication("shearFlowLiquid", caseDir, shortRun, caseDir / "log.first");
 }
 
 /// Waits until the first checkpoint exists and the run has written some rows past it.

@@ -1,12 +1,17 @@
 // Test helper: copy a tutorial case to a temporary directory and run an application on it.
 #pragma once
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "support/RunCommand.hpp"
 
@@ -61,5 +66,28 @@ public:
 private:
     std::filesystem::path dir_;
 };
+
+/// Starts the application on the case in the background with the extra arguments, its stdout
+/// and stderr to log; returns its pid (waitpid it), or -1 if it could not be started.
+inline pid_t spawnApplication(const std::string& app, const std::filesystem::path& caseDir,
+                              const std::vector<std::string>& extra,
+                              const std::filesystem::path& log) {
+    std::vector<std::string> args = {std::string(PENDULAR_BIN_DIR) + "/" + app, "--case",
+                                     caseDir.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    const std::string logPath = log.string();
+    posix_spawn_file_actions_addopen(&actions, 1, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    pid_t pid = -1;
+    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    return pid;
+}
 
 }  // namespace pendular::test

@@ -20,6 +20,7 @@ extern char** environ;
 
 using pendular::test::CaseCopy;
 using pendular::test::runApplication;
+using pendular::test::spawnApplication;
 
 namespace {
 
@@ -36,26 +37,6 @@ nlohmann::json comparable(nlohmann::json s) {
 
 bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
-}
-
-/// Starts an application on the case in the background with the arguments; returns its pid.
-pid_t spawnApplication(const std::string& app, const std::filesystem::path& caseDir,
-                       const std::vector<std::string>& extra, const std::string& logName) {
-    std::vector<std::string> args = {std::string(PENDULAR_BIN_DIR) + "/" + app, "--case",
-                                     caseDir.string()};
-    args.insert(args.end(), extra.begin(), extra.end());
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    const std::string log = (std::filesystem::temp_directory_path() / logName).string();
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    pid_t pid = -1;
-    posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    return pid;
 }
 
 /// Waits until the case's series has a row (the run is past its set-up and holds the lock).
@@ -112,7 +93,8 @@ TEST(CaseLock, ASecondRunOnAHeldCaseStopsAtOnceAndTheFirstIsUnharmed) {
     ASSERT_EQ(runApplication("shearFlowLiquid", alone.path(), join(lockedRun)).status, 0);
 
     CaseCopy c("shearFlowLiquid/modelC");
-    const pid_t first = spawnApplication("shearFlowLiquid", c.path(), lockedRun, "pendular-lock-first.log");
+    const pid_t first = spawnApplication("shearFlowLiquid", c.path(), lockedRun,
+                                       std::filesystem::temp_directory_path() / "pendular-lock-first.log");
     ASSERT_GT(first, 0);
     ASSERT_TRUE(waitForSeries(c.path(), first)) << "the first run did not start";
     const auto start = std::chrono::steady_clock::now();
@@ -132,7 +114,8 @@ TEST(CaseLock, ASecondRunOnAHeldCaseStopsAtOnceAndTheFirstIsUnharmed) {
 
 TEST(CaseLock, ALockWhoseHolderWasKilledDoesNotBlock) {
     CaseCopy c("shearFlowLiquid/modelC");
-    const pid_t first = spawnApplication("shearFlowLiquid", c.path(), lockedRun, "pendular-lock-killed.log");
+    const pid_t first = spawnApplication("shearFlowLiquid", c.path(), lockedRun,
+                                       std::filesystem::temp_directory_path() / "pendular-lock-killed.log");
     ASSERT_TRUE(waitForSeries(c.path(), first));
     kill(first, SIGKILL);
     int status = 0;
