@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include <system_error>
 
 #include "core/Version.hpp"
+#include "io/NumberText.hpp"
 
 extern char** environ;
 
@@ -69,10 +69,7 @@ std::string GnuplotScript::quoted(const std::string& text) {
 std::string GnuplotScript::number(double v) {
     if (std::isnan(v)) return "NaN";
     if (std::isinf(v)) return v > 0 ? "Inf" : "-Inf";
-    char buf[32];
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    if (ec != std::errc()) throw std::runtime_error("cannot format a value");
-    return {buf, end};
+    return exactText(v);
 }
 
 std::string GnuplotScript::addData(const std::vector<std::vector<double>>& rows,
@@ -102,12 +99,17 @@ void GnuplotScript::plotCurves(const fs::path& png, const Axes& axes, std::vecto
                                 [](const Curve& c) { return c.points.empty(); }),
                  curves.end());
     if (curves.empty()) throw std::invalid_argument("GnuplotScript::plotCurves: no points");
-    if (!outputs_.empty()) text_ += "\nunset logscale\nunset title\nset offsets 0, 0, 0, 0\n";
+    if (!outputs_.empty()) {
+        text_ += "\nunset logscale\nunset title\nset offsets 0, 0, 0, 0\nset format x\nset format y\n";
+    }
     text_ += "\nset key " + axes.key + "\nset xlabel " + quoted(axes.xLabel) + "\nset ylabel " +
              quoted(axes.yLabel) + "\n";
     if (!axes.title.empty()) text_ += "set title " + quoted(axes.title) + "\n";
     if (axes.logx) text_ += "set logscale x\n";
     if (axes.logy) text_ += "set logscale y\n";
+    // Decades as 0.001 or 1e-06, not gnuplot's fixed 0.0010000 of a log axis.
+    if (axes.logx) text_ += "set format x '%g'\n";
+    if (axes.logy) text_ += "set format y '%g'\n";
     // A margin inside the axes, so that points on the edge of the range stay whole.
     text_ += "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n";
     std::string plot = "plot ";

@@ -6,7 +6,6 @@
 // number of samples, the minimum and the maximum. By default the window starts where the solver's
 // own averages start (averageFromStrain/averageFromTime of summary.json).
 #include <boost/program_options.hpp>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -16,14 +15,15 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
 
-#include "core/Version.hpp"
 #include "io/Application.hpp"
 #include "io/CommandLine.hpp"
 #include "io/InputError.hpp"
+#include "io/NumberText.hpp"
 #include "io/SeriesReader.hpp"
 #include "measure/BlockAverage.hpp"
 
@@ -52,12 +52,7 @@ struct ColumnStats {
     double max = std::numeric_limits<double>::quiet_NaN();
 };
 
-std::string exact(double v) {
-    char buf[32];
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    if (ec != std::errc()) throw std::runtime_error("cannot format a value");
-    return {buf, end};
-}
+using pendular::io::exactText;
 
 std::string brief(double v) {
     char buf[32];
@@ -83,16 +78,12 @@ std::optional<Options> parse(int argc, char** argv) {
         ("columns", po::value<std::string>()->value_name("a,b,..."),
          "columns to average (default: every column)")
         ("output", po::value<std::string>()->value_name("FILE"),
-         "CSV to write (default: DIR/postProcessing/timeSeries.csv)")
-        ("help", "print this help and exit")
-        ("version", "print the version and exit");
+         "CSV to write (default: DIR/postProcessing/timeSeries.csv)");
     // clang-format on
 
-    po::variables_map vm;
-    pendular::io::CommandLine::store(argc, argv, appName, desc, vm);
-    if (vm.count("help") != 0) {
-        std::cout
-            << "Usage: timeSeries [--case DIR] [--from X] [--to Y] [--over COLUMN]\n"
+    const auto help = [](const po::options_description& all) {
+        std::ostringstream text;
+        text << "Usage: timeSeries [--case DIR] [--from X] [--to Y] [--over COLUMN]\n"
                "                  [--columns a,b,...] [--output FILE]\n\n"
                "Averages the columns of DIR/postProcessing/series.csv over the rows whose\n"
                "--over value lies in [X, Y]. Per column it prints and writes the mean, its\n"
@@ -102,14 +93,14 @@ std::optional<Options> parse(int argc, char** argv) {
                "of a column's statistics; a column without finite values gets nan and 0 "
                "samples.\nBy default the window is the one the solver averaged over for\n"
                "summary.json; --from 0 takes the whole series.\n\n"
-            << desc
-            << "\nExit status: 0 on success; 2 for bad input (unknown option or column, missing\n"
-               "series file, empty window); 1 for any other error (e.g. output not writable).\n"
-               "\nExample: timeSeries --case . --from 2 --columns qcondStar,Zc,Zb\n";
-        return std::nullopt;
-    }
-    if (vm.count("version") != 0) {
-        std::cout << appName << " (pendular " << pendular::version << ")\n";
+             << all
+             << "\nExit status: 0 on success; 2 for bad input (unknown option or column, missing\n"
+                "series file, empty window); 1 for any other error (e.g. output not writable).\n"
+                "\nExample: timeSeries --case . --from 2 --columns qcondStar,Zc,Zb\n";
+        return text.str();
+    };
+    po::variables_map vm;
+    if (!pendular::io::CommandLine::storeTool(argc, argv, appName, desc, help, vm, std::cout)) {
         return std::nullopt;
     }
     Options o;
@@ -125,8 +116,8 @@ std::optional<Options> parse(int argc, char** argv) {
         throw InputError("case directory '" + o.caseDir.string() + "' does not exist");
     }
     if (o.from && o.to && *o.from > *o.to) {
-        throw InputError("empty window: --from " + exact(*o.from) + " is after --to " +
-                         exact(*o.to));
+        throw InputError("empty window: --from " + exactText(*o.from) + " is after --to " +
+                         exactText(*o.to));
     }
     if ((o.from && !std::isfinite(*o.from)) || (o.to && !std::isfinite(*o.to))) {
         throw InputError("--from and --to must be finite numbers");
@@ -192,8 +183,8 @@ void run(const Options& o) {
             if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
         }
         throw InputError("empty window: no row of " + series.path().string() + " has " + over +
-                         " in [" + exact(from) + ", " + exact(to) + "] (" + over + " runs from " +
-                         exact(lo) + " to " + exact(hi) + ")");
+                         " in [" + exactText(from) + ", " + exactText(to) + "] (" + over + " runs from " +
+                         exactText(lo) + " to " + exactText(hi) + ")");
     }
 
     std::vector<ColumnStats> stats;
@@ -223,8 +214,8 @@ void run(const Options& o) {
     if (!out) throw std::runtime_error("cannot create " + output.string());
     out << "column,mean,error,samples,min,max\n";
     for (const auto& s : stats) {
-        out << s.name << ',' << exact(s.mean) << ',' << exact(s.error) << ',' << s.samples << ','
-            << exact(s.min) << ',' << exact(s.max) << '\n';
+        out << s.name << ',' << exactText(s.mean) << ',' << exactText(s.error) << ',' << s.samples << ','
+            << exactText(s.min) << ',' << exactText(s.max) << '\n';
     }
     out.close();
     if (!out) throw std::runtime_error("cannot write " + output.string());
