@@ -1,4 +1,5 @@
-// Particle and contact inputs of a case and the coefficients derived from them (physics.md §1, §7).
+// Particle and contact inputs of a case and the coefficients derived from them
+// (docs/physics.md §1, §7).
 #include "run/ParticleParameters.hpp"
 
 #include <cmath>
@@ -21,7 +22,7 @@ ParticleParameters ParticleParameters::read(const io::CaseDictionary& dict, Stif
     dict.getWord("contact.model", "linearSpringDashpot", {"linearSpringDashpot"});
     p.restitution = dict.getReal("contact.restitution", 0.9, Range::leftOpen(0.0, 1.0));
     p.friction = dict.getReal("contact.friction", 0.1, Range::nonNegative());
-    p.poissonRatio = dict.getReal("contact.poissonRatio", 0.45, {0.0, true, 0.5, false});
+    p.poissonRatio = dict.getReal("contact.poissonRatio", 0.45, Range::rightOpen(0.0, 0.5));
     p.stiffnessRatio = dict.getReal("contact.stiffnessRatio", 1.0, Range::positive());
     p.stepsPerContactTime =
         dict.getInt("run.stepsPerContactTime", defaultStepsPerContactTime, Range::atLeast(10));
@@ -84,8 +85,8 @@ void ParticleParameters::checkRestitutionResolved(const io::CaseDictionary& dict
     const double c = maxDampingPerStep * n / std::numbers::pi;
     const double beta2 = c * c / (1.0 + 0.25 * c * c);
     const double minRestitution = std::exp(-std::numbers::pi / std::sqrt(4.0 / beta2 - 1.0));
-    const double minSteps =
-        std::ceil(std::numbers::pi * beta / (maxDampingPerStep * std::sqrt(1.0 - 0.25 * beta * beta)));
+    const double minSteps = std::ceil(std::numbers::pi * beta /
+                                      (maxDampingPerStep * std::sqrt(1.0 - 0.25 * beta * beta)));
     char buf[320];
     std::snprintf(buf, sizeof buf,
                   "is not resolved at run.stepsPerContactTime = %ld: one step of the dashpot "

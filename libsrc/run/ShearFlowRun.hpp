@@ -8,23 +8,24 @@
 
 #include "io/CaseDictionary.hpp"
 #include "io/CheckpointFile.hpp"
-#include "run/HeatTransport.hpp"
-#include "run/LiquidTransport.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/RunInputs.hpp"
 #include "run/RunOutputs.hpp"
 #include "run/RunPlan.hpp"
+#include "run/Transport.hpp"
+#include "run/TransportRegistry.hpp"
 
 namespace pendular::run {
 
 /// Packs the cubic box at φ_p (setup::RandomPacking), starts the particles on the imposed flow
-/// u(y) = γ (y − H/2) with small random fluctuations and shears to run.endStrain (physics.md
-/// §2). With liquid (shearFlowLiquid) or heat (shearFlowHeat), the wet/hot top layer and
-/// dry/cold bottom layer of thickness ℓ impose a gradient and the transfer model moves liquid or
-/// heat every step (§4–5). Every write.seriesInterval of strain it measures the stress (Eqs.
-/// 27–28: p_c* = p_c d_p/k_n, σ_xy* = σ_xy d_p/k_n), the granular temperature T* = T/(γ d_p)²,
-/// Z_c and Z_b (Eq. 33) and the fluxes q*_cond, q*_conv (Eqs. 29–32) in the region
-/// ℓ <= y < H − ℓ; it averages them after run.averageFromStrain with block-averaging errors.
+/// u(y) = γ (y − H/2) with small random fluctuations and shears to run.endStrain
+/// (docs/physics.md §2). With liquid (shearFlowLiquid) or heat (shearFlowHeat), the wet/hot top
+/// layer and dry/cold bottom layer of thickness ℓ impose a gradient and the transfer model moves
+/// liquid or heat every step (§4–5); the run holds that quantity as a Transport
+/// (TransportRegistry) and never asks which it is. Every write.seriesInterval of strain it measures
+/// the stress (Eqs. 27–28: p_c* = p_c d_p/k_n, σ_xy* = σ_xy d_p/k_n), the granular temperature T* =
+/// T/(γ d_p)², Z_c and Z_b (Eq. 33) and the fluxes q*_cond, q*_conv (Eqs. 29–32) in the region ℓ <=
+/// y < H − ℓ; it averages them after run.averageFromStrain with block-averaging errors.
 ///
 /// Keys besides ParticleParameters (stiffness from shear.gammaStar): particles.volumeFraction φ_p
 /// (required, 0 < φ < 0.7), particles.boxLength H/d_p (15, >= 4); run.endStrain (required),
@@ -34,8 +35,9 @@ namespace pendular::run {
 /// collections, io::VtkWriter, at the start and every interval), write.checkpointInterval
 /// [strain] (0: only at the end; checkpoint/state.h5, also on SIGINT/SIGTERM, which then stop
 /// the run; --restart continues bit-identically), write.progressInterval
-/// [s] (10), write.profileBins (15); liquid: the model keys of transfer::LiquidModelRegistry and
-/// liquid.layerThickness ℓ/d_p (1); heat: transfer::HeatModelRegistry and heat.layerThickness.
+/// [s] (10), write.profileBins (15); the keys of the transported quantity (LiquidTransport,
+/// HeatTransport) and its <section>.layerThickness ℓ/d_p (1): liquid.layerThickness,
+/// heat.layerThickness.
 /// Writes postProcessing/series.csv, series.h5 and summary.json.
 ///
 /// The constructor refuses, besides single bad values, combinations that would run but compute
@@ -61,34 +63,30 @@ namespace pendular::run {
 /// drops them again and continues exactly as a run that went straight to the new end.
 class ShearFlowRun {
 public:
-    enum class Transport { liquid, heat };
-
     /// Reads and validates the whole case (and, with restart, the checkpoint); nothing is
-    /// written.
+    /// written. transport names the transported quantity (TransportRegistry: liquid for
+    /// shearFlowLiquid, heat for shearFlowHeat).
     ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
-                 Transport transport, bool restart = false);
+                 std::string_view transport, bool restart = false);
     /// Derived parameters and expected cost (printed by --dry-run).
     const RunPlan& plan() const { return plan_; }
     void execute();
 
-    static std::string appName(Transport transport);
-
 private:
-    std::string appName() const { return appName(transport_); }
+    std::string appName() const;
     std::vector<RunOutputs::Column> columns() const;
     void checkCase(const io::CaseDictionary& dict, double particles);
     void makePlan(double particles);
 
     std::filesystem::path caseDir_;
-    Transport transport_;
+    const TransportRegistry::Entry* kind_;
     ParticleParameters params_;
-    double volumeFraction_, boxLength_, endStrain_, averageFrom_, skin_, innerSkin_, seriesInterval_;
+    double volumeFraction_, boxLength_, endStrain_, averageFrom_, skin_, innerSkin_,
+        seriesInterval_;
     double progressInterval_, layerThickness_, vtkInterval_, checkpointInterval_;
     bool restart_;
     long seed_, threads_, bins_;
-    std::optional<transfer::LiquidModel> liquid_;
-    std::optional<transfer::HeatModel> heat_;
-    double gamma_ = 0.0, epsilon_ = 0.0, peclet_ = 0.0;
+    std::unique_ptr<Transport> transport_;
     double strainPerStep_ = 0.0;
     bool steady_ = false;  ///< run.endStrain = auto (endStrain_ holds run.maxStrain)
     double steadyTolerance_ = 0.0, steadyMinStrain_ = 0.0;

@@ -3,6 +3,8 @@
 
 #include "io/InputError.hpp"
 #include "run/BinaryCollisionRun.hpp"
+#include "run/HeatTransport.hpp"
+#include "run/LiquidTransport.hpp"
 #include "run/ShearFlowRun.hpp"
 #include "run/StaticBedRun.hpp"
 
@@ -10,10 +12,11 @@ namespace pendular::run {
 
 namespace {
 
-template <ShearFlowRun::Transport T>
+/// The shear flow carrying the quantity Transport (a TransportRegistry name).
+template <const std::string_view& Transport>
 RunPlan shearFlow(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
                   bool restart, bool execute) {
-    ShearFlowRun run(caseDir, dict, T, restart);
+    ShearFlowRun run(caseDir, dict, Transport, restart);
     if (execute) run.execute();
     return run.plan();
 }
@@ -34,8 +37,8 @@ RunPlan binaryCollision(const std::filesystem::path& caseDir, const io::CaseDict
 }
 
 constexpr SolverRegistry::Registration table[] = {
-    {"shearFlowLiquid", &shearFlow<ShearFlowRun::Transport::liquid>, true},
-    {"shearFlowHeat", &shearFlow<ShearFlowRun::Transport::heat>, true},
+    {"shearFlowLiquid", &shearFlow<LiquidTransport::kind>, true},
+    {"shearFlowHeat", &shearFlow<HeatTransport::kind>, true},
     {"staticBed", &staticBed, false},
     {"binaryCollision", &binaryCollision, false},
 };

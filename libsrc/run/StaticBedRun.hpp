@@ -2,23 +2,21 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
-#include "boundary/FixedLayers.hpp"
 #include "core/Particles.hpp"
 #include "io/CaseDictionary.hpp"
-#include "measure/AveragingRegion.hpp"
 #include "run/RunInputs.hpp"
 #include "run/RunPlan.hpp"
-#include "transfer/HeatModel.hpp"
-#include "transfer/LiquidModel.hpp"
+#include "run/Transport.hpp"
 
 namespace pendular::run {
 
-/// A bed that does not move (physics.md §8, the study's Section 4.2): either an ordered chain of
-/// N_p touching spheres along y (centre spacing d_p(1 − 10⁻⁶)) whose end particles are held at
+/// A bed that does not move (docs/physics.md §8, the study's Section 4.2): either an ordered chain
+/// of N_p touching spheres along y (centre spacing d_p(1 − 10⁻⁶)) whose end particles are held at
 /// L_p,0 (θ = 1) and 0, averaged over the whole chain (V = N_p d_p³, gradient from the end
 /// values), or a random packing at φ_p between a wet top and a dry bottom layer of thickness ℓ
 /// like the shear box. Liquid (liquid.model, models A–C) or heat (heat.model = conduction) moves
@@ -37,7 +35,8 @@ namespace pendular::run {
 /// none), write.progressInterval [s] (10), write.profileBins. run.endTime and
 /// run.endTransferTimes exclude each other; the keys of the transport not chosen ([heat] with a
 /// liquid model, [liquid] with heat) are errors, and exactly one of liquid.model and heat.model
-/// must be given.
+/// must be given. The quantity is a Transport (TransportRegistry), which the run never asks
+/// which it is: it gives the time scale, the flux scaling, the books and the summary entries.
 class StaticBedRun {
 public:
     /// Reads and validates the case; nothing is written and no bed is built.
@@ -52,10 +51,7 @@ private:
     struct Bed {
         core::Particles particles;
         double boxLength;
-        boundary::FixedLayers layers;
-        measure::AveragingRegion region;
-        double distance;  ///< between the held values [m]
-        double rateScale;
+        Transport::Geometry geometry;
         double dt, endTime, averageFrom, seriesInterval;
         long long totalSteps, seriesSteps, vtkSteps;
     };
@@ -70,9 +66,7 @@ private:
     double endTransferTimes_;
     std::optional<double> averageFrom_, seriesInterval_;
     double progressInterval_, vtkInterval_;
-    std::optional<transfer::LiquidModel> liquid_;
-    std::optional<transfer::HeatModel> heat_;
-    double referenceTime_ = 0.0, epsilon_ = 0.0;
+    std::unique_ptr<Transport> transport_;
     std::optional<RunInputs> inputs_;
     const io::CaseDictionary* dict_;  ///< for messages of prepare(); valid until execute()
     std::optional<Bed> bed_;

@@ -40,18 +40,15 @@
 #include <string>
 #include <vector>
 
-#include "boundary/FixedLayers.hpp"
 #include "core/Range.hpp"
 #include "core/Version.hpp"
 #include "io/Application.hpp"
 #include "io/CaseDictionary.hpp"
 #include "io/CommandLine.hpp"
 #include "io/InputError.hpp"
-#include "measure/AveragingRegion.hpp"
 #include "run/LiquidTransport.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/ShearSetup.hpp"
-#include "transfer/LiquidModelRegistry.hpp"
 
 namespace {
 
@@ -155,7 +152,6 @@ std::string roundTripText(double ns) {
     os << std::lround(ns) << " ns";
     return os.str();
 }
-
 
 /// The dry state of a case as a LAMMPS data file (atom_style sphere, triclinic box whose tilt
 /// is the Lees–Edwards offset in [−H/2, H/2), lab-frame velocities) and the pair coefficients
@@ -273,7 +269,7 @@ int main(int argc, char** argv) {
             check("--warmup", static_cast<double>(warmup), core::Range::nonNegative());
         }
         check("--skin", skin, core::Range::positive());
-        check("--inner-skin", innerSkin, core::Range{0.0, true, skin, false});
+        check("--inner-skin", innerSkin, core::Range::rightOpen(0.0, skin));
         for (const auto& set : liquidSets)
             if (set.rfind("liquid.", 0) != 0 || set.find('=') == std::string::npos)
                 throw io::InputError("--set " + set + ": only liquid.key=value is allowed");
@@ -323,20 +319,11 @@ int main(int argc, char** argv) {
             // The liquid side exactly as shearFlowLiquid couples it (layers of 1 d_p).
             std::unique_ptr<run::LiquidTransport> liquid;
             if (!c->liquid.empty()) {
-                const double d = params.diameter;
-                const transfer::LiquidContext context{params.shearRate, d, 0.5 * d};
-                const transfer::LiquidModel model =
-                    transfer::LiquidModelRegistry::create(dict, context);
-                const double h = dem.box().length();
-                const double ell = d;
-                const double lp0 =
-                    std::visit([](const auto& m) { return m.referenceFilm(); }, model);
-                liquid = std::make_unique<run::LiquidTransport>(
-                    model, run::LiquidTransport::Settings{
-                               boundary::FixedLayers(ell, h - ell),
-                               measure::AveragingRegion{ell, h - ell, h * h * (h - 2.0 * ell)},
-                               lp0 / (h - 2.0 * ell), params.shearRate, d, 15});
-                liquid->initialise(dem);
+                liquid = run::LiquidTransport::read(dict, {.shearRate = params.shearRate,
+                                                           .diameter = params.diameter,
+                                                           .density = params.density});
+                liquid->start(dem, run::Transport::Geometry::betweenLayers(dem.box().length(),
+                                                                           params.diameter, 15));
             }
             auto advance = [&] {
                 if (liquid) liquid->beforeStep(dem);
@@ -379,8 +366,8 @@ int main(int argc, char** argv) {
                           << (sec - tm.motion - tm.neighbours - tm.pairs) * perStep
                           << "; list builds " << dem.neighbours().buildCount() - builds0 << " in "
                           << timed << " steps, inner pairs selected "
-                          << dem.innerSelectionCount() - selections0
-                          << " times; per step " << dem.neighbours().pairCount()
+                          << dem.innerSelectionCount() - selections0 << " times; per step "
+                          << dem.neighbours().pairCount()
                           << " listed pairs (last), liquid candidates "
                           << candidates / static_cast<double>(timed) << ", exchanging "
                           << exchanging / static_cast<double>(timed) << ", bridges formed "
