@@ -18,11 +18,11 @@
 #include "contact/ContactParameters.hpp"
 #include "measure/BlockAverage.hpp"
 #include "solver/DemSolver.hpp"
-#include "transfer/HeatConduction.hpp"
-#include "transfer/HeatTransfer.hpp"
-#include "transfer/LiquidBridge.hpp"
-#include "transfer/LiquidTransfer.hpp"
-#include "transfer/ModelC.hpp"
+#include "transfer/heat/HeatConduction.hpp"
+#include "transfer/heat/HeatTransfer.hpp"
+#include "transfer/liquid/LiquidBridge.hpp"
+#include "transfer/liquid/LiquidTransfer.hpp"
+#include "transfer/liquid/ModelC.hpp"
 
 namespace pendular::solver {
 namespace {
