@@ -4,6 +4,7 @@ pendular_add_test_binary(runTests
     ParticleParametersTest.cpp
     RunInputsTest.cpp
     RunPlanTest.cpp
+    SeriesLayoutTest.cpp
     TransportTest.cpp
   LIBS pendular::pendularIO GTest::gmock)
 target_include_directories(runTests PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
