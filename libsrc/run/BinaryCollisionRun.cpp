@@ -5,10 +5,11 @@
 #include <iostream>
 
 #include "contact/ContactParameters.hpp"
+#include "io/SummaryWriter.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
 #include "run/RunOutputs.hpp"
-#include "io/SummaryWriter.hpp"
+#include "run/SeriesLayout.hpp"
 #include "solver/DemSolver.hpp"
 #include "transfer/liquid/LiquidInventory.hpp"
 #include "transfer/liquid/LiquidModelRegistry.hpp"
@@ -17,6 +18,40 @@
 namespace pendular::run {
 
 using core::Range;
+
+namespace {
+
+/// What one series row of a collision is taken from: the pair after a step.
+struct CollisionSample {
+    double time = 0.0;
+    double overlap = 0.0;                     ///< δ [m]
+    double normalForce = 0.0;                 ///< k_n δ − η_n v_n [N], 0 apart
+    double normalVelocity = 0.0;              ///< (v_0 − v_1)·n [m/s]
+    double tangentialVelocity = 0.0;          ///< |v_t| of the centres [m/s]
+    double bridgeVolumeStar = 0.0;            ///< V_b / L_p,0 (0 dry)
+    double film0Star = 0.0, film1Star = 0.0;  ///< films of spheres 0 and 1 / L_p,0 (0 dry)
+};
+
+/// The columns of series.csv and series.h5 of a collision with contact time t_c.
+SeriesLayout<CollisionSample> collisionSeries(double contactTime) {
+    using S = const CollisionSample&;
+    SeriesLayout<CollisionSample> l;
+    l.add("time", "s", "simulation time", [](S s) { return s.time; });
+    l.add("timeOverContactTime", "1", "t / t_c",
+          [contactTime](S s) { return s.time / contactTime; });
+    l.add("overlap", "m", "overlap delta (Eq. 1)", [](S s) { return s.overlap; });
+    l.add("normalForce", "N", "k_n delta - eta_n v_n (Eq. 2)", [](S s) { return s.normalForce; });
+    l.add("normalRelativeVelocity", "m/s", "(v_0 - v_1) . n", [](S s) { return s.normalVelocity; });
+    l.add("tangentialRelativeVelocity", "m/s", "|v_t| of the centres",
+          [](S s) { return s.tangentialVelocity; });
+    l.add("bridgeVolumeStar", "1", "bridge volume V_b / L_p,0",
+          [](S s) { return s.bridgeVolumeStar; });
+    l.add("film0Star", "1", "film of sphere 0 / L_p,0", [](S s) { return s.film0Star; });
+    l.add("film1Star", "1", "film of sphere 1 / L_p,0", [](S s) { return s.film1Star; });
+    return l;
+}
+
+}  // namespace
 
 BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
                                        const io::CaseDictionary& dict)
@@ -41,8 +76,10 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
     dict.checkAllUsed({{"heat", "binaryCollision moves no heat"}});
     // One series row per step: the outputs must fit on the disk.
     const double steps = std::ceil(endTime_ / params_.timeStep);
-    ResourceCheck::checkOutput(dict, caseDir_, steps * 9.0 * ResourceCheck::bytesPerSeriesCell,
-                               "run.endTime", "postProcessing/series.csv and series.h5 (a row per step)");
+    const auto columns = static_cast<double>(collisionSeries(params_.contactTime).size());
+    ResourceCheck::checkOutput(dict, caseDir_, steps * columns * ResourceCheck::bytesPerSeriesCell,
+                               "run.endTime",
+                               "postProcessing/series.csv and series.h5 (a row per step)");
     inputs_.emplace(dict);
 }
 
@@ -103,22 +140,16 @@ void BinaryCollisionRun::execute() {
         vrel = q.velocity()[a] - q.velocity()[b];
     };
 
-    RunOutputs series(caseDir_, {{"time", "s", "simulation time"},
-                                 {"timeOverContactTime", "1", "t / t_c"},
-                                 {"overlap", "m", "overlap delta (Eq. 1)"},
-                                 {"normalForce", "N", "k_n delta - eta_n v_n (Eq. 2)"},
-                                 {"normalRelativeVelocity", "m/s", "(v_0 - v_1) . n"},
-                                 {"tangentialRelativeVelocity", "m/s", "|v_t| of the centres"},
-                                 {"bridgeVolumeStar", "1", "bridge volume V_b / L_p,0"},
-                                 {"film0Star", "1", "film of sphere 0 / L_p,0"},
-                                 {"film1Star", "1", "film of sphere 1 / L_p,0"}});
+    const auto layout = collisionSeries(params_.contactTime);
+    RunOutputs series(caseDir_, layout.columns());
     double overlap, prevOverlap;
     Vec3 n, vrel;
     state(prevOverlap, n, vrel);
     double tStart = -1.0, tEnd = -1.0, vnBefore = 0.0, vnAfter = 0.0, maxOverlap = 0.0;
     const long long steps = static_cast<long long>(std::ceil(endTime_ / params_.timeStep));
     const long long vtkSteps =
-        vtkInterval_ > 0.0 ? std::max<long long>(1, std::llround(vtkInterval_ / params_.timeStep)) : 0;
+        vtkInterval_ > 0.0 ? std::max<long long>(1, std::llround(vtkInterval_ / params_.timeStep))
+                           : 0;
     if (vtkSteps > 0) series.writeSnapshot(dem, lp0);
     ProgressReporter progress(std::cout, "time", endTime_, progressInterval_, 2);
     for (long long s = 0; s < steps; ++s) {
@@ -129,7 +160,8 @@ void BinaryCollisionRun::execute() {
         double bridge = 0.0;
         bool hasBridge = false;
         if (wet) {
-            transfer.apply(*liquid_, dem.particles(), dem.box(), dem.neighbours(), params_.timeStep);
+            transfer.apply(*liquid_, dem.particles(), dem.box(), dem.neighbours(),
+                           params_.timeStep);
             for (const auto& h : dem.neighbours().history()) {
                 if (h.hasBridge) {
                     hasBridge = true;
@@ -149,10 +181,16 @@ void BinaryCollisionRun::execute() {
         const auto& q = dem.particles();
         const std::size_t a = q.id()[0] == 0 ? 0 : 1;
         const double scale = wet ? 1.0 / lp0 : 0.0;
-        series.writeRow({dem.time(), dem.time() / params_.contactTime, overlap, fn, vn,
-                         (vrel - vn * n).norm(), bridge * scale, q.liquid()[a] * scale,
-                         q.liquid()[1 - a] * scale});
-        if (vtkSteps > 0 && ((s + 1) % vtkSteps == 0 || s + 1 == steps)) series.writeSnapshot(dem, lp0);
+        series.writeRow(layout.row({.time = dem.time(),
+                                    .overlap = overlap,
+                                    .normalForce = fn,
+                                    .normalVelocity = vn,
+                                    .tangentialVelocity = (vrel - vn * n).norm(),
+                                    .bridgeVolumeStar = bridge * scale,
+                                    .film0Star = q.liquid()[a] * scale,
+                                    .film1Star = q.liquid()[1 - a] * scale}));
+        if (vtkSteps > 0 && ((s + 1) % vtkSteps == 0 || s + 1 == steps))
+            series.writeSnapshot(dem, lp0);
         maxOverlap = std::max(maxOverlap, overlap);
         // Zero crossings of the overlap, interpolated linearly within the step.
         if (prevOverlap <= 0.0 && overlap > 0.0 && tStart < 0.0) {
@@ -181,7 +219,8 @@ void BinaryCollisionRun::execute() {
         {"parameters", params_.toJson()},
         {"restitutionMeasured", -vnAfter / vnBefore},
         {"restitutionTarget", params_.restitution},
-        {"restitutionTheory", contact::ContactParameters::restitution(meff, params_.kn, params_.etan)},
+        {"restitutionTheory",
+         contact::ContactParameters::restitution(meff, params_.kn, params_.etan)},
         {"contactTimeMeasured", tEnd - tStart},
         {"contactTimeTheory", params_.contactTime},
         {"maxOverlap", maxOverlap},
@@ -199,7 +238,8 @@ void BinaryCollisionRun::execute() {
         summary["referenceFilm"] = lp0;
         if (const auto* c = std::get_if<transfer::ModelC>(&*liquid_)) {
             summary["referenceTime"] = c->coefficients().referenceTime;
-            summary["referenceTimeOverContactTime"] = c->coefficients().referenceTime / params_.contactTime;
+            summary["referenceTimeOverContactTime"] =
+                c->coefficients().referenceTime / params_.contactTime;
         }
         if (const auto rules = transfer::LiquidModelRegistry::bridgeRulesOf(*liquid_)) {
             summary["bridgeLifetime"] = transfer::BridgeRules::name(rules->lifetime);
@@ -223,7 +263,8 @@ void BinaryCollisionRun::execute() {
     std::cout << "binaryCollision: restitution " << -vnAfter / vnBefore << " (target "
               << params_.restitution << "), contact time " << tEnd - tStart << " s (theory "
               << params_.contactTime << " s), max overlap " << maxOverlap / d << " d_p\n"
-              << "results: " << (caseDir_ / "postProcessing").string() << "/{summary.json,series.csv}\n";
+              << "results: " << (caseDir_ / "postProcessing").string()
+              << "/{summary.json,series.csv}\n";
 }
 
 }  // namespace pendular::run

@@ -19,6 +19,7 @@
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
 #include "run/RunOutputs.hpp"
+#include "run/SeriesLayout.hpp"
 #include "run/ShearSetup.hpp"
 #include "run/StateCheckpoint.hpp"
 #include "run/StopRequest.hpp"
@@ -35,6 +36,66 @@ long long stepsOf(double interval, double strainPerStep) {
     return interval > 0.0 ? std::max<long long>(
                                 1, static_cast<long long>(std::llround(interval / strainPerStep)))
                           : 0;
+}
+
+/// What one series row of a shear run is taken from: the transport measurements (docs/physics.md
+/// §6) and the stress scaled as Eqs. 27–28 (§3).
+struct ShearSample {
+    double time = 0.0;
+    double strain = 0.0;
+    TransportSample transport;
+    double pcStar = 0.0;           ///< p_c d_p/k_n
+    double pkStar = 0.0;           ///< p_k d_p/k_n
+    double sigmaxyStar = 0.0;      ///< σ_xy d_p/k_n
+    double temperatureStar = 0.0;  ///< T/(γ d_p)²
+    double maxOverlapStar = 0.0;   ///< largest overlap / d_p
+};
+
+/// The columns of series.csv and series.h5 of a shear run moving `quantity`.
+SeriesLayout<ShearSample> shearSeries(const Transport::Quantity& quantity) {
+    const std::string q(quantity.fluxUnit);
+    const std::string what(quantity.name);
+    using S = const ShearSample&;
+    SeriesLayout<ShearSample> l;
+    l.add("time", "s", "simulation time", [](S s) { return s.time; });
+    l.add("strain", "1", "shear strain gamma t", [](S s) { return s.strain; });
+    l.add("qcondX", q, "conductive " + what + " flux, x (Eq. 31)",
+          [](S s) { return s.transport.qCond.x(); });
+    l.add("qcondY", q, "conductive " + what + " flux, y (Eq. 31)",
+          [](S s) { return s.transport.qCond.y(); });
+    l.add("qcondZ", q, "conductive " + what + " flux, z (Eq. 31)",
+          [](S s) { return s.transport.qCond.z(); });
+    l.add("qconvX", q, "convective " + what + " flux, x",
+          [](S s) { return s.transport.qConv.x(); });
+    l.add("qconvY", q, "convective " + what + " flux, y",
+          [](S s) { return s.transport.qConv.y(); });
+    l.add("qconvZ", q, "convective " + what + " flux, z",
+          [](S s) { return s.transport.qConv.z(); });
+    l.add("qcondStar", "1", "scaled conductive flux, imposed gradient (Eq. 32 / 30)",
+          [](S s) { return s.transport.qCondStar; });
+    l.add("qconvStar", "1", "scaled convective flux, imposed gradient (Eq. 32 / 30)",
+          [](S s) { return s.transport.qConvStar; });
+    l.add("qcondStarFitted", "1", "scaled conductive flux, fitted gradient",
+          [](S s) { return s.transport.qCondStarFitted; });
+    l.add("qconvStarFitted", "1", "scaled convective flux, fitted gradient",
+          [](S s) { return s.transport.qConvStarFitted; });
+    l.add("fittedGradient", std::string(quantity.gradientUnit),
+          "gradient of the binned mean profile", [](S s) { return s.transport.fittedGradient; });
+    l.add("Zc", "1", "contact coordination number in the region (Eq. 33)",
+          [](S s) { return s.transport.Zc; });
+    l.add("Zb", "1", "bridge coordination number in the region (Eq. 33)",
+          [](S s) { return s.transport.Zb; });
+    l.add("pcStar", "1", "contact pressure p_c d_p/k_n (Eq. 28)", [](S s) { return s.pcStar; });
+    l.add("pkStar", "1", "kinetic pressure d_p/k_n", [](S s) { return s.pkStar; });
+    l.add("sigmaxyStar", "1", "shear stress sigma_xy d_p/k_n (Eq. 27)",
+          [](S s) { return s.sigmaxyStar; });
+    l.add("granularTemperatureStar", "1", "granular temperature T/(gamma d_p)^2",
+          [](S s) { return s.temperatureStar; });
+    l.add(what + "BalanceRelError", "1", "relative error of the " + what + " balance",
+          [](S s) { return s.transport.balanceRelError; });
+    l.add("maxOverlapOverDiameter", "1", "largest overlap / d_p",
+          [](S s) { return s.maxOverlapStar; });
+    return l;
 }
 
 }  // namespace
@@ -170,10 +231,9 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
     }
     ResourceCheck::checkParticles(dict, particles, "particles.boxLength");
     const double rows = static_cast<double>(totalSteps_) / static_cast<double>(seriesSteps_) + 2.0;
-    ResourceCheck::checkOutput(
-        dict, caseDir_,
-        rows * static_cast<double>(columns().size()) * ResourceCheck::bytesPerSeriesCell,
-        "write.seriesInterval", "postProcessing/series.csv and series.h5");
+    const auto columns = static_cast<double>(shearSeries(transport_->quantity()).size());
+    ResourceCheck::checkOutput(dict, caseDir_, rows * columns * ResourceCheck::bytesPerSeriesCell,
+                               "write.seriesInterval", "postProcessing/series.csv and series.h5");
     if (vtkSteps_ > 0) {
         const double frames =
             static_cast<double>(totalSteps_) / static_cast<double>(vtkSteps_) + 2.0;
@@ -209,34 +269,6 @@ std::size_t ShearFlowRun::steadyWindowSamples() const {
 }
 
 std::string ShearFlowRun::appName() const { return std::string(kind_->shearApplication); }
-
-std::vector<RunOutputs::Column> ShearFlowRun::columns() const {
-    const auto quantity = transport_->quantity();
-    const std::string q(quantity.fluxUnit);
-    const std::string what(quantity.name);
-    return {{"time", "s", "simulation time"},
-            {"strain", "1", "shear strain gamma t"},
-            {"qcondX", q, "conductive " + what + " flux, x (Eq. 31)"},
-            {"qcondY", q, "conductive " + what + " flux, y (Eq. 31)"},
-            {"qcondZ", q, "conductive " + what + " flux, z (Eq. 31)"},
-            {"qconvX", q, "convective " + what + " flux, x"},
-            {"qconvY", q, "convective " + what + " flux, y"},
-            {"qconvZ", q, "convective " + what + " flux, z"},
-            {"qcondStar", "1", "scaled conductive flux, imposed gradient (Eq. 32 / 30)"},
-            {"qconvStar", "1", "scaled convective flux, imposed gradient (Eq. 32 / 30)"},
-            {"qcondStarFitted", "1", "scaled conductive flux, fitted gradient"},
-            {"qconvStarFitted", "1", "scaled convective flux, fitted gradient"},
-            {"fittedGradient", std::string(quantity.gradientUnit),
-             "gradient of the binned mean profile"},
-            {"Zc", "1", "contact coordination number in the region (Eq. 33)"},
-            {"Zb", "1", "bridge coordination number in the region (Eq. 33)"},
-            {"pcStar", "1", "contact pressure p_c d_p/k_n (Eq. 28)"},
-            {"pkStar", "1", "kinetic pressure d_p/k_n"},
-            {"sigmaxyStar", "1", "shear stress sigma_xy d_p/k_n (Eq. 27)"},
-            {"granularTemperatureStar", "1", "granular temperature T/(gamma d_p)^2"},
-            {what + "BalanceRelError", "1", "relative error of the " + what + " balance"},
-            {"maxOverlapOverDiameter", "1", "largest overlap / d_p"}};
-}
 
 void ShearFlowRun::execute() {
     omp_set_num_threads(static_cast<int>(threads_));
@@ -274,8 +306,9 @@ void ShearFlowRun::execute() {
         transport.start(dem, geometry);
     std::map<std::string, measure::BlockAverage> avg;
     if (checkpoint_) avg = StateCheckpoint::loadAverages(*checkpoint_);
-    RunOutputs out = checkpoint_ ? RunOutputs(caseDir_, columns(), *checkpoint_)
-                                 : RunOutputs(caseDir_, columns());
+    const auto series = shearSeries(transport.quantity());
+    RunOutputs out = checkpoint_ ? RunOutputs(caseDir_, series.columns(), *checkpoint_)
+                                 : RunOutputs(caseDir_, series.columns());
     checkpoint_.reset();  // everything is restored; the file may now be replaced
 
     const long long totalSteps = totalSteps_;
@@ -296,31 +329,17 @@ void ShearFlowRun::execute() {
     auto sampleRow = [&] {
         const auto& st = dem.statistics();
         const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
-        const TransportSample t = transport.sample(dem);
-        const double pc = stress.contactPressure() * scale;
-        const double sxy = stress.total()(0, 1) * scale;
-        const double temp = stress.granularTemperature / (gamma * gamma * d * d);
-        out.writeRow({dem.time(),
-                      dem.strain(),
-                      t.qCond.x(),
-                      t.qCond.y(),
-                      t.qCond.z(),
-                      t.qConv.x(),
-                      t.qConv.y(),
-                      t.qConv.z(),
-                      t.qCondStar,
-                      t.qConvStar,
-                      t.qCondStarFitted,
-                      t.qConvStarFitted,
-                      t.fittedGradient,
-                      t.Zc,
-                      t.Zb,
-                      pc,
-                      stress.kineticPressure() * scale,
-                      sxy,
-                      temp,
-                      t.balanceRelError,
-                      st.maxOverlap / d});
+        const ShearSample sample{
+            .time = dem.time(),
+            .strain = dem.strain(),
+            .transport = transport.sample(dem),
+            .pcStar = stress.contactPressure() * scale,
+            .pkStar = stress.kineticPressure() * scale,
+            .sigmaxyStar = stress.total()(0, 1) * scale,
+            .temperatureStar = stress.granularTemperature / (gamma * gamma * d * d),
+            .maxOverlapStar = st.maxOverlap / d};
+        out.writeRow(series.row(sample));
+        const TransportSample& t = sample.transport;
         if (dem.strain() >= averageFrom_ - 1e-12) {
             avg["qcondStar"].add(t.qCondStar);
             avg["qconvStar"].add(t.qConvStar);
@@ -328,9 +347,9 @@ void ShearFlowRun::execute() {
             avg["qconvStarFitted"].add(t.qConvStarFitted);
             avg["Zc"].add(t.Zc);
             avg["Zb"].add(t.Zb);
-            avg["pcStar"].add(pc);
-            avg["sigmaxyStar"].add(sxy);
-            avg["granularTemperature"].add(temp);
+            avg["pcStar"].add(sample.pcStar);
+            avg["sigmaxyStar"].add(sample.sigmaxyStar);
+            avg["granularTemperature"].add(sample.temperatureStar);
         }
     };
 

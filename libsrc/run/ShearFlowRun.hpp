@@ -10,7 +10,6 @@
 #include "io/CheckpointFile.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/RunInputs.hpp"
-#include "run/RunOutputs.hpp"
 #include "run/RunPlan.hpp"
 #include "run/Transport.hpp"
 #include "run/TransportRegistry.hpp"
@@ -74,7 +73,6 @@ public:
 
 private:
     std::string appName() const;
-    std::vector<RunOutputs::Column> columns() const;
     void checkCase(const io::CaseDictionary& dict, double particles);
     void makePlan(double particles);
 

@@ -15,6 +15,7 @@
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
 #include "run/RunOutputs.hpp"
+#include "run/SeriesLayout.hpp"
 #include "run/TransportRegistry.hpp"
 #include "setup/OrderedChain.hpp"
 #include "setup/RandomPacking.hpp"
@@ -30,6 +31,37 @@ namespace {
 contact::LinearSpringDashpot frozenContact() {
     return contact::LinearSpringDashpot(
         {.kn = 1.0, .restitution = 1.0, .stiffnessRatio = 1.0, .friction = 0.0});
+}
+
+/// What one series row of a static bed is taken from (docs/physics.md §6, §8).
+struct BedSample {
+    double time = 0.0;
+    TransportSample transport;
+};
+
+/// The columns of series.csv and series.h5 of a static bed moving `quantity`.
+SeriesLayout<BedSample> bedSeries(const Transport::Quantity& quantity) {
+    const std::string q(quantity.fluxUnit);
+    using S = const BedSample&;
+    SeriesLayout<BedSample> l;
+    l.add("time", "s", "simulation time", [](S s) { return s.time; });
+    l.add("qcondX", q, "conductive flux, x (Eq. 31)", [](S s) { return s.transport.qCond.x(); });
+    l.add("qcondY", q, "conductive flux, y (Eq. 31)", [](S s) { return s.transport.qCond.y(); });
+    l.add("qcondZ", q, "conductive flux, z (Eq. 31)", [](S s) { return s.transport.qCond.z(); });
+    l.add("qconvY", q, "convective flux, y", [](S s) { return s.transport.qConv.y(); });
+    l.add("qcondStar", "1", "scaled conductive flux (Eqs. 43-44 / 30)",
+          [](S s) { return s.transport.qCondStar; });
+    l.add("qconvStar", "1", "scaled convective flux (Eqs. 43-44 / 30)",
+          [](S s) { return s.transport.qConvStar; });
+    l.add("qcondStarFitted", "1", "scaled conductive flux, fitted gradient",
+          [](S s) { return s.transport.qCondStarFitted; });
+    l.add("fittedGradient", std::string(quantity.gradientUnit), "gradient of the binned profile",
+          [](S s) { return s.transport.fittedGradient; });
+    l.add("Zc", "1", "contact coordination number (Eq. 33)", [](S s) { return s.transport.Zc; });
+    l.add("Zb", "1", "bridge coordination number (Eq. 33)", [](S s) { return s.transport.Zb; });
+    l.add(std::string(quantity.name) + "BalanceRelError", "1", "relative balance error",
+          [](S s) { return s.transport.balanceRelError; });
+    return l;
 }
 
 }  // namespace
@@ -199,9 +231,10 @@ void StaticBedRun::prepare() {
         vtkInterval_ > 0.0
             ? std::max<long long>(1, static_cast<long long>(std::llround(vtkInterval_ / dt)))
             : 0;
-    // Outputs within the free disk space (12 series columns).
+    // Outputs within the free disk space.
     const double rows = static_cast<double>(totalSteps) / static_cast<double>(seriesSteps) + 2.0;
-    ResourceCheck::checkOutput(*dict_, caseDir_, rows * 12.0 * ResourceCheck::bytesPerSeriesCell,
+    const auto columns = static_cast<double>(bedSeries(transport_->quantity()).size());
+    ResourceCheck::checkOutput(*dict_, caseDir_, rows * columns * ResourceCheck::bytesPerSeriesCell,
                                seriesInterval_
                                    ? "write.seriesInterval"
                                    : (endTime_ ? "run.endTime" : "run.endTransferTimes"),
@@ -265,22 +298,8 @@ void StaticBedRun::execute() {
     Transport& transport = *transport_;
     transport.start(dem, bed.geometry);
 
-    const auto quantity = transport.quantity();
-    const std::string balanceKey = std::string(quantity.name) + "BalanceRelError";
-    const std::string q(quantity.fluxUnit);
-    RunOutputs out(caseDir_, {{"time", "s", "simulation time"},
-                              {"qcondX", q, "conductive flux, x (Eq. 31)"},
-                              {"qcondY", q, "conductive flux, y (Eq. 31)"},
-                              {"qcondZ", q, "conductive flux, z (Eq. 31)"},
-                              {"qconvY", q, "convective flux, y"},
-                              {"qcondStar", "1", "scaled conductive flux (Eqs. 43-44 / 30)"},
-                              {"qconvStar", "1", "scaled convective flux (Eqs. 43-44 / 30)"},
-                              {"qcondStarFitted", "1", "scaled conductive flux, fitted gradient"},
-                              {"fittedGradient", std::string(quantity.gradientUnit),
-                               "gradient of the binned profile"},
-                              {"Zc", "1", "contact coordination number (Eq. 33)"},
-                              {"Zb", "1", "bridge coordination number (Eq. 33)"},
-                              {balanceKey, "1", "relative balance error"}});
+    const auto series = bedSeries(transport.quantity());
+    RunOutputs out(caseDir_, series.columns());
     std::map<std::string, measure::BlockAverage> avg;
     ProgressReporter progress(std::cout, "time", endTime, progressInterval_, n);
     const double lp0 = transport.referenceFilm();
@@ -292,10 +311,9 @@ void StaticBedRun::execute() {
         progress.update(dem.time(), s);
         if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps)) out.writeSnapshot(dem, lp0);
         if (s % seriesSteps != 0 && s != totalSteps) continue;
-        const TransportSample t = transport.sample(dem);
-        out.writeRow({dem.time(), t.qCond.x(), t.qCond.y(), t.qCond.z(), t.qConv.y(), t.qCondStar,
-                      t.qConvStar, t.qCondStarFitted, t.fittedGradient, t.Zc, t.Zb,
-                      t.balanceRelError});
+        const BedSample sample{.time = dem.time(), .transport = transport.sample(dem)};
+        out.writeRow(series.row(sample));
+        const TransportSample& t = sample.transport;
         if (dem.time() >= averageFrom - 1e-12 * endTime) {
             avg["qcondStar"].add(t.qCondStar);
             avg["qconvStar"].add(t.qConvStar);
