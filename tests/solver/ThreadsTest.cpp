@@ -203,64 +203,64 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
     // The default rules, and both other ones (the pairs tracked differ with filmContact).
     for (const Rules rules :
          {Rules{}, Rules{Rules::Lifetime::filmContact, Rules::Sharing::sharedAmongBridges}}) {
-    auto c = liquidModel().coefficients();
-    c.rules = rules;
-    const transfer::ModelC model(c);
-    for (const int threads : {1, 2}) {
-        DemSolver all = base, near = base;
-        all.setThreads(threads);
-        near.setThreads(threads);
-        ASSERT_EQ(near.threadCount(), threads);
-        near.setNearPairsWanted(true);
-        // And screening only the inner pairs (DemSettings::innerSkin), which must not change a
-        // thing either.
-        near.setInnerSkin(0.02 * kD);
-        transfer::LiquidTransfer tAll, tNear;
-        // The parallel classification even for this small bed.
-        tAll.setMinPairsPerThread(1);
-        tNear.setMinPairsPerThread(1);
-        std::size_t formations = 0, ruptures = 0, screenedAll = 0, screenedNear = 0;
-        const std::size_t builds0 = all.neighbours().buildCount();
-        for (int k = 0; k < 300; ++k) {
-            for (DemSolver* s : {&all, &near}) {
-                s->setInteractionRange(
-                    std::max(s->interactionRange(), 1.25 * model.interactionRange(s->particles())));
-                s->step();
+        auto c = liquidModel().coefficients();
+        c.rules = rules;
+        const transfer::ModelC model(c);
+        for (const int threads : {1, 2}) {
+            DemSolver all = base, near = base;
+            all.setThreads(threads);
+            near.setThreads(threads);
+            ASSERT_EQ(near.threadCount(), threads);
+            near.setNearPairsWanted(true);
+            // And screening only the inner pairs (DemSettings::innerSkin), which must not change a
+            // thing either.
+            near.setInnerSkin(0.02 * kD);
+            transfer::LiquidTransfer tAll, tNear;
+            // The parallel classification even for this small bed.
+            tAll.setMinPairsPerThread(1);
+            tNear.setMinPairsPerThread(1);
+            std::size_t formations = 0, ruptures = 0, screenedAll = 0, screenedNear = 0;
+            const std::size_t builds0 = all.neighbours().buildCount();
+            for (int k = 0; k < 300; ++k) {
+                for (DemSolver* s : {&all, &near}) {
+                    s->setInteractionRange(std::max(s->interactionRange(),
+                                                    1.25 * model.interactionRange(s->particles())));
+                    s->step();
+                }
+                EXPECT_FALSE(all.nearPairs().has_value());
+                const auto np = near.nearPairs();
+                ASSERT_TRUE(np.has_value()) << "step " << k;
+                tAll.apply(model, all.particles(), all.box(), all.neighbours(), all.timeStep());
+                tNear.apply(model, near.particles(), near.box(), near.neighbours(), near.timeStep(),
+                            &*np);
+                formations += tAll.statistics().formations;
+                ruptures += tAll.statistics().ruptures;
+                screenedAll += tAll.statistics().screenedPairs;
+                screenedNear += tNear.statistics().screenedPairs;
+                ASSERT_EQ(all.particles().liquid(), near.particles().liquid()) << "step " << k;
             }
-            EXPECT_FALSE(all.nearPairs().has_value());
-            const auto np = near.nearPairs();
-            ASSERT_TRUE(np.has_value()) << "step " << k;
-            tAll.apply(model, all.particles(), all.box(), all.neighbours(), all.timeStep());
-            tNear.apply(model, near.particles(), near.box(), near.neighbours(), near.timeStep(),
-                        &*np);
-            formations += tAll.statistics().formations;
-            ruptures += tAll.statistics().ruptures;
-            screenedAll += tAll.statistics().screenedPairs;
-            screenedNear += tNear.statistics().screenedPairs;
-            ASSERT_EQ(all.particles().liquid(), near.particles().liquid()) << "step " << k;
+            EXPECT_GT(formations, 50u);
+            EXPECT_GT(ruptures, 50u);
+            EXPECT_GT(all.neighbours().buildCount(), builds0 + 2);
+            EXPECT_GT(near.innerSelectionCount(), near.neighbours().buildCount() - builds0 + 5);
+            // The near path was taken (a dense bed has bridges on most listed pairs).
+            EXPECT_LT(screenedNear, screenedAll * 4 / 5);
+            const auto ha = all.neighbours().history(), hn = near.neighbours().history();
+            ASSERT_EQ(ha.size(), hn.size());
+            for (std::size_t k = 0; k < ha.size(); ++k) {
+                ASSERT_EQ(ha[k].rateI, hn[k].rateI) << "pair " << k;
+                ASSERT_EQ(ha[k].rateJ, hn[k].rateJ) << "pair " << k;
+                ASSERT_EQ(ha[k].bridgeVolume, hn[k].bridgeVolume) << "pair " << k;
+                ASSERT_EQ(ha[k].hasBridge, hn[k].hasBridge) << "pair " << k;
+                ASSERT_EQ(ha[k].transferContact, hn[k].transferContact) << "pair " << k;
+            }
+            std::printf(
+                "[ info     ] %s, %s, %d thread(s): %zu formations, %zu ruptures; screened %.1f %% "
+                "of the pairs\n",
+                std::string(Rules::name(rules.lifetime)).c_str(),
+                std::string(Rules::name(rules.sharing)).c_str(), threads, formations, ruptures,
+                100.0 * static_cast<double>(screenedNear) / static_cast<double>(screenedAll));
         }
-        EXPECT_GT(formations, 50u);
-        EXPECT_GT(ruptures, 50u);
-        EXPECT_GT(all.neighbours().buildCount(), builds0 + 2);
-        EXPECT_GT(near.innerSelectionCount(), near.neighbours().buildCount() - builds0 + 5);
-        // The near path was taken (a dense bed has bridges on most listed pairs).
-        EXPECT_LT(screenedNear, screenedAll * 4 / 5);
-        const auto ha = all.neighbours().history(), hn = near.neighbours().history();
-        ASSERT_EQ(ha.size(), hn.size());
-        for (std::size_t k = 0; k < ha.size(); ++k) {
-            ASSERT_EQ(ha[k].rateI, hn[k].rateI) << "pair " << k;
-            ASSERT_EQ(ha[k].rateJ, hn[k].rateJ) << "pair " << k;
-            ASSERT_EQ(ha[k].bridgeVolume, hn[k].bridgeVolume) << "pair " << k;
-            ASSERT_EQ(ha[k].hasBridge, hn[k].hasBridge) << "pair " << k;
-            ASSERT_EQ(ha[k].transferContact, hn[k].transferContact) << "pair " << k;
-        }
-        std::printf(
-            "[ info     ] %s, %s, %d thread(s): %zu formations, %zu ruptures; screened %.1f %% "
-            "of the pairs\n",
-            std::string(Rules::name(rules.lifetime)).c_str(),
-            std::string(Rules::name(rules.sharing)).c_str(), threads, formations, ruptures,
-            100.0 * static_cast<double>(screenedNear) / static_cast<double>(screenedAll));
-    }
     }
 }
 
