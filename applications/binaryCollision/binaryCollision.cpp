@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
         {.restart = false, .dryRun = true}, [](const io::CommandLineOptions& options) {
             const auto dict = io::CaseDictionary::read(options.caseDir, options.overrides);
             run::BinaryCollisionRun run(options.caseDir, dict);
-            run::CaseRunner::run(options, "binaryCollision", [&] { return run.plan(); }, [&] { run.execute(); },
-                                 std::cout);
+            run::CaseRunner::run(
+                options, "binaryCollision", [&] { return run.plan(); }, [&] { run.execute(); },
+                std::cout);
         });
 }

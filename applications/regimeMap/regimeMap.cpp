@@ -17,7 +17,8 @@ namespace {
 
 /// Whether mpirun (OpenMPI, or another PMI launcher) started this process.
 bool launchedByMpirun() {
-    return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK");
+    return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") ||
+           std::getenv("PMI_RANK");
 }
 
 }  // namespace
@@ -81,10 +82,12 @@ int main(int argc, char** argv) {
             so.retryFailed = vm["retry-failed"].as<bool>();
             const int jobs = vm["jobs"].as<int>();
             if (jobs < 1)
-                throw io::InputError("--jobs " + std::to_string(jobs) + " is out of range (allowed: >= 1)");
+                throw io::InputError("--jobs " + std::to_string(jobs) +
+                                     " is out of range (allowed: >= 1)");
             if (!o.overrides.empty())
-                throw io::InputError("regimeMap takes no --set: vary keys in system/sweepDict, or set "
-                                     "them in the base case");
+                throw io::InputError(
+                    "regimeMap takes no --set: vary keys in system/sweepDict, or set "
+                    "them in the base case");
             sweep::Sweep s(so);
             if (o.dryRun) {
                 s.describe(std::cout);

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
         {.restart = false, .dryRun = true}, [](const io::CommandLineOptions& options) {
             const auto dict = io::CaseDictionary::read(options.caseDir, options.overrides);
             run::StaticBedRun run(options.caseDir, dict);
-            run::CaseRunner::run(options, "staticBed", [&] { return run.plan(); }, [&] { run.execute(); },
-                                 std::cout);
+            run::CaseRunner::run(
+                options, "staticBed", [&] { return run.plan(); }, [&] { run.execute(); },
+                std::cout);
         });
 }

@@ -1,4 +1,5 @@
-// Wet/dry (hot/cold) boundary layers that impose the gradient (docs/physics.md §4, §5; Section 5.1).
+// Wet/dry (hot/cold) boundary layers that impose the gradient (docs/physics.md §4, §5;
+// Section 5.1).
 #include "boundary/FixedLayers.hpp"
 
 #include <algorithm>

@@ -7,8 +7,8 @@
 
 namespace pendular::contact {
 
-double ContactParameters::stiffnessFromShearRate(double density, double diameter,
-                                                 double shearRate, double gammaStar) {
+double ContactParameters::stiffnessFromShearRate(double density, double diameter, double shearRate,
+                                                 double gammaStar) {
     const double ratio = shearRate / gammaStar;
     return density * diameter * diameter * diameter * ratio * ratio;
 }

@@ -46,12 +46,18 @@ public:
             dvx += gamma_ * h_;
         }
         // After the shift |dx| < 2H.
-        if (dx > halfH_) dx -= h_;
-        else if (dx < -halfH_) dx += h_;
-        if (dx > halfH_) dx -= h_;
-        else if (dx < -halfH_) dx += h_;
-        if (dz > halfH_) dz -= h_;
-        else if (dz < -halfH_) dz += h_;
+        if (dx > halfH_)
+            dx -= h_;
+        else if (dx < -halfH_)
+            dx += h_;
+        if (dx > halfH_)
+            dx -= h_;
+        else if (dx < -halfH_)
+            dx += h_;
+        if (dz > halfH_)
+            dz -= h_;
+        else if (dz < -halfH_)
+            dz += h_;
     }
 
     /// |d|² of the minimum image of d = (dx, dy, dz) (on components, in registers).

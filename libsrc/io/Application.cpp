@@ -33,8 +33,8 @@ int runApplication(int argc, char** argv, const std::string& appName,
                    const std::function<void(const CommandLineOptions&)>& body) {
     returnFreedMemoryToSystem();
     return runGuarded(appName, [&] {
-        const auto options = CommandLine::parse(argc, argv, appName, description, std::cout,
-                                                features);
+        const auto options =
+            CommandLine::parse(argc, argv, appName, description, std::cout, features);
         if (options) body(*options);
         return 0;
     });
@@ -57,8 +57,8 @@ int runApplication(int argc, char** argv, const std::string& appName,
     returnFreedMemoryToSystem();
     return runGuarded(appName, [&] {
         boost::program_options::variables_map values;
-        const auto options = CommandLine::parse(argc, argv, appName, description, std::cout,
-                                                extra, values, features);
+        const auto options = CommandLine::parse(argc, argv, appName, description, std::cout, extra,
+                                                values, features);
         if (options) body(*options, values);
         return 0;
     });

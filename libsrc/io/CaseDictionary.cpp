@@ -418,10 +418,10 @@ void CaseDictionary::reject(const std::string& key, const std::string& why) cons
     // The value's line, if it came from a file (usedValues_ keeps the file only: it is compared
     // on --restart, where a line that moved is not a different value).
     const auto given = entries_.find(key);
-    const std::string origin =
-        used->second.origin == "default" ? fileOfSection(sectionOf(key)) + " (default)"
-        : given != entries_.end()        ? given->second.where()
-                                         : used->second.origin;
+    const std::string origin = used->second.origin == "default"
+                                   ? fileOfSection(sectionOf(key)) + " (default)"
+                               : given != entries_.end() ? given->second.where()
+                                                         : used->second.origin;
     throw InputError(origin + ": " + key + " = " + used->second.value + " " + why);
 }
 

@@ -68,8 +68,8 @@ CaseLock CaseLock::acquire(const std::filesystem::path& caseDir, const std::stri
         if (err == EAGAIN || err == EACCES) {
             const std::string who = readHolder(fd);
             ::close(fd);
-            throw InputError("case " + caseDir.string() + " is in use by " + who +
-                             " (lock " + path.string() +
+            throw InputError("case " + caseDir.string() + " is in use by " + who + " (lock " +
+                             path.string() +
                              "); wait for that run to finish or stop it, or run in a copy of "
                              "the case");
         }
@@ -77,8 +77,8 @@ CaseLock CaseLock::acquire(const std::filesystem::path& caseDir, const std::stri
         errno = err;
         throw std::runtime_error("cannot lock " + path.string() + ": " + systemReason());
     }
-    const std::string line = appName + ", PID " + std::to_string(getpid()) + " on " +
-                             hostName() + ", started " + now() + "\n";
+    const std::string line = appName + ", PID " + std::to_string(getpid()) + " on " + hostName() +
+                             ", started " + now() + "\n";
     // The description is only informative: a failure to write it does not stop the run.
     if (ftruncate(fd, 0) == 0) {
         [[maybe_unused]] const ssize_t w = pwrite(fd, line.data(), line.size(), 0);

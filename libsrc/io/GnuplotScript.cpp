@@ -100,7 +100,8 @@ void GnuplotScript::plotCurves(const fs::path& png, const Axes& axes, std::vecto
                  curves.end());
     if (curves.empty()) throw std::invalid_argument("GnuplotScript::plotCurves: no points");
     if (!outputs_.empty()) {
-        text_ += "\nunset logscale\nunset title\nset offsets 0, 0, 0, 0\nset format x\nset format y\n";
+        text_ +=
+            "\nunset logscale\nunset title\nset offsets 0, 0, 0, 0\nset format x\nset format y\n";
     }
     text_ += "\nset key " + axes.key + "\nset xlabel " + quoted(axes.xLabel) + "\nset ylabel " +
              quoted(axes.yLabel) + "\n";

@@ -1,15 +1,15 @@
 // ParaView Data collection (.pvd): the list of snapshot files of one kind with their times.
 #include "io/PvdCollection.hpp"
 
-#include "io/AtomicFile.hpp"
-#include "io/NumberText.hpp"
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <utility>
+
+#include "io/AtomicFile.hpp"
+#include "io/NumberText.hpp"
 
 namespace pendular::io {
 

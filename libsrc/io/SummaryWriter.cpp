@@ -1,13 +1,13 @@
 // Run summary (postProcessing/summary.json) written atomically.
 #include "io/SummaryWriter.hpp"
 
-#include "io/AtomicFile.hpp"
-
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+
+#include "io/AtomicFile.hpp"
 
 namespace pendular::io {
 

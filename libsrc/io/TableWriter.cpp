@@ -46,14 +46,15 @@ std::string TableWriter::csvText(const std::string& text) {
 
 void TableWriter::writeCsv(const std::filesystem::path& path) const {
     std::string text;
-    for (std::size_t c = 0; c < columns_.size(); ++c)
-        text += (c ? "," : "") + columns_[c].name;
+    for (std::size_t c = 0; c < columns_.size(); ++c) text += (c ? "," : "") + columns_[c].name;
     text += '\n';
     for (const auto& row : rows_) {
         for (std::size_t c = 0; c < row.size(); ++c) {
             if (c) text += ',';
-            if (const auto* v = std::get_if<double>(&row[c])) text += number(*v);
-            else text += csvText(std::get<std::string>(row[c]));
+            if (const auto* v = std::get_if<double>(&row[c]))
+                text += number(*v);
+            else
+                text += csvText(std::get<std::string>(row[c]));
         }
         text += '\n';
     }
@@ -68,43 +69,50 @@ void TableWriter::writeH5(const std::filesystem::path& path) const {
     const std::string where = "cannot write " + tmp.string();
     {
         const auto fcpl = H5Handle::checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, where);
-        if (H5Pset_link_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) < 0)
+        if (H5Pset_link_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) <
+            0)
             throw std::runtime_error(where + H5ErrorScope::describeCurrent());
-        auto file = H5Handle::checked(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT),
-                                      H5Fclose, where);
+        auto file = H5Handle::checked(
+            H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), H5Fclose, where);
         const hsize_t n = rows_.size();
         const auto space = H5Handle::checked(H5Screate_simple(1, &n, nullptr), H5Sclose, where);
         for (std::size_t c = 0; c < columns_.size(); ++c) {
             const std::string& name = columns_[c].name;
             if (columns_[c].kind == Kind::number) {
                 std::vector<double> values(rows_.size());
-                for (std::size_t r = 0; r < rows_.size(); ++r) values[r] = std::get<double>(rows_[r][c]);
+                for (std::size_t r = 0; r < rows_.size(); ++r)
+                    values[r] = std::get<double>(rows_[r][c]);
                 const auto set = H5Handle::checked(
                     H5Dcreate2(file.get(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
                                H5P_DEFAULT, H5P_DEFAULT),
                     H5Dclose, where + ": dataset " + name);
                 if (!values.empty() && H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
                                                 H5P_DEFAULT, values.data()) < 0)
-                    throw std::runtime_error(where + ": dataset " + name + H5ErrorScope::describeCurrent());
+                    throw std::runtime_error(where + ": dataset " + name +
+                                             H5ErrorScope::describeCurrent());
             } else {
                 std::size_t width = 1;
-                for (const auto& row : rows_) width = std::max(width, std::get<std::string>(row[c]).size());
+                for (const auto& row : rows_)
+                    width = std::max(width, std::get<std::string>(row[c]).size());
                 std::vector<char> values(rows_.size() * width, '\0');
                 for (std::size_t r = 0; r < rows_.size(); ++r) {
                     const auto& s = std::get<std::string>(rows_[r][c]);
-                    std::copy(s.begin(), s.end(), values.begin() + static_cast<std::ptrdiff_t>(r * width));
+                    std::copy(s.begin(), s.end(),
+                              values.begin() + static_cast<std::ptrdiff_t>(r * width));
                 }
                 const auto type = H5Handle::checked(H5Tcopy(H5T_C_S1), H5Tclose, where);
-                if (H5Tset_size(type.get(), width) < 0 || H5Tset_strpad(type.get(), H5T_STR_NULLPAD) < 0 ||
+                if (H5Tset_size(type.get(), width) < 0 ||
+                    H5Tset_strpad(type.get(), H5T_STR_NULLPAD) < 0 ||
                     H5Tset_cset(type.get(), H5T_CSET_UTF8) < 0)
                     throw std::runtime_error(where + H5ErrorScope::describeCurrent());
-                const auto set = H5Handle::checked(
-                    H5Dcreate2(file.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
-                               H5P_DEFAULT, H5P_DEFAULT),
-                    H5Dclose, where + ": dataset " + name);
-                if (!values.empty() &&
-                    H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-                    throw std::runtime_error(where + ": dataset " + name + H5ErrorScope::describeCurrent());
+                const auto set =
+                    H5Handle::checked(H5Dcreate2(file.get(), name.c_str(), type.get(), space.get(),
+                                                 H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                                      H5Dclose, where + ": dataset " + name);
+                if (!values.empty() && H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL,
+                                                H5P_DEFAULT, values.data()) < 0)
+                    throw std::runtime_error(where + ": dataset " + name +
+                                             H5ErrorScope::describeCurrent());
             }
         }
         file.close(where);

@@ -14,8 +14,7 @@ Vec3 TransportMeasurement::convectiveFlux(const core::Particles& p,
     return q / region.volume;
 }
 
-std::vector<double> TransportMeasurement::heatContent(const core::Particles& p,
-                                                      double heatCapacity,
+std::vector<double> TransportMeasurement::heatContent(const core::Particles& p, double heatCapacity,
                                                       double referenceTemperature) {
     std::vector<double> c(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -66,7 +65,8 @@ Profile TransportMeasurement::profile(const core::Particles& p, const std::vecto
     pr.count.assign(bins, 0);
     for (std::size_t b = 0; b < bins; ++b) pr.centre[b] = (static_cast<double>(b) + 0.5) * w;
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const auto b = std::min(bins - 1, static_cast<std::size_t>(std::max(0.0, p.position()[i].y() / w)));
+        const auto b =
+            std::min(bins - 1, static_cast<std::size_t>(std::max(0.0, p.position()[i].y() / w)));
         pr.mean[b] += values[i];
         ++pr.count[b];
     }

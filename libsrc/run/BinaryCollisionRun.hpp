@@ -2,10 +2,9 @@
 #pragma once
 
 #include <filesystem>
-
-#include "io/CaseDictionary.hpp"
 #include <optional>
 
+#include "io/CaseDictionary.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/RunInputs.hpp"
 #include "run/RunPlan.hpp"

@@ -39,9 +39,12 @@ double factor(double phi, double at050, double at064) {
 double CostModel::particleStepsPerSecond(double volumeFraction, const std::string& transport,
                                          int threads, bool frozen) {
     double cost = 1.0;
-    if (transport == "B2") cost = factor(volumeFraction, 1.64, 1.40);
-    else if (transport == "C") cost = factor(volumeFraction, 1.92, 1.65);
-    else if (transport != "none") cost = 1.3;
+    if (transport == "B2")
+        cost = factor(volumeFraction, 1.64, 1.40);
+    else if (transport == "C")
+        cost = factor(volumeFraction, 1.92, 1.65);
+    else if (transport != "none")
+        cost = 1.3;
     const double speedUp = 1.0 + 0.6 * (std::max(threads, 1) - 1);
     return dry(volumeFraction) / cost * speedUp * (frozen ? 2.0 : 1.0);
 }

@@ -30,13 +30,13 @@ struct ParticleParameters {
     double friction;
     double poissonRatio;
     double stiffnessRatio;
-    double shearRate;        ///< γ [1/s]; 0 when the case has no shear
-    double gammaStar;        ///< γ* (Eq. 26) of k_n at γ (0 when γ = 0)
-    double kn;               ///< [N/m]
-    double etan;             ///< η_n of an equal pair [kg/s]
-    double contactTime;      ///< t_c [s]
+    double shearRate;    ///< γ [1/s]; 0 when the case has no shear
+    double gammaStar;    ///< γ* (Eq. 26) of k_n at γ (0 when γ = 0)
+    double kn;           ///< [N/m]
+    double etan;         ///< η_n of an equal pair [kg/s]
+    double contactTime;  ///< t_c [s]
     long stepsPerContactTime;
-    double timeStep;         ///< Δt = t_c/N_tc [s]
+    double timeStep;                ///< Δt = t_c/N_tc [s]
     double characteristicVelocity;  ///< v_char [m/s]
     double effectiveYoungsModulus;  ///< Y_eff [Pa] at v_char
     double youngsModulus;           ///< Y = 2(1 − ν²) Y_eff [Pa]

@@ -41,8 +41,9 @@ void ProgressReporter::update(double reached, long long steps) {
 
 void ProgressReporter::finish(double reached, long long steps) {
     char line[256];
-    std::snprintf(line, sizeof line, "done: %s %.4g in %lld steps, %.1f s wall, %.3g particle-steps/s",
-                  label_.c_str(), reached, steps, elapsedSeconds(), rate(steps));
+    std::snprintf(line, sizeof line,
+                  "done: %s %.4g in %lld steps, %.1f s wall, %.3g particle-steps/s", label_.c_str(),
+                  reached, steps, elapsedSeconds(), rate(steps));
     out_ << line << std::endl;
 }
 

@@ -20,7 +20,8 @@ double ResourceCheck::availableMemory() {
     while (in >> name >> kib >> unit) {
         if (name == "MemAvailable:") return kib * 1024.0;
     }
-    return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+    return static_cast<double>(sysconf(_SC_PHYS_PAGES)) *
+           static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
 double ResourceCheck::freeDisk(const std::filesystem::path& dir) {
@@ -54,9 +55,8 @@ void ResourceCheck::checkParticles(const io::CaseDictionary& dict, double partic
     const double have = availableMemory();
     if (need > have) {
         dict.reject(key, "gives N = " + n.str() + " particles, which need about " +
-                             bytesText(need) + " of memory (about " +
-                             bytesText(bytesPerParticle) + " per particle); this machine has " +
-                             bytesText(have) + " available");
+                             bytesText(need) + " of memory (about " + bytesText(bytesPerParticle) +
+                             " per particle); this machine has " + bytesText(have) + " available");
     }
 }
 
@@ -65,9 +65,8 @@ void ResourceCheck::checkOutput(const io::CaseDictionary& dict,
                                 const std::string& key, const std::string& what) {
     const double free = freeDisk(caseDir);
     if (bytes > free) {
-        dict.reject(key, "makes " + what + " of about " + bytesText(bytes) +
-                             ", more than the " + bytesText(free) + " free on the file system of " +
-                             caseDir.string());
+        dict.reject(key, "makes " + what + " of about " + bytesText(bytes) + ", more than the " +
+                             bytesText(free) + " free on the file system of " + caseDir.string());
     }
 }
 

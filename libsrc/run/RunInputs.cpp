@@ -118,7 +118,8 @@ void RunInputs::checkRestart(const io::CheckpointFile& f, const std::string& app
     }
     for (const auto& p : problems) message += "\n  " + p;
     if (!changed.empty())
-        message += "\nRestore these values, or start a fresh run (without --restart) in a new case.";
+        message +=
+            "\nRestore these values, or start a fresh run (without --restart) in a new case.";
     throw io::InputError(message);
 }
 

@@ -5,8 +5,12 @@ namespace pendular::run {
 
 namespace {
 
-std::filesystem::path csvPath(const std::filesystem::path& c) { return c / "postProcessing" / "series.csv"; }
-std::filesystem::path h5Path(const std::filesystem::path& c) { return c / "postProcessing" / "series.h5"; }
+std::filesystem::path csvPath(const std::filesystem::path& c) {
+    return c / "postProcessing" / "series.csv";
+}
+std::filesystem::path h5Path(const std::filesystem::path& c) {
+    return c / "postProcessing" / "series.h5";
+}
 
 std::vector<io::PvdCollection::Entry> loadEntries(const io::CheckpointFile& f,
                                                   const std::string& kind) {
@@ -38,7 +42,9 @@ std::vector<std::string> RunOutputs::names(const std::vector<Column>& columns) {
 }
 
 RunOutputs::RunOutputs(const std::filesystem::path& caseDir, std::vector<Column> columns)
-    : csv_(csvPath(caseDir), names(columns)), h5_(h5Path(caseDir), columns), vtk_(caseDir / "VTK") {}
+    : csv_(csvPath(caseDir), names(columns)),
+      h5_(h5Path(caseDir), columns),
+      vtk_(caseDir / "VTK") {}
 
 RunOutputs::RunOutputs(const std::filesystem::path& caseDir, std::vector<Column> columns,
                        const io::CheckpointFile& f)

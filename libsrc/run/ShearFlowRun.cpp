@@ -278,12 +278,12 @@ void ShearFlowRun::execute() {
     const std::filesystem::path checkpointPath = caseDir_ / "checkpoint" / "state.h5";
 
     // Everything is read (and a bad checkpoint refused) before any file is written.
-    ShearSetup setup{volumeFraction_,
-                     boxLength_,
-                     static_cast<std::uint64_t>(seed_),
-                     skin_,
-                     static_cast<int>(threads_),
-                     innerSkin_};
+    ShearSetup setup{.volumeFraction = volumeFraction_,
+                     .boxLengthInDiameters = boxLength_,
+                     .seed = static_cast<std::uint64_t>(seed_),
+                     .skinInDiameters = skin_,
+                     .threads = static_cast<int>(threads_),
+                     .innerSkinInDiameters = innerSkin_};
     std::cout << appName() << ": ";
     solver::DemSolver dem = checkpoint_
                                 ? StateCheckpoint::loadSolver(*checkpoint_, params_.contactModel(),

@@ -13,9 +13,9 @@
 namespace pendular::run {
 
 /// Explicit table of the solvers a sweep can run through the library instead of starting their
-/// programs: shearFlowLiquid, shearFlowHeat, staticBed and binaryCollision. Each entry validates a case exactly as its application does and
-/// either returns the run's plan or runs it. The case lock is the caller's (run::CaseRunner or
-/// the sweep).
+/// programs: shearFlowLiquid, shearFlowHeat, staticBed and binaryCollision. Each entry validates a
+/// case exactly as its application does and either returns the run's plan or runs it. The case lock
+/// is the caller's (run::CaseRunner or the sweep).
 class SolverRegistry {
 public:
     /// Builds the run from the dictionary (every key checked; throws io::InputError); with

@@ -58,14 +58,20 @@ void StateCheckpoint::saveSolver(io::CheckpointWriter& w, const solver::DemSolve
     std::vector<Vec3> spring(h.size());
     for (std::size_t k = 0; k < h.size(); ++k) spring[k] = h[k].springT;
     w.putVectors("neighbour/history/springT", spring);
-    w.putDoubles("neighbour/history/bridgeVolume", field<double>(h, [](const auto& x) { return x.bridgeVolume; }));
-    w.putDoubles("neighbour/history/bridgeRatio", field<double>(h, [](const auto& x) { return x.bridgeRatio; }));
-    w.putDoubles("neighbour/history/rateI", field<double>(h, [](const auto& x) { return x.rateI; }));
-    w.putDoubles("neighbour/history/rateJ", field<double>(h, [](const auto& x) { return x.rateJ; }));
-    w.putUInt8s("neighbour/history/touched", field<std::uint8_t>(h, [](const auto& x) { return x.touched; }));
+    w.putDoubles("neighbour/history/bridgeVolume",
+                 field<double>(h, [](const auto& x) { return x.bridgeVolume; }));
+    w.putDoubles("neighbour/history/bridgeRatio",
+                 field<double>(h, [](const auto& x) { return x.bridgeRatio; }));
+    w.putDoubles("neighbour/history/rateI",
+                 field<double>(h, [](const auto& x) { return x.rateI; }));
+    w.putDoubles("neighbour/history/rateJ",
+                 field<double>(h, [](const auto& x) { return x.rateJ; }));
+    w.putUInt8s("neighbour/history/touched",
+                field<std::uint8_t>(h, [](const auto& x) { return x.touched; }));
     w.putUInt8s("neighbour/history/transferContact",
                 field<std::uint8_t>(h, [](const auto& x) { return x.transferContact; }));
-    w.putUInt8s("neighbour/history/hasBridge", field<std::uint8_t>(h, [](const auto& x) { return x.hasBridge; }));
+    w.putUInt8s("neighbour/history/hasBridge",
+                field<std::uint8_t>(h, [](const auto& x) { return x.hasBridge; }));
 }
 
 solver::DemSolver StateCheckpoint::loadSolver(const io::CheckpointFile& f,
@@ -134,8 +140,8 @@ solver::DemSolver StateCheckpoint::loadSolver(const io::CheckpointFile& f,
     dem.setTime(f.doubleAttribute("solver/time"));
     dem.setStepCount(f.int64Attribute("solver/step"));
     dem.setInteractionRange(f.doubleAttribute("solver/interactionRange"));
-    dem.setFrozenState({f.int64Attribute("solver/frozen") != 0,
-                        f.int64Attribute("solver/frozenForcesDone") != 0});
+    dem.setFrozenState(
+        {f.int64Attribute("solver/frozen") != 0, f.int64Attribute("solver/frozenForcesDone") != 0});
     solver::PairStatistics st;
     const auto virial = f.doubles("solver/virial", 9);
     for (int k = 0; k < 9; ++k) st.virial.data()[k] = virial[static_cast<std::size_t>(k)];

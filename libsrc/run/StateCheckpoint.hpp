@@ -18,7 +18,8 @@ namespace pendular::run {
 ///  - `box/...`, `solver/...`: Lees–Edwards offset and edge, time, step, interaction range,
 ///    frozen flags, the statistics of the last evaluation;
 ///  - `neighbour/...`: the whole Verlet list with its pair histories (VerletList::State);
-///  - `averages/<key>`: the samples of every time average; `books/<kind>`: the liquid or heat books.
+///  - `averages/<key>`: the samples of every time average; `books/<kind>`: the liquid or heat
+///  books.
 /// Restoring gives a solver that continues bit-identically (same thread count).
 class StateCheckpoint {
 public:
@@ -32,7 +33,8 @@ public:
                              const std::map<std::string, measure::BlockAverage>& averages);
     static std::map<std::string, measure::BlockAverage> loadAverages(const io::CheckpointFile& f);
 
-    static void saveBooks(io::CheckpointWriter& w, const std::string& kind, const TransportBooks& b);
+    static void saveBooks(io::CheckpointWriter& w, const std::string& kind,
+                          const TransportBooks& b);
     static TransportBooks loadBooks(const io::CheckpointFile& f, const std::string& kind);
 };
 

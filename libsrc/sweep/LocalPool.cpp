@@ -26,9 +26,9 @@ std::optional<PointCompletion> LocalPool::wait(double timeoutSeconds) {
         if (pid > 0) {
             const auto it = running_.find(pid);
             if (it == running_.end()) continue;  // not one of ours
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                              it->second.start)
-                                    .count();
+            const double wall =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.start)
+                    .count();
             PointCompletion c{it->second.job.task,
                               PointRunner::outcome(status, it->second.job.directory,
                                                    it->second.job.solver, wall)};

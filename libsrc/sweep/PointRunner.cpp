@@ -22,9 +22,12 @@ namespace pendular::sweep {
 
 const char* PointOutcome::text(Status s) {
     switch (s) {
-        case Status::done: return "done";
-        case Status::failed: return "failed";
-        case Status::interrupted: return "interrupted";
+        case Status::done:
+            return "done";
+        case Status::failed:
+            return "failed";
+        case Status::interrupted:
+            return "interrupted";
     }
     return "failed";
 }
@@ -40,7 +43,9 @@ pid_t PointRunner::start(const std::string& solver, const std::filesystem::path&
     std::cerr.flush();
     std::fflush(nullptr);
     const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error(std::string("cannot start a point: fork: ") + std::strerror(errno));
+    if (pid < 0)
+        throw std::runtime_error(std::string("cannot start a point: fork: ") +
+                                 std::strerror(errno));
     if (pid > 0) return pid;
 
     // A point does not outlive its sweep: if the sweep is killed (even with SIGKILL), the point
@@ -58,7 +63,8 @@ pid_t PointRunner::start(const std::string& solver, const std::filesystem::path&
     }
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
-    if (restart) std::cout << "regimeMap: continuing " << pointDir.string() << " from its checkpoint\n";
+    if (restart)
+        std::cout << "regimeMap: continuing " << pointDir.string() << " from its checkpoint\n";
     const int status = io::runGuarded(solver, [&] {
         const auto& entry = run::SolverRegistry::find(solver);
         const auto dict = io::CaseDictionary::read(pointDir);

@@ -12,8 +12,8 @@ namespace pendular::sweep {
 struct PointOutcome {
     enum class Status { done, failed, interrupted };
     Status status = Status::failed;
-    std::string message;     ///< why it failed or stopped ("" when done)
-    double wallTime = 0.0;   ///< [s] of this attempt
+    std::string message;    ///< why it failed or stopped ("" when done)
+    double wallTime = 0.0;  ///< [s] of this attempt
     static const char* text(Status s);
 };
 
@@ -23,8 +23,8 @@ struct PointOutcome {
 /// The child shares nothing with the sweep but the files, so a point that crashes, runs out of
 /// memory or is killed ends only itself: its exit is decoded into a PointOutcome and the sweep
 /// goes on. A point whose sweep dies (even by SIGKILL) gets SIGTERM: it writes its checkpoint
-/// and stops, so a rerun continues it. The parent must not have started OpenMP threads or MPI communication the child
-/// would use (the sweep only reads cases and waits).
+/// and stops, so a rerun continues it. The parent must not have started OpenMP threads or MPI
+/// communication the child would use (the sweep only reads cases and waits).
 class PointRunner {
 public:
     /// Starts the point; returns the child's pid (std::runtime_error if fork fails).

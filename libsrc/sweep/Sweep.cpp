@@ -39,25 +39,32 @@ bool isNumber(const std::string& s) {
 
 const char* stateText(Sweep::State s) {
     switch (s) {
-        case Sweep::State::pending: return "pending";
-        case Sweep::State::running: return "running";
-        case Sweep::State::done: return "done";
-        case Sweep::State::failed: return "failed";
+        case Sweep::State::pending:
+            return "pending";
+        case Sweep::State::running:
+            return "running";
+        case Sweep::State::done:
+            return "done";
+        case Sweep::State::failed:
+            return "failed";
     }
     return "pending";
 }
 
 std::string duration(double seconds) {
     char buf[64];
-    if (seconds < 120) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
-    else if (seconds < 7200) std::snprintf(buf, sizeof buf, "%.1f min", seconds / 60);
-    else std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
+    if (seconds < 120)
+        std::snprintf(buf, sizeof buf, "%.0f s", seconds);
+    else if (seconds < 7200)
+        std::snprintf(buf, sizeof buf, "%.1f min", seconds / 60);
+    else
+        std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
     return buf;
 }
 
 // Summary entries that are not results (or are nested objects).
-const std::set<std::string> notResults = {"application", "inputs", "defaultedInputs",
-                                          "unusedInputs", "parameters", "liquid", "heat"};
+const std::set<std::string> notResults = {
+    "application", "inputs", "defaultedInputs", "unusedInputs", "parameters", "liquid", "heat"};
 
 }  // namespace
 
@@ -137,9 +144,10 @@ void Sweep::readEarlierState(Point& p) const {
 }
 
 std::size_t Sweep::pointsToRun() const {
-    return static_cast<std::size_t>(std::count_if(points_.begin(), points_.end(), [&](const Point& p) {
-        return p.state == State::pending || (p.state == State::failed && options_.retryFailed);
-    }));
+    return static_cast<std::size_t>(
+        std::count_if(points_.begin(), points_.end(), [&](const Point& p) {
+            return p.state == State::pending || (p.state == State::failed && options_.retryFailed);
+        }));
 }
 
 void Sweep::describe(std::ostream& out) const {
@@ -149,8 +157,9 @@ void Sweep::describe(std::ostream& out) const {
     std::size_t width = 8;
     for (const auto& p : points_) width = std::max(width, p.point.name.size() + 2);
     for (const auto& p : points_) {
-        out << "  " << std::left << std::setw(static_cast<int>(width)) << p.point.name << std::setw(9)
-            << stateText(p.state) << "estimated " << duration(p.estimatedSeconds) << '\n';
+        out << "  " << std::left << std::setw(static_cast<int>(width)) << p.point.name
+            << std::setw(9) << stateText(p.state) << "estimated " << duration(p.estimatedSeconds)
+            << '\n';
         if (p.state == State::pending || (p.state == State::failed && options_.retryFailed))
             total += p.estimatedSeconds;
     }
@@ -168,8 +177,8 @@ void Sweep::writePointCase(const Point& p) const {
 }
 
 void Sweep::writeStatus(const Point& p) const {
-    const nlohmann::json j = {{"status", stateText(p.state)}, {"message", p.message},
-                              {"values", p.point.overrides()}};
+    const nlohmann::json j = {
+        {"status", stateText(p.state)}, {"message", p.message}, {"values", p.point.overrides()}};
     io::AtomicFile::write(statusFile(p.point.directory(options_.caseDir)), j.dump(2) + "\n");
 }
 
@@ -178,8 +187,12 @@ void Sweep::progress(std::ostream& out, double elapsed, double speedRatio, int s
     double remaining = 0.0;
     for (const auto& p : points_) {
         switch (p.state) {
-            case State::done: ++done; break;
-            case State::failed: ++failed; break;
+            case State::done:
+                ++done;
+                break;
+            case State::failed:
+                ++failed;
+                break;
             case State::running:
                 ++running;
                 remaining += std::max(0.0, p.estimatedSeconds * speedRatio - p.wallTime);
@@ -229,15 +242,17 @@ int Sweep::run(WorkerPool& pool, std::ostream& out) {
             auto& p = points_[k];
             writePointCase(p);
             const auto dir = p.point.directory(options_.caseDir);
-            const bool restart = restartable_ && std::filesystem::exists(dir / "checkpoint" / "state.h5");
+            const bool restart =
+                restartable_ && std::filesystem::exists(dir / "checkpoint" / "state.h5");
             p.state = State::running;
             p.message.clear();
             writeStatus(p);
             startedAt[k] = elapsed();
             pool.start({k, dict_.solver, dir, restart});
         }
-        const bool anyRunning = std::any_of(points_.begin(), points_.end(),
-                                            [](const Point& p) { return p.state == State::running; });
+        const bool anyRunning = std::any_of(points_.begin(), points_.end(), [](const Point& p) {
+            return p.state == State::running;
+        });
         if (!anyRunning && (stopping || next >= order.size())) break;
         const double now = elapsed();
         for (auto& [k, t] : startedAt) points_[k].wallTime = now - t;
@@ -252,7 +267,8 @@ int Sweep::run(WorkerPool& pool, std::ostream& out) {
             stopping = true;
             stopSignal = run::StopRequest::signal();
             out << "regimeMap: signal " << stopSignal
-                << ": the running points write checkpoints and stop; no new point starts" << std::endl;
+                << ": the running points write checkpoints and stop; no new point starts"
+                << std::endl;
             pool.interrupt(stopSignal);
         }
         if (!c) continue;
@@ -266,13 +282,18 @@ int Sweep::run(WorkerPool& pool, std::ostream& out) {
                 estimatedDone += p.estimatedSeconds;
                 actualDone += c->outcome.wallTime;
                 break;
-            case PointOutcome::Status::failed: p.state = State::failed; break;
-            case PointOutcome::Status::interrupted: p.state = State::pending; break;
+            case PointOutcome::Status::failed:
+                p.state = State::failed;
+                break;
+            case PointOutcome::Status::interrupted:
+                p.state = State::pending;
+                break;
         }
         writeStatus(p);
         writeTable();
-        out << "regimeMap: " << p.point.name << " " << PointOutcome::text(c->outcome.status) << " after "
-            << duration(c->outcome.wallTime) << (p.message.empty() ? "" : ": " + p.message) << std::endl;
+        out << "regimeMap: " << p.point.name << " " << PointOutcome::text(c->outcome.status)
+            << " after " << duration(c->outcome.wallTime)
+            << (p.message.empty() ? "" : ": " + p.message) << std::endl;
         report = true;
     }
     writeTable();
@@ -293,17 +314,21 @@ void Sweep::writeTable() const {
     for (std::size_t k = 0; k < points_.size(); ++k) {
         if (points_[k].state != State::done) continue;
         try {
-            summaries[k] = nlohmann::json::parse(
-                readText(points_[k].point.directory(options_.caseDir) / "postProcessing" / "summary.json"));
+            summaries[k] = nlohmann::json::parse(readText(
+                points_[k].point.directory(options_.caseDir) / "postProcessing" / "summary.json"));
         } catch (const nlohmann::json::exception&) {
             continue;
         }
         for (const auto& [key, v] : summaries[k].items()) {
             if (notResults.count(key) || seen.count(key)) continue;
-            if (v.is_number()) results.emplace_back(key, io::TableWriter::Kind::number);
-            else if (v.is_string()) results.emplace_back(key, io::TableWriter::Kind::text);
-            else if (v.is_boolean()) results.emplace_back(key, io::TableWriter::Kind::number);
-            else continue;
+            if (v.is_number())
+                results.emplace_back(key, io::TableWriter::Kind::number);
+            else if (v.is_string())
+                results.emplace_back(key, io::TableWriter::Kind::text);
+            else if (v.is_boolean())
+                results.emplace_back(key, io::TableWriter::Kind::number);
+            else
+                continue;
             seen.insert(key);
         }
     }
@@ -318,7 +343,8 @@ void Sweep::writeTable() const {
         columns.push_back({key, numeric ? Kind::number : Kind::text});
     }
     for (const char* c : {"status", "message", "steadyState"}) columns.push_back({c, Kind::text});
-    for (const char* c : {"strain", "wallTime", "particleSteps"}) columns.push_back({c, Kind::number});
+    for (const char* c : {"strain", "wallTime", "particleSteps"})
+        columns.push_back({c, Kind::number});
     std::vector<std::pair<std::string, Kind>> extra;
     for (const auto& r : results)
         if (r.first != "wallTime" && r.first != "particleSteps") extra.push_back(r);
@@ -332,8 +358,10 @@ void Sweep::writeTable() const {
         std::vector<io::TableWriter::Cell> row = {p.point.name};
         for (std::size_t v = 0; v < p.point.values.size(); ++v) {
             const auto& text = p.point.values[v].second;
-            if (numericValue[v]) row.emplace_back(std::strtod(text.c_str(), nullptr));
-            else row.emplace_back(text);
+            if (numericValue[v])
+                row.emplace_back(std::strtod(text.c_str(), nullptr));
+            else
+                row.emplace_back(text);
         }
         row.emplace_back(std::string(stateText(p.state)));
         row.emplace_back(p.message);
@@ -343,12 +371,14 @@ void Sweep::writeTable() const {
             return done && s.contains(key) && s[key].is_number() ? s[key].get<double>() : nan;
         };
         row.emplace_back(number("endStrain"));
-        row.emplace_back(done ? number("wallTime") : (p.state == State::running ? p.wallTime : nan));
+        row.emplace_back(done ? number("wallTime")
+                              : (p.state == State::running ? p.wallTime : nan));
         row.emplace_back(number("particleSteps"));
         for (const auto& [key, kind] : extra) {
             if (kind == Kind::text) {
-                row.emplace_back(done && s.contains(key) && s[key].is_string() ? s[key].get<std::string>()
-                                                                                : std::string());
+                row.emplace_back(done && s.contains(key) && s[key].is_string()
+                                     ? s[key].get<std::string>()
+                                     : std::string());
             } else if (done && s.contains(key) && s[key].is_boolean()) {
                 row.emplace_back(s[key].get<bool>() ? 1.0 : 0.0);
             } else {
@@ -362,11 +392,14 @@ void Sweep::writeTable() const {
 }
 
 std::filesystem::path Sweep::tablePath(const std::string& extension) const {
-    // system/sweepDict -> sweep.csv; system/sweepDict.full -> sweep.full.csv; other -> sweep.<name>.csv
+    // system/sweepDict -> sweep.csv; system/sweepDict.full -> sweep.full.csv; other ->
+    // sweep.<name>.csv
     const std::string name = options_.dictFile.filename().string();
     std::string stem = "sweep";
-    if (name.rfind("sweepDict.", 0) == 0) stem += name.substr(9);
-    else if (name != "sweepDict") stem += "." + name;
+    if (name.rfind("sweepDict.", 0) == 0)
+        stem += name.substr(9);
+    else if (name != "sweepDict")
+        stem += "." + name;
     return options_.caseDir / "postProcessing" / (stem + extension);
 }
 

@@ -32,8 +32,9 @@ SweepDict SweepDict::read(const std::filesystem::path& file) {
     const std::string name = file.string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
-        throw io::InputError(name + ": the sweep description does not exist (a sweep case needs "
-                                    "system/sweepDict with [sweep] solver and [values])");
+        throw io::InputError(name +
+                             ": the sweep description does not exist (a sweep case needs "
+                             "system/sweepDict with [sweep] solver and [values])");
     std::ifstream in(file);
     po::parsed_options parsed(nullptr);
     try {
@@ -50,16 +51,21 @@ SweepDict SweepDict::read(const std::filesystem::path& file) {
             d.solver = value;
             haveSolver = true;
         } else if (key == "sweep.steadyState") {
-            if (value == "true" || value == "yes" || value == "on" || value == "1") d.steadyState = true;
-            else if (value == "false" || value == "no" || value == "off" || value == "0") d.steadyState = false;
-            else throw io::InputError(name + ": sweep.steadyState = '" + value + "' is not a boolean (allowed: true, false)");
+            if (value == "true" || value == "yes" || value == "on" || value == "1")
+                d.steadyState = true;
+            else if (value == "false" || value == "no" || value == "off" || value == "0")
+                d.steadyState = false;
+            else
+                throw io::InputError(name + ": sweep.steadyState = '" + value +
+                                     "' is not a boolean (allowed: true, false)");
         } else if (key == "sweep.exclude") {
             excludeLines.push_back(value);
         } else if (key.rfind("values.", 0) == 0) {
             const std::string caseKey = key.substr(7);
             const auto dot = caseKey.find('.');
             if (dot == std::string::npos || dot == 0 || dot + 1 == caseKey.size())
-                throw io::InputError(name + ": values." + caseKey + " is not a case key of the form section.key");
+                throw io::InputError(name + ": values." + caseKey +
+                                     " is not a case key of the form section.key");
             try {
                 io::CaseDictionary::fileOfSection(caseKey.substr(0, dot));
             } catch (const std::invalid_argument&) {
@@ -67,17 +73,22 @@ SweepDict SweepDict::read(const std::filesystem::path& file) {
                                      caseKey.substr(0, dot) + "]");
             }
             for (const auto& [k, v] : d.values)
-                if (k == caseKey) throw io::InputError(name + ": " + caseKey + " is given more than once in [values]");
+                if (k == caseKey)
+                    throw io::InputError(name + ": " + caseKey +
+                                         " is given more than once in [values]");
             auto list = words(value);
-            if (list.empty()) throw io::InputError(name + ": values." + caseKey + " is an empty list");
+            if (list.empty())
+                throw io::InputError(name + ": values." + caseKey + " is an empty list");
             for (std::size_t i = 0; i < list.size(); ++i)
                 for (std::size_t j = 0; j < i; ++j)
                     if (list[i] == list[j])
-                        throw io::InputError(name + ": values." + caseKey + " lists '" + list[i] + "' twice");
+                        throw io::InputError(name + ": values." + caseKey + " lists '" + list[i] +
+                                             "' twice");
             d.values.emplace_back(caseKey, std::move(list));
         } else {
-            throw io::InputError(name + ": unknown key " + key +
-                                 " (valid: sweep.solver, sweep.steadyState, sweep.exclude, values.<section>.<key>)");
+            throw io::InputError(
+                name + ": unknown key " + key +
+                " (valid: sweep.solver, sweep.steadyState, sweep.exclude, values.<section>.<key>)");
         }
     }
     if (!haveSolver) throw io::InputError(name + ": missing required key sweep.solver");
@@ -87,12 +98,14 @@ SweepDict SweepDict::read(const std::filesystem::path& file) {
         for (const auto& item : words(line)) {
             const auto eq = item.find('=');
             if (eq == std::string::npos)
-                throw io::InputError(name + ": sweep.exclude '" + line + "': '" + item + "' is not key=value");
+                throw io::InputError(name + ": sweep.exclude '" + line + "': '" + item +
+                                     "' is not key=value");
             const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
             const auto it = std::find_if(d.values.begin(), d.values.end(),
                                          [&](const auto& kv) { return kv.first == key; });
             if (it == d.values.end())
-                throw io::InputError(name + ": sweep.exclude '" + line + "': " + key + " is not a varied key");
+                throw io::InputError(name + ": sweep.exclude '" + line + "': " + key +
+                                     " is not a varied key");
             if (std::find(it->second.begin(), it->second.end(), value) == it->second.end())
                 throw io::InputError(name + ": sweep.exclude '" + line + "': " + value +
                                      " is not among the values of " + key);

@@ -25,8 +25,8 @@ std::string namePart(const std::string& key, const std::string& value) {
 std::string safe(const std::string& text) {
     std::string out;
     for (const char c : text) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                        c == '.' || c == '-' || c == '+';
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+';
         out += ok ? c : '-';
     }
     return out;
@@ -81,15 +81,18 @@ std::vector<std::pair<std::string, std::string>> SweepPoint::caseFiles(
     const std::filesystem::path& baseCase, const std::vector<std::string>& overrides) {
     const auto dict = io::CaseDictionary::read(baseCase, overrides);
     // file -> section -> key = value
-    std::map<std::string, std::map<std::string, std::vector<std::pair<std::string, std::string>>>> files;
+    std::map<std::string, std::map<std::string, std::vector<std::pair<std::string, std::string>>>>
+        files;
     for (const auto& [key, value] : dict.entries()) {
         const auto dot = key.find('.');
         const std::string section = key.substr(0, dot);
-        files[io::CaseDictionary::fileOfSection(section)][section].emplace_back(key.substr(dot + 1), value);
+        files[io::CaseDictionary::fileOfSection(section)][section].emplace_back(key.substr(dot + 1),
+                                                                                value);
     }
     std::vector<std::pair<std::string, std::string>> out;
     for (const auto& [file, sections] : files) {
-        std::string text = "# Written by regimeMap: the sweep's base case with this point's values.\n";
+        std::string text =
+            "# Written by regimeMap: the sweep's base case with this point's values.\n";
         for (const auto& [section, entries] : sections) {
             text += "\n[" + section + "]\n";
             for (const auto& [key, value] : entries) text += key + " = " + value + "\n";

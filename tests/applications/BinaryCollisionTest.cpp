@@ -3,8 +3,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
@@ -69,9 +69,9 @@ TEST(BinaryCollision, PrintsProgressAsTheShearSolversDo) {
 TEST(BinaryCollision, RestitutionSweepWithOverrides) {
     for (const char* e : {"0.5", "1.0"}) {
         CaseCopy c("binaryCollision/headOn");
-        const auto r = runApplication(
-            "binaryCollision", c.path(),
-            std::string("--set contact.restitution=") + e + " --set collision.transverseVelocity=0");
+        const auto r = runApplication("binaryCollision", c.path(),
+                                      std::string("--set contact.restitution=") + e +
+                                          " --set collision.transverseVelocity=0");
         ASSERT_EQ(r.status, 0) << r.output;
         const auto s = c.summary();
         EXPECT_NEAR(s["restitutionMeasured"].get<double>(), std::stod(e), 0.01 * std::stod(e));
@@ -86,10 +86,10 @@ TEST(BinaryCollision, ModelCBridgeFillsAsEq40AndB2TakesBothShares) {
     const double phi = 1.0 - std::sqrt(3.0) / 2.0;
     for (const char* ratio : {"0.625", "6.25"}) {
         CaseCopy c("binaryCollision/headOn");
-        const auto r = runApplication(
-            "binaryCollision", c.path(),
-            std::string("--set liquid.model=C --set liquid.epsilon=1e-3 "
-                        "--set liquid.referenceTimeOverContactTime=") + ratio);
+        const auto r = runApplication("binaryCollision", c.path(),
+                                      std::string("--set liquid.model=C --set liquid.epsilon=1e-3 "
+                                                  "--set liquid.referenceTimeOverContactTime=") +
+                                          ratio);
         ASSERT_EQ(r.status, 0) << r.output;
         const auto s = c.summary();
         EXPECT_TRUE(s["bridgeRuptured"].get<bool>());
@@ -160,8 +160,8 @@ TEST(BinaryCollision, BridgeLifetimeRules) {
             CaseCopy c("binaryCollision/modelsB2vsC");
             const auto r = runApplication(
                 "binaryCollision", c.path(),
-                std::string("--set liquid.model=") + model + " --set liquid.bridgeLifetime=" +
-                    rule +
+                std::string("--set liquid.model=") + model +
+                    " --set liquid.bridgeLifetime=" + rule +
                     " --set liquid.epsilon=0.05 --set collision.gap=0.1 --set run.endTime=8e-4");
             ASSERT_EQ(r.status, 0) << r.output;
             const auto s = c.summary();
@@ -189,12 +189,15 @@ TEST(BinaryCollision, BridgeLifetimeRules) {
             EXPECT_GT(-rows[rupture][2], threshold(rupture)) << model << " " << rule;
             // Where it broke: the films' reach, or s_r far beyond it.
             const double sr = std::cbrt(rows[rupture - 1][6] * lp0);
-            if (film) EXPECT_LT(-rows[rupture - 1][2], reach(rupture - 2) * (1 + 1e-12));
-            else EXPECT_GT(-rows[rupture - 1][2], 2.0 * reach(rupture - 2));
+            if (film)
+                EXPECT_LT(-rows[rupture - 1][2], reach(rupture - 2) * (1 + 1e-12));
+            else
+                EXPECT_GT(-rows[rupture - 1][2], 2.0 * reach(rupture - 2));
             EXPECT_GT(sr, 2.0 * reach(rupture - 1));
-            std::printf("[ info     ] %s, %s: rupture at s_c = %.4g d_p (films' reach %.4g d_p, "
-                        "s_r %.4g d_p)\n",
-                        model, rule, -rows[rupture][2] / d, reach(rupture - 1) / d, sr / d);
+            std::printf(
+                "[ info     ] %s, %s: rupture at s_c = %.4g d_p (films' reach %.4g d_p, "
+                "s_r %.4g d_p)\n",
+                model, rule, -rows[rupture][2] / d, reach(rupture - 1) / d, sr / d);
         }
     }
 }

@@ -40,7 +40,9 @@ void expectRejected(const BadInput& b) {
     const auto before = c.snapshot();
     const auto r = runApplication("shearFlowLiquid", c.path(), b.args);
     EXPECT_EQ(r.status, 2) << b.name << ": " << r.output;
-    for (const auto& e : b.expect) EXPECT_NE(r.output.find(e), std::string::npos) << b.name << ": expected '" << e << "' in: " << r.output;
+    for (const auto& e : b.expect)
+        EXPECT_NE(r.output.find(e), std::string::npos)
+            << b.name << ": expected '" << e << "' in: " << r.output;
     EXPECT_EQ(r.output.find("packing"), std::string::npos) << b.name << ": ran past validation";
     EXPECT_EQ(c.snapshot(), before) << b.name << ": the case directory changed";
 }
@@ -48,12 +50,18 @@ void expectRejected(const BadInput& b) {
 }  // namespace
 
 TEST(CaseErrors, UnknownKey) {
-    expectRejected({"unknown key", "", "system/controlDict", "[run]\nendStrian = 3",
+    expectRejected({"unknown key",
+                    "",
+                    "system/controlDict",
+                    "[run]\nendStrian = 3",
                     {"system/controlDict", "run.endStrian", "unknown"}});
 }
 
 TEST(CaseErrors, UnknownKeyOnCommandLine) {
-    expectRejected({"unknown --set key", "--set shear.gamaStar=0.1", nullptr, nullptr,
+    expectRejected({"unknown --set key",
+                    "--set shear.gamaStar=0.1",
+                    nullptr,
+                    nullptr,
                     {"--set", "shear.gamaStar"}});
 }
 
@@ -73,30 +81,44 @@ TEST(CaseErrors, MissingKey) {
 }
 
 TEST(CaseErrors, WrongType) {
-    expectRejected({"wrong type", "--set run.stepsPerContactTime=fifty", nullptr, nullptr,
+    expectRejected({"wrong type",
+                    "--set run.stepsPerContactTime=fifty",
+                    nullptr,
+                    nullptr,
                     {"run.stepsPerContactTime", "fifty", "integer"}});
 }
 
 TEST(CaseErrors, VolumeFractionOutOfRange) {
-    expectRejected({"phi", "--set particles.volumeFraction=0.75", nullptr, nullptr,
+    expectRejected({"phi",
+                    "--set particles.volumeFraction=0.75",
+                    nullptr,
+                    nullptr,
                     {"particles.volumeFraction", "0.75", "0 < value < 0.7"}});
 }
 
 TEST(CaseErrors, RestitutionOutOfRange) {
     // The message gives the line of the key (line 10 of the tutorial's particleProperties).
-    expectRejected({"e_n", "", "constant/particleProperties", "restitution = 0.9=>restitution = 1.2",
+    expectRejected({"e_n",
+                    "",
+                    "constant/particleProperties",
+                    "restitution = 0.9=>restitution = 1.2",
                     {"constant/particleProperties:10: contact.restitution = 1.2 is out of range "
                      "(allowed: 0 < value <= 1)"}});
 }
 
 TEST(CaseErrors, UnknownKeyGivesItsLine) {
-    expectRejected({"unknown key line", "", "constant/particleProperties",
+    expectRejected({"unknown key line",
+                    "",
+                    "constant/particleProperties",
                     "friction = 0.1=>friction = 0.1\nfrictoin = 0.2",
                     {"constant/particleProperties:12: unknown key contact.frictoin"}});
 }
 
 TEST(CaseErrors, ByteOrderMarkIsNamed) {
-    expectRejected({"BOM", "", "system/controlDict", "# Run=>\xEF\xBB\xBF# Run",
+    expectRejected({"BOM",
+                    "",
+                    "system/controlDict",
+                    "# Run=>\xEF\xBB\xBF# Run",
                     {"system/controlDict: starts with a UTF-8 byte-order mark; save it without "
                      "BOM"}});
 }
@@ -120,30 +142,48 @@ TEST(CaseErrors, BinaryGarbageIsNamedNotEchoed) {
 }
 
 TEST(CaseErrors, NegativeFriction) {
-    expectRejected({"mu", "--set contact.friction=-0.1", nullptr, nullptr,
+    expectRejected({"mu",
+                    "--set contact.friction=-0.1",
+                    nullptr,
+                    nullptr,
                     {"contact.friction", "-0.1", "0 <= value"}});
 }
 
 TEST(CaseErrors, TimeStepAboveTenthOfContactTime) {
-    expectRejected({"dt", "--set run.stepsPerContactTime=5", nullptr, nullptr,
+    expectRejected({"dt",
+                    "--set run.stepsPerContactTime=5",
+                    nullptr,
+                    nullptr,
                     {"run.stepsPerContactTime", "5", "10 <= value"}});
 }
 
 TEST(CaseErrors, UnknownModelListsValidNames) {
-    expectRejected({"model", "--set contact.model=hertz", nullptr, nullptr,
+    expectRejected({"model",
+                    "--set contact.model=hertz",
+                    nullptr,
+                    nullptr,
                     {"contact.model", "hertz", "linearSpringDashpot"}});
 }
 
 TEST(CaseErrors, MisspeltBridgeRuleIsRejectedWhateverTheModel) {
     // The dry tutorial has no liquid model: the rules of B2 and C are accepted, but validated.
-    expectRejected({"bridge lifetime", "--set liquid.bridgeLifetime=filmcontact", nullptr,
-                    nullptr, {"liquid.bridgeLifetime", "filmcontact", "lian", "filmContact"}});
-    expectRejected({"mobile sharing", "--set liquid.mobileSharing=shared", nullptr, nullptr,
+    expectRejected({"bridge lifetime",
+                    "--set liquid.bridgeLifetime=filmcontact",
+                    nullptr,
+                    nullptr,
+                    {"liquid.bridgeLifetime", "filmcontact", "lian", "filmContact"}});
+    expectRejected({"mobile sharing",
+                    "--set liquid.mobileSharing=shared",
+                    nullptr,
+                    nullptr,
                     {"liquid.mobileSharing", "shared", "perBridge", "sharedAmongBridges"}});
 }
 
 TEST(CaseErrors, MalformedSet) {
-    expectRejected({"malformed --set", "--set particles.volumeFraction", nullptr, nullptr,
+    expectRejected({"malformed --set",
+                    "--set particles.volumeFraction",
+                    nullptr,
+                    nullptr,
                     {"--set", "particles.volumeFraction"}});
 }
 

@@ -36,7 +36,9 @@ bool contains(const std::string& text, const std::string& part) {
 /// A sweep case from the modelC tutorial: tiny boxes, short fixed-strain points.
 void makeSweep(const CaseCopy& c, const std::string& values, const std::string& extra = "") {
     std::ofstream(c.path() / "system" / "sweepDict")
-        << "[sweep]\nsolver = shearFlowLiquid\nsteadyState = false\n" << extra << "\n[values]\n" << values;
+        << "[sweep]\nsolver = shearFlowLiquid\nsteadyState = false\n"
+        << extra << "\n[values]\n"
+        << values;
     std::ofstream(c.path() / "system" / "controlDict")
         << "[run]\nendStrain = 0.3\naverageFromStrain = 0.1\n[write]\nprogressInterval = 0\n";
     std::string pp = readFile(c.path() / "constant" / "particleProperties");
@@ -84,14 +86,18 @@ TEST(RegimeMap, ThreePointsSeriallyGiveATableOfTheirSummaries) {
     expectTableMatchesSummaries(c.path(), 3);
     EXPECT_TRUE(std::filesystem::exists(c.path() / "postProcessing" / "sweep.h5"));
     // Each point is an ordinary case: it reruns alone.
-    const auto alone = runApplication("shearFlowLiquid", c.path() / "points" / "phi0.5_gammaStar0.1", "--dry-run");
+    const auto alone =
+        runApplication("shearFlowLiquid", c.path() / "points" / "phi0.5_gammaStar0.1", "--dry-run");
     EXPECT_EQ(alone.status, 0) << alone.output;
     // A rerun finds everything done and runs nothing.
-    const auto summary = readFile(c.path() / "points" / "phi0.5_gammaStar0.1" / "postProcessing" / "summary.json");
+    const auto summary =
+        readFile(c.path() / "points" / "phi0.5_gammaStar0.1" / "postProcessing" / "summary.json");
     const auto again = runApplication("regimeMap", c.path(), "");
     EXPECT_EQ(again.status, 0) << again.output;
     EXPECT_TRUE(contains(again.output, "0 to run")) << again.output;
-    EXPECT_EQ(readFile(c.path() / "points" / "phi0.5_gammaStar0.1" / "postProcessing" / "summary.json"), summary);
+    EXPECT_EQ(
+        readFile(c.path() / "points" / "phi0.5_gammaStar0.1" / "postProcessing" / "summary.json"),
+        summary);
 
     // --jobs 2 and mpirun -np 2 give the same table.
     CaseCopy jobs("shearFlowLiquid/modelC");
@@ -102,8 +108,9 @@ TEST(RegimeMap, ThreePointsSeriallyGiveATableOfTheirSummaries) {
     if (runCommand("command -v mpirun").status != 0) GTEST_SKIP() << "no mpirun";
     CaseCopy mpi("shearFlowLiquid/modelC");
     makeSweep(mpi, threePoints, excludeOne);
-    const auto m = runCommand("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
-                              std::string(PENDULAR_BIN_DIR) + "/regimeMap --case " + mpi.path().string());
+    const auto m = runCommand(
+        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
+        std::string(PENDULAR_BIN_DIR) + "/regimeMap --case " + mpi.path().string());
     ASSERT_EQ(m.status, 0) << m.output;
     EXPECT_TRUE(contains(m.output, "2 MPI ranks")) << m.output;
     expectTableMatchesSummaries(mpi.path(), 3);
@@ -150,16 +157,22 @@ TEST(RegimeMap, AKilledSweepContinuesWhereItStopped) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
 
-    const auto shortSummary = readFile(c.path() / "points" / "phi0.3_endStrain0.3" / "postProcessing" / "summary.json");
+    const auto shortSummary =
+        readFile(c.path() / "points" / "phi0.3_endStrain0.3" / "postProcessing" / "summary.json");
     const auto r = runApplication("regimeMap", c.path(), "--jobs 2");
     ASSERT_EQ(r.status, 0) << r.output;
-    EXPECT_TRUE(contains(r.output, "1 to run")) << "the finished points are not run again\n" << r.output;
-    EXPECT_TRUE(contains(readFile(longPoint / "log.shearFlowLiquid"), "restart from")) << "it continued from its checkpoint";
-    EXPECT_EQ(readFile(c.path() / "points" / "phi0.3_endStrain0.3" / "postProcessing" / "summary.json"), shortSummary);
+    EXPECT_TRUE(contains(r.output, "1 to run")) << "the finished points are not run again\n"
+                                                << r.output;
+    EXPECT_TRUE(contains(readFile(longPoint / "log.shearFlowLiquid"), "restart from"))
+        << "it continued from its checkpoint";
+    EXPECT_EQ(
+        readFile(c.path() / "points" / "phi0.3_endStrain0.3" / "postProcessing" / "summary.json"),
+        shortSummary);
     EXPECT_EQ(comparableTable(c.path() / "postProcessing" / "sweep.csv"),
               comparableTable(reference.path() / "postProcessing" / "sweep.csv"));
     EXPECT_EQ(readFile(longPoint / "postProcessing" / "series.csv"),
-              readFile(reference.path() / "points" / "phi0.5_endStrain40" / "postProcessing" / "series.csv"));
+              readFile(reference.path() / "points" / "phi0.5_endStrain40" / "postProcessing" /
+                       "series.csv"));
 }
 
 TEST(RegimeMap, AFailingPointIsRecordedAndTheOthersFinish) {
@@ -199,7 +212,8 @@ TEST(RegimeMap, BadSweepInputStopsBeforeAnyPointRuns) {
         EXPECT_TRUE(c.snapshot() == before) << values << ": something was written";
     }
     CaseCopy c("shearFlowLiquid/modelC");
-    std::ofstream(c.path() / "system" / "sweepDict") << "[sweep]\nsolver = nosuchSolver\n[values]\nrun.seed = 1 2\n";
+    std::ofstream(c.path() / "system" / "sweepDict")
+        << "[sweep]\nsolver = nosuchSolver\n[values]\nrun.seed = 1 2\n";
     const auto r = runApplication("regimeMap", c.path(), "");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_TRUE(contains(r.output, "unknown solver")) << r.output;

@@ -2,10 +2,10 @@
 // restarted writes the same series rows and summary, to the last bit, as a run that went
 // through; SIGTERM writes a checkpoint and stops with status 143; bad checkpoints are refused
 // with status 2 and leave the case's outputs untouched.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,9 +25,9 @@ using pendular::test::spawnApplication;
 namespace {
 
 const std::vector<std::string> shortRun = {
-    "--set", "particles.boxLength=6",     "--set", "run.endStrain=10",
-    "--set", "run.averageFromStrain=2",   "--set", "write.checkpointInterval=1",
-    "--set", "write.vtkInterval=2",       "--set", "liquid.model=C"};
+    "--set", "particles.boxLength=6",   "--set", "run.endStrain=10",
+    "--set", "run.averageFromStrain=2", "--set", "write.checkpointInterval=1",
+    "--set", "write.vtkInterval=2",     "--set", "liquid.model=C"};
 
 std::string join(const std::vector<std::string>& a) {
     std::string s;
@@ -125,8 +125,9 @@ TEST(Restart, SigtermWritesCheckpointAndStops) {
 
 TEST(Restart, TruncatedOrForeignCheckpointIsRefused) {
     CaseCopy c("shearFlowLiquid/modelC");
-    const std::string args = "--set particles.boxLength=5 --set run.endStrain=0.2 "
-                             "--set run.averageFromStrain=0.1 --set write.checkpointInterval=0.1 ";
+    const std::string args =
+        "--set particles.boxLength=5 --set run.endStrain=0.2 "
+        "--set run.averageFromStrain=0.1 --set write.checkpointInterval=0.1 ";
     ASSERT_EQ(runApplication("shearFlowLiquid", c.path(), args).status, 0);
     const auto state = c.path() / "checkpoint" / "state.h5";
     const std::string good = readFile(state);
@@ -162,8 +163,9 @@ TEST(Restart, ParticlesToVTKConvertsACheckpoint) {
     for (const auto& e : std::filesystem::directory_iterator(dir))
         vtp = vtp || (e.path().extension() == ".vtp" && std::filesystem::file_size(e.path()) > 0);
     EXPECT_TRUE(vtp);
-    const auto bad = runApplication("particlesToVTK", c.path(),
-                                    "--checkpoint " + (c.path() / "system" / "controlDict").string());
+    const auto bad =
+        runApplication("particlesToVTK", c.path(),
+                       "--checkpoint " + (c.path() / "system" / "controlDict").string());
     EXPECT_EQ(bad.status, 2) << bad.output;
     EXPECT_NE(bad.output.find("not an HDF5 file"), std::string::npos) << bad.output;
 }

@@ -53,8 +53,8 @@ bool waitForSeries(const std::filesystem::path& caseDir, pid_t pid) {
 }
 
 const std::vector<std::string> lockedRun = {
-    "--set", "particles.boxLength=6",    "--set", "run.endStrain=20",
-    "--set", "run.averageFromStrain=2",  "--set", "write.vtkInterval=5",
+    "--set", "particles.boxLength=6",   "--set", "run.endStrain=20",
+    "--set", "run.averageFromStrain=2", "--set", "write.vtkInterval=5",
     "--set", "liquid.model=C"};
 
 std::string join(const std::vector<std::string>& a) {
@@ -68,8 +68,10 @@ void expectSameOutputs(const CaseCopy& a, const CaseCopy& b) {
     EXPECT_EQ(readFile(a.path() / "postProcessing" / "series.csv"),
               readFile(b.path() / "postProcessing" / "series.csv"));
     EXPECT_EQ(comparable(a.summary()), comparable(b.summary()));
-    const auto ha = pendular::io::SeriesH5Writer::readColumns(a.path() / "postProcessing" / "series.h5");
-    const auto hb = pendular::io::SeriesH5Writer::readColumns(b.path() / "postProcessing" / "series.h5");
+    const auto ha =
+        pendular::io::SeriesH5Writer::readColumns(a.path() / "postProcessing" / "series.h5");
+    const auto hb =
+        pendular::io::SeriesH5Writer::readColumns(b.path() / "postProcessing" / "series.h5");
     ASSERT_EQ(ha.size(), hb.size());
     for (std::size_t c = 0; c < ha.size(); ++c) {
         EXPECT_EQ(ha[c].column.name, hb[c].column.name);
@@ -93,8 +95,9 @@ TEST(CaseLock, ASecondRunOnAHeldCaseStopsAtOnceAndTheFirstIsUnharmed) {
     ASSERT_EQ(runApplication("shearFlowLiquid", alone.path(), join(lockedRun)).status, 0);
 
     CaseCopy c("shearFlowLiquid/modelC");
-    const pid_t first = spawnApplication("shearFlowLiquid", c.path(), lockedRun,
-                                       std::filesystem::temp_directory_path() / "pendular-lock-first.log");
+    const pid_t first =
+        spawnApplication("shearFlowLiquid", c.path(), lockedRun,
+                         std::filesystem::temp_directory_path() / "pendular-lock-first.log");
     ASSERT_GT(first, 0);
     ASSERT_TRUE(waitForSeries(c.path(), first)) << "the first run did not start";
     const auto start = std::chrono::steady_clock::now();
@@ -104,7 +107,8 @@ TEST(CaseLock, ASecondRunOnAHeldCaseStopsAtOnceAndTheFirstIsUnharmed) {
     int status = 0;
     waitpid(first, &status, 0);
     ASSERT_TRUE(WIFEXITED(status)) << "the first run did not end normally";
-    EXPECT_EQ(WEXITSTATUS(status), 0) << readFile(std::filesystem::temp_directory_path() / "pendular-lock-first.log");
+    EXPECT_EQ(WEXITSTATUS(status), 0)
+        << readFile(std::filesystem::temp_directory_path() / "pendular-lock-first.log");
     EXPECT_EQ(second.status, 2) << second.output;
     EXPECT_LT(seconds, 1.0);
     EXPECT_TRUE(contains(second.output, c.path().string())) << second.output;
@@ -114,8 +118,9 @@ TEST(CaseLock, ASecondRunOnAHeldCaseStopsAtOnceAndTheFirstIsUnharmed) {
 
 TEST(CaseLock, ALockWhoseHolderWasKilledDoesNotBlock) {
     CaseCopy c("shearFlowLiquid/modelC");
-    const pid_t first = spawnApplication("shearFlowLiquid", c.path(), lockedRun,
-                                       std::filesystem::temp_directory_path() / "pendular-lock-killed.log");
+    const pid_t first =
+        spawnApplication("shearFlowLiquid", c.path(), lockedRun,
+                         std::filesystem::temp_directory_path() / "pendular-lock-killed.log");
     ASSERT_TRUE(waitForSeries(c.path(), first));
     kill(first, SIGKILL);
     int status = 0;
@@ -130,17 +135,21 @@ TEST(CaseLock, ALockWhoseHolderWasKilledDoesNotBlock) {
 
 namespace {
 
-const std::string restartBase = "--set particles.boxLength=5 --set run.averageFromStrain=0.5 "
-                                "--set write.vtkInterval=0.25 --set liquid.model=C ";
+const std::string restartBase =
+    "--set particles.boxLength=5 --set run.averageFromStrain=0.5 "
+    "--set write.vtkInterval=0.25 --set liquid.model=C ";
 
 }  // namespace
 
 TEST(RestartChecks, ChangedPhysicsIsRefusedListingEveryKeyAndNothingIsTouched) {
     CaseCopy c("shearFlowLiquid/modelC");
-    ASSERT_EQ(runApplication("shearFlowLiquid", c.path(), restartBase + "--set run.endStrain=1").status, 0);
+    ASSERT_EQ(
+        runApplication("shearFlowLiquid", c.path(), restartBase + "--set run.endStrain=1").status,
+        0);
     const auto before = c.snapshot();
     const std::vector<std::pair<std::string, std::vector<std::string>>> changes = {
-        {"--set particles.volumeFraction=0.4", {"particles.volumeFraction: 0.5 (checkpoint) -> 0.4"}},
+        {"--set particles.volumeFraction=0.4",
+         {"particles.volumeFraction: 0.5 (checkpoint) -> 0.4"}},
         {"--set run.seed=2", {"run.seed: 1 (checkpoint) -> 2"}},
         {"--set run.stepsPerContactTime=60", {"run.stepsPerContactTime: 50 (checkpoint) -> 60"}},
         {"--set contact.friction=0.2 --set liquid.Gamma=0.1",
@@ -150,35 +159,42 @@ TEST(RestartChecks, ChangedPhysicsIsRefusedListingEveryKeyAndNothingIsTouched) {
     };
     for (const auto& [change, expected] : changes) {
         const std::string end = contains(change, "endStrain") ? "" : "--set run.endStrain=2 ";
-        const auto r = runApplication("shearFlowLiquid", c.path(),
-                                      restartBase + end + change + " --restart");
+        const auto r =
+            runApplication("shearFlowLiquid", c.path(), restartBase + end + change + " --restart");
         EXPECT_EQ(r.status, 2) << change << "\n" << r.output;
-        for (const auto& e : expected) EXPECT_TRUE(contains(r.output, e)) << change << "\n" << r.output;
+        for (const auto& e : expected)
+            EXPECT_TRUE(contains(r.output, e)) << change << "\n" << r.output;
         EXPECT_TRUE(c.snapshot() == before) << change << ": the case changed";
     }
     // Another application's checkpoint.
-    const auto heat = runApplication("shearFlowHeat", c.path(),
-                                     "--set particles.boxLength=5 --set run.endStrain=2 --set heat.model=conduction "
-                                     "--set heat.Pe=0.01 --restart");
+    const auto heat = runApplication(
+        "shearFlowHeat", c.path(),
+        "--set particles.boxLength=5 --set run.endStrain=2 --set heat.model=conduction "
+        "--set heat.Pe=0.01 --restart");
     EXPECT_EQ(heat.status, 2) << heat.output;
     EXPECT_TRUE(c.snapshot() == before);
 }
 
 TEST(RestartChecks, ARaisedEndStrainContinuesExactlyAsAStraightRun) {
     CaseCopy straight("shearFlowLiquid/modelC");
-    ASSERT_EQ(runApplication("shearFlowLiquid", straight.path(), restartBase + "--set run.endStrain=2").status, 0);
+    ASSERT_EQ(
+        runApplication("shearFlowLiquid", straight.path(), restartBase + "--set run.endStrain=2")
+            .status,
+        0);
     CaseCopy split("shearFlowLiquid/modelC");
     // 0.93 ends off the series, snapshot and averaging grids: its end row, frame and summary
     // must all be replaced by the continuation.
-    const auto first = runApplication("shearFlowLiquid", split.path(), restartBase + "--set run.endStrain=0.93");
+    const auto first =
+        runApplication("shearFlowLiquid", split.path(), restartBase + "--set run.endStrain=0.93");
     ASSERT_EQ(first.status, 0) << first.output;
     const auto second = runApplication("shearFlowLiquid", split.path(),
                                        restartBase + "--set run.endStrain=2 --restart");
     ASSERT_EQ(second.status, 0) << second.output;
     expectSameOutputs(split, straight);
     // A second continuation (thread count may change: results are then equal within round-off).
-    const auto third = runApplication("shearFlowLiquid", split.path(),
-                                      restartBase + "--set run.endStrain=2.5 --set run.threads=2 --restart");
+    const auto third =
+        runApplication("shearFlowLiquid", split.path(),
+                       restartBase + "--set run.endStrain=2.5 --set run.threads=2 --restart");
     EXPECT_EQ(third.status, 0) << third.output;
 }
 
@@ -228,27 +244,32 @@ TEST(NoSilentDefaults, AMissingModelOrAKeyOfAnotherApplicationIsAnError) {
         const auto r = runApplication("shearFlowLiquid", c.path(), "");
         EXPECT_EQ(r.status, 2) << r.output;
         EXPECT_TRUE(contains(r.output, "missing required key liquid.model")) << r.output;
-        EXPECT_TRUE(contains(r.output, "transferPropertise")) << "the misnamed file is listed: " << r.output;
+        EXPECT_TRUE(contains(r.output, "transferPropertise"))
+            << "the misnamed file is listed: " << r.output;
         EXPECT_TRUE(c.snapshot() == before);
         // Dry on purpose: given explicitly.
-        const auto dry = runApplication("shearFlowLiquid", c.path(),
-                                        "--set liquid.model=none --set particles.boxLength=5 "
-                                        "--set run.endStrain=0.05 --set run.averageFromStrain=0.02");
+        const auto dry =
+            runApplication("shearFlowLiquid", c.path(),
+                           "--set liquid.model=none --set particles.boxLength=5 "
+                           "--set run.endStrain=0.05 --set run.averageFromStrain=0.02");
         EXPECT_EQ(dry.status, 0) << dry.output;
     }
     {
-        const auto empty = std::filesystem::temp_directory_path() / ("pendular-empty-" + std::to_string(getpid()));
+        const auto empty =
+            std::filesystem::temp_directory_path() / ("pendular-empty-" + std::to_string(getpid()));
         std::filesystem::create_directories(empty);
         const auto r = runApplication("binaryCollision", empty, "");
         EXPECT_EQ(r.status, 2) << r.output;
-        EXPECT_TRUE(std::filesystem::is_empty(empty)) << "binaryCollision wrote into an empty directory";
+        EXPECT_TRUE(std::filesystem::is_empty(empty))
+            << "binaryCollision wrote into an empty directory";
         std::filesystem::remove_all(empty);
     }
     {
         CaseCopy c("shearFlowLiquid/modelC");
         const auto r = runApplication("shearFlowLiquid", c.path(), "--set heat.model=conduction");
         EXPECT_EQ(r.status, 2) << r.output;
-        EXPECT_TRUE(contains(r.output, "shearFlowHeat")) << "a hint at the right application: " << r.output;
+        EXPECT_TRUE(contains(r.output, "shearFlowHeat"))
+            << "a hint at the right application: " << r.output;
         CaseCopy h("shearFlowHeat/conduction");
         const auto rh = runApplication("shearFlowHeat", h.path(), "--set liquid.model=C");
         EXPECT_EQ(rh.status, 2) << rh.output;
@@ -260,7 +281,8 @@ TEST(NoSilentDefaults, AMissingModelOrAKeyOfAnotherApplicationIsAnError) {
         const auto r = runApplication("staticBed", c.path(), "--restart");
         EXPECT_EQ(r.status, 2) << r.output;
         EXPECT_TRUE(contains(r.output, "--restart")) << r.output;
-        const auto e = runApplication("staticBed", c.path(), "--set run.endTime=1 --set run.endTransferTimes=10");
+        const auto e = runApplication("staticBed", c.path(),
+                                      "--set run.endTime=1 --set run.endTransferTimes=10");
         EXPECT_EQ(e.status, 2) << e.output;
         EXPECT_TRUE(contains(e.output, "run.endTransferTimes")) << e.output;
         EXPECT_TRUE(c.snapshot() == before);
@@ -302,6 +324,7 @@ TEST(DryRun, ChecksTheCaseDescribesTheRunAndWritesNothing) {
     for (const char* key : {"kn ", "contactTime", "referenceTime", "stepsPerUnitStrain"})
         EXPECT_TRUE(contains(r.output, key)) << key << "\n" << r.output;
     // A bad case is as bad in a dry run.
-    const auto bad = runApplication("shearFlowLiquid", c.path(), "--dry-run --set shear.gammaStar=1e10");
+    const auto bad =
+        runApplication("shearFlowLiquid", c.path(), "--dry-run --set shear.gammaStar=1e10");
     EXPECT_EQ(bad.status, 2) << bad.output;
 }

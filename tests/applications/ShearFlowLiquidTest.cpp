@@ -11,13 +11,14 @@ using pendular::test::runApplication;
 
 TEST(ShearFlowLiquid, DryTutorialTinyCaseWritesSummary) {
     CaseCopy c("shearFlowLiquid/dry");
-    const auto r = runApplication("shearFlowLiquid", c.path(),
-                                  "--set particles.boxLength=6 --set run.endStrain=0.1 "
-                                  "--set run.averageFromStrain=0.05 --set write.seriesInterval=0.005");
+    const auto r =
+        runApplication("shearFlowLiquid", c.path(),
+                       "--set particles.boxLength=6 --set run.endStrain=0.1 "
+                       "--set run.averageFromStrain=0.05 --set write.seriesInterval=0.005");
     ASSERT_EQ(r.status, 0) << r.output;
     const auto s = c.summary();
-    for (const char* key : {"N", "phi", "gammaStar", "pcStar", "sigmaxyStar", "Zc",
-                            "granularTemperature"}) {
+    for (const char* key :
+         {"N", "phi", "gammaStar", "pcStar", "sigmaxyStar", "Zc", "granularTemperature"}) {
         ASSERT_TRUE(s.contains(key)) << key;
         EXPECT_TRUE(std::isfinite(s[key].get<double>())) << key;
     }

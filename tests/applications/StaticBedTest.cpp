@@ -23,7 +23,8 @@ nlohmann::json runChain(const std::string& tutorial, const std::string& args) {
 
 TEST(StaticBed, ChainModelAFluxIsOneMinusInverseLength) {
     for (int np : {5, 20}) {
-        const auto s = runChain("staticBed/chainModelA", "--set bed.chainLength=" + std::to_string(np));
+        const auto s =
+            runChain("staticBed/chainModelA", "--set bed.chainLength=" + std::to_string(np));
         ASSERT_TRUE(s.contains("qcondStar"));
         const double expected = 1.0 - 1.0 / np;  // Eq. 45
         EXPECT_NEAR(s["qcondStar"].get<double>(), expected, 0.01 * expected) << "N_p = " << np;
@@ -35,7 +36,8 @@ TEST(StaticBed, ChainModelAFluxIsOneMinusInverseLength) {
 
 TEST(StaticBed, ChainModelCFluxIsEq47) {
     for (int np : {5, 20}) {
-        const auto s = runChain("staticBed/chainModelC", "--set bed.chainLength=" + std::to_string(np));
+        const auto s =
+            runChain("staticBed/chainModelC", "--set bed.chainLength=" + std::to_string(np));
         ASSERT_TRUE(s.contains("qcondStar"));
         const double expected = (1.0 - 1.0 / np) * 1.0 * phiMobile / 2.0;  // Eq. 47, c_f = 1
         EXPECT_NEAR(s["qcondStar"].get<double>(), expected, 0.01 * expected) << "N_p = " << np;
@@ -49,8 +51,9 @@ TEST(StaticBed, ChainModelCWithSharedMobileLiquidKeepsEq47) {
     // u = φ L/n_b is linear and every bridge carries the per-bridge flux (ModelCSharing in the
     // transfer tests): Eq. 47 still holds, with interior films twice the linear profile.
     const int np = 5;
-    const auto s = runChain("staticBed/chainModelC",
-                            "--set bed.chainLength=5 --set liquid.mobileSharing=sharedAmongBridges");
+    const auto s =
+        runChain("staticBed/chainModelC",
+                 "--set bed.chainLength=5 --set liquid.mobileSharing=sharedAmongBridges");
     ASSERT_TRUE(s.contains("qcondStar"));
     const double expected = (1.0 - 1.0 / np) * phiMobile / 2.0;
     EXPECT_NEAR(s["qcondStar"].get<double>(), expected, 0.01 * expected);
@@ -79,7 +82,8 @@ TEST(StaticBed, HeatChainReachesLinearProfileAndConductanceFlux) {
         out << "[heat]\nmodel = conduction\nconductivity = 2.5\nconductanceConstant = 1.5\n";
     }
     const int np = 10;
-    const auto r = runApplication("staticBed", c.path(), "--set bed.chainLength=" + std::to_string(np));
+    const auto r =
+        runApplication("staticBed", c.path(), "--set bed.chainLength=" + std::to_string(np));
     ASSERT_EQ(r.status, 0) << r.output;
     const auto s = c.summary();
     const double d = 1e-3, sp = d * (1.0 - 1e-6), delta = d - sp;

@@ -18,9 +18,10 @@ std::string readFile(const std::filesystem::path& p) {
     return {std::istreambuf_iterator<char>(in), {}};
 }
 
-const std::string autoRun = "--set particles.boxLength=5 --set run.endStrain=auto --set liquid.model=C "
-                            "--set run.maxStrain=12 --set run.steadyMinStrain=1 --set run.steadyTolerance=0.2 "
-                            "--set run.averageFromStrain=0 ";
+const std::string autoRun =
+    "--set particles.boxLength=5 --set run.endStrain=auto --set liquid.model=C "
+    "--set run.maxStrain=12 --set run.steadyMinStrain=1 --set run.steadyTolerance=0.2 "
+    "--set run.averageFromStrain=0 ";
 
 }  // namespace
 
@@ -46,10 +47,12 @@ TEST(SteadyStateRun, StopsWhenSteadyOrFlagsTheMaximum) {
     EXPECT_NEAR(strict.summary()["endStrain"].get<double>(), 2.0, 0.01);
 
     CaseCopy fixed("shearFlowLiquid/modelC");
-    ASSERT_EQ(runApplication("shearFlowLiquid", fixed.path(),
-                             "--set particles.boxLength=5 --set run.endStrain=0.2 --set run.averageFromStrain=0.1")
-                  .status,
-              0);
+    ASSERT_EQ(
+        runApplication(
+            "shearFlowLiquid", fixed.path(),
+            "--set particles.boxLength=5 --set run.endStrain=0.2 --set run.averageFromStrain=0.1")
+            .status,
+        0);
     EXPECT_EQ(fixed.summary()["endCriterion"], "fixed");
 }
 
@@ -60,7 +63,8 @@ TEST(SteadyStateRun, ARestartStopsWhereTheRunWould) {
     ASSERT_GT(end, 1.5);
     // The same run stopped early by a smaller run.maxStrain, then continued with the original.
     CaseCopy split("shearFlowLiquid/modelC");
-    const auto first = runApplication("shearFlowLiquid", split.path(), autoRun + "--set run.maxStrain=1.2");
+    const auto first =
+        runApplication("shearFlowLiquid", split.path(), autoRun + "--set run.maxStrain=1.2");
     ASSERT_EQ(first.status, 0) << first.output;
     ASSERT_EQ(split.summary()["endCriterion"], "maxStrain");
     const auto second = runApplication("shearFlowLiquid", split.path(), autoRun + "--restart");

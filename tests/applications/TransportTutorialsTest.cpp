@@ -14,20 +14,34 @@ using pendular::test::runApplication;
 
 namespace {
 
-const char* tiny = "--set particles.boxLength=5 --set run.endStrain=0.05 "
-                   "--set run.averageFromStrain=0.02 --set write.seriesInterval=0.005 ";
+const char* tiny =
+    "--set particles.boxLength=5 --set run.endStrain=0.05 "
+    "--set run.averageFromStrain=0.02 --set write.seriesInterval=0.005 ";
 
 void expectFiniteKeys(const nlohmann::json& s, const std::vector<std::string>& keys) {
     for (const auto& k : keys) {
         ASSERT_TRUE(s.contains(k)) << k;
-        if (s[k].is_number()) EXPECT_TRUE(std::isfinite(s[k].get<double>())) << k;
-        else EXPECT_TRUE(s[k].is_string()) << k;
+        if (s[k].is_number())
+            EXPECT_TRUE(std::isfinite(s[k].get<double>())) << k;
+        else
+            EXPECT_TRUE(s[k].is_string()) << k;
     }
 }
 
-const std::vector<std::string> liquidKeys = {
-    "model", "phi", "gammaStar", "Gamma", "epsilon", "N", "qcondStar", "qconvStar",
-    "qcondStarError", "qconvStarError", "Zc", "Zb", "pcStar", "liquidBalanceRelError"};
+const std::vector<std::string> liquidKeys = {"model",
+                                             "phi",
+                                             "gammaStar",
+                                             "Gamma",
+                                             "epsilon",
+                                             "N",
+                                             "qcondStar",
+                                             "qconvStar",
+                                             "qcondStarError",
+                                             "qconvStarError",
+                                             "Zc",
+                                             "Zb",
+                                             "pcStar",
+                                             "liquidBalanceRelError"};
 
 }  // namespace
 
@@ -35,10 +49,10 @@ TEST(TransportTutorials, ShearFlowLiquidEveryModelConservesLiquid) {
     for (const char* phi : {"0.5", "0.64"}) {
         for (const char* m : {"A", "B1", "B2", "C"}) {
             CaseCopy c("shearFlowLiquid/modelC");
-            const auto r = runApplication(
-                "shearFlowLiquid", c.path(),
-                std::string(tiny) + "--set liquid.model=" + m + " --set particles.volumeFraction=" +
-                    phi + " --set liquid.epsilon=1e-3");
+            const auto r = runApplication("shearFlowLiquid", c.path(),
+                                          std::string(tiny) + "--set liquid.model=" + m +
+                                              " --set particles.volumeFraction=" + phi +
+                                              " --set liquid.epsilon=1e-3");
             ASSERT_EQ(r.status, 0) << m << " " << phi << ": " << r.output;
             const auto s = c.summary();
             expectFiniteKeys(s, liquidKeys);
@@ -57,8 +71,7 @@ TEST(TransportTutorials, BridgeRulesConserveLiquid) {
     // negative.
     for (const char* phi : {"0.5", "0.64"}) {
         for (const char* m : {"B2", "C"}) {
-            for (const auto& [lifetime, sharing] :
-                 std::vector<std::pair<std::string, std::string>>{
+            for (const auto& [lifetime, sharing] : std::vector<std::pair<std::string, std::string>>{
                      {"filmContact", "perBridge"},
                      {"lian", "sharedAmongBridges"},
                      {"filmContact", "sharedAmongBridges"}}) {
@@ -69,7 +82,8 @@ TEST(TransportTutorials, BridgeRulesConserveLiquid) {
                         " --set particles.volumeFraction=" + phi +
                         " --set liquid.epsilon=1e-3 --set liquid.bridgeLifetime=" + lifetime +
                         " --set liquid.mobileSharing=" + sharing);
-                const std::string what = std::string(m) + " " + phi + " " + lifetime + " " + sharing;
+                const std::string what =
+                    std::string(m) + " " + phi + " " + lifetime + " " + sharing;
                 ASSERT_EQ(r.status, 0) << what << ": " << r.output;
                 const auto s = c.summary();
                 expectFiniteKeys(s, liquidKeys);
@@ -91,7 +105,8 @@ TEST(TransportTutorials, StiffTransferStaysBoundedAndConservative) {
             std::string("--set particles.boxLength=5 --set run.endStrain=2 "
                         "--set run.averageFromStrain=1 --set write.seriesInterval=0.05 "
                         "--set particles.volumeFraction=0.64 --set shear.gammaStar=1 "
-                        "--set liquid.Gamma=1e-3 --set liquid.model=") + m);
+                        "--set liquid.Gamma=1e-3 --set liquid.model=") +
+                m);
         ASSERT_EQ(r.status, 0) << m << ": " << r.output;
         const auto s = c.summary();
         EXPECT_LT(s["liquidBalanceRelError"].get<double>(), 1e-10) << m;
@@ -110,9 +125,9 @@ TEST(TransportTutorials, ShearFlowHeatTinyCase) {
     const auto r = runApplication("shearFlowHeat", c.path(), tiny);
     ASSERT_EQ(r.status, 0) << r.output;
     const auto s = c.summary();
-    expectFiniteKeys(s, {"model", "phi", "gammaStar", "Pe", "N", "qcondStar", "qconvStar",
-                         "qcondStarError", "qconvStarError", "Zc", "pcStar",
-                         "heatBalanceRelError"});
+    expectFiniteKeys(
+        s, {"model", "phi", "gammaStar", "Pe", "N", "qcondStar", "qconvStar", "qcondStarError",
+            "qconvStarError", "Zc", "pcStar", "heatBalanceRelError"});
     EXPECT_EQ(s["model"].get<std::string>(), "conduction");
     EXPECT_LT(s["heatBalanceRelError"].get<double>(), 1e-10);
     EXPECT_GT(s["qcondStar"].get<double>(), 0.0);  // heat flows from the hot top down
@@ -136,7 +151,8 @@ TEST(TransportTutorials, StaticBedTutorialsWriteCompleteSummaries) {
 TEST(TransportTutorials, SeriesH5EqualsSeriesCsv) {
     CaseCopy c("shearFlowLiquid/modelC");
     ASSERT_EQ(runApplication("shearFlowLiquid", c.path(), tiny).status, 0);
-    const auto h5 = pendular::io::SeriesH5Writer::readColumns(c.path() / "postProcessing" / "series.h5");
+    const auto h5 =
+        pendular::io::SeriesH5Writer::readColumns(c.path() / "postProcessing" / "series.h5");
     std::ifstream in(c.path() / "postProcessing" / "series.csv");
     std::string line;
     std::getline(in, line);
@@ -149,7 +165,8 @@ TEST(TransportTutorials, SeriesH5EqualsSeriesCsv) {
     while (std::getline(in, line)) {
         std::vector<double> v;
         std::stringstream ss(line);
-        for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
+        for (std::string cell; std::getline(ss, cell, ',');)
+            v.push_back(std::strtod(cell.c_str(), nullptr));
         rows.push_back(v);
     }
     ASSERT_EQ(h5.size(), header.size());

@@ -1,4 +1,5 @@
-// Tests of core::LeesEdwardsBox: offset bookkeeping, wrapping and minimum images (docs/physics.md §2).
+// Tests of core::LeesEdwardsBox: offset bookkeeping, wrapping and minimum images (docs/physics.md
+// §2).
 #include <gtest/gtest.h>
 
 #include <cmath>

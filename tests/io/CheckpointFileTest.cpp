@@ -14,11 +14,11 @@
 
 #include "CheckpointTestData.hpp"
 #include "TempDirectory.hpp"
-#include "support/ExpectInputError.hpp"
 #include "io/CheckpointFile.hpp"
 #include "io/CheckpointWriter.hpp"
 #include "io/InputError.hpp"
 #include "io/SeriesH5Writer.hpp"
+#include "support/ExpectInputError.hpp"
 
 namespace pendular::io {
 namespace {

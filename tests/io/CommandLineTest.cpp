@@ -69,8 +69,7 @@ TEST(CommandLineTest, DryRun) {
 // Applications that do not checkpoint neither list nor accept --restart (and likewise
 // --dry-run where it is not offered).
 TEST(CommandLineTest, RestartAndDryRunOnlyWhereOffered) {
-    for (const auto& [option, features] :
-         std::vector<std::pair<std::string, CommandLineFeatures>>{
+    for (const auto& [option, features] : std::vector<std::pair<std::string, CommandLineFeatures>>{
              {"--restart", {.restart = false, .dryRun = true}},
              {"--dry-run", {.restart = true, .dryRun = false}}}) {
         std::ostringstream help;

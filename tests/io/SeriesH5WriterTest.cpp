@@ -18,10 +18,10 @@
 #include <vector>
 
 #include "TempDirectory.hpp"
-#include "support/ExpectInputError.hpp"
 #include "io/InputError.hpp"
 #include "io/SeriesH5Writer.hpp"
 #include "io/SeriesWriter.hpp"
+#include "support/ExpectInputError.hpp"
 
 namespace pendular::io {
 namespace {

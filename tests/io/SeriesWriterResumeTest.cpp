@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "TempDirectory.hpp"
-#include "support/ExpectInputError.hpp"
 #include "io/InputError.hpp"
 #include "io/SeriesWriter.hpp"
+#include "support/ExpectInputError.hpp"
 
 namespace pendular::io {
 namespace {

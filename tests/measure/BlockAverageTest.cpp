@@ -1,10 +1,10 @@
 // Tests of the block-averaging error estimate against known statistics.
-#include "measure/BlockAverage.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+
+#include "measure/BlockAverage.hpp"
 
 using pendular::measure::BlockAverage;
 

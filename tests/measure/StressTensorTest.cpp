@@ -1,7 +1,7 @@
 // Tests of the stress tensor (Eq. 27): contact virial and kinetic part with fluctuating velocity.
-#include "measure/StressTensor.hpp"
-
 #include <gtest/gtest.h>
+
+#include "measure/StressTensor.hpp"
 
 using namespace pendular;
 

@@ -1,9 +1,9 @@
 // Tests of the flux, coordination and profile measurements (Eqs. 29–33).
-#include "measure/TransportMeasurement.hpp"
-
 #include <gtest/gtest.h>
 
 #include <utility>
+
+#include "measure/TransportMeasurement.hpp"
 
 using namespace pendular;
 

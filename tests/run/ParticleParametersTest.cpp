@@ -32,7 +32,8 @@ TEST(ParticleParametersTest, DampingPerStepFromTheDerivedCoefficients) {
             const auto dict = io::CaseDictionary::fromOverrides(
                 {"shear.gammaStar=0.01", "contact.restitution=" + std::to_string(e),
                  "run.stepsPerContactTime=" + std::to_string(n)});
-            const auto p = ParticleParameters::read(dict, ParticleParameters::Stiffness::fromGammaStar, 50);
+            const auto p =
+                ParticleParameters::read(dict, ParticleParameters::Stiffness::fromGammaStar, 50);
             EXPECT_NEAR(ParticleParameters::dampingPerStep(e, n),
                         p.etan * p.timeStep / p.effectiveMass(), 1e-12)
                 << e << " " << n;
@@ -51,13 +52,16 @@ TEST(ParticleParametersTest, UnresolvedRestitutionIsRefusedWithTheBounds) {
     const double c = ParticleParameters::maxDampingPerStep * 50.0 / std::acos(-1.0);
     const double beta2 = c * c / (1.0 + 0.25 * c * c);
     const double eMin = std::exp(-std::acos(-1.0) / std::sqrt(4.0 / beta2 - 1.0));
-    EXPECT_NEAR(ParticleParameters::dampingPerStep(eMin, 50), ParticleParameters::maxDampingPerStep, 1e-9);
-    EXPECT_EQ(errorOf({"shear.gammaStar=0.01", "contact.restitution=" + std::to_string(eMin * 1.001)},
-                      ParticleParameters::Stiffness::fromGammaStar, 50),
-              "");
-    EXPECT_THAT(errorOf({"shear.gammaStar=0.01", "contact.restitution=" + std::to_string(eMin * 0.99)},
-                        ParticleParameters::Stiffness::fromGammaStar, 50),
-                HasSubstr("not resolved"));
+    EXPECT_NEAR(ParticleParameters::dampingPerStep(eMin, 50), ParticleParameters::maxDampingPerStep,
+                1e-9);
+    EXPECT_EQ(
+        errorOf({"shear.gammaStar=0.01", "contact.restitution=" + std::to_string(eMin * 1.001)},
+                ParticleParameters::Stiffness::fromGammaStar, 50),
+        "");
+    EXPECT_THAT(
+        errorOf({"shear.gammaStar=0.01", "contact.restitution=" + std::to_string(eMin * 0.99)},
+                ParticleParameters::Stiffness::fromGammaStar, 50),
+        HasSubstr("not resolved"));
     // e_n = 1e-300 (which once ran with all-zero results) is refused as well.
     EXPECT_THAT(errorOf({"shear.gammaStar=0.01", "contact.restitution=1e-300"},
                         ParticleParameters::Stiffness::fromGammaStar, 50),
@@ -68,7 +72,8 @@ TEST(ParticleParametersTest, GammaStarBeyondTheContactModelIsRefused) {
     EXPECT_EQ(errorOf({"shear.gammaStar=10", "run.stepsPerContactTime=400"},
                       ParticleParameters::Stiffness::fromGammaStar, 50),
               "");
-    const auto message = errorOf({"shear.gammaStar=1e10"}, ParticleParameters::Stiffness::fromGammaStar, 50);
+    const auto message =
+        errorOf({"shear.gammaStar=1e10"}, ParticleParameters::Stiffness::fromGammaStar, 50);
     EXPECT_THAT(message, HasSubstr("shear.gammaStar = 1e+10 is beyond"));
     EXPECT_THAT(message, HasSubstr("gamma* <= 10"));
 }
@@ -78,7 +83,9 @@ TEST(ParticleParametersTest, StiffnessAndYoungsModulusTogetherAreRefused) {
                                  ParticleParameters::Stiffness::fromStiffnessOrModulus, 64);
     EXPECT_THAT(message, HasSubstr("contact.youngsModulus"));
     EXPECT_THAT(message, HasSubstr("contact.stiffness"));
-    EXPECT_EQ(errorOf({"contact.stiffness=1000"}, ParticleParameters::Stiffness::fromStiffnessOrModulus, 64), "");
+    EXPECT_EQ(errorOf({"contact.stiffness=1000"},
+                      ParticleParameters::Stiffness::fromStiffnessOrModulus, 64),
+              "");
 }
 
 TEST(ParticleParametersTest, DefaultsAreRecordedAsUsed) {

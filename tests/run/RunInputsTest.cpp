@@ -68,8 +68,8 @@ TEST_F(RunInputsTest, TheSameCaseAndRunControlChangesAreAccepted) {
 }
 
 TEST_F(RunInputsTest, EveryChangedPhysicsKeyIsListedWithItsValues) {
-    const auto m = restart({"particles.volumeFraction=0.4", "run.seed=2", "run.stepsPerContactTime=60",
-                            "liquid.model=C"});
+    const auto m = restart({"particles.volumeFraction=0.4", "run.seed=2",
+                            "run.stepsPerContactTime=60", "liquid.model=C"});
     EXPECT_THAT(m, HasSubstr("--restart refused"));
     EXPECT_THAT(m, HasSubstr("particles.volumeFraction: 0.5 (checkpoint) -> 0.4 (now)"));
     EXPECT_THAT(m, HasSubstr("run.seed: 1 (checkpoint) -> 2 (now)"));
@@ -79,19 +79,23 @@ TEST_F(RunInputsTest, EveryChangedPhysicsKeyIsListedWithItsValues) {
 }
 
 TEST_F(RunInputsTest, EndStrainAtOrBelowTheCheckpointIsRefused) {
-    EXPECT_THAT(restart({"run.endStrain=1"}), HasSubstr("run.endStrain = 1 is at or below the checkpoint's strain"));
+    EXPECT_THAT(restart({"run.endStrain=1"}),
+                HasSubstr("run.endStrain = 1 is at or below the checkpoint's strain"));
     EXPECT_THAT(restart({"run.endStrain=0.5"}), HasSubstr("nothing is left to run"));
     EXPECT_EQ(restart({"run.endStrain=1.5"}), "") << "an end beyond the checkpoint may be lower";
 }
 
 TEST_F(RunInputsTest, AveragingStartMayMoveOnlyBeforeAveragingStarts) {
     EXPECT_EQ(restart({"run.averageFromStrain=1.5"}, {1.0, false}), "");
-    EXPECT_THAT(restart({"run.averageFromStrain=1.5"}, {1.0, true}), HasSubstr("averages have started"));
-    EXPECT_THAT(restart({"run.averageFromStrain=0.5"}, {1.0, false}), HasSubstr("samples before it were not taken"));
+    EXPECT_THAT(restart({"run.averageFromStrain=1.5"}, {1.0, true}),
+                HasSubstr("averages have started"));
+    EXPECT_THAT(restart({"run.averageFromStrain=0.5"}, {1.0, false}),
+                HasSubstr("samples before it were not taken"));
 }
 
 TEST_F(RunInputsTest, AnotherApplicationsCheckpointIsRefused) {
-    EXPECT_THAT(restart({}, {1.0, false}, "shearFlowHeat"), HasSubstr("checkpoint of shearFlowLiquid, not of shearFlowHeat"));
+    EXPECT_THAT(restart({}, {1.0, false}, "shearFlowHeat"),
+                HasSubstr("checkpoint of shearFlowLiquid, not of shearFlowHeat"));
 }
 
 TEST_F(RunInputsTest, ACheckpointWithoutInputsIsRefused) {

@@ -94,7 +94,11 @@ struct Collision {
         p.angularVelocity()[1] = c.spin1;
         return DemSolver(
             std::move(p), core::LeesEdwardsBox(h, 0.0), model,
-            DemSettings{dt, 0.1 * kD, 1, testThreads(), 1});  // sort at every build: reorders too
+            DemSettings{.timeStep = dt,
+                        .skin = 0.1 * kD,
+                        .sortInterval = 1,
+                        .threads = testThreads(),
+                        .minParticlesPerThread = 1});  // sort at every build: reorders too
     }
 
     /// δ = 2r − |x_0 − x_1|.
@@ -329,7 +333,11 @@ DemSolver shearSolver(const ShearCase& c, double volumeFraction, double gamma, s
     const double tc = ContactParameters::contactTime(meff, kn, model.normalDamping(meff));
     return DemSolver(latticeBox(volumeFraction, h, gamma, 0.5 * shearRate * kD, latticeCells, seed),
                      core::LeesEdwardsBox(h, gamma), model,
-                     DemSettings{tc / 50.0, c.skinInDiameters * kD, 20, testThreads(), 32});
+                     DemSettings{.timeStep = tc / 50.0,
+                                 .skin = c.skinInDiameters * kD,
+                                 .sortInterval = 20,
+                                 .threads = testThreads(),
+                                 .minParticlesPerThread = 32});
 }
 
 void PrintTo(const ShearCase& c, std::ostream* os) {
@@ -559,9 +567,9 @@ TEST(DemSolver, RejectsNonPositiveTimeStep) {
     core::Particles p;
     p.add(0, Vec3::Zero(), kR, kDensity);
     const LinearSpringDashpot model({kKn, 0.9, 1.0, 0.1});
-    EXPECT_THROW(
-        DemSolver(p, core::LeesEdwardsBox(10 * kD, 0.0), model, DemSettings{0.0, 0.1 * kD}),
-        std::invalid_argument);
+    EXPECT_THROW(DemSolver(p, core::LeesEdwardsBox(10 * kD, 0.0), model,
+                           DemSettings{.timeStep = 0.0, .skin = 0.1 * kD}),
+                 std::invalid_argument);
 }
 
 }  // namespace

@@ -412,7 +412,12 @@ TEST(Threads, SolverContinuesBitIdenticallyFromAnExportedState) {
         for (int k = 0; k < 300; ++k) a.step();
         core::Particles copy = a.particles();
         DemSolver b(std::move(copy), core::LeesEdwardsBox(a.box().length(), a.box().shearRate()),
-                    a.contactModel(), DemSettings{a.timeStep(), 0.2 * kD, 5, threads, 32});
+                    a.contactModel(),
+                    DemSettings{.timeStep = a.timeStep(),
+                                .skin = 0.2 * kD,
+                                .sortInterval = 5,
+                                .threads = threads,
+                                .minParticlesPerThread = 32});
         b.box().setOffset(a.box().offset());
         b.neighbours().importState(a.neighbours().exportState());
         b.setTime(a.time());

@@ -28,7 +28,8 @@ TEST(SweepPointTest, GridIsTheProductWithoutTheExcludedCombinations) {
     }
     EXPECT_EQ(g.front().name, "phi0.3_gammaStar1e-2_C");
     EXPECT_EQ(g.front().overrides(),
-              (std::vector<std::string>{"particles.volumeFraction=0.3", "shear.gammaStar=1e-2", "liquid.model=C"}));
+              (std::vector<std::string>{"particles.volumeFraction=0.3", "shear.gammaStar=1e-2",
+                                        "liquid.model=C"}));
 }
 
 TEST(SweepPointTest, CaseFilesHoldTheBaseCaseWithThePointsValues) {
@@ -38,10 +39,12 @@ TEST(SweepPointTest, CaseFilesHoldTheBaseCaseWithThePointsValues) {
     std::ofstream(dir.path() / "system" / "controlDict") << "[run]\nendStrain = 2 # comment\n";
     std::ofstream(dir.path() / "constant" / "particleProperties")
         << "[particles]\nvolumeFraction = 0.5\n[shear]\ngammaStar = 0.01\n";
-    const auto files = SweepPoint::caseFiles(dir.path(), {"particles.volumeFraction=0.3", "liquid.model=C"});
+    const auto files =
+        SweepPoint::caseFiles(dir.path(), {"particles.volumeFraction=0.3", "liquid.model=C"});
     ASSERT_EQ(files.size(), 3u);
     std::map<std::string, std::string> byName(files.begin(), files.end());
-    EXPECT_THAT(byName.at("constant/particleProperties"), HasSubstr("[particles]\nvolumeFraction = 0.3\n"));
+    EXPECT_THAT(byName.at("constant/particleProperties"),
+                HasSubstr("[particles]\nvolumeFraction = 0.3\n"));
     EXPECT_THAT(byName.at("constant/particleProperties"), HasSubstr("[shear]\ngammaStar = 0.01\n"));
     EXPECT_THAT(byName.at("constant/transferProperties"), HasSubstr("[liquid]\nmodel = C\n"));
     EXPECT_THAT(byName.at("system/controlDict"), HasSubstr("endStrain = 2\n"));

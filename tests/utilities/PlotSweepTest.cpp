@@ -117,12 +117,15 @@ TEST_F(PlotSweepTest, AnyTableWithLinesAndAxisLabels) {
                                                "--group run --lines --xlabel t/t_c --ylabel "
                                                "'V_b/L_p,0' --script-only");
     ASSERT_EQ(r.status, 0) << r.output;
-    const std::string script = TempCase::read(out("curves_bridgeVolumeStar_vs_timeOverContactTime.gp"));
-    EXPECT_NE(script.find("# curve run=B2\n$data1 << EOD\n0 0 0\n0.5 0.13 0\nEOD\n"), std::string::npos)
+    const std::string script =
+        TempCase::read(out("curves_bridgeVolumeStar_vs_timeOverContactTime.gp"));
+    EXPECT_NE(script.find("# curve run=B2\n$data1 << EOD\n0 0 0\n0.5 0.13 0\nEOD\n"),
+              std::string::npos)
         << script;
     EXPECT_NE(script.find("with lines"), std::string::npos) << script;
     EXPECT_EQ(script.find("errorlines"), std::string::npos) << script;
-    EXPECT_NE(script.find("set xlabel 't/t_c'\nset ylabel 'V_b/L_p,0'"), std::string::npos) << script;
+    EXPECT_NE(script.find("set xlabel 't/t_c'\nset ylabel 'V_b/L_p,0'"), std::string::npos)
+        << script;
     EXPECT_NE(r.output.find("no status column"), std::string::npos) << r.output;
 }
 

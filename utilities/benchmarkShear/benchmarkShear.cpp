@@ -313,7 +313,12 @@ int main(int argc, char** argv) {
             const auto dict = io::CaseDictionary::fromOverrides(overrides);
             const auto params = run::ParticleParameters::read(
                 dict, run::ParticleParameters::Stiffness::fromGammaStar, 50);
-            run::ShearSetup setup{c->volumeFraction, c->boxLength, 1, skin, threads, innerSkin};
+            run::ShearSetup setup{.volumeFraction = c->volumeFraction,
+                                  .boxLengthInDiameters = c->boxLength,
+                                  .seed = 1,
+                                  .skinInDiameters = skin,
+                                  .threads = threads,
+                                  .innerSkinInDiameters = innerSkin};
             solver::DemSolver dem = setup.build(params, nullptr);
 
             // The liquid side exactly as shearFlowLiquid couples it (layers of 1 d_p).

@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
             io::VtkWriter vtk(output);
             const int index = static_cast<int>(dem.stepCount());
             vtk.writeSnapshot(index, dem.time(), dem.particles(), dem.box(), dem.neighbours(), lp0);
-            std::cout << "particlesToVTK: " << dem.particles().size() << " particles at t = "
-                      << dem.time() << " s (step " << index << ") -> " << output.string()
-                      << "/particles.pvd, bridges.pvd\n";
+            std::cout << "particlesToVTK: " << dem.particles().size()
+                      << " particles at t = " << dem.time() << " s (step " << index << ") -> "
+                      << output.string() << "/particles.pvd, bridges.pvd\n";
         });
 }

@@ -67,8 +67,7 @@ const char* usage =
     "Usage: plotSeries [--case DIR] [--columns a,b,...] [--over COLUMN] [--output-dir DIR]\n";
 
 std::optional<Options> parse(int argc, char** argv) {
-    po::options_description series("Options: plots of DIR/postProcessing/series.csv",
-                                   100, 50);
+    po::options_description series("Options: plots of DIR/postProcessing/series.csv", 100, 50);
     // clang-format off
     series.add_options()
         ("case", po::value<std::string>()->default_value(".")->value_name("DIR"),
@@ -87,8 +86,10 @@ std::optional<Options> parse(int argc, char** argv) {
 
     const auto help = [](const po::options_description& all) {
         std::ostringstream text;
-        text << usage
-            << "\nWrites PNG plots of a run's series with gnuplot's pngcairo terminal. It writes a\n"
+        text
+            << usage
+            << "\nWrites PNG plots of a run's series with gnuplot's pngcairo terminal. It writes "
+               "a\n"
                "gnuplot script next to the PNGs (rerun or edit it with `gnuplot SCRIPT`) and runs\n"
                "it. Tables of many runs (a sweep, a curve per run): plotSweep.\n"
             << all

@@ -84,15 +84,15 @@ std::optional<Options> parse(int argc, char** argv) {
     const auto help = [](const po::options_description& all) {
         std::ostringstream text;
         text << "Usage: timeSeries [--case DIR] [--from X] [--to Y] [--over COLUMN]\n"
-               "                  [--columns a,b,...] [--output FILE]\n\n"
-               "Averages the columns of DIR/postProcessing/series.csv over the rows whose\n"
-               "--over value lies in [X, Y]. Per column it prints and writes the mean, its\n"
-               "standard error by block averaging (the estimate of summary.json), the number\n"
-               "of samples and the minimum and maximum, as CSV with the header\n"
-               "column,mean,error,samples,min,max. Non-finite values (nan, inf) are left out\n"
-               "of a column's statistics; a column without finite values gets nan and 0 "
-               "samples.\nBy default the window is the one the solver averaged over for\n"
-               "summary.json; --from 0 takes the whole series.\n\n"
+                "                  [--columns a,b,...] [--output FILE]\n\n"
+                "Averages the columns of DIR/postProcessing/series.csv over the rows whose\n"
+                "--over value lies in [X, Y]. Per column it prints and writes the mean, its\n"
+                "standard error by block averaging (the estimate of summary.json), the number\n"
+                "of samples and the minimum and maximum, as CSV with the header\n"
+                "column,mean,error,samples,min,max. Non-finite values (nan, inf) are left out\n"
+                "of a column's statistics; a column without finite values gets nan and 0 "
+                "samples.\nBy default the window is the one the solver averaged over for\n"
+                "summary.json; --from 0 takes the whole series.\n\n"
              << all
              << "\nExit status: 0 on success; 2 for bad input (unknown option or column, missing\n"
                 "series file, empty window); 1 for any other error (e.g. output not writable).\n"
@@ -183,8 +183,8 @@ void run(const Options& o) {
             if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
         }
         throw InputError("empty window: no row of " + series.path().string() + " has " + over +
-                         " in [" + exactText(from) + ", " + exactText(to) + "] (" + over + " runs from " +
-                         exactText(lo) + " to " + exactText(hi) + ")");
+                         " in [" + exactText(from) + ", " + exactText(to) + "] (" + over +
+                         " runs from " + exactText(lo) + " to " + exactText(hi) + ")");
     }
 
     std::vector<ColumnStats> stats;
@@ -214,8 +214,8 @@ void run(const Options& o) {
     if (!out) throw std::runtime_error("cannot create " + output.string());
     out << "column,mean,error,samples,min,max\n";
     for (const auto& s : stats) {
-        out << s.name << ',' << exactText(s.mean) << ',' << exactText(s.error) << ',' << s.samples << ','
-            << exactText(s.min) << ',' << exactText(s.max) << '\n';
+        out << s.name << ',' << exactText(s.mean) << ',' << exactText(s.error) << ',' << s.samples
+            << ',' << exactText(s.min) << ',' << exactText(s.max) << '\n';
     }
     out.close();
     if (!out) throw std::runtime_error("cannot write " + output.string());
