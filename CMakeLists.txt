@@ -54,7 +54,7 @@ if(PENDULAR_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 
-# One interface target carries the warning set (conventions.md).
+# One interface target carries the warning set.
 add_library(pendular_warnings INTERFACE)
 target_compile_options(pendular_warnings INTERFACE -Wall -Wextra -Wpedantic)
 

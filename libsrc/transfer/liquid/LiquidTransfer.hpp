@@ -47,22 +47,9 @@ namespace pendular::transfer {
 ///     (events included) / Δt [m³/s] (docs/physics.md §6); PairHistory::transferContact = (δ > 0).
 /// Model `none` only clears the rates.
 ///
-/// Speed (docs/performance.md): one pass classifies the candidate pairs (distances squared,
-/// in a loop of their own before the decisions; a square root only within round-off of a
-/// threshold or for a stretched bridge, a cube root only when its rupture is within round-off)
-/// and clears their rates; events and the continuous exchange then run over
-/// compact lists of the pairs concerned. The candidates are every listed pair, unless the
-/// caller passes the pairs near contact (neighbour::NearPairs, from the force loop's screening:
-/// solver::DemSolver::nearPairs()) with at least the model's interaction range: then they are
-/// those plus the pairs that carried transfer state after the last step (bridges, contacts;
-/// found from the histories once per list revision and then kept up to date); the
-/// classification clears the rates of the candidates (the exchange overwrites those of the
-/// pairs exchanging continuously, so these are not cleared), and the pass clears those of the last
-/// step's events (a rupture or a B1 exchange need not be a candidate again). Both choices give the
-/// same result, bit for bit. The classification runs on up to list.threads() OpenMP threads
-/// (DemSolver sets it from run.threads; one per PassThreads::minPairsPerThread candidates); the
-/// events and the exchange run serially in list order, so the result is the same for every thread
-/// count.
+/// Speed: candidate pairs are classified in one pass (on up to list.threads() threads), and
+/// events and exchange then run over compact lists; with the force loop's near pairs as
+/// candidates the result is the same bit for bit. How and why: docs/performance.md, "Liquid pass".
 class LiquidTransfer {
 public:
     /// Candidate pairs per thread of the classification (PassThreads; default 5 000).
