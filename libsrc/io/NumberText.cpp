@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <cstdio>
 #include <stdexcept>
 #include <system_error>
 
@@ -12,6 +13,19 @@ std::string exactText(double v) {
     const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
     if (ec != std::errc()) throw std::logic_error("exactText: a double did not fit 32 characters");
     return {buf.data(), end};
+}
+
+std::string durationText(double seconds) {
+    char buf[64];
+    if (seconds < 120.0)
+        std::snprintf(buf, sizeof buf, "%.3g s", seconds);
+    else if (seconds < 7200.0)
+        std::snprintf(buf, sizeof buf, "%.3g min", seconds / 60.0);
+    else if (seconds < 172800.0)
+        std::snprintf(buf, sizeof buf, "%.3g h", seconds / 3600.0);
+    else
+        std::snprintf(buf, sizeof buf, "%.3g days", seconds / 86400.0);
+    return buf;
 }
 
 }  // namespace pendular::io

@@ -1,4 +1,5 @@
-// exactText: the text of a double that every pendular output writes, so that files keep all bits.
+// exactText: the text of a double that every pendular output writes, so that files keep all bits;
+// durationText: a duration as people read it.
 #pragma once
 
 #include <string>
@@ -9,5 +10,9 @@ namespace pendular::io {
 /// 1e-05, 6.02e+23; non-finite values as std::to_chars writes them (nan, -nan, inf, -inf).
 /// Used by the series, tables, summaries of inputs, PVD collections and gnuplot scripts.
 std::string exactText(double v);
+
+/// A duration for people, to three significant digits in the largest fitting unit: "42.5 s",
+/// "9.5 min", "10 h", "3.1 days". For estimates, progress lines and ETAs.
+std::string durationText(double seconds);
 
 }  // namespace pendular::io

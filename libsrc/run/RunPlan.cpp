@@ -4,26 +4,12 @@
 #include <cstdio>
 #include <iomanip>
 
+#include "io/NumberText.hpp"
 #include "run/CostModel.hpp"
 
 namespace pendular::run {
 
-namespace {
-
-std::string durationText(double seconds) {
-    char buf[64];
-    if (seconds < 120.0)
-        std::snprintf(buf, sizeof buf, "%.3g s", seconds);
-    else if (seconds < 7200.0)
-        std::snprintf(buf, sizeof buf, "%.3g min", seconds / 60.0);
-    else if (seconds < 172800.0)
-        std::snprintf(buf, sizeof buf, "%.3g h", seconds / 3600.0);
-    else
-        std::snprintf(buf, sizeof buf, "%.3g days", seconds / 86400.0);
-    return buf;
-}
-
-}  // namespace
+using io::durationText;
 
 double RunPlan::estimatedSeconds() const {
     return particleStepsPerSecond > 0.0 ? particleSteps / particleStepsPerSecond : 0.0;

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iterator>
@@ -17,6 +16,7 @@
 #include "io/CaseDictionary.hpp"
 #include "io/InputError.hpp"
 #include "io/Interrupted.hpp"
+#include "io/NumberText.hpp"
 #include "io/TableWriter.hpp"
 #include "run/SolverRegistry.hpp"
 #include "run/StopRequest.hpp"
@@ -49,17 +49,6 @@ const char* stateText(Sweep::State s) {
             return "failed";
     }
     return "pending";
-}
-
-std::string duration(double seconds) {
-    char buf[64];
-    if (seconds < 120)
-        std::snprintf(buf, sizeof buf, "%.0f s", seconds);
-    else if (seconds < 7200)
-        std::snprintf(buf, sizeof buf, "%.1f min", seconds / 60);
-    else
-        std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
-    return buf;
 }
 
 // Summary entries that are not results (or are nested objects).
@@ -158,12 +147,12 @@ void Sweep::describe(std::ostream& out) const {
     for (const auto& p : points_) width = std::max(width, p.point.name.size() + 2);
     for (const auto& p : points_) {
         out << "  " << std::left << std::setw(static_cast<int>(width)) << p.point.name
-            << std::setw(9) << stateText(p.state) << "estimated " << duration(p.estimatedSeconds)
-            << '\n';
+            << std::setw(9) << stateText(p.state) << "estimated "
+            << io::durationText(p.estimatedSeconds) << '\n';
         if (p.state == State::pending || (p.state == State::failed && options_.retryFailed))
             total += p.estimatedSeconds;
     }
-    out << "  total estimated " << duration(total) << " on one slot\n";
+    out << "  total estimated " << io::durationText(total) << " on one slot\n";
 }
 
 void Sweep::writePointCase(const Point& p) const {
@@ -204,9 +193,9 @@ void Sweep::progress(std::ostream& out, double elapsed, double speedRatio, int s
         }
     }
     out << "regimeMap: " << done << "/" << points_.size() << " done, " << running << " running, "
-        << failed << " failed, " << pending << " pending; " << duration(elapsed) << " elapsed, ETA "
-        << duration(remaining / std::max(slots, 1)) << " (estimates x " << std::setprecision(3)
-        << speedRatio << " from the points done)" << std::endl;
+        << failed << " failed, " << pending << " pending; " << io::durationText(elapsed)
+        << " elapsed, ETA " << io::durationText(remaining / std::max(slots, 1)) << " (estimates x "
+        << std::setprecision(3) << speedRatio << " from the points done)" << std::endl;
 }
 
 int Sweep::run(WorkerPool& pool, std::ostream& out) {
@@ -292,7 +281,7 @@ int Sweep::run(WorkerPool& pool, std::ostream& out) {
         writeStatus(p);
         writeTable();
         out << "regimeMap: " << p.point.name << " " << PointOutcome::text(c->outcome.status)
-            << " after " << duration(c->outcome.wallTime)
+            << " after " << io::durationText(c->outcome.wallTime)
             << (p.message.empty() ? "" : ": " + p.message) << std::endl;
         report = true;
     }
