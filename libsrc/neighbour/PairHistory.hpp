@@ -27,6 +27,10 @@ struct PairHistory {
     /// A liquid bridge exists.
     bool hasBridge = false;
 
+    /// Whether the liquid transfer pass must look at this pair at its next step whatever its
+    /// distance: it holds a bridge, or its surfaces touched at the last transfer step.
+    bool carriesTransferState() const { return hasBridge || transferContact; }
+
     /// Whether this history must survive a rebuild (anything not at its default).
     bool carriesState() const {
         return touched || transferContact || hasBridge || springT.x() != 0.0 ||

@@ -124,8 +124,9 @@ void BinaryCollisionRun::execute() {
         dem.particles().liquid()[i] = (dem.particles().id()[i] == 0 ? film0_ : film1_) * lp0;
     transfer::LiquidTransfer transfer;
     auto liquidRange = [&] {
-        // With bridge forces the pair loop must see the bridge to its rupture.
-        const double range = bridgeForces_.interactionRange(*liquid_, dem, std::nullopt);
+        // A bridge beyond the films' range is a held pair (DemSolver::heldPairs(), kept by the
+        // transfer pass): the pair loop applies its forces up to its rupture.
+        const double range = transfer::LiquidTransfer::interactionRange(*liquid_, dem.particles());
         if (range > dem.interactionRange()) dem.setInteractionRange(1.25 * range);
     };
     liquidRange();
@@ -165,8 +166,8 @@ void BinaryCollisionRun::execute() {
         double bridge = 0.0;
         bool hasBridge = false;
         if (wet) {
-            transfer.apply(*liquid_, dem.particles(), dem.box(), dem.neighbours(),
-                           params_.timeStep);
+            transfer.apply(*liquid_, dem.particles(), dem.box(), dem.neighbours(), params_.timeStep,
+                           nullptr, dem.heldPairs());
             for (const auto& h : dem.neighbours().history()) {
                 if (h.hasBridge) {
                     hasBridge = true;

@@ -29,27 +29,6 @@ BridgeForceInput BridgeForceInput::read(const io::CaseDictionary& dict,
     return in;
 }
 
-double BridgeForceInput::bridgeReach(std::span<const neighbour::PairHistory> history,
-                                     std::optional<std::span<const std::uint32_t>> slots) const {
-    double volume = 0.0;
-    const auto look = [&](const neighbour::PairHistory& h) {
-        if (h.hasBridge) volume = std::max(volume, h.bridgeVolume);
-    };
-    if (slots)
-        for (const std::uint32_t k : *slots) look(history[k]);
-    else
-        for (const auto& h : history) look(h);
-    return (1.0 + 0.5 * parameters.contactAngle()) * std::cbrt(volume);
-}
-
-double BridgeForceInput::interactionRange(
-    const transfer::LiquidModel& model, const solver::DemSolver& dem,
-    std::optional<std::span<const std::uint32_t>> slots) const {
-    const double films = transfer::LiquidTransfer::interactionRange(model, dem.particles());
-    if (!pass.active()) return films;
-    return std::max(films, bridgeReach(dem.neighbours().history(), slots));
-}
-
 std::optional<double> BridgeForceInput::cohesionOverInertia(double density, double diameter,
                                                             double shearRate) const {
     if (capillaryScale() <= 0.0 || !(shearRate > 0.0)) return std::nullopt;

@@ -36,16 +36,6 @@ struct BridgeForceInput {
     /// F_cap/(ρ_p d_p⁴ γ²), if there is a capillary law and a shear rate γ > 0.
     std::optional<double> cohesionOverInertia(double density, double diameter,
                                               double shearRate) const;
-    /// The interaction range the liquid of a run needs [m]: the transfer model's (the films'
-    /// reach), and with bridge forces at least bridgeReach() of the given pairs.
-    double interactionRange(const transfer::LiquidModel& model, const solver::DemSolver& dem,
-                            std::optional<std::span<const std::uint32_t>> slots) const;
-    /// The surface separation up to which the bridges of the listed pairs `slots` (all pairs
-    /// when nullopt) still pull: the largest rupture distance s_r = (1 + θ/2) V_b^{1/3}
-    /// (Eq. 17) among them [m]. The pair loop finds the bridges among its near pairs, so the
-    /// interaction range must reach that far while bridge forces act.
-    double bridgeReach(std::span<const neighbour::PairHistory> history,
-                       std::optional<std::span<const std::uint32_t>> slots) const;
 };
 
 }  // namespace pendular::run

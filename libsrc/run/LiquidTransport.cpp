@@ -76,14 +76,13 @@ void LiquidTransport::initialise(solver::DemSolver& dem) {
 
 void LiquidTransport::beforeStep(solver::DemSolver& dem) {
     // Round the film range up so the list is not rebuilt every time a film grows a little.
-    // With bridge forces the pair loop finds the bridges among its near pairs: they must reach
-    // every bridge up to its rupture (the pairs the transfer pass tracks hold them).
-    const double range =
-        frozen() ? transfer::LiquidTransfer::interactionRange(model_, dem.particles())
-                 : bridgeForces_.interactionRange(model_, dem, transfer_.trackedPairs());
+    // Bridges stretched beyond it are held pairs (DemSolver::heldPairs(), kept by the transfer
+    // pass): the pair loop screens them and lists them among its near pairs, for their forces
+    // and for the transfer pass's rupture test.
+    const double range = transfer::LiquidTransfer::interactionRange(model_, dem.particles());
     if (range > dem.interactionRange()) dem.setInteractionRange(1.25 * range);
-    // The force loop lists the pairs within that range: the transfer pass screens only those
-    // and the pairs that hold a bridge.
+    // The force loop lists the pairs within that range and the held ones, with their
+    // distances: the transfer pass looks at those only.
     dem.setNearPairsWanted(true);
     // The bridges' forces act in the same pair loop (a frozen bed does not move).
     if (!frozen() && bridgeForces_.pass.active() && !dem.bridgeForces().active())
@@ -93,7 +92,7 @@ void LiquidTransport::beforeStep(solver::DemSolver& dem) {
 void LiquidTransport::afterStep(solver::DemSolver& dem) {
     const auto near = dem.nearPairs();
     transfer_.apply(model_, dem.particles(), dem.box(), dem.neighbours(), dem.timeStep(),
-                    near ? &*near : nullptr);
+                    near ? &*near : nullptr, dem.heldPairs());
     const auto b = geometry().layers.applyLiquid(dem.particles(), dem.neighbours(), heldFilm(),
                                                  transfer_.trackedPairs());
     books_.injected += b.injected;

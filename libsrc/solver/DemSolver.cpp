@@ -89,11 +89,20 @@ void DemSolver::syncWithList(int threads) {
 #pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
         for (std::size_t k = 0; k < hist.size(); ++k) touched_[k] = hist[k].touched ? 1 : 0;
     }
+    syncHeld();
     if (!blocks_.sync(list_, threads)) return;
     threadStats_.assign(static_cast<std::size_t>(threads), PairStatistics{});
     while (batches_.size() < static_cast<std::size_t>(threads)) batches_.emplace_back();
     batchSlots_.resize(static_cast<std::size_t>(threads));
     for (auto& slots : batchSlots_) slots.resize(ContactBatch::capacity);
+}
+
+void DemSolver::syncHeld() {
+    if (heldRevision_ == list_.revision() && held_.size() == list_.pairCount()) return;
+    const auto hist = list_.history();
+    held_.resize(hist.size());
+    for (std::size_t k = 0; k < hist.size(); ++k) held_[k] = hist[k].carriesTransferState() ? 1 : 0;
+    heldRevision_ = list_.revision();
 }
 
 double DemSolver::moveBlock(std::size_t i0, std::size_t i1, double& maxInnerOut) {
@@ -325,7 +334,9 @@ void DemSolver::pairRows(const Kernel& law, int tid, int threads, bool select) {
                                 .shift = box_.offset(),
                                 .imageVelocity = box_.imageVelocity(),
                                 .near = nullptr,
+                                .nearDistance2 = nullptr,
                                 .range = range_,
+                                .held = held_.data(),
                                 .vp = vp,
                                 .wp = wp,
                                 .f = f,
@@ -336,7 +347,10 @@ void DemSolver::pairRows(const Kernel& law, int tid, int threads, bool select) {
 
     std::size_t nearCount = 0;
     const bool prefetch = particles_.size() >= settings_.minParticlesToPrefetch;
-    if constexpr (Near) screen.near = near_.block(tid);
+    if constexpr (Near) {
+        screen.near = near_.block(tid);
+        screen.nearDistance2 = near_.distanceBlock(tid);
+    }
     // Forces on particles beyond this thread's block go to its buffers.
     Vec3* __restrict bf = blocks_.forceBuffer(tid);
     Vec3* __restrict bt = blocks_.torqueBuffer(tid);

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <variant>
 #include <vector>
 
@@ -122,11 +123,24 @@ public:
     /// the pair loop list its near pairs (setNearPairsWanted), among which it finds the bridges.
     void setBridgeForces(const BridgePass& bridge);
     const BridgePass& bridgeForces() const { return bridge_; }
-    /// The pairs the last force evaluation found within the interaction range, if wanted and
-    /// still current: evaluated at this step's positions (stepCount() unchanged since), with
-    /// the current list and interactionRange(). Otherwise std::nullopt (e.g. frozen beds after
-    /// their one evaluation, or the step after setInteractionRange()).
+    /// The pairs the last force evaluation found within the interaction range, and the held
+    /// pairs, with their squared distances, if wanted and still current: evaluated at this
+    /// step's positions (stepCount() unchanged since), with the current list and
+    /// interactionRange(). Otherwise std::nullopt (e.g. frozen beds after their one
+    /// evaluation, or the step after setInteractionRange()).
     std::optional<neighbour::NearPairs> nearPairs() const;
+    /// One byte per listed pair: 1 for a held pair, which the pair loop screens and lists among
+    /// its near pairs however far apart (a liquid bridge stretched beyond the interaction
+    /// range, a contact of the last transfer step). Whenever the list changes (a rebuild, an
+    /// import) the flags are set again from the pairs' history
+    /// (PairHistory::carriesTransferState()); in between, the liquid transfer pass sets them
+    /// for the pairs it looked at (transfer::LiquidTransfer::apply), so that the near pairs
+    /// are all it needs to look at in the next step. Flags set on pairs that carry nothing only
+    /// cost time.
+    std::span<std::uint8_t> heldPairs() {
+        syncHeld();
+        return held_;
+    }
 
     core::Particles& particles() { return particles_; }
     const core::Particles& particles() const { return particles_; }
@@ -202,6 +216,8 @@ private:
     /// Re-derives what is kept aligned with the list (contact flags, thread blocks, per-thread
     /// batches) when the list or the thread count changed.
     void syncWithList(int threads);
+    /// Re-derives the held flags from the history when the list changed since they were set.
+    void syncHeld();
 
     core::Particles particles_;
     core::LeesEdwardsBox box_;
@@ -220,6 +236,9 @@ private:
     // Copy of PairHistory::touched, one byte per pair: non-contacts are screened without
     // reading their 64-byte history.
     std::vector<std::uint8_t> touched_;
+    // heldPairs(), and the list revision it was derived for.
+    std::vector<std::uint8_t> held_;
+    std::uint64_t heldRevision_ = ~std::uint64_t{0};
     RowBlocks blocks_;
     InnerList inner_;
     NearPairCollector near_;

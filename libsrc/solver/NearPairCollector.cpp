@@ -5,6 +5,7 @@ namespace pendular::solver {
 
 void NearPairCollector::finish(std::int64_t step, std::uint64_t revision, double range) {
     pairs_.gather();
+    distance2_.gather();
     step_ = step;
     revision_ = revision;
     range_ = range;
@@ -14,7 +15,10 @@ std::optional<neighbour::NearPairs> NearPairCollector::current(std::int64_t step
                                                                std::uint64_t revision,
                                                                double range) const {
     if (!wanted_ || step_ != step || revision_ != revision || range_ != range) return std::nullopt;
-    return neighbour::NearPairs{pairs_.items(), range_};
+    return neighbour::NearPairs{.slots = pairs_.items(),
+                                .range = range_,
+                                .distance2 = distance2_.items(),
+                                .includesHeld = true};
 }
 
 }  // namespace pendular::solver

@@ -11,11 +11,12 @@
 
 namespace pendular::solver {
 
-/// Collects, when wanted (DemSolver::setNearPairsWanted), the slots of the listed pairs within
-/// the interaction range of contact that the pair loop's screening writes (PairScreening::screen
-/// with Near), one output block per thread's pairs, joined in block order: the same slots, in
-/// list order, for any thread count. They are valid for the step, list revision and range they
-/// were found at (docs/performance.md, "The liquid pass on near pairs").
+/// Collects, when wanted (DemSolver::setNearPairsWanted), the slots and squared distances of
+/// the listed pairs within the interaction range of contact, and of the held pairs, that the
+/// pair loop's screening writes (PairScreening::screen with Near), one output block per
+/// thread's pairs, joined in block order: the same pairs, in list order, for any thread count.
+/// They are valid for the step, list revision and range they were found at
+/// (docs/performance.md, "The liquid pass on near pairs").
 class NearPairCollector {
 public:
     void setWanted(bool wanted) { wanted_ = wanted; }
@@ -24,11 +25,17 @@ public:
     /// Before a pair loop (when wanted): room for every pair of each block (at most every pair
     /// is near); block t writes from the first pair of its rows.
     void prepare(const RowBlocks& blocks) {
-        if (wanted_) pairs_.prepare(blocks.pairStarts());
+        if (!wanted_) return;
+        pairs_.prepare(blocks.pairStarts());
+        distance2_.prepare(blocks.pairStarts());
     }
-    /// Where thread tid writes its near pairs, and how many it wrote.
+    /// Where thread tid writes its near pairs and their |d|², and how many it wrote.
     std::uint32_t* block(int tid) { return pairs_.block(tid); }
-    void setCount(int tid, std::size_t count) { pairs_.setCount(tid, count); }
+    double* distanceBlock(int tid) { return distance2_.block(tid); }
+    void setCount(int tid, std::size_t count) {
+        pairs_.setCount(tid, count);
+        distance2_.setCount(tid, count);
+    }
     /// After the pair loop: joins the blocks and records what they are valid for.
     void finish(std::int64_t step, std::uint64_t revision, double range);
     /// The near pairs, if wanted and found at this step, list revision and range; otherwise
@@ -39,6 +46,7 @@ public:
 private:
     bool wanted_ = false;
     core::BlockOutput<std::uint32_t> pairs_;
+    core::BlockOutput<double> distance2_;
     std::int64_t step_ = -1;
     std::uint64_t revision_ = 0;
     double range_ = 0.0;

@@ -16,6 +16,8 @@ std::size_t PairScreening::screen(const Input& in, const std::uint32_t* __restri
     const double length = in.length, halfLength = in.halfLength;
     const double shift = in.shift, imageVelocity = in.imageVelocity;
     std::uint32_t* __restrict near = in.near;
+    double* __restrict nearD2 = in.nearDistance2;
+    const std::uint8_t* __restrict held = in.held;
     const double range = in.range;
     std::size_t m = 0, nn = nearCount;
     for (std::size_t q = q0; q < q1; ++q) {
@@ -65,7 +67,8 @@ std::size_t PairScreening::screen(const Input& in, const std::uint32_t* __restri
         if constexpr (Near) {
             const double reach = sum + range;
             near[nn] = k;
-            nn += dd <= reach * reach * (1.0 + 1e-9) ? 1u : 0u;
+            nearD2[nn] = dd;
+            nn += (dd <= reach * reach * (1.0 + 1e-9)) | (held[k] != 0) ? 1u : 0u;
         }
     }
     nearCount = nn;
@@ -86,7 +89,7 @@ std::size_t PairScreening::selectInner(const Input& in, std::uint32_t k0, std::u
                dz = x[3 * a + 2] - x[3 * b + 2];
         minimumImage(dx, dy, dz, length, halfLength, shift);
         const double reach = r[a] + r[b] + cut;
-        const bool inside = dx * dx + dy * dy + dz * dz < reach * reach;
+        const bool inside = (dx * dx + dy * dy + dz * dz < reach * reach) | (in.held[k] != 0);
         o[m] = k;
         m += inside ? 1u : 0u;
         if (!inside && in.touched[k]) [[unlikely]] {

@@ -29,8 +29,12 @@ public:
         std::uint8_t* touched;      ///< copy of PairHistory::touched, one byte per pair
         neighbour::PairHistory* hist;
         double length, halfLength, shift, imageVelocity;  ///< the Lees–Edwards box
-        std::uint32_t* near;  ///< with Near: slots of the pairs within range of contact
-        double range;         ///< the interaction range [m]
+        std::uint32_t* near;    ///< with Near: slots of the pairs within range of contact
+        double* nearDistance2;  ///< with Near: their |d|²
+        double range;           ///< the interaction range [m]
+        /// One byte per pair: 1 for a held pair (DemSolver::heldPairs()), which is near and
+        /// inner whatever its distance.
+        const std::uint8_t* held;
         /// With Prefetch: what the gather and scatter of a pair read and write.
         const Vec3 *vp, *wp, *f, *t;
         const double* im;
@@ -64,9 +68,9 @@ public:
     /// no branch on contact (about half the pairs of a dense bed touch: a branch would
     /// mispredict often). Resets the spring and flags of pairs that stopped touching, and
     /// updates in.touched. Returns m; slot[c] is the list slot of touching pair c. With Near,
-    /// also appends the slots of the pairs with |d|² <= (r_i + r_j + range)² (1 + 1e-9) at
-    /// in.near[nearCount] (the same way, without a branch). With Prefetch, asks for the lines of
-    /// the pair prefetchAhead places ahead.
+    /// also appends the slots and |d|² of the pairs with |d|² <= (r_i + r_j + range)² (1 + 1e-9)
+    /// or held at in.near[nearCount] and in.nearDistance2[nearCount] (the same way, without a
+    /// branch). With Prefetch, asks for the lines of the pair prefetchAhead places ahead.
     template <bool Near, bool Prefetch>
     [[gnu::noinline]] static std::size_t screen(const Input& in,
                                                 const std::uint32_t* __restrict slots,
@@ -74,10 +78,10 @@ public:
                                                 std::uint32_t* __restrict slot,
                                                 std::size_t& nearCount);
 
-    /// The inner pairs of slots [k0, k1): those with |d| < r_i + r_j + cut (minimumImage),
-    /// written to o (ascending; room for k1 − k0) and counted. A pair left out cannot touch;
-    /// one that touched at the last step (it cannot have moved that far in a step, but nothing
-    /// else would reset it) is reset as screen() resets a pair that stopped touching.
+    /// The inner pairs of slots [k0, k1): those with |d| < r_i + r_j + cut (minimumImage) and
+    /// the held ones, written to o (ascending; room for k1 − k0) and counted. A pair left out
+    /// cannot touch; one that touched at the last step (it cannot have moved that far in a step,
+    /// but nothing else would reset it) is reset as screen() resets a pair that stopped touching.
     [[gnu::noinline]] static std::size_t selectInner(const Input& in, std::uint32_t k0,
                                                      std::uint32_t k1, double cut,
                                                      std::uint32_t* __restrict o);

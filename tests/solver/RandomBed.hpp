@@ -38,6 +38,8 @@ struct RandomBed {
         particles.reorder(list.cellOrder(particles, box));
         list.build(particles, box, 0.0, range);
         touched.assign(list.pairCount(), 0);
+        held.assign(list.pairCount(), 0);
+        nearDistance2.assign(list.pairCount(), 0.0);
         force.assign(n, Vec3::Zero());
         torque.assign(n, Vec3::Zero());
     }
@@ -55,7 +57,9 @@ struct RandomBed {
                 .shift = box.offset(),
                 .imageVelocity = box.imageVelocity(),
                 .near = near,
+                .nearDistance2 = nearDistance2.data(),
                 .range = range,
+                .held = held.data(),
                 .vp = particles.velocity().data(),
                 .wp = particles.angularVelocity().data(),
                 .f = force.data(),
@@ -85,6 +89,8 @@ struct RandomBed {
     neighbour::VerletList list;
     double range;
     std::vector<std::uint8_t> touched;  // the solver's copy of PairHistory::touched
+    std::vector<std::uint8_t> held;     // the solver's held pairs (none here)
+    std::vector<double> nearDistance2;  // the near pairs' |d|²
     std::vector<Vec3> force, torque;
 };
 

@@ -196,7 +196,10 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
     // The transfer pass given the force loop's near pairs (plus the pairs it tracks) must give
     // bit for bit what it gives screening every listed pair, through formations, ruptures and
     // list rebuilds, on 1 and on 2 threads (each against a solver on as many threads: forces,
-    // hence positions, differ between thread counts by round-off).
+    // hence positions, differ between thread counts by round-off). So must the pass that keeps
+    // the solver's held pairs (DemSolver::heldPairs()) and takes the near pairs, which then
+    // include every bridge stretched beyond the range, as its only candidates, with their
+    // distances.
     transfer::LiquidTransfer prep;
     const DemSolver base = preparedBed(prep);
     using Rules = transfer::BridgeRules;
@@ -207,22 +210,23 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
         c.rules = rules;
         const transfer::ModelC model(c);
         for (const int threads : {1, 2}) {
-            DemSolver all = base, near = base;
-            all.setThreads(threads);
-            near.setThreads(threads);
+            DemSolver all = base, near = base, held = base;
+            for (DemSolver* s : {&all, &near, &held}) s->setThreads(threads);
             ASSERT_EQ(near.threadCount(), threads);
-            near.setNearPairsWanted(true);
             // And screening only the inner pairs (DemSettings::innerSkin), which must not change a
             // thing either.
-            near.setInnerSkin(0.02 * kD);
-            transfer::LiquidTransfer tAll, tNear;
+            for (DemSolver* s : {&near, &held}) {
+                s->setNearPairsWanted(true);
+                s->setInnerSkin(0.02 * kD);
+            }
+            transfer::LiquidTransfer tAll, tNear, tHeld;
             // The parallel classification even for this small bed.
-            tAll.setMinPairsPerThread(1);
-            tNear.setMinPairsPerThread(1);
+            for (auto* t : {&tAll, &tNear, &tHeld}) t->setMinPairsPerThread(1);
             std::size_t formations = 0, ruptures = 0, screenedAll = 0, screenedNear = 0;
+            std::size_t heldBeyond = 0;  // near pairs of `held` beyond the range (held only)
             const std::size_t builds0 = all.neighbours().buildCount();
             for (int k = 0; k < 300; ++k) {
-                for (DemSolver* s : {&all, &near}) {
+                for (DemSolver* s : {&all, &near, &held}) {
                     s->setInteractionRange(std::max(s->interactionRange(),
                                                     1.25 * model.interactionRange(s->particles())));
                     s->step();
@@ -230,9 +234,34 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
                 EXPECT_FALSE(all.nearPairs().has_value());
                 const auto np = near.nearPairs();
                 ASSERT_TRUE(np.has_value()) << "step " << k;
+                const auto hp = held.nearPairs();
+                ASSERT_TRUE(hp.has_value()) << "step " << k;
+                ASSERT_EQ(hp->distance2.size(), hp->slots.size());
+                {
+                    const auto& x = held.particles().position();
+                    const auto& r = held.particles().radius();
+                    const auto rows = held.neighbours().pairRows();
+                    const auto nb = held.neighbours().neighbours();
+                    for (std::size_t c = 0; c < hp->slots.size(); ++c) {
+                        const std::uint32_t q = hp->slots[c];
+                        // The distances are those the transfer pass would compute (to round-off
+                        // here: this file is not built with the library's -march=native, whose
+                        // fused multiply-adds round differently; the bit-for-bit check is that
+                        // of the results below).
+                        const double d2 = held.box().squaredDistance(x[rows[q]], x[nb[q]]);
+                        ASSERT_NEAR(hp->distance2[c], d2, 1e-14 * d2);
+                        const double reach = r[rows[q]] + r[nb[q]] + hp->range;
+                        heldBeyond += hp->distance2[c] > reach * reach * (1.0 + 1e-9) ? 1 : 0;
+                    }
+                }
                 tAll.apply(model, all.particles(), all.box(), all.neighbours(), all.timeStep());
                 tNear.apply(model, near.particles(), near.box(), near.neighbours(), near.timeStep(),
                             &*np);
+                tHeld.apply(model, held.particles(), held.box(), held.neighbours(), held.timeStep(),
+                            &*hp, held.heldPairs());
+                // The held path's candidates are exactly the near pairs.
+                ASSERT_EQ(tHeld.statistics().screenedPairs, hp->slots.size());
+                ASSERT_EQ(all.particles().liquid(), held.particles().liquid()) << "step " << k;
                 formations += tAll.statistics().formations;
                 ruptures += tAll.statistics().ruptures;
                 screenedAll += tAll.statistics().screenedPairs;
@@ -245,21 +274,29 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
             EXPECT_GT(near.innerSelectionCount(), near.neighbours().buildCount() - builds0 + 5);
             // The near path was taken (a dense bed has bridges on most listed pairs).
             EXPECT_LT(screenedNear, screenedAll * 4 / 5);
-            const auto ha = all.neighbours().history(), hn = near.neighbours().history();
-            ASSERT_EQ(ha.size(), hn.size());
-            for (std::size_t k = 0; k < ha.size(); ++k) {
-                ASSERT_EQ(ha[k].rateI, hn[k].rateI) << "pair " << k;
-                ASSERT_EQ(ha[k].rateJ, hn[k].rateJ) << "pair " << k;
-                ASSERT_EQ(ha[k].bridgeVolume, hn[k].bridgeVolume) << "pair " << k;
-                ASSERT_EQ(ha[k].hasBridge, hn[k].hasBridge) << "pair " << k;
-                ASSERT_EQ(ha[k].transferContact, hn[k].transferContact) << "pair " << k;
+            // lian keeps bridges stretched beyond the films' range: the held path found them.
+            if (rules.lifetime == Rules::Lifetime::lian) {
+                EXPECT_GT(heldBeyond, 1000u);
+            }
+            for (const DemSolver* other : {&near, &held}) {
+                const auto ha = all.neighbours().history();
+                const auto hn = other->neighbours().history();
+                ASSERT_EQ(ha.size(), hn.size());
+                for (std::size_t k = 0; k < ha.size(); ++k) {
+                    ASSERT_EQ(ha[k].rateI, hn[k].rateI) << "pair " << k;
+                    ASSERT_EQ(ha[k].rateJ, hn[k].rateJ) << "pair " << k;
+                    ASSERT_EQ(ha[k].bridgeVolume, hn[k].bridgeVolume) << "pair " << k;
+                    ASSERT_EQ(ha[k].hasBridge, hn[k].hasBridge) << "pair " << k;
+                    ASSERT_EQ(ha[k].transferContact, hn[k].transferContact) << "pair " << k;
+                }
             }
             std::printf(
                 "[ info     ] %s, %s, %d thread(s): %zu formations, %zu ruptures; screened %.1f %% "
-                "of the pairs\n",
+                "of the pairs; %zu held pairs beyond the range\n",
                 std::string(Rules::name(rules.lifetime)).c_str(),
                 std::string(Rules::name(rules.sharing)).c_str(), threads, formations, ruptures,
-                100.0 * static_cast<double>(screenedNear) / static_cast<double>(screenedAll));
+                100.0 * static_cast<double>(screenedNear) / static_cast<double>(screenedAll),
+                heldBeyond);
         }
     }
 }

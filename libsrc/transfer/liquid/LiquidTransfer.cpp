@@ -25,7 +25,7 @@ constexpr double nearMargin = 1e-12;
 template <class Model, bool FilmContact>
 void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                               const core::LeesEdwardsBox& box, neighbour::VerletList& list,
-                              int threads, bool uniform) {
+                              int threads, bool uniform, std::span<std::uint8_t> heldFlags) {
     constexpr bool bridged = Model::formsBridges;
     const std::size_t nc = candidates_.size();
     const std::uint32_t* cand = candidates_.data();
@@ -40,7 +40,9 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
     activeVolume_.prepare(nc, threads);
     if (bridged && !uniform) activeMobile_.prepare(nc, threads);
     tracked_.prepare(nc, threads);
-    distance2_.resize(nc);
+    const double* given = givenDistance2_;
+    if (!given) distance2_.resize(nc);
+    std::uint8_t* held = heldFlags.empty() ? nullptr : heldFlags.data();
     const double equalMobile = LiquidBridge::equalSphereMobileFraction();
     // s_r(V) = c V^{1/3} (Eq. 17): c³.
     double ruptureCube = 0.0;
@@ -59,10 +61,14 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
         std::uint32_t* tracked = tracked_.block(t);
         const std::size_t c0 = events_.first(t), c1 = events_.first(t + 1);
         std::size_t ne = 0, na = 0, nt = 0;
-        double* __restrict dist2 = distance2_.data();
-        for (std::size_t c = c0; c < c1; ++c) {
-            const std::uint32_t k = cand[c];
-            dist2[c] = box.squaredDistance(x[rows[k]], x[nb[k]]);
+        const double* __restrict dist2 = given;
+        if (!given) {
+            double* __restrict own = distance2_.data();
+            for (std::size_t c = c0; c < c1; ++c) {
+                const std::uint32_t k = cand[c];
+                own[c] = box.squaredDistance(x[rows[k]], x[nb[k]]);
+            }
+            dist2 = own;
         }
         for (std::size_t c = c0; c < c1; ++c) {
             const std::uint32_t k = cand[c];
@@ -72,93 +78,77 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
             neighbour::PairHistory& h = hist[k];
             const double d2 = dist2[c];
             const double rj = r[j];
-            // s_c = |d| − r_i − r_j (Eq. 18) is compared with 0 and with h_i + h_j through
-            // d²; only within round-off of a threshold, or for the rupture of a stretched
-            // bridge, is s_c itself computed (as the plain loop always did).
-            double s = 0.0;
-            bool haveS = false;
-            auto separation = [&] {
-                if (!haveS) {
-                    s = std::sqrt(d2) - ri - rj;
-                    haveS = true;
-                }
-                return s;
-            };
-            // −1: |d| clearly below edge, +1: clearly above, 0: within round-off.
-            auto side = [&](double edge) {
-                const double e2 = edge * edge;
-                return d2 < e2 * (1.0 - nearMargin) ? -1 : (d2 > e2 * (1.0 + nearMargin) ? 1 : 0);
-            };
-            const int c0 = side(ri + rj);
-            const bool contact = c0 == 0 ? separation() < 0.0 : c0 < 0;
-            bool event = false;
-            EventKind kind = EventKind::exchange;
+            // s_c = |d| − r_i − r_j (Eq. 18), computed for every pair (one square root costs
+            // less than the branches that would skip it), is what decides within round-off of
+            // a threshold; elsewhere d² is compared with the threshold's square. The tests are
+            // combined without branches: contact, reach and rupture vary from pair to pair.
+            const double s = std::sqrt(d2) - ri - rj;
+            // |d| is clearly below / clearly above edge (neither: within round-off of it).
+            const auto below = [&](double edge) { return d2 < edge * edge * (1.0 - nearMargin); };
+            const auto above = [&](double edge) { return d2 > edge * edge * (1.0 + nearMargin); };
+            const double sum = ri + rj;
+            const bool contact = below(sum) | (!above(sum) & (s < 0.0));
+            const bool hasBridge = h.hasBridge;
+            bool event = false, rupture = false, formation = false;
             if constexpr (Model::exchangesAtSeparation) {
                 // B1: the first step without contact after a contact (Eqs. 12–13).
                 event = h.transferContact && !contact;
             } else if constexpr (bridged) {
                 const double reach = th[i] + th[j];
-                const int c1 = side(ri + rj + reach);
-                const bool withinReach = c1 == 0 ? separation() <= reach : c1 < 0;
-                if (h.hasBridge) {
-                    // BridgeRules::Lifetime. filmContact: rupture as soon as the films no
-                    // longer touch. lian: rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17,
-                    // docs/physics.md §4 Decision); s_r = c V_b^{1/3} needs a cube root: compare
-                    // cubes, and ask the model only when they are within round-off of each
-                    // other.
-                    if constexpr (FilmContact) {
-                        if (!withinReach) {
-                            event = true;
-                            kind = EventKind::rupture;
-                        }
-                    } else if (!withinReach) {
-                        const double sc = separation();
-                        const double s3 = sc * sc * sc, r3 = ruptureCube * h.bridgeVolume;
-                        if (s3 > r3 * (1.0 + 1e-9) ||
-                            (s3 >= r3 * (1.0 - 1e-9) &&
-                             sc > model.ruptureDistance(h.bridgeVolume))) {
-                            event = true;
-                            kind = EventKind::rupture;
-                        }
-                    }
-                } else if (withinReach) {
-                    event = true;
-                    kind = EventKind::formation;
+                const double edge = sum + reach;
+                const bool withinReach = below(edge) | (!above(edge) & (s <= reach));
+                formation = !hasBridge & withinReach;
+                // BridgeRules::Lifetime. filmContact: rupture as soon as the films no longer
+                // touch. lian: rupture beyond max(s_r(V_b), h_i + h_j) (Eq. 17, docs/physics.md
+                // §4 Decision); s_r = c V_b^{1/3} needs a cube root: compare cubes, and ask the
+                // model only when they are within round-off of each other.
+                if constexpr (FilmContact) {
+                    rupture = hasBridge & !withinReach;
+                } else {
+                    const double vb = h.bridgeVolume;
+                    const double s3 = s * s * s, r3 = ruptureCube * vb;
+                    const bool beyond = s3 > r3 * (1.0 + 1e-9);
+                    const bool close = !beyond & (s3 >= r3 * (1.0 - 1e-9));
+                    const bool stretched = hasBridge & !withinReach;
+                    rupture = stretched & beyond;
+                    if (stretched & close) [[unlikely]]
+                        rupture = s > model.ruptureDistance(vb);
                 }
+                event = formation | rupture;
             }
             if (event) [[unlikely]]
-                events[ne++] = {k, i, j, kind};
+                events[ne++] = {k, i, j,
+                                rupture     ? EventKind::rupture
+                                : formation ? EventKind::formation
+                                            : EventKind::exchange};
             // B2, C: a bridge after this step's events (one held and not ruptured, or formed).
             [[maybe_unused]] bool bridgeAfter = false;
-            if constexpr (bridged)
-                bridgeAfter = h.hasBridge ? !(event && kind == EventKind::rupture) : event;
+            if constexpr (bridged) bridgeAfter = (hasBridge & !rupture) | formation;
             if constexpr (Model::continuous) {
                 // The graph of exchanging pairs, frozen for the step: C the bridges after the
                 // events of the step, A the touching pairs.
                 const bool exchanging = bridged ? bridgeAfter : contact;
-                if (exchanging) {
-                    active[na] = {k, i, j};
-                    activeVolume[na] = h.hasBridge ? h.bridgeVolume : 0.0;
-                    if (bridged && !uniform) {
-                        // Equal spheres (r_j/(r_i + r_j) = 1/2 exactly) share one value.
-                        double scale = 1.0;
-                        if constexpr (requires { model.pairRateScale(ri, rj); })
-                            scale = model.pairRateScale(ri, rj);
-                        activeMobile[na] = {
-                            ri == rj ? equalMobile : LiquidBridge::mobileFraction(ri, rj),
-                            ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri), scale};
-                    }
-                    ++na;
-                } else {
-                    h.rateI = h.rateJ = 0.0;  // the exchange writes those of active pairs
+                active[na] = {k, i, j};
+                activeVolume[na] = hasBridge ? h.bridgeVolume : 0.0;
+                if (bridged && !uniform) {
+                    // Equal spheres (r_j/(r_i + r_j) = 1/2 exactly) share one value.
+                    double scale = 1.0;
+                    if constexpr (requires { model.pairRateScale(ri, rj); })
+                        scale = model.pairRateScale(ri, rj);
+                    activeMobile[na] = {
+                        ri == rj ? equalMobile : LiquidBridge::mobileFraction(ri, rj),
+                        ri == rj ? equalMobile : LiquidBridge::mobileFraction(rj, ri), scale};
                 }
-            } else {
-                h.rateI = h.rateJ = 0.0;  // events set theirs again (apply)
+                na += exchanging ? 1u : 0u;
             }
-            if (h.transferContact != contact) h.transferContact = contact;
+            // The exchange writes the rates of the active pairs, the events theirs (apply).
+            h.rateI = 0.0;
+            h.rateJ = 0.0;
+            h.transferContact = contact;
             // Still carrying transfer state after this step's events: screened again next
             // step whatever its distance.
             const bool keeps = contact || bridgeAfter;
+            if (held) held[k] = keeps ? 1 : 0;
             tracked[nt] = k;
             nt += keeps ? 1u : 0u;
         }
@@ -176,13 +166,18 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
 }
 
 void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
-                                      double neededRange) {
+                                      std::span<const std::uint8_t> held, double neededRange) {
     const std::size_t np = list.pairCount();
     const auto hist = list.history();
     // The near pairs cover every contact and every formation (films touch within
     // h_i + h_j <= 2 max h) if their range is the model's; bridges and contacts of the last step
     // are in tracked_.
     const bool useNear = near != nullptr && near->range >= neededRange;
+    // With the held pairs among them (the flags this pass keeps, and the list's change sets
+    // from the history) the near pairs are the candidates, with their distances.
+    const bool nearOnly = useNear && near->includesHeld && !held.empty() &&
+                          near->distance2.size() == near->slots.size();
+    givenDistance2_ = nearOnly ? near->distance2.data() : nullptr;
     const bool sameList = trackedList_ == &list && trackedRevision_ == list.revision();
     if (!sameList) {
         // New list (rebuild, import) or first step: rates carried from the old list are
@@ -194,7 +189,7 @@ void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbo
             neighbour::PairHistory& h = hist[k];
             h.rateI = h.rateJ = 0.0;
             tracked[nt] = static_cast<std::uint32_t>(k);
-            nt += useNear && (h.hasBridge || h.transferContact) ? 1u : 0u;
+            nt += useNear && !nearOnly && h.carriesTransferState() ? 1u : 0u;
         }
         tracked_.setCount(0, nt);
         tracked_.gather();
@@ -204,7 +199,9 @@ void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbo
         for (const std::uint32_t k : rated_) hist[k].rateI = hist[k].rateJ = 0.0;
     }
     candidates_.clear();
-    if (useNear) {
+    if (nearOnly) {
+        candidates_.assign(near->slots.begin(), near->slots.end());
+    } else if (useNear) {
         candidates_.resize(near->slots.size() + tracked_.size());
         const auto end = std::set_union(near->slots.begin(), near->slots.end(), tracked_.begin(),
                                         tracked_.end(), candidates_.begin());
@@ -539,8 +536,8 @@ void LiquidTransfer::integrate(const Model& model, core::Particles& p, neighbour
 
 template <class Model>
 void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::LeesEdwardsBox& box,
-                           neighbour::VerletList& list, double dt,
-                           const neighbour::NearPairs* near) {
+                           neighbour::VerletList& list, double dt, const neighbour::NearPairs* near,
+                           std::span<std::uint8_t> held) {
     if (!(dt > 0.0)) throw std::invalid_argument("LiquidTransfer: time step must be positive");
     if (list.offsets().size() != p.size() + 1)
         throw std::logic_error("LiquidTransfer: neighbour list not built for these particles");
@@ -567,7 +564,8 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
             limit_.assign(n, 1.0);
             demanded_.assign(n, 0);
         }
-        chooseCandidates(list, near, Model::formsBridges ? 2.0 * maxThickness : 0.0);
+        if (held.size() != list.pairCount()) held = {};
+        chooseCandidates(list, near, held, Model::formsBridges ? 2.0 * maxThickness : 0.0);
         stats_.screenedPairs = candidates_.size();
         const int threads = passThreads_.forPairs(list.threads(), candidates_.size());
         // The bridge rules (BridgeRules) are read once per step and become template
@@ -579,9 +577,9 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         }
         if (filmContact) {
             if constexpr (Model::formsBridges)
-                classify<Model, true>(model, p, box, list, threads, uniform);
+                classify<Model, true>(model, p, box, list, threads, uniform, held);
         } else {
-            classify<Model, false>(model, p, box, list, threads, uniform);
+            classify<Model, false>(model, p, box, list, threads, uniform, held);
         }
         eventContinues_.assign(events_.size(), 0);
         if constexpr (Model::exchangesAtSeparation || Model::formsBridges)
@@ -618,8 +616,8 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
 
 void LiquidTransfer::apply(const LiquidModel& model, core::Particles& p,
                            const core::LeesEdwardsBox& box, neighbour::VerletList& list, double dt,
-                           const neighbour::NearPairs* near) {
-    std::visit([&](const auto& m) { apply(m, p, box, list, dt, near); }, model);
+                           const neighbour::NearPairs* near, std::span<std::uint8_t> held) {
+    std::visit([&](const auto& m) { apply(m, p, box, list, dt, near, held); }, model);
 }
 
 double LiquidTransfer::interactionRange(const LiquidModel& model, const core::Particles& p) {
@@ -627,14 +625,19 @@ double LiquidTransfer::interactionRange(const LiquidModel& model, const core::Pa
 }
 
 template void LiquidTransfer::apply(const NoLiquid&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*,
+                                    std::span<std::uint8_t>);
 template void LiquidTransfer::apply(const ModelA&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*,
+                                    std::span<std::uint8_t>);
 template void LiquidTransfer::apply(const ModelB1&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*,
+                                    std::span<std::uint8_t>);
 template void LiquidTransfer::apply(const ModelB2&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*,
+                                    std::span<std::uint8_t>);
 template void LiquidTransfer::apply(const ModelC&, core::Particles&, const core::LeesEdwardsBox&,
-                                    neighbour::VerletList&, double, const neighbour::NearPairs*);
+                                    neighbour::VerletList&, double, const neighbour::NearPairs*,
+                                    std::span<std::uint8_t>);
 
 }  // namespace pendular::transfer

@@ -49,8 +49,12 @@ namespace pendular::transfer {
 /// Model `none` only clears the rates.
 ///
 /// Speed: candidate pairs are classified in one pass (on up to list.threads() threads), and
-/// events and exchange then run over compact lists; with the force loop's near pairs as
-/// candidates the result is the same bit for bit. How and why: docs/performance.md, "Liquid pass".
+/// events and exchange then run over compact lists. The candidates are every listed pair, or
+/// the force loop's near pairs and the pairs this pass tracks, or, when the near pairs include
+/// the solver's held pairs and apply() is given their flags (solver::DemSolver::heldPairs(),
+/// which it then keeps: 1 for every pair it tracks), the near pairs alone, with the distances
+/// the force loop computed: the force pass screens, this pass only classifies. Every choice
+/// gives the same result bit for bit. How and why: docs/performance.md, "Liquid pass".
 class LiquidTransfer {
 public:
     /// Candidate pairs per thread of the classification (PassThreads; default 5 000).
@@ -67,16 +71,17 @@ public:
         std::size_t limitedParticles = 0;  ///< particles whose takings were scaled down
     };
 
-    /// One step Δt [s] of a concrete model.
-    /// One step Δt [s] of a concrete model; near (optional) as in the class comment.
+    /// One step Δt [s] of a concrete model; near and held (optional) as in the class comment
+    /// (held is ignored unless it has one flag per listed pair).
     template <class Model>
     void apply(const Model& model, core::Particles& particles, const core::LeesEdwardsBox& box,
-               neighbour::VerletList& list, double dt, const neighbour::NearPairs* near = nullptr);
+               neighbour::VerletList& list, double dt, const neighbour::NearPairs* near = nullptr,
+               std::span<std::uint8_t> held = {});
 
     /// One step Δt [s] of whichever model the variant holds (one std::visit per step).
     void apply(const LiquidModel& model, core::Particles& particles,
                const core::LeesEdwardsBox& box, neighbour::VerletList& list, double dt,
-               const neighbour::NearPairs* near = nullptr);
+               const neighbour::NearPairs* near = nullptr, std::span<std::uint8_t> held = {});
 
     /// Slots (ascending) of the pairs that hold a bridge or touch after the last apply(), for
     /// the list it ran on: every bridge of that list is among them (e.g. for the dry layer,
@@ -106,13 +111,13 @@ private:
 
     /// candidates_: near pairs ∪ tracked_, or every pair (see the class comment).
     void chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
-                          double neededRange);
+                          std::span<const std::uint8_t> held, double neededRange);
     /// Uniform: all particles have the same radius (every φ_mobile is that of equal spheres).
     /// FilmContact: BridgeRules::Lifetime::filmContact (bridge models only).
     template <class Model, bool FilmContact>
     void classify(const Model& model, const core::Particles& particles,
                   const core::LeesEdwardsBox& box, neighbour::VerletList& list, int threads,
-                  bool uniform);
+                  bool uniform, std::span<std::uint8_t> held);
     template <class Model>
     void applyEvents(const Model& model, core::Particles& particles, neighbour::VerletList& list);
     /// Shared: BridgeRules::Sharing::sharedAmongBridges (model C only).
@@ -158,23 +163,29 @@ private:
     std::vector<double> filmStage_, diagonal_;
     std::vector<std::uint32_t> pairCount_, bridgeCount_;
     std::vector<Mobile> sharedMobile_;
-    std::vector<double> distance2_;  // per candidate: |d|² (classify's first loop)
+    std::vector<double> distance2_;           // per candidate: |d|² (classify's first loop)
+    const double* givenDistance2_ = nullptr;  // the near pairs' |d|², when they are the candidates
 };
 
 extern template void LiquidTransfer::apply(const NoLiquid&, core::Particles&,
                                            const core::LeesEdwardsBox&, neighbour::VerletList&,
-                                           double, const neighbour::NearPairs*);
+                                           double, const neighbour::NearPairs*,
+                                           std::span<std::uint8_t>);
 extern template void LiquidTransfer::apply(const ModelA&, core::Particles&,
                                            const core::LeesEdwardsBox&, neighbour::VerletList&,
-                                           double, const neighbour::NearPairs*);
+                                           double, const neighbour::NearPairs*,
+                                           std::span<std::uint8_t>);
 extern template void LiquidTransfer::apply(const ModelB1&, core::Particles&,
                                            const core::LeesEdwardsBox&, neighbour::VerletList&,
-                                           double, const neighbour::NearPairs*);
+                                           double, const neighbour::NearPairs*,
+                                           std::span<std::uint8_t>);
 extern template void LiquidTransfer::apply(const ModelB2&, core::Particles&,
                                            const core::LeesEdwardsBox&, neighbour::VerletList&,
-                                           double, const neighbour::NearPairs*);
+                                           double, const neighbour::NearPairs*,
+                                           std::span<std::uint8_t>);
 extern template void LiquidTransfer::apply(const ModelC&, core::Particles&,
                                            const core::LeesEdwardsBox&, neighbour::VerletList&,
-                                           double, const neighbour::NearPairs*);
+                                           double, const neighbour::NearPairs*,
+                                           std::span<std::uint8_t>);
 
 }  // namespace pendular::transfer
