@@ -15,7 +15,8 @@ namespace pendular::solver {
 /// applied by DemSolver's pair loop to the pairs of each batch that hold a liquid bridge
 /// (PairHistory::hasBridge, volume V_b as the transfer model carries it). Those pairs are among
 /// the batch's near pairs (PairScreening::screen with Near: every pair within the interaction
-/// range of contact, which covers every bridge up to its rupture), so the force pass visits
+/// range of contact, and the held pairs, DemSolver::heldPairs(), which include every bridge up
+/// to its rupture), so the force pass visits
 /// bridged pairs beyond contact without screening the list again. A bridge acts from the step
 /// after the transfer pass formed it to the step the pass ruptures it; each law is zero beyond
 /// its rupture distance and for an empty bridge (cohesion::BridgeLane).
