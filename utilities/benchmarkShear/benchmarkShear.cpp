@@ -368,7 +368,8 @@ int main(int argc, char** argv) {
             const std::size_t selections0 = dem.innerSelectionCount();
             const auto t0 = std::chrono::steady_clock::now();
             // Per-step means of the liquid pass's pair counts (for --parts).
-            double candidates = 0.0, exchanging = 0.0, formations = 0.0, ruptures = 0.0;
+            double candidates = 0.0, exchanging = 0.0, formations = 0.0, ruptures = 0.0,
+                   subSteps = 0.0;
             for (long s = 0; s < timed; ++s) {
                 advance();
                 if (liquid && parts) {
@@ -377,6 +378,7 @@ int main(int argc, char** argv) {
                     exchanging += static_cast<double>(st.activePairs);
                     formations += static_cast<double>(st.formations);
                     ruptures += static_cast<double>(st.ruptures);
+                    subSteps += static_cast<double>(st.subSteps);
                 }
             }
             const double sec =
@@ -396,7 +398,8 @@ int main(int argc, char** argv) {
                           << candidates / static_cast<double>(timed) << ", exchanging "
                           << exchanging / static_cast<double>(timed) << ", bridges formed "
                           << formations / static_cast<double>(timed) << ", ruptured "
-                          << ruptures / static_cast<double>(timed) << "\n";
+                          << ruptures / static_cast<double>(timed) << ", exchange sub-steps "
+                          << subSteps / static_cast<double>(timed) << "\n";
             }
             if (threads > 1)
                 std::cerr << c->name << " thread round trip: " << roundTripText(tripBefore)
