@@ -12,6 +12,7 @@
 #include <cstring>
 #include <numbers>
 #include <random>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -22,6 +23,9 @@
 #include "transfer/heat/HeatTransfer.hpp"
 #include "transfer/liquid/LiquidBridge.hpp"
 #include "transfer/liquid/LiquidTransfer.hpp"
+#include "transfer/liquid/ModelA.hpp"
+#include "transfer/liquid/ModelB1.hpp"
+#include "transfer/liquid/ModelB2.hpp"
 #include "transfer/liquid/ModelC.hpp"
 
 namespace pendular::solver {
@@ -299,6 +303,74 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
                 heldBeyond);
         }
     }
+}
+
+TEST(Threads, HeldPathEqualsScreeningEveryPairForModelsABAndB) {
+    SKIP_IN_THREADS2_RUN();
+    // Models A, B1 and B2 on the held path (the near pairs alone, with the solver's held pairs)
+    // give bit for bit what screening every listed pair gives. B1 has no range: the pairs that
+    // just stopped touching, whose exchange it makes, are found only as held pairs (contacts of
+    // the last transfer step).
+    transfer::LiquidTransfer prep;
+    const DemSolver base = preparedBed(prep);
+    const double lp0 = liquidModel().referenceFilm();
+    auto check = [&](const auto& model, const char* name) {
+        for (const int threads : {1, 2}) {
+            DemSolver all = base, held = base;
+            for (DemSolver* s : {&all, &held}) s->setThreads(threads);
+            held.setNearPairsWanted(true);
+            held.setInnerSkin(0.02 * kD);
+            transfer::LiquidTransfer tAll, tHeld;
+            tAll.setMinPairsPerThread(1);
+            tHeld.setMinPairsPerThread(1);
+            std::size_t events = 0, heldBeyond = 0;
+            for (int k = 0; k < 200; ++k) {
+                for (DemSolver* s : {&all, &held}) {
+                    s->setInteractionRange(std::max(s->interactionRange(),
+                                                    1.25 * model.interactionRange(s->particles())));
+                    s->step();
+                }
+                const auto hp = held.nearPairs();
+                ASSERT_TRUE(hp.has_value()) << name << " step " << k;
+                const auto& r = held.particles().radius();
+                const auto rows = held.neighbours().pairRows();
+                const auto nb = held.neighbours().neighbours();
+                for (std::size_t c = 0; c < hp->slots.size(); ++c) {
+                    const double reach = r[rows[hp->slots[c]]] + r[nb[hp->slots[c]]] + hp->range;
+                    heldBeyond += hp->distance2[c] > reach * reach * (1.0 + 1e-9) ? 1 : 0;
+                }
+                tAll.apply(model, all.particles(), all.box(), all.neighbours(), all.timeStep());
+                tHeld.apply(model, held.particles(), held.box(), held.neighbours(), held.timeStep(),
+                            &*hp, held.heldPairs());
+                ASSERT_EQ(tHeld.statistics().screenedPairs, hp->slots.size());
+                events += tAll.statistics().exchanges + tAll.statistics().formations +
+                          tAll.statistics().ruptures;
+                ASSERT_EQ(all.particles().liquid(), held.particles().liquid())
+                    << name << " step " << k;
+            }
+            const auto ha = all.neighbours().history(), hh = held.neighbours().history();
+            ASSERT_EQ(ha.size(), hh.size());
+            for (std::size_t k = 0; k < ha.size(); ++k) {
+                ASSERT_EQ(ha[k].rateI, hh[k].rateI) << name << " pair " << k;
+                ASSERT_EQ(ha[k].rateJ, hh[k].rateJ) << name << " pair " << k;
+                ASSERT_EQ(ha[k].bridgeVolume, hh[k].bridgeVolume) << name << " pair " << k;
+                ASSERT_EQ(ha[k].transferContact, hh[k].transferContact) << name << " pair " << k;
+            }
+            std::printf(
+                "[ info     ] %s, %d thread(s): %zu events, %zu held pairs beyond the range\n",
+                name, threads, events, heldBeyond);
+            if (std::string(name) != "A") {
+                EXPECT_GT(events, 100u) << name;
+            }
+            // B1: the pairs that separated in a step are beyond its zero range.
+            if (std::string(name) == "B1") {
+                EXPECT_GT(heldBeyond, 100u);
+            }
+        }
+    };
+    check(transfer::ModelA({lp0, 10.0 * kGamma}), "A");
+    check(transfer::ModelB1({lp0}), "B1");
+    check(transfer::ModelB2({lp0}), "B2");
 }
 
 TEST(Threads, HeatPassOnNearPairsEqualsScreeningEveryPair) {
