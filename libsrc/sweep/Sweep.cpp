@@ -295,6 +295,39 @@ int Sweep::run(WorkerPool& pool, std::ostream& out) {
                                           [](const Point& p) { return p.state == State::failed; }));
 }
 
+namespace {
+
+/// A polydisperse point's per-class results (summary.json's sizeClasses) as columns: the
+/// numbers of class k as `sizeClass<k>.<key>` (e.g. sizeClass0.Zc, sizeClass0.filmOverH0) and
+/// those of the pairing of classes a <= b as `sizeClassPairing<a>-<b>.<key>` (e.g. the share
+/// of the conductive flux, sizeClassPairing0-1.qcondShare), so that a sweep over the size
+/// distribution tabulates the segregation of its liquid.
+void flattenSizeClasses(nlohmann::json& summary) {
+    if (!summary.contains("sizeClasses") || !summary["sizeClasses"].is_object()) return;
+    const nlohmann::json block = summary["sizeClasses"];
+    if (block.contains("classes") && block["classes"].is_array()) {
+        const auto& classes = block["classes"];
+        for (std::size_t c = 0; c < classes.size(); ++c)
+            for (const auto& [key, v] : classes[c].items())
+                if (v.is_number()) summary["sizeClass" + std::to_string(c) + "." + key] = v;
+    }
+    if (block.contains("pairings") && block["pairings"].is_array()) {
+        for (const auto& pairing : block["pairings"]) {
+            if (!pairing.contains("classes") || !pairing["classes"].is_array() ||
+                pairing["classes"].size() != 2 || !pairing["classes"][0].is_number_integer() ||
+                !pairing["classes"][1].is_number_integer())
+                continue;
+            const std::string head = "sizeClassPairing" +
+                                     std::to_string(pairing["classes"][0].get<long>()) + "-" +
+                                     std::to_string(pairing["classes"][1].get<long>()) + ".";
+            for (const auto& [key, v] : pairing.items())
+                if (v.is_number()) summary[head + key] = v;
+        }
+    }
+}
+
+}  // namespace
+
 void Sweep::writeTable() const {
     // The summaries of the points that are done, and the union of their result keys.
     std::vector<nlohmann::json> summaries(points_.size());
@@ -313,6 +346,7 @@ void Sweep::writeTable() const {
                 for (const auto& [key, v] : nested.items())
                     if (v.is_primitive()) summaries[k][std::string(block) + "." + key] = v;
             }
+            flattenSizeClasses(summaries[k]);
         } catch (const nlohmann::json::exception&) {
             continue;
         }

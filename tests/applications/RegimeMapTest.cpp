@@ -118,6 +118,49 @@ TEST(RegimeMap, ThreePointsSeriallyGiveATableOfTheirSummaries) {
               comparableTable(c.path() / "postProcessing" / "sweep.csv"));
 }
 
+TEST(RegimeMap, APolydisperseSweepTabulatesItsSizeClasses) {
+    // Two spreads of the polydisperse tutorial: the per-class results and the pairings' shares
+    // of the conductive flux of each point's summary become columns of the sweep table.
+    CaseCopy c("shearFlowLiquid/polydisperse");
+    std::ofstream(c.path() / "system" / "sweepDict")
+        << "[sweep]\nsolver = shearFlowLiquid\nsteadyState = false\n\n[values]\n"
+        << "particles.sizeSpread = 0.1 0.25\n";
+    std::ofstream(c.path() / "system" / "controlDict")
+        << "[run]\nendStrain = 0.04\naverageFromStrain = 0.02\nstepsPerContactTime = 50\n"
+        << "[write]\nprogressInterval = 0\nsizeClasses = 3\n";
+    std::string pp = readFile(c.path() / "constant" / "particleProperties");
+    pp.replace(pp.find("boxLength = 15"), 14, "boxLength = 9");
+    std::ofstream(c.path() / "constant" / "particleProperties") << pp;
+    const auto r = runApplication("regimeMap", c.path(), "");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const SeriesReader t(c.path() / "postProcessing" / "sweep.csv");
+    ASSERT_EQ(t.rows(), 2u);
+    const auto names = t.text("point");
+    std::size_t checked = 0;
+    for (std::size_t row = 0; row < t.rows(); ++row) {
+        std::ifstream in(c.path() / "points" / names[row] / "postProcessing" / "summary.json");
+        const auto s = nlohmann::json::parse(in);
+        const auto& classes = s.at("sizeClasses").at("classes");
+        ASSERT_EQ(classes.size(), 3u) << names[row];
+        for (std::size_t k = 0; k < classes.size(); ++k)
+            for (const std::string key : {"Zc", "Zb", "lowerDiameter", "ZcError"}) {
+                EXPECT_EQ(t.numbers("sizeClass" + std::to_string(k) + "." + key)[row],
+                          classes[k].at(key).get<double>())
+                    << names[row] << " class " << k << " " << key;
+                ++checked;
+            }
+        for (const auto& pairing : s.at("sizeClasses").at("pairings")) {
+            const std::string column =
+                "sizeClassPairing" + std::to_string(pairing.at("classes")[0].get<long>()) + "-" +
+                std::to_string(pairing.at("classes")[1].get<long>()) + ".qcondShare";
+            EXPECT_EQ(t.numbers(column)[row], pairing.at("qcondShare").get<double>())
+                << names[row] << " " << column;
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 2u * (3u * 4u + 6u));
+}
+
 TEST(RegimeMap, AKilledSweepContinuesWhereItStopped) {
     // Two short points and a long one (largest first: the long one starts, and with two jobs
     // the short ones finish while it runs).
