@@ -25,10 +25,11 @@ constexpr double nearMargin = 1e-12;
 template <class Model, bool FilmContact>
 void LiquidTransfer::classify(const Model& model, const core::Particles& p,
                               const core::LeesEdwardsBox& box, neighbour::VerletList& list,
-                              int threads, bool uniform, std::span<std::uint8_t> heldFlags) {
+                              int threads, bool uniform, const Candidates& candidates,
+                              std::span<std::uint8_t> heldFlags) {
     constexpr bool bridged = Model::formsBridges;
-    const std::size_t nc = candidates_.size();
-    const std::uint32_t* cand = candidates_.data();
+    const std::size_t nc = candidates.slots.size();
+    const std::uint32_t* cand = candidates.slots.data();
     const auto rows = list.pairRows();
     const auto nb = list.neighbours();
     const auto hist = list.history();
@@ -40,7 +41,7 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
     activeVolume_.prepare(nc, threads);
     if (bridged && !uniform) activeMobile_.prepare(nc, threads);
     tracked_.prepare(nc, threads);
-    const double* given = givenDistance2_;
+    const double* given = candidates.distance2;
     if (!given) distance2_.resize(nc);
     std::uint8_t* held = heldFlags.empty() ? nullptr : heldFlags.data();
     const double equalMobile = LiquidBridge::equalSphereMobileFraction();
@@ -165,8 +166,10 @@ void LiquidTransfer::classify(const Model& model, const core::Particles& p,
     tracked_.gather();
 }
 
-void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
-                                      std::span<const std::uint8_t> held, double neededRange) {
+LiquidTransfer::Candidates LiquidTransfer::chooseCandidates(neighbour::VerletList& list,
+                                                            const neighbour::NearPairs* near,
+                                                            std::span<const std::uint8_t> held,
+                                                            double neededRange) {
     const std::size_t np = list.pairCount();
     const auto hist = list.history();
     // The near pairs cover every contact and every formation (films touch within
@@ -177,7 +180,6 @@ void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbo
     // from the history) the near pairs are the candidates, with their distances.
     const bool nearOnly = useNear && near->includesHeld && !held.empty() &&
                           near->distance2.size() == near->slots.size();
-    givenDistance2_ = nearOnly ? near->distance2.data() : nullptr;
     const bool sameList = trackedList_ == &list && trackedRevision_ == list.revision();
     if (!sameList) {
         // New list (rebuild, import) or first step: rates carried from the old list are
@@ -198,10 +200,9 @@ void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbo
         // their rates), except some of its events (ruptures, B1 exchanges): clear those.
         for (const std::uint32_t k : rated_) hist[k].rateI = hist[k].rateJ = 0.0;
     }
+    if (nearOnly) return {near->slots, near->distance2.data()};
     candidates_.clear();
-    if (nearOnly) {
-        candidates_.assign(near->slots.begin(), near->slots.end());
-    } else if (useNear) {
+    if (useNear) {
         candidates_.resize(near->slots.size() + tracked_.size());
         const auto end = std::set_union(near->slots.begin(), near->slots.end(), tracked_.begin(),
                                         tracked_.end(), candidates_.begin());
@@ -210,6 +211,7 @@ void LiquidTransfer::chooseCandidates(neighbour::VerletList& list, const neighbo
         candidates_.resize(np);
         for (std::size_t k = 0; k < np; ++k) candidates_[k] = static_cast<std::uint32_t>(k);
     }
+    return {candidates_, nullptr};
 }
 
 void LiquidTransfer::countBridgesAfterEvents(std::size_t n, const neighbour::VerletList& list) {
@@ -565,9 +567,10 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
             demanded_.assign(n, 0);
         }
         if (held.size() != list.pairCount()) held = {};
-        chooseCandidates(list, near, held, Model::formsBridges ? 2.0 * maxThickness : 0.0);
-        stats_.screenedPairs = candidates_.size();
-        const int threads = passThreads_.forPairs(list.threads(), candidates_.size());
+        const Candidates candidates =
+            chooseCandidates(list, near, held, Model::formsBridges ? 2.0 * maxThickness : 0.0);
+        stats_.screenedPairs = candidates.slots.size();
+        const int threads = passThreads_.forPairs(list.threads(), candidates.slots.size());
         // The bridge rules (BridgeRules) are read once per step and become template
         // arguments: the pair loops see them as constants.
         bool filmContact = false, shared = false;
@@ -577,9 +580,9 @@ void LiquidTransfer::apply(const Model& model, core::Particles& p, const core::L
         }
         if (filmContact) {
             if constexpr (Model::formsBridges)
-                classify<Model, true>(model, p, box, list, threads, uniform, held);
+                classify<Model, true>(model, p, box, list, threads, uniform, candidates, held);
         } else {
-            classify<Model, false>(model, p, box, list, threads, uniform, held);
+            classify<Model, false>(model, p, box, list, threads, uniform, candidates, held);
         }
         eventContinues_.assign(events_.size(), 0);
         if constexpr (Model::exchangesAtSeparation || Model::formsBridges)

@@ -109,15 +109,21 @@ private:
         double rate;  // k_ij/k = ModelC::pairRateScale (Eq. 21 with unequal radii)
     };
 
-    /// candidates_: near pairs ∪ tracked_, or every pair (see the class comment).
-    void chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
-                          std::span<const std::uint8_t> held, double neededRange);
+    /// The pairs a step classifies, and their |d|² if the force loop computed them (else null).
+    struct Candidates {
+        std::span<const std::uint32_t> slots;
+        const double* distance2;
+    };
+    /// The near pairs themselves (with held flags), near pairs ∪ tracked_ or every pair, the
+    /// latter two in candidates_ (see the class comment).
+    Candidates chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
+                                std::span<const std::uint8_t> held, double neededRange);
     /// Uniform: all particles have the same radius (every φ_mobile is that of equal spheres).
     /// FilmContact: BridgeRules::Lifetime::filmContact (bridge models only).
     template <class Model, bool FilmContact>
     void classify(const Model& model, const core::Particles& particles,
                   const core::LeesEdwardsBox& box, neighbour::VerletList& list, int threads,
-                  bool uniform, std::span<std::uint8_t> held);
+                  bool uniform, const Candidates& candidates, std::span<std::uint8_t> held);
     template <class Model>
     void applyEvents(const Model& model, core::Particles& particles, neighbour::VerletList& list);
     /// Shared: BridgeRules::Sharing::sharedAmongBridges (model C only).
@@ -163,8 +169,7 @@ private:
     std::vector<double> filmStage_, diagonal_;
     std::vector<std::uint32_t> pairCount_, bridgeCount_;
     std::vector<Mobile> sharedMobile_;
-    std::vector<double> distance2_;           // per candidate: |d|² (classify's first loop)
-    const double* givenDistance2_ = nullptr;  // the near pairs' |d|², when they are the candidates
+    std::vector<double> distance2_;  // per candidate: |d|² (classify's first loop)
 };
 
 extern template void LiquidTransfer::apply(const NoLiquid&, core::Particles&,
