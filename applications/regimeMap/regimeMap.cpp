@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
                     "them in the base case");
             sweep::Sweep s(so);
             if (o.dryRun) {
-                s.describe(std::cout);
+                s.describe(std::cout, io::CaseLock::holder(o.caseDir));
                 return;
             }
             const auto lock = io::CaseLock::acquire(o.caseDir, "regimeMap");

@@ -13,6 +13,7 @@ namespace {
 
 constexpr const char* endStrainKey = "run.endStrain";
 constexpr const char* averageFromKey = "run.averageFromStrain";
+constexpr const char* toleranceKey = "run.steadyTolerance";
 
 std::optional<double> number(const std::string& text) {
     double v = 0.0;
@@ -105,6 +106,18 @@ void RunInputs::checkRestart(const io::CheckpointFile& f, const std::string& app
                                " is at or below the checkpoint's strain " +
                                std::to_string(at.strain) +
                                ": nothing is left to run (raise it to continue)");
+        }
+    }
+    // A converged run is done at its tolerance; only a tighter one leaves something to run.
+    if (at.endCriterion == "converged" && describe(now, endStrainKey) == "auto") {
+        const std::string before = describe(old, toleranceKey), after = describe(now, toleranceKey);
+        const auto tight = number(before), tighter = number(after);
+        if (!tight || !tighter || *tighter >= *tight) {
+            problems.push_back("the checkpointed run converged (run.endStrain = auto) at strain " +
+                               std::to_string(at.strain) + " with " + toleranceKey + " = " +
+                               before + ", and " + toleranceKey + " = " + after +
+                               " is not tighter: nothing is left to run (tighten " + toleranceKey +
+                               " below " + before + " to continue)");
         }
     }
     if (changed.empty() && problems.empty()) return;

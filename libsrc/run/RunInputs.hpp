@@ -20,7 +20,10 @@ namespace pendular::run {
 ///    write.*; run.averageFromStrain may change only while no average has started and not to
 ///    below the checkpoint's strain (the samples before it were not taken). Every changed key
 ///    is listed with its old and new value;
-///  - an end strain at or below the checkpoint's strain (nothing would be left to run).
+///  - an end strain at or below the checkpoint's strain (nothing would be left to run);
+///  - the continuation of a run that converged (run.endStrain = auto) at the same or a looser
+///    run.steadyTolerance: it would stop where it stands. A run that stopped at run.maxStrain
+///    continues once run.maxStrain is raised (with any tolerance).
 class RunInputs {
 public:
     /// Takes the inputs from a dictionary that every consumer has read.
@@ -42,6 +45,7 @@ public:
     struct Checkpointed {
         double strain = 0.0;            ///< strain of the checkpointed state
         bool averagingStarted = false;  ///< any averaged sample taken
+        std::string endCriterion;       ///< how the run ended (StateCheckpoint::End); "" on the way
     };
     /// Throws io::InputError naming the checkpoint and every violation (see the class comment).
     void checkRestart(const io::CheckpointFile& f, const std::string& application,

@@ -288,9 +288,10 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
                         "differs from the " + std::to_string(checkpointClasses) +
                             " size classes whose averages the checkpoint holds (allowed on "
                             "--restart: the checkpoint's value, once averaging has started)");
-        inputs_->checkRestart(
-            *checkpoint_, appName(),
-            {checkpoint_->doubleAttribute("solver/time") * params_.shearRate, averaging});
+        const auto end = StateCheckpoint::loadEnd(*checkpoint_);
+        inputs_->checkRestart(*checkpoint_, appName(),
+                              {checkpoint_->doubleAttribute("solver/time") * params_.shearRate,
+                               averaging, end ? end->criterion : std::string()});
     }
     makePlan(particles);
 }
@@ -453,7 +454,8 @@ void ShearFlowRun::execute() {
     const double scale = d / params_.kn;
     const double lp0 = transport.referenceFilm();
 
-    auto writeCheckpoint = [&] {
+    // The checkpoint of the last step records how the run ended (summary.json's endCriterion).
+    auto writeCheckpoint = [&](const char* endCriterion) {
         io::CheckpointWriter w(checkpointPath);
         w.putStringAttribute("application", appName());
         inputs_->save(w, appName());
@@ -461,6 +463,7 @@ void ShearFlowRun::execute() {
         StateCheckpoint::saveBooks(w, section, transport.runningBooks());
         StateCheckpoint::saveAverages(w, avg);
         out.save(w);
+        if (endCriterion) StateCheckpoint::saveEnd(w, endCriterion, dem.strain());
         w.commit();
     };
     Transport::ClassSample classSample;  // buffers of the per-class measurements
@@ -509,6 +512,9 @@ void ShearFlowRun::execute() {
     std::optional<measure::SteadyState> steady;
     measure::SteadyState::Result steadyResult;
     bool converged = false;
+    auto endCriterion = [&] {
+        return !steady_ ? "fixed" : (converged ? "converged" : "maxStrain");
+    };
     constexpr std::size_t steadyEvery = 10;
     if (steady_) {
         measure::SteadyState::Settings st;
@@ -548,7 +554,8 @@ void ShearFlowRun::execute() {
             converged = checkSteady();
         }
         const bool end = last || converged;
-        if ((checkpointSteps_ > 0 && s % checkpointSteps_ == 0) || end) writeCheckpoint();
+        if ((checkpointSteps_ > 0 && s % checkpointSteps_ == 0) || end)
+            writeCheckpoint(end ? endCriterion() : nullptr);
         if (end) {
             // Off-interval outputs of the end, written after (and not counted in) the
             // checkpoint: a continuation to a larger end strain drops them (class comment).
@@ -557,7 +564,7 @@ void ShearFlowRun::execute() {
         }
         if (converged) break;
         if (StopRequest::requested() && s < totalSteps) {
-            writeCheckpoint();
+            writeCheckpoint(nullptr);
             throw io::Interrupted("stopped by signal " + std::to_string(StopRequest::signal()) +
                                       " at strain " + std::to_string(dem.strain()) +
                                       "; checkpoint written to " + checkpointPath.string() +
@@ -600,7 +607,7 @@ void ShearFlowRun::execute() {
         {"gammaStar", params_.gammaStar},
         {"endStrain", dem.strain()},
         {"averageFromStrain", averagedFrom},
-        {"endCriterion", !steady ? "fixed" : (converged ? "converged" : "maxStrain")},
+        {"endCriterion", endCriterion()},
         {"samples", avg["Zc"].count()},
         {"steps", stepsRun},
         {"particleSteps", static_cast<double>(stepsRun) * static_cast<double>(n)},

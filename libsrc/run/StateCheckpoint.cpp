@@ -199,4 +199,16 @@ TransportBooks StateCheckpoint::loadBooks(const io::CheckpointFile& f, const std
             f.doubleAttribute("books/" + kind + "/maxBalanceError")};
 }
 
+void StateCheckpoint::saveEnd(io::CheckpointWriter& w, const std::string& criterion,
+                              double strain) {
+    w.putStringAttribute("run/endCriterion", criterion);
+    w.putDoubleAttribute("run/endStrain", strain);
+}
+
+std::optional<StateCheckpoint::End> StateCheckpoint::loadEnd(const io::CheckpointFile& f) {
+    if (!f.hasAttribute("run/endCriterion")) return std::nullopt;
+    return End{f.stringAttribute("run/endCriterion"), f.doubleAttribute("run/endStrain"),
+               f.int64Attribute("solver/step")};
+}
+
 }  // namespace pendular::run

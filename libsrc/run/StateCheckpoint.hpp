@@ -2,6 +2,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 
 #include "io/CheckpointFile.hpp"
@@ -19,7 +20,11 @@ namespace pendular::run {
 ///    frozen flags, the statistics of the last evaluation;
 ///  - `neighbour/...`: the whole Verlet list with its pair histories (VerletList::State);
 ///  - `averages/<key>`: the samples of every time average; `books/<kind>`: the liquid or heat
-///  books.
+///  books;
+///  - `run/endCriterion`, `run/endStrain`: how the run ended (fixed, converged or maxStrain, as
+///    summary.json's endCriterion), only in the checkpoint of its last step: the checkpoints on
+///    the way (write.checkpointInterval, a signal) have none. A restart and a sweep tell a
+///    finished run from an interrupted one by it.
 /// Restoring gives a solver that continues bit-identically (same thread count).
 class StateCheckpoint {
 public:
@@ -36,6 +41,17 @@ public:
     static void saveBooks(io::CheckpointWriter& w, const std::string& kind,
                           const TransportBooks& b);
     static TransportBooks loadBooks(const io::CheckpointFile& f, const std::string& kind);
+
+    /// How a run ended: summary.json's endCriterion, endStrain and steps.
+    struct End {
+        std::string criterion;
+        double strain = 0.0;
+        long long step = 0;
+    };
+    static void saveEnd(io::CheckpointWriter& w, const std::string& criterion, double strain);
+    /// The end of a finished run; empty for a checkpoint written on the way (or by an older
+    /// pendular).
+    static std::optional<End> loadEnd(const io::CheckpointFile& f);
 };
 
 }  // namespace pendular::run

@@ -1,6 +1,7 @@
 # libsrc/sweep: parameter sweeps (regimeMap) over the solvers, on local processes or MPI ranks.
 add_library(pendularSweep SHARED
   LocalPool.cpp
+  PointEnd.cpp
   PointRunner.cpp
   Sweep.cpp
   SweepDict.cpp

@@ -93,12 +93,20 @@ PointOutcome PointRunner::outcome(int waitStatus, const std::filesystem::path& p
             o.message = "stopped by signal " + std::to_string(code - 128) + " (checkpoint written)";
             return o;
         }
-        // The last "<solver>: error: ..." line of the log says why.
+        // The last "<solver>: error: ..." of the log says why, with the lines that follow it
+        // (a message of several lines, e.g. the reasons a restart is refused), joined by "; ".
         std::ifstream in(logFile(pointDir, solver));
         const std::string prefix = solver + ": error: ";
         for (std::string line; std::getline(in, line);) {
             const auto at = line.rfind(prefix);  // may follow a progress text on the same line
-            if (at != std::string::npos) o.message = line.substr(at + prefix.size());
+            if (at != std::string::npos) {
+                o.message = line.substr(at + prefix.size());
+            } else if (line.rfind("regimeMap: ", 0) == 0) {
+                o.message.clear();  // a later attempt (a restart appends to the log)
+            } else if (!o.message.empty()) {
+                const auto text = line.find_first_not_of(" \t");
+                if (text != std::string::npos) o.message += "; " + line.substr(text);
+            }
         }
         o.message += (o.message.empty() ? "" : " ") + std::string("(exit status ") +
                      std::to_string(code) + ")";

@@ -32,7 +32,8 @@ public:
                        bool restart);
     /// The outcome of a child that ended with waitStatus (from waitpid): exit 0 is done;
     /// 128 + SIGINT/SIGTERM is interrupted (it wrote a checkpoint); any other exit or signal is
-    /// failed, with the last error line of the log (or the signal) as the message.
+    /// failed, with the last error message of the log (all its lines) or the signal as the
+    /// message.
     static PointOutcome outcome(int waitStatus, const std::filesystem::path& pointDir,
                                 const std::string& solver, double wallTime);
     static std::filesystem::path logFile(const std::filesystem::path& pointDir,

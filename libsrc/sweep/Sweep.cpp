@@ -14,12 +14,14 @@
 
 #include "io/AtomicFile.hpp"
 #include "io/CaseDictionary.hpp"
+#include "io/CaseLock.hpp"
 #include "io/InputError.hpp"
 #include "io/Interrupted.hpp"
 #include "io/NumberText.hpp"
 #include "io/TableWriter.hpp"
 #include "run/SolverRegistry.hpp"
 #include "run/StopRequest.hpp"
+#include "sweep/PointEnd.hpp"
 
 namespace pendular::sweep {
 
@@ -115,20 +117,30 @@ void Sweep::readEarlierState(Point& p) const {
         }
     }
     p.hasCheckpoint = std::filesystem::exists(dir / "checkpoint" / "state.h5", ec);
-    const auto status = statusFile(dir);
-    if (!std::filesystem::exists(status, ec)) return;
-    nlohmann::json j;
+    std::string s, message;  // what the status file says ("" if missing or unreadable)
     try {
-        j = nlohmann::json::parse(readText(status));
+        const auto j = nlohmann::json::parse(readText(statusFile(dir)));
+        s = j.value("status", "");
+        message = j.value("message", "");
     } catch (const nlohmann::json::exception&) {
-        return;  // a status being written when the sweep was killed: treat as not done
+        // missing, or being written when the sweep was killed: the outputs decide
     }
-    const std::string s = j.value("status", "");
-    if (s == "done" && std::filesystem::exists(dir / "postProcessing" / "summary.json", ec)) {
+    p.wasRunning = s == "running";
+    // The point's own outputs know whether its run finished (PointEnd).
+    const auto end =
+        restartable_ && p.hasCheckpoint ? PointEnd::of(dir) : PointEnd::State::unfinished;
+    if (end == PointEnd::State::finished) {
+        p.state = State::done;
+        p.rewriteStatus = s != "done" || !message.empty();
+        return;
+    }
+    p.fromStart = end == PointEnd::State::summaryLost;
+    if (s == "done" && !p.fromStart &&
+        std::filesystem::exists(dir / "postProcessing" / "summary.json", ec)) {
         p.state = State::done;
     } else if (s == "failed") {
         p.state = State::failed;
-        p.message = j.value("message", "");
+        p.message = message;
     }
 }
 
@@ -139,20 +151,37 @@ std::size_t Sweep::pointsToRun() const {
         }));
 }
 
-void Sweep::describe(std::ostream& out) const {
+void Sweep::describe(std::ostream& out, const std::optional<std::string>& holder) const {
+    // A point runs now if the running sweep says so, or if its own case is locked.
+    std::vector<State> states;
+    for (const auto& p : points_) {
+        const bool runs =
+            p.state == State::pending &&
+            ((holder && p.wasRunning) || io::CaseLock::holder(p.point.directory(options_.caseDir)));
+        states.push_back(runs ? State::running : p.state);
+    }
+    auto toRun = [&](State s) {
+        return s == State::pending || (s == State::failed && options_.retryFailed);
+    };
     double total = 0.0;
     out << "regimeMap --dry-run: " << points_.size() << " points of " << dict_.solver << " ("
-        << pointsToRun() << " to run); nothing was written.\n";
+        << std::count_if(states.begin(), states.end(), toRun) << " to run)";
+    if (holder) out << "; the sweep is running now: its case is in use by " << *holder;
+    out << "; nothing was written.\n";
     std::size_t width = 8;
     for (const auto& p : points_) width = std::max(width, p.point.name.size() + 2);
-    for (const auto& p : points_) {
+    for (std::size_t k = 0; k < points_.size(); ++k) {
+        const auto& p = points_[k];
         out << "  " << std::left << std::setw(static_cast<int>(width)) << p.point.name
-            << std::setw(9) << stateText(p.state) << "estimated "
-            << io::durationText(p.estimatedSeconds) << '\n';
-        if (p.state == State::pending || (p.state == State::failed && options_.retryFailed))
-            total += p.estimatedSeconds;
+            << std::setw(9) << stateText(states[k]) << "estimated "
+            << io::durationText(p.estimatedSeconds)
+            << (p.fromStart && toRun(states[k]) ? " (its summary is lost: reruns from the start)"
+                                                : "")
+            << '\n';
+        if (toRun(states[k])) total += p.estimatedSeconds;
     }
     out << "  total estimated " << io::durationText(total) << " on one slot\n";
+    if (holder) out << "note: a run of the sweep now would stop (the case is in use)\n";
 }
 
 void Sweep::writePointCase(const Point& p) const {
@@ -224,21 +253,28 @@ int Sweep::run(WorkerPool& pool, std::ostream& out) {
     int stopSignal = 0;
     double lastProgress = -1e300;
     bool report = false;
+    // The finished points whose status file did not say so (PointEnd).
+    for (const auto& p : points_)
+        if (p.rewriteStatus) writeStatus(p);
     writeTable();
     while (true) {
+        bool started = false;
         while (!stopping && next < order.size() && pool.idle() > 0) {
             const std::size_t k = order[next++];
             auto& p = points_[k];
             writePointCase(p);
             const auto dir = p.point.directory(options_.caseDir);
-            const bool restart =
-                restartable_ && std::filesystem::exists(dir / "checkpoint" / "state.h5");
+            const bool restart = restartable_ && !p.fromStart &&
+                                 std::filesystem::exists(dir / "checkpoint" / "state.h5");
             p.state = State::running;
             p.message.clear();
             writeStatus(p);
             startedAt[k] = elapsed();
             pool.start({k, dict_.solver, dir, restart});
+            p.fromStart = false;  // its run writes a new checkpoint from the start on
+            started = true;
         }
+        if (started) writeTable();  // shows the points running, with any number of slots
         const bool anyRunning = std::any_of(points_.begin(), points_.end(), [](const Point& p) {
             return p.state == State::running;
         });

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,13 @@ namespace pendular::sweep {
 ///
 /// run() writes each point's case directory, hands the points to the pool's slots largest
 /// estimated cost first, and after every point that ends rewrites postProcessing/sweep.csv and
-/// sweep.h5 (TableWriter: atomically) and the point's points/<name>/sweepStatus.json. Rerunning
-/// a sweep skips the points that are done, and the failed ones unless retryFailed; a point that
-/// was running (the sweep was killed or stopped) continues from its checkpoint. A point whose
+/// sweep.h5 (TableWriter: atomically) and the point's points/<name>/sweepStatus.json; the table
+/// is also rewritten when points start, so it shows them running. Rerunning a sweep skips the
+/// points that are done, and the failed ones unless retryFailed; a point that was running (the
+/// sweep was killed or stopped) continues from its checkpoint. A shear point is done when its
+/// own outputs say so (PointEnd), whatever its status file says (missing, unreadable, or
+/// "running" when the sweep died before writing it), and its status file is then rewritten; a
+/// point whose final checkpoint has lost its summary reruns from its start. A point whose
 /// case files no longer match what the sweep would write (the base case or its values changed)
 /// but that has outputs is an error: its results would not be those of the sweep.
 ///
@@ -48,6 +53,9 @@ public:
         std::string message;
         double wallTime = 0.0;  ///< of the attempts of this sweep run
         bool hasCheckpoint = false;
+        bool wasRunning = false;     ///< its status file says "running"
+        bool rewriteStatus = false;  ///< its status file does not say what its outputs do
+        bool fromStart = false;      ///< rerun without --restart (PointEnd::State::summaryLost)
     };
 
     explicit Sweep(const Options& options);
@@ -57,8 +65,10 @@ public:
     /// Points that run() would run (not done, and not failed unless retryFailed).
     std::size_t pointsToRun() const;
 
-    /// Prints the points and their estimated cost (regimeMap --dry-run).
-    void describe(std::ostream& out) const;
+    /// Prints the points and their estimated cost (regimeMap --dry-run). With the holder of the
+    /// sweep's case lock (a sweep running now) it says so, and lists the points that run as
+    /// running (their status file says so, or their own case is locked).
+    void describe(std::ostream& out, const std::optional<std::string>& holder) const;
 
     /// Runs the sweep on the pool; progress goes to out. Returns the number of failed points.
     /// Throws io::Interrupted after a SIGINT/SIGTERM (the running points checkpoint and stop).
