@@ -181,6 +181,16 @@ nlohmann::json classSummary(std::map<std::string, measure::BlockAverage>& avg,
     return out;
 }
 
+/// The steady-state rule's verdict on the samples so far. A truncation at the end of MSER's
+/// searched half means the transient may still be going on (the run is too short to tell):
+/// not converged, wait for more samples.
+measure::SteadyState::Result steadyVerdict(const measure::SteadyState& steady) {
+    auto result = steady.evaluate();
+    for (const auto& sr : result.series)
+        if (sr.truncationAtSearchLimit) result.converged = false;
+    return result;
+}
+
 }  // namespace
 
 ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseDictionary& dict,
@@ -289,9 +299,20 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
                             " size classes whose averages the checkpoint holds (allowed on "
                             "--restart: the checkpoint's value, once averaging has started)");
         const auto end = StateCheckpoint::loadEnd(*checkpoint_);
+        const double strain = checkpoint_->doubleAttribute("solver/time") * params_.shearRate;
         inputs_->checkRestart(*checkpoint_, appName(),
-                              {checkpoint_->doubleAttribute("solver/time") * params_.shearRate,
-                               averaging, end ? end->criterion : std::string()});
+                              {strain, averaging, end ? end->criterion : std::string()});
+        // A converged run continued at a tighter tolerance: a run at that tolerance from the
+        // start may have stopped at the same evaluation, so there would be nothing to run.
+        if (end && end->criterion == "converged" && steady_) {
+            auto averages = StateCheckpoint::loadAverages(*checkpoint_);
+            if (steadyVerdict(steadyRule(averages)).converged)
+                dict.reject("run.steadyTolerance",
+                            "is met as well by the averages of the checkpointed run, which "
+                            "converged at strain " +
+                                std::to_string(strain) +
+                                ": nothing is left to run (tighten it further to continue)");
+        }
     }
     makePlan(particles);
 }
@@ -402,6 +423,18 @@ std::size_t ShearFlowRun::steadyWindowSamples() const {
     const double interval = static_cast<double>(seriesSteps_) * strainPerStep_;
     return std::max(measure::SteadyState::Settings{}.minWindowSamples,
                     static_cast<std::size_t>(std::ceil(steadyMinStrain_ / interval - 1e-9)));
+}
+
+measure::SteadyState ShearFlowRun::steadyRule(
+    std::map<std::string, measure::BlockAverage>& avg) const {
+    measure::SteadyState::Settings st;
+    st.relativeTolerance = steadyTolerance_;
+    st.minWindowSamples = steadyWindowSamples();
+    measure::SteadyState steady(std::vector<std::string>{"qcondStar", "Zc"}, st);
+    const auto& q = avg["qcondStar"].samples();
+    const auto& z = avg["Zc"].samples();
+    for (std::size_t k = 0; k < q.size(); ++k) steady.add({q[k], z[k]});
+    return steady;
 }
 
 std::string ShearFlowRun::appName() const { return std::string(kind_->shearApplication); }
@@ -516,25 +549,13 @@ void ShearFlowRun::execute() {
         return !steady_ ? "fixed" : (converged ? "converged" : "maxStrain");
     };
     constexpr std::size_t steadyEvery = 10;
-    if (steady_) {
-        measure::SteadyState::Settings st;
-        st.relativeTolerance = steadyTolerance_;
-        st.minWindowSamples = steadyWindowSamples();
-        steady.emplace(std::vector<std::string>{"qcondStar", "Zc"}, st);
-        const auto& q = avg["qcondStar"].samples();
-        const auto& z = avg["Zc"].samples();
-        for (std::size_t k = 0; k < q.size(); ++k) steady->add({q[k], z[k]});
-    }
+    if (steady_) steady.emplace(steadyRule(avg));
     auto checkSteady = [&] {
         const std::size_t count = avg["qcondStar"].count();
         if (!steady || count == steady->count()) return false;  // no averaged sample added
         steady->add({avg["qcondStar"].samples().back(), avg["Zc"].samples().back()});
         if (steady->count() % steadyEvery != 0) return false;
-        steadyResult = steady->evaluate();
-        // A truncation at the end of MSER's searched half means the transient may still be
-        // going on (the run is too short to tell): wait for more samples.
-        for (const auto& sr : steadyResult.series)
-            if (sr.truncationAtSearchLimit) steadyResult.converged = false;
+        steadyResult = steadyVerdict(*steady);
         return steadyResult.converged;
     };
 

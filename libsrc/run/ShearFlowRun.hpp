@@ -2,13 +2,16 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "io/CaseDictionary.hpp"
 #include "io/CheckpointFile.hpp"
+#include "measure/BlockAverage.hpp"
 #include "measure/SizeClasses.hpp"
+#include "measure/SteadyState.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/RunInputs.hpp"
 #include "run/RunPlan.hpp"
@@ -99,6 +102,8 @@ private:
     double steadyTolerance_ = 0.0, steadyMinStrain_ = 0.0;
     /// Fewest samples in the window of the steady-state rule: 64, and run.steadyMinStrain.
     std::size_t steadyWindowSamples() const;
+    /// The steady-state rule of run.endStrain = auto with the averaged samples of avg so far.
+    measure::SteadyState steadyRule(std::map<std::string, measure::BlockAverage>& avg) const;
     long long totalSteps_ = 0, seriesSteps_ = 0, vtkSteps_ = 0, checkpointSteps_ = 0;
     std::optional<io::CheckpointFile> checkpoint_;
     std::optional<RunInputs> inputs_;

@@ -1,6 +1,8 @@
 // End-to-end: regimeMap sweeps. The table equals the points' own summaries (serially, with
 // --jobs and under mpirun), a killed sweep continues where it stopped, a failing point is
-// recorded while the others finish, and bad sweep input stops before any point runs.
+// recorded while the others finish, and bad sweep input stops before any point runs. A
+// finished point is never rerun or lost whatever its status file says, a point whose summary
+// is lost reruns from its start, and --dry-run and sweep.csv show the points that run.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -9,10 +11,13 @@
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <map>
 #include <thread>
 
 #include "RunApplication.hpp"
+#include "io/CaseLock.hpp"
 #include "io/SeriesReader.hpp"
 
 extern char** environ;
@@ -260,4 +265,220 @@ TEST(RegimeMap, BadSweepInputStopsBeforeAnyPointRuns) {
     const auto r = runApplication("regimeMap", c.path(), "");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_TRUE(contains(r.output, "unknown solver")) << r.output;
+}
+
+namespace {
+
+/// A sweep of a fixed-strain point and a converging run.endStrain = auto point, each a
+/// fraction of a second.
+void makeFixedAndAutoSweep(const CaseCopy& c) {
+    makeSweep(c, "run.endStrain = 0.3 auto\n");
+    std::ofstream(c.path() / "system" / "sweepDict")
+        << "[sweep]\nsolver = shearFlowLiquid\n\n[values]\nrun.endStrain = 0.3 auto\n";
+    std::ofstream(c.path() / "system" / "controlDict")
+        << "[run]\nendStrain = 0.3\naverageFromStrain = 0\nmaxStrain = 12\nsteadyMinStrain = 1\n"
+        << "steadyTolerance = 0.2\n[write]\nprogressInterval = 0\n";
+}
+
+const std::vector<std::string> fixedAndAuto = {"endStrain0.3", "auto"};
+
+/// The outputs of a sweep's points that must never change once they are done.
+std::map<std::string, std::string> pointResults(const std::filesystem::path& caseDir) {
+    std::map<std::string, std::string> out;
+    for (const auto& name : fixedAndAuto)
+        for (const char* file : {"summary.json", "series.csv"})
+            out[name + "/" + file] = readFile(caseDir / "points" / name / "postProcessing" / file);
+    return out;
+}
+
+std::string status(const std::filesystem::path& caseDir, const std::string& point) {
+    return nlohmann::json::parse(readFile(caseDir / "points" / point / "sweepStatus.json"))
+        .value("status", "");
+}
+
+}  // namespace
+
+// A finished point is known from its own outputs (summary and final checkpoint agree), so a
+// status file that is missing, empty, corrupt, still "running" or "failed" (as a sweep killed
+// between the end of a point and its status left it, or an older pendular's refused restart)
+// neither reruns nor loses it; the status file is rewritten.
+TEST(RegimeMap, AFinishedPointIsDoneWhateverItsStatusFileSays) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    makeFixedAndAutoSweep(c);
+    ASSERT_EQ(runApplication("regimeMap", c.path(), "").status, 0);
+    const auto results = pointResults(c.path());
+    const auto table = comparableTable(c.path() / "postProcessing" / "sweep.csv");
+    ASSERT_EQ(nlohmann::json::parse(results.at("auto/summary.json"))["endCriterion"], "converged");
+    const std::vector<std::pair<std::string, std::string>> statuses = {
+        {"missing", ""},
+        {"empty", ""},
+        {"corrupt", "{\"status\": \"do"},
+        {"running", "{\"status\": \"running\", \"message\": \"\"}"},
+        {"failed",
+         "{\"status\": \"failed\", \"message\": \"--restart refused. (exit status 2)\"}"}};
+    for (const auto& [what, text] : statuses) {
+        for (const auto& name : fixedAndAuto) {
+            const auto file = c.path() / "points" / name / "sweepStatus.json";
+            if (what == "missing")
+                std::filesystem::remove(file);
+            else
+                std::ofstream(file) << text;
+        }
+        const auto dry = runApplication("regimeMap", c.path(), "--dry-run");
+        EXPECT_TRUE(contains(dry.output, "(0 to run)")) << what << "\n" << dry.output;
+        for (const std::string options : {"", "--retry-failed"}) {
+            const auto r = runApplication("regimeMap", c.path(), options);
+            EXPECT_EQ(r.status, 0) << what << "\n" << r.output;
+            EXPECT_TRUE(contains(r.output, "0 to run")) << what << "\n" << r.output;
+        }
+        EXPECT_EQ(pointResults(c.path()), results) << what;
+        EXPECT_EQ(comparableTable(c.path() / "postProcessing" / "sweep.csv"), table) << what;
+        for (const auto& name : fixedAndAuto) EXPECT_EQ(status(c.path(), name), "done") << what;
+    }
+}
+
+// A point whose summary.json is lost but whose checkpoint is final reruns from its start into
+// its own outputs (a continuation would have nothing to run): the same results, bit for bit. A
+// point recorded as failed that way runs again with --retry-failed.
+TEST(RegimeMap, APointWhoseSummaryIsLostRerunsFromItsStart) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    makeFixedAndAutoSweep(c);
+    ASSERT_EQ(runApplication("regimeMap", c.path(), "").status, 0);
+    const auto results = pointResults(c.path());
+    const auto table = comparableTable(c.path() / "postProcessing" / "sweep.csv");
+    auto comparableSummaries = [&] {
+        std::map<std::string, nlohmann::json> out;
+        for (const auto& name : fixedAndAuto) {
+            auto s = nlohmann::json::parse(
+                readFile(c.path() / "points" / name / "postProcessing" / "summary.json"));
+            s.erase("wallTime");
+            s.erase("particleStepsPerSecond");
+            out[name] = s;
+        }
+        return out;
+    };
+    const auto summaries = comparableSummaries();
+    for (const auto& name : fixedAndAuto)
+        std::filesystem::remove(c.path() / "points" / name / "postProcessing" / "summary.json");
+    const auto dry = runApplication("regimeMap", c.path(), "--dry-run");
+    EXPECT_TRUE(contains(dry.output, "(2 to run)")) << dry.output;
+    EXPECT_TRUE(contains(dry.output, "reruns from the start")) << dry.output;
+    const auto r = runApplication("regimeMap", c.path(), "");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "2 to run")) << r.output;
+    EXPECT_EQ(comparableSummaries(), summaries);
+    EXPECT_EQ(comparableTable(c.path() / "postProcessing" / "sweep.csv"), table);
+    for (const auto& name : fixedAndAuto) {
+        EXPECT_EQ(status(c.path(), name), "done") << name;
+        EXPECT_EQ(readFile(c.path() / "points" / name / "postProcessing" / "series.csv"),
+                  results.at(name + "/series.csv"))
+            << name;
+    }
+
+    // Recorded as failed (a restart refused by an older pendular) with the summary lost.
+    const auto fixedPoint = c.path() / "points" / "endStrain0.3";
+    std::filesystem::remove(fixedPoint / "postProcessing" / "summary.json");
+    std::ofstream(fixedPoint / "sweepStatus.json")
+        << "{\"status\": \"failed\", \"message\": \"--restart refused. (exit status 2)\"}";
+    const auto kept = runApplication("regimeMap", c.path(), "");
+    EXPECT_EQ(kept.status, 1) << kept.output;
+    EXPECT_TRUE(contains(kept.output, "0 to run")) << kept.output;
+    const auto retry = runApplication("regimeMap", c.path(), "--retry-failed");
+    ASSERT_EQ(retry.status, 0) << retry.output;
+    EXPECT_TRUE(contains(retry.output, "1 to run")) << retry.output;
+    EXPECT_EQ(comparableSummaries(), summaries);
+    EXPECT_EQ(comparableTable(c.path() / "postProcessing" / "sweep.csv"), table);
+}
+
+// The sweep stopped (SIGSTOP) while a point runs, the point finishes, then the sweep is killed
+// with SIGKILL before it writes the point's status ("running"): the rerun finds it done.
+TEST(RegimeMap, ASweepKilledBeforeAFinishedPointsStatusLosesNothing) {
+    CaseCopy reference("shearFlowLiquid/modelC");
+    makeSweep(reference, "particles.volumeFraction = 0.5\n");
+    ASSERT_EQ(runApplication("regimeMap", reference.path(), "").status, 0);
+
+    CaseCopy c("shearFlowLiquid/modelC");
+    makeSweep(c, "particles.volumeFraction = 0.5\n");
+    const auto point = c.path() / "points" / "phi0.5";
+    const pid_t pid =
+        pendular::test::spawnApplication("regimeMap", c.path(), {}, c.path() / "log.regimeMap");
+    ASSERT_GT(pid, 0);
+    auto waitFor = [&](const std::function<bool()>& condition) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (std::chrono::steady_clock::now() < deadline && !condition())
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        return condition();
+    };
+    // The point's child has started (its log exists): stop the sweep, let the point finish.
+    ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(point / "log.shearFlowLiquid"); }));
+    kill(pid, SIGSTOP);
+    ASSERT_TRUE(waitFor([&] {
+        return contains(readFile(point / "log.shearFlowLiquid"), "results:") &&
+               !pendular::io::CaseLock::holder(point);
+    })) << readFile(point / "log.shearFlowLiquid");
+    kill(pid, SIGKILL);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    ASSERT_TRUE(WIFSIGNALED(st));
+    ASSERT_EQ(status(c.path(), "phi0.5"), "running");
+
+    const auto summary = readFile(point / "postProcessing" / "summary.json");
+    const auto r = runApplication("regimeMap", c.path(), "");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "0 to run")) << r.output;
+    EXPECT_EQ(status(c.path(), "phi0.5"), "done");
+    EXPECT_EQ(readFile(point / "postProcessing" / "summary.json"), summary);
+    EXPECT_EQ(comparableTable(c.path() / "postProcessing" / "sweep.csv"),
+              comparableTable(reference.path() / "postProcessing" / "sweep.csv"));
+}
+
+// regimeMap --dry-run on a sweep that runs now names the holder of its case and lists its
+// running points as running (the status file of a running sweep, or a point's own lock).
+TEST(RegimeMap, ADryRunOnARunningSweepSaysSo) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    makeSweep(c, "particles.volumeFraction = 0.3 0.4 0.5\n");
+    std::filesystem::create_directories(c.path() / "points" / "phi0.3");
+    std::ofstream(c.path() / "points" / "phi0.3" / "sweepStatus.json")
+        << "{\"status\": \"running\", \"message\": \"\"}";
+    std::filesystem::create_directories(c.path() / "points" / "phi0.4");
+    const auto before = c.snapshot();
+    {
+        const auto sweepLock = pendular::io::CaseLock::acquire(c.path(), "regimeMap");
+        const auto pointLock =
+            pendular::io::CaseLock::acquire(c.path() / "points" / "phi0.4", "shearFlowLiquid");
+        const auto r = runApplication("regimeMap", c.path(), "--dry-run");
+        ASSERT_EQ(r.status, 0) << r.output;
+        EXPECT_TRUE(contains(r.output, "in use by regimeMap, PID " + std::to_string(getpid())))
+            << r.output;
+        EXPECT_TRUE(contains(r.output, "(1 to run)")) << r.output;
+        for (const std::string line : {"phi0.3  running", "phi0.4  running", "phi0.5  pending"})
+            EXPECT_TRUE(contains(r.output, line)) << line << "\n" << r.output;
+    }
+    // Not held: the point that was running continues when the sweep is rerun.
+    const auto r = runApplication("regimeMap", c.path(), "--dry-run");
+    EXPECT_FALSE(contains(r.output, "in use")) << r.output;
+    EXPECT_TRUE(contains(r.output, "(3 to run)")) << r.output;
+    EXPECT_TRUE(contains(r.output, "phi0.3  pending")) << r.output;
+    std::filesystem::remove(c.path() / ".lock");
+    std::filesystem::remove(c.path() / "points" / "phi0.4" / ".lock");
+    EXPECT_TRUE(c.snapshot() == before) << "--dry-run wrote something";
+}
+
+// sweep.csv shows a point running while it runs, with --jobs 1 as with more.
+TEST(RegimeMap, TheTableShowsARunningPointWithOneJob) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    makeSweep(c, "particles.volumeFraction = 0.5\n");
+    const pid_t pid = pendular::test::spawnApplication("regimeMap", c.path(), {"--jobs", "1"},
+                                                       c.path() / "log.regimeMap");
+    ASSERT_GT(pid, 0);
+    bool seen = false;
+    int st = 0;
+    while (waitpid(pid, &st, WNOHANG) == 0) {
+        const auto table = readFile(c.path() / "postProcessing" / "sweep.csv");
+        seen = seen || contains(table, "phi0.5,0.5,running");
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << readFile(c.path() / "log.regimeMap");
+    EXPECT_TRUE(seen) << "sweep.csv never showed the point running";
+    EXPECT_TRUE(contains(readFile(c.path() / "postProcessing" / "sweep.csv"), "phi0.5,0.5,done"));
 }
