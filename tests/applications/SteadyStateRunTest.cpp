@@ -1,6 +1,7 @@
 // End-to-end: run.endStrain = auto. A shear run stops once its averages are steady, or at
 // run.maxStrain with the averages flagged; a restart from an intermediate checkpoint stops at
-// the same step with the same results.
+// the same step with the same results; a converged run is not continued unless its tolerance
+// is tightened.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -79,4 +80,65 @@ TEST(SteadyStateRun, ARestartStopsWhereTheRunWould) {
         (*s)["steadyState"].erase("maxStrain");
     }
     EXPECT_EQ(a, b);
+}
+
+// A run that converged is done: --restart refuses it, leaving every file as it was, unless
+// run.steadyTolerance is tightened beyond what its averages meet; the continuation then stops
+// where a run at the tighter tolerance from the start stops, with the same results. A run that
+// stopped at run.maxStrain continues only to a raised run.maxStrain.
+TEST(SteadyStateRun, AConvergedRunIsDoneUnlessTheToleranceIsTightened) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    ASSERT_EQ(runApplication("shearFlowLiquid", c.path(), autoRun).status, 0);
+    ASSERT_EQ(c.summary()["endCriterion"], "converged");
+    const double end = c.summary()["endStrain"].get<double>();
+    const auto before = c.snapshot();
+    for (const std::string& change : {std::string(), std::string("--set run.maxStrain=20 "),
+                                      std::string("--set run.steadyTolerance=0.3 ")}) {
+        const auto r = runApplication("shearFlowLiquid", c.path(), autoRun + change + "--restart");
+        EXPECT_EQ(r.status, 2) << change << r.output;
+        EXPECT_NE(r.output.find("converged"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("nothing is left to run (tighten run.steadyTolerance below 0.2"),
+                  std::string::npos)
+            << r.output;
+        EXPECT_EQ(c.snapshot(), before) << change << ": the case's files changed";
+    }
+    // 0.1 is met by the same averages: a run at 0.1 stops at the same step.
+    const auto met = runApplication("shearFlowLiquid", c.path(),
+                                    autoRun + "--set run.steadyTolerance=0.1 --restart");
+    EXPECT_EQ(met.status, 2) << met.output;
+    EXPECT_NE(met.output.find("run.steadyTolerance = 0.1 is met as well"), std::string::npos)
+        << met.output;
+    EXPECT_EQ(c.snapshot(), before);
+
+    const std::string tighter = "--set run.steadyTolerance=0.03 ";
+    CaseCopy straight("shearFlowLiquid/modelC");
+    ASSERT_EQ(runApplication("shearFlowLiquid", straight.path(), autoRun + tighter).status, 0);
+    ASSERT_EQ(straight.summary()["endCriterion"], "converged");
+    ASSERT_GT(straight.summary()["endStrain"].get<double>(), end);
+    const auto r = runApplication("shearFlowLiquid", c.path(), autoRun + tighter + "--restart");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(readFile(c.path() / "postProcessing" / "series.csv"),
+              readFile(straight.path() / "postProcessing" / "series.csv"));
+    auto a = c.summary(), b = straight.summary();
+    for (auto* s : {&a, &b}) {
+        s->erase("wallTime");
+        s->erase("particleStepsPerSecond");
+    }
+    EXPECT_EQ(a, b);
+
+    // Stopped at run.maxStrain: refused at the same maximum, whatever the tolerance.
+    CaseCopy capped("shearFlowLiquid/modelC");
+    const std::string cap = "--set run.maxStrain=1.2 ";
+    ASSERT_EQ(runApplication("shearFlowLiquid", capped.path(), autoRun + cap).status, 0);
+    ASSERT_EQ(capped.summary()["endCriterion"], "maxStrain");
+    const auto held = capped.snapshot();
+    for (const std::string& change :
+         {std::string(), std::string("--set run.steadyTolerance=0.3 ")}) {
+        const auto s =
+            runApplication("shearFlowLiquid", capped.path(), autoRun + cap + change + "--restart");
+        EXPECT_EQ(s.status, 2) << s.output;
+        EXPECT_NE(s.output.find("run.maxStrain = 1.2 is at or below"), std::string::npos)
+            << s.output;
+        EXPECT_EQ(capped.snapshot(), held);
+    }
 }
