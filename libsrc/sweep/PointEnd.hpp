@@ -12,7 +12,9 @@ namespace pendular::sweep {
 /// A final checkpoint without an agreeing summary (the summary deleted, or the run killed
 /// between the two) is summaryLost: continuing it would leave nothing to run, so the sweep
 /// reruns the point from its start (runs are deterministic: the same outputs). Any other point
-/// (no checkpoint, one written on the way, or an unreadable one) is unfinished.
+/// (no checkpoint, one written on the way, or an unreadable one) is unfinished. A checkpoint of
+/// an older pendular has no end record: its point is finished if its summary's steps are the
+/// checkpoint's step, and unfinished otherwise.
 class PointEnd {
 public:
     enum class State { unfinished, finished, summaryLost };
