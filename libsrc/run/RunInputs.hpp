@@ -45,7 +45,7 @@ public:
     struct Checkpointed {
         double strain = 0.0;            ///< strain of the checkpointed state
         bool averagingStarted = false;  ///< any averaged sample taken
-        std::string endCriterion;       ///< how the run ended (StateCheckpoint::End); "" on the way
+        std::string endCriterion = {};  ///< how the run ended (StateCheckpoint::End); "" on the way
     };
     /// Throws io::InputError naming the checkpoint and every violation (see the class comment).
     void checkRestart(const io::CheckpointFile& f, const std::string& application,
