@@ -393,13 +393,15 @@ TEST(RegimeMap, APointWhoseSummaryIsLostRerunsFromItsStart) {
 // The sweep stopped (SIGSTOP) while a point runs, the point finishes, then the sweep is killed
 // with SIGKILL before it writes the point's status ("running"): the rerun finds it done.
 TEST(RegimeMap, ASweepKilledBeforeAFinishedPointsStatusLosesNothing) {
+    // A point of a third of a second: the sweep is stopped long before it ends.
+    const std::string longerPoint = "run.endStrain = 1\n";
     CaseCopy reference("shearFlowLiquid/modelC");
-    makeSweep(reference, "particles.volumeFraction = 0.5\n");
+    makeSweep(reference, longerPoint);
     ASSERT_EQ(runApplication("regimeMap", reference.path(), "").status, 0);
 
     CaseCopy c("shearFlowLiquid/modelC");
-    makeSweep(c, "particles.volumeFraction = 0.5\n");
-    const auto point = c.path() / "points" / "phi0.5";
+    makeSweep(c, longerPoint);
+    const auto point = c.path() / "points" / "endStrain1";
     const pid_t pid =
         pendular::test::spawnApplication("regimeMap", c.path(), {}, c.path() / "log.regimeMap");
     ASSERT_GT(pid, 0);
@@ -420,13 +422,13 @@ TEST(RegimeMap, ASweepKilledBeforeAFinishedPointsStatusLosesNothing) {
     int st = 0;
     waitpid(pid, &st, 0);
     ASSERT_TRUE(WIFSIGNALED(st));
-    ASSERT_EQ(status(c.path(), "phi0.5"), "running");
+    ASSERT_EQ(status(c.path(), "endStrain1"), "running");
 
     const auto summary = readFile(point / "postProcessing" / "summary.json");
     const auto r = runApplication("regimeMap", c.path(), "");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "0 to run")) << r.output;
-    EXPECT_EQ(status(c.path(), "phi0.5"), "done");
+    EXPECT_EQ(status(c.path(), "endStrain1"), "done");
     EXPECT_EQ(readFile(point / "postProcessing" / "summary.json"), summary);
     EXPECT_EQ(comparableTable(c.path() / "postProcessing" / "sweep.csv"),
               comparableTable(reference.path() / "postProcessing" / "sweep.csv"));
