@@ -80,10 +80,14 @@ int main(int argc, char** argv) {
             so.caseDir = o.caseDir;
             if (vm.count("dict")) so.dictFile = vm["dict"].as<std::string>();
             so.retryFailed = vm["retry-failed"].as<bool>();
+            // Each job is a process of run.threads threads: beyond maxJobs a machine is
+            // oversubscribed many times over (and the processes could exhaust its limits).
+            constexpr int maxJobs = 256;
             const int jobs = vm["jobs"].as<int>();
-            if (jobs < 1)
-                throw io::InputError("--jobs " + std::to_string(jobs) +
-                                     " is out of range (allowed: >= 1)");
+            if (jobs < 1 || jobs > maxJobs)
+                throw io::InputError(
+                    "--jobs " + std::to_string(jobs) +
+                    " is out of range (allowed: 1 <= J <= " + std::to_string(maxJobs) + ")");
             if (!o.overrides.empty())
                 throw io::InputError(
                     "regimeMap takes no --set: vary keys in system/sweepDict, or set "

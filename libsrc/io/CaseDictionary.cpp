@@ -103,16 +103,8 @@ bool isKeyName(std::string_view s) {
 
 std::string formatNumber(double v) { return exactText(v); }
 
-// Parses the whole string as a finite double; std::from_chars is locale-independent.
-std::optional<double> parseReal(const std::string& text) {
-    std::string_view s = text;
-    if (s.size() > 1 && s.front() == '+') s.remove_prefix(1);
-    if (s.empty()) return std::nullopt;
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-    return v;
-}
+// Parses the whole string as a finite double (io::numberOf).
+std::optional<double> parseReal(const std::string& text) { return numberOf(text); }
 
 std::optional<long> parseInt(const std::string& text) {
     std::string_view s = text;

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <system_error>
@@ -13,6 +14,15 @@ std::string exactText(double v) {
     const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
     if (ec != std::errc()) throw std::logic_error("exactText: a double did not fit 32 characters");
     return {buf.data(), end};
+}
+
+std::optional<double> numberOf(std::string_view s) {
+    if (s.size() > 1 && s.front() == '+') s.remove_prefix(1);
+    if (s.empty()) return std::nullopt;
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
 }
 
 std::string durationText(double seconds) {

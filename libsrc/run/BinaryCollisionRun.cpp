@@ -6,6 +6,7 @@
 
 #include "contact/ContactParameters.hpp"
 #include "io/SummaryWriter.hpp"
+#include "run/LiquidTransport.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
 #include "run/RunOutputs.hpp"
@@ -59,11 +60,11 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
     velocity_ = dict.getReal("collision.velocity", 1.0, Range::positive());
     transverse_ = dict.getReal("collision.transverseVelocity", 0.0, Range::any());
     gap_ = dict.getReal("collision.gap", 0.01, Range::closed(0.0, maxGap));
-    film0_ = dict.getReal("collision.film0", 1.0, Range::nonNegative());
-    film1_ = dict.getReal("collision.film1", 1.0, Range::nonNegative());
+    film0_ = dict.getReal("collision.film0", 1.0, Range::closed(0.0, maxFilm));
+    film1_ = dict.getReal("collision.film1", 1.0, Range::closed(0.0, maxFilm));
     const double impact = std::hypot(velocity_, transverse_);
     params_ = ParticleParameters::read(dict, ParticleParameters::Stiffness::fromStiffnessOrModulus,
-                                       64, impact);
+                                       64, impact, "collision.velocity");
     const double approach = gap_ * params_.diameter / velocity_;
     endTime_ = dict.getReal("run.endTime", approach + 3.0 * params_.contactTime, Range::positive());
     vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
@@ -74,14 +75,79 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
     liquid_ = transfer::LiquidModelRegistry::create(dict, context);
     for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
     bridgeForces_ = BridgeForceInput::read(dict, *liquid_, context);
+    LiquidTransport::checkTransferStep(dict, *liquid_, params_.timeStep);
     dict.checkAllUsed({{"heat", "binaryCollision moves no heat"}});
+    checkCollision(dict, approach);
     // One series row per step: the outputs must fit on the disk.
+    ResourceCheck::checkSteps(dict, endTime_ / params_.timeStep, "run.endTime");
     const double steps = std::ceil(endTime_ / params_.timeStep);
     const auto columns = static_cast<double>(collisionSeries(params_.contactTime).size());
     ResourceCheck::checkOutput(dict, caseDir_, steps * columns * ResourceCheck::bytesPerSeriesCell,
                                "run.endTime",
                                "postProcessing/series.csv and series.h5 (a row per step)");
     inputs_.emplace(dict);
+}
+
+double BinaryCollisionRun::contactDuration() const {
+    if (params_.isLinear()) return params_.contactTime;
+    const double r = 0.5 * params_.diameter;
+    const double ystar = std::get<contact::HertzMindlin>(params_.contactModel())
+                             .coefficients()
+                             .effectiveYoungsModulus;
+    return contact::HertzMindlin::dampedCollision(params_.restitution).durationFactor *
+           contact::HertzMindlin::contactTime(params_.effectiveMass(),
+                                              contact::HertzMindlin::reducedRadius(r, r), ystar,
+                                              velocity_);
+}
+
+void BinaryCollisionRun::checkCollision(const io::CaseDictionary& dict, double approach) const {
+    const double d = params_.diameter;
+    const double meff = params_.effectiveMass();
+    // The largest overlap of the head-on collision without damping (damping only lowers it):
+    // v sqrt(m_eff/k_n) for the spring, Hertz's closed form for hertzMindlin.
+    double overlap = velocity_ * std::sqrt(meff / params_.kn);
+    if (!params_.isLinear()) {
+        const double r = 0.5 * d;
+        overlap = contact::HertzMindlin::maxOverlap(
+            meff, contact::HertzMindlin::reducedRadius(r, r),
+            std::get<contact::HertzMindlin>(params_.contactModel())
+                .coefficients()
+                .effectiveYoungsModulus,
+            velocity_);
+    }
+    if (!(overlap <= maxOverlapFraction * d)) {
+        // The likelier culprit: the impact speed, or the stiffness (its key as given), by the
+        // decades each moves the overlap from that of the defaults (δ ∝ v^0.8 Y^-0.4 with Y,
+        // v k_n^-1/2 with k_n).
+        const bool byStiffness = dict.contains("contact.stiffness");
+        const std::string stiffnessKey =
+            byStiffness ? "contact.stiffness" : "contact.youngsModulus";
+        const double soft = byStiffness ? 0.5 * std::log10(400.0 / params_.kn)
+                                        : 0.4 * std::log10(5e6 / params_.givenYoungsModulus);
+        const double fast = (byStiffness ? 1.0 : 0.8) * std::log10(velocity_);
+        char buf[400];
+        std::snprintf(
+            buf, sizeof buf,
+            "makes the spheres overlap by about %.3g d_p at the impact (collision.velocity "
+            "= %.3g m/s, k_n = %.3g N/m, %s): beyond %.2g d_p the contact law no longer "
+            "describes two spheres, and near 1 d_p their centres pass (allowed: a "
+            "largest overlap of at most %.2g d_p)",
+            overlap / d, velocity_, params_.kn,
+            params_.isLinear() ? "linear spring" : "hertzMindlin", maxOverlapFraction,
+            maxOverlapFraction);
+        dict.reject(fast > soft || !std::isfinite(soft) ? "collision.velocity" : stiffnessKey, buf);
+    }
+    // Without bridge forces nothing slows the approach: the run must last until the surfaces
+    // have met and parted (with them, a pair may be captured before).
+    const double needed = approach + contactDuration();
+    if (!bridgeForces_.pass.active() && !(endTime_ >= needed)) {
+        char buf[320];
+        std::snprintf(buf, sizeof buf,
+                      "ends before the spheres have met and parted: the gap closes after %.4g s "
+                      "and the contact lasts %.4g s (allowed: run.endTime >= %.4g s)",
+                      approach, needed - approach, needed);
+        dict.reject("run.endTime", buf);
+    }
 }
 
 RunPlan BinaryCollisionRun::plan() const {
@@ -234,20 +300,11 @@ void BinaryCollisionRun::execute() {
     const double meff = params_.effectiveMass();
     // Theory of the contact model: Eqs. 5–7 for the linear spring; for hertzMindlin e_n itself
     // and Hertz's t_c at the impact speed, lengthened by the damping (HertzMindlin).
-    double restitutionTheory = 0.0, contactTimeTheory = params_.contactTime;
-    if (params_.isLinear()) {
-        restitutionTheory = contact::ContactParameters::restitution(meff, params_.kn, params_.etan);
-    } else {
-        const auto damped = contact::HertzMindlin::dampedCollision(params_.restitution);
-        restitutionTheory = damped.restitution;
-        contactTimeTheory =
-            damped.durationFactor * contact::HertzMindlin::contactTime(
-                                        meff, contact::HertzMindlin::reducedRadius(r, r),
-                                        std::get<contact::HertzMindlin>(params_.contactModel())
-                                            .coefficients()
-                                            .effectiveYoungsModulus,
-                                        velocity_);
-    }
+    const double contactTimeTheory = contactDuration();
+    const double restitutionTheory =
+        params_.isLinear()
+            ? contact::ContactParameters::restitution(meff, params_.kn, params_.etan)
+            : contact::HertzMindlin::dampedCollision(params_.restitution).restitution;
     nlohmann::json summary = {
         {"application", "binaryCollision"},
         {"inputs", inputs_->summaryEntries()},

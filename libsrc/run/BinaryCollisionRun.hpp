@@ -44,8 +44,22 @@ public:
     /// Largest collision.gap [d_p]: the spheres start inside the 20 d_p box, apart by less than
     /// a quarter of it so that the minimum image is the pair itself.
     static constexpr double maxGap = 5.0;
+    /// Largest collision.film0 and film1 [L_p,0]: a hundred times the held film.
+    static constexpr double maxFilm = 100.0;
+    /// Largest overlap [d_p] the impact may reach (undamped, predicted before the run): beyond
+    /// it the contact law no longer describes two spheres; near 1 their centres pass.
+    static constexpr double maxOverlapFraction = 0.5;
 
 private:
+    /// Refuses, before the run, a collision that cannot be measured: a predicted overlap beyond
+    /// maxOverlapFraction (naming collision.velocity or the stiffness key), or (without bridge
+    /// forces) a run.endTime before the gap has closed (after approach [s]) and the contact
+    /// ended.
+    void checkCollision(const io::CaseDictionary& dict, double approach) const;
+    /// Duration of the contact by the model's closed form [s] (Hertz: damped, at the impact
+    /// speed).
+    double contactDuration() const;
+
     std::filesystem::path caseDir_;
     ParticleParameters params_;
     double velocity_, transverse_, gap_, endTime_, vtkInterval_, progressInterval_;

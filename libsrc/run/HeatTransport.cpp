@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "measure/TransportMeasurement.hpp"
+#include "transfer/SspRk2.hpp"
 #include "transfer/heat/HeatModelRegistry.hpp"
 
 namespace pendular::run {
@@ -113,6 +115,34 @@ void HeatTransport::sampleClasses(const solver::DemSolver& dem, measure::SizeCla
     out.contents.resize(1);
     out.contents[0].first = "temperature";
     classes.meanOf(p, geometry().region, p.temperature(), out.contents[0].second);
+}
+
+void HeatTransport::checkTimeStep(const io::CaseDictionary& dict, double dt) const {
+    const double d = context_.diameter;
+    const double mass = context_.density * std::numbers::pi * d * d * d / 6.0;
+    double perStep = 0.0, constant = 1.0;
+    std::visit(
+        [&](const auto& m) {
+            if constexpr (requires { m.conductance(d); }) {
+                perStep = m.conductance(0.5 * d) / (mass * m.heatCapacity()) * dt;
+                constant = m.coefficients().conductanceConstant;
+            }
+        },
+        model_);
+    if (perStep <= transfer::SspRk2::maxPairRatePerStep) return;
+    const std::string key = constant > 1.0              ? "heat.conductanceConstant"
+                            : context_.shearRate == 0.0 ? "heat.conductivity"
+                                                        : "heat.Pe";
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "makes one contact conduct too fast for the time step: C K delta/(m c_p) "
+                  "at delta = d_p/2 times dt = %.3g s is %.3g, so conduction would need about "
+                  "%.3g sub-steps per step for each contact of a particle (allowed: at most "
+                  "%.0f, i.e. rate dt <= %.0f)",
+                  dt, perStep, perStep / transfer::SspRk2::stageLimit,
+                  transfer::SspRk2::maxPairRatePerStep / transfer::SspRk2::stageLimit,
+                  transfer::SspRk2::maxPairRatePerStep);
+    dict.reject(key, buf);
 }
 
 void HeatTransport::describe(RunPlan& plan) const {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -10,6 +11,7 @@
 #include "cohesion/CapillaryModelRegistry.hpp"
 #include "cohesion/ViscousModelRegistry.hpp"
 #include "measure/TransportMeasurement.hpp"
+#include "transfer/SspRk2.hpp"
 #include "transfer/liquid/LiquidInventory.hpp"
 #include "transfer/liquid/LiquidModelRegistry.hpp"
 
@@ -196,6 +198,49 @@ void LiquidTransport::describe(RunPlan& plan) const {
                          "t_ref = Gamma/gamma");
         },
         model_);
+}
+
+void LiquidTransport::checkTimeStep(const io::CaseDictionary& dict, double dt) const {
+    checkTransferStep(dict, model_, dt);
+}
+
+void LiquidTransport::checkTransferStep(const io::CaseDictionary& dict,
+                                        const transfer::LiquidModel& model, double dt) {
+    double rate = 0.0;  // of the fastest pair [1/s]; 0: no continuous exchange
+    double fillingRate = 1.0;
+    std::string what;
+    std::visit(
+        [&](const auto& m) {
+            if constexpr (requires { m.rateConstant(); }) {
+                rate = 2.0 * m.rateConstant();
+                fillingRate = m.coefficients().fillingRate;
+                what = "2 c_f/t_ref, the rate a bridge of model C empties at";
+            } else if constexpr (requires { m.transferCoefficient(); }) {
+                rate = m.transferCoefficient();
+                what = "h_c, the transfer coefficient of model A";
+            }
+        },
+        model);
+    const double perStep = rate * dt;
+    if (perStep <= transfer::SspRk2::maxPairRatePerStep) return;
+    std::string key = "liquid.Gamma";
+    if (fillingRate > 1.0)
+        key = "liquid.fillingRate";
+    else if (dict.contains("liquid.referenceTime"))
+        key = "liquid.referenceTime";
+    else if (dict.contains("liquid.referenceTimeOverContactTime"))
+        key = "liquid.referenceTimeOverContactTime";
+    char buf[400];
+    std::snprintf(
+        buf, sizeof buf,
+        "makes one pair exchange too fast for the time step: %s times dt = %.3g s is "
+        "%.3g, so the transfer would need about %.3g sub-steps per step for each "
+        "partner of a particle (allowed: at most %.0f, i.e. rate dt <= %.0f; %s)",
+        what.c_str(), dt, perStep, perStep / transfer::SspRk2::stageLimit,
+        transfer::SspRk2::maxPairRatePerStep / transfer::SspRk2::stageLimit,
+        transfer::SspRk2::maxPairRatePerStep,
+        key == "liquid.fillingRate" ? "lower liquid.fillingRate" : ("raise " + key).c_str());
+    dict.reject(key, buf);
 }
 
 double LiquidTransport::transferTime(const solver::DemSolver&) const { return referenceTime_; }

@@ -58,6 +58,14 @@ public:
     void sampleClasses(const solver::DemSolver& dem, measure::SizeClasses& classes,
                        ClassSample& out) const override;
     void describe(RunPlan& plan) const override;
+    void checkTimeStep(const io::CaseDictionary& dict, double dt) const override;
+    /// The check of checkTimeStep for a model and a step dt [s], for any run that applies a
+    /// transfer::LiquidModel: the fastest pair rate, h_c (model A) or 2 c_f/t_ref (a bridge of
+    /// model C), times dt must be at most transfer::SspRk2::maxPairRatePerStep. The message
+    /// names liquid.fillingRate when c_f > 1, else the key of t_ref: liquid.Gamma in a shear
+    /// case, or liquid.referenceTime(OverContactTime).
+    static void checkTransferStep(const io::CaseDictionary& dict,
+                                  const transfer::LiquidModel& model, double dt);
     /// t_ref [s] (liquid.referenceTime).
     double transferTime(const solver::DemSolver& frozenBed) const override;
     std::optional<double> chainFlux(double chainLength) const override;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "contact/ContactParameters.hpp"
+#include "io/NumberText.hpp"
 
 namespace pendular::run {
 
@@ -15,7 +16,8 @@ using core::Range;
 
 ParticleParameters ParticleParameters::read(const io::CaseDictionary& dict, Stiffness stiffness,
                                             long defaultStepsPerContactTime,
-                                            double defaultCharacteristicVelocity) {
+                                            double defaultCharacteristicVelocity,
+                                            const char* velocityKey) {
     ParticleParameters p{};
     p.diameter = dict.getReal("particles.diameter", 1e-3, Range::positive());
     p.density = dict.getReal("particles.density", 1000.0, Range::positive());
@@ -65,6 +67,13 @@ ParticleParameters ParticleParameters::read(const io::CaseDictionary& dict, Stif
                    std::pow(p.characteristicVelocity, 0.4);
         }
     }
+    // Extreme inputs can overflow or underflow what the contact law forms of them (η_n² of
+    // k_n m_eff, ω₀² = k_n/m_eff): refuse them here, naming the inputs, before the law does.
+    const std::vector<Derived> derived = {{"k_n", p.kn, "N/m"},
+                                          {"m_eff", meff, "kg"},
+                                          {"k_n/m_eff", p.kn / meff, "1/s^2"},
+                                          {"k_n m_eff", p.kn * meff, "kg^2/s^2"}};
+    p.checkDerived(dict, derived, stiffness, velocityKey);
     p.effectiveYoungsModulus = ContactParameters::effectiveYoungsModulus(
         p.kn, 0.5 * p.diameter, meff, p.characteristicVelocity);
     p.youngsModulus = ContactParameters::youngsModulus(p.effectiveYoungsModulus, p.poissonRatio);
@@ -78,7 +87,9 @@ ParticleParameters ParticleParameters::read(const io::CaseDictionary& dict, Stif
         p.stiffnessRatio = linear->coefficients().stiffnessRatio;
         p.etan = linear->normalDamping(meff);
     } else {
-        if (dict.contains("contact.stiffness"))
+        // (A shear case takes no contact.stiffness for either model: it is an unknown key
+        // there, reported with the others.)
+        if (stiffness == Stiffness::fromStiffnessOrModulus && dict.contains("contact.stiffness"))
             dict.reject("contact.stiffness",
                         "is the stiffness of the linear spring; contact.model = hertzMindlin "
                         "takes contact.youngsModulus (or shear.gammaStar in a shear case)");
@@ -94,7 +105,55 @@ ParticleParameters ParticleParameters::read(const io::CaseDictionary& dict, Stif
     p.contactTime = contact::contactTimeOf(p.contact, context, p.characteristicVelocity);
     p.timeStep = p.contactTime / static_cast<double>(p.stepsPerContactTime);
     p.shortestContactTime = p.contactTime;
+    p.checkDerived(dict,
+                   {{"Y_eff", p.effectiveYoungsModulus, "Pa"},
+                    {"t_c", p.contactTime, "s"},
+                    {"dt", p.timeStep, "s"}},
+                   stiffness, velocityKey);
     return p;
+}
+
+void ParticleParameters::checkDerived(const io::CaseDictionary& dict,
+                                      const std::vector<Derived>& derived, Stiffness stiffness,
+                                      const char* velocityKey) const {
+    std::string bad;
+    for (const auto& d : derived)
+        if (!std::isnormal(d.value) || d.value < 0.0)
+            bad +=
+                (bad.empty() ? "" : ", ") + d.name + " = " + io::exactText(d.value) + " " + d.unit;
+    if (bad.empty()) return;
+    // The inputs the coefficients come from, with a typical value each: the message is
+    // anchored on the one furthest from it (in decades), the likely culprit.
+    struct Input {
+        std::string key;
+        double value, typical;
+    };
+    std::vector<Input> inputs = {{"particles.diameter", diameter, 1e-3},
+                                 {"particles.density", density, 1000.0}};
+    if (stiffness == Stiffness::fromGammaStar) {
+        inputs.push_back({"shear.shearRate", shearRate, 10.0});
+        inputs.push_back({"shear.gammaStar", gammaStar, 0.01});
+    } else {
+        const bool given = dict.contains("contact.characteristicVelocity") || !velocityKey;
+        inputs.push_back(
+            {given ? "contact.characteristicVelocity" : velocityKey, characteristicVelocity, 1.0});
+        if (givenYoungsModulus > 0.0)
+            inputs.push_back({"contact.youngsModulus", givenYoungsModulus, 5e6});
+        else
+            inputs.push_back({"contact.stiffness", kn, 400.0});
+    }
+    std::string from, worst;
+    double furthest = -1.0;
+    for (const auto& in : inputs) {
+        from += (from.empty() ? "" : ", ") + in.key + " = " + io::exactText(in.value);
+        const double decades = std::abs(std::log10(in.value / in.typical));
+        if (decades > furthest) furthest = decades, worst = in.key;
+    }
+    dict.reject(worst, "gives contact coefficients that are not finite positive numbers (" + bad +
+                           ", from " + from +
+                           "): an overflow or underflow of extreme values (allowed: inputs "
+                           "whose k_n, m_eff, k_n/m_eff, k_n m_eff, Y_eff, t_c and dt are "
+                           "finite and positive; docs/physics.md section 11)");
 }
 
 void ParticleParameters::checkRestitutionResolved(const io::CaseDictionary& dict,

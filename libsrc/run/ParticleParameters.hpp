@@ -3,6 +3,8 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "contact/ContactModelRegistry.hpp"
 #include "io/CaseDictionary.hpp"
@@ -60,9 +62,12 @@ struct ParticleParameters {
 
     /// Reads and validates the keys; throws io::InputError naming file, key, value and range.
     /// defaultStepsPerContactTime is 50 for shear flows (Table 5) and 64 for collisions (Table 2).
+    /// velocityKey names, for messages, the key the default v_char comes from (a collision's
+    /// collision.velocity).
     static ParticleParameters read(const io::CaseDictionary& dict, Stiffness stiffness,
                                    long defaultStepsPerContactTime,
-                                   double defaultCharacteristicVelocity = 0.0);
+                                   double defaultCharacteristicVelocity = 0.0,
+                                   const char* velocityKey = nullptr);
 
     /// Largest γ* accepted: beyond it the overlaps of a collision at the shear velocity reach
     /// the particle size and the spring–dashpot derivation (Eqs. 8–10, 26) no longer holds.
@@ -88,6 +93,19 @@ struct ParticleParameters {
     /// What a contact model's factory and closed forms are told about an equal pair of spheres
     /// of this diameter (the case's e_n, μ, ν, v_char, k_n and given Y).
     contact::ContactContext contactContext(double sphereDiameter) const;
+
+    /// A coefficient derived from the inputs, for checkDerived.
+    struct Derived {
+        std::string name;
+        double value;
+        std::string unit;
+    };
+    /// Throws io::InputError unless every derived value is a finite, positive normal number,
+    /// naming them and the inputs they come from (this object's, as read so far), anchored on
+    /// the input furthest from its typical value (extreme inputs overflow or underflow k_n,
+    /// m_eff and what the contact law forms of them, e.g. η_n² of k_n m_eff).
+    void checkDerived(const io::CaseDictionary& dict, const std::vector<Derived>& derived,
+                      Stiffness stiffness, const char* velocityKey) const;
 
     double mass() const;
     double effectiveMass() const { return 0.5 * mass(); }

@@ -60,6 +60,17 @@ void ResourceCheck::checkParticles(const io::CaseDictionary& dict, double partic
     }
 }
 
+void ResourceCheck::checkSteps(const io::CaseDictionary& dict, double steps,
+                               const std::string& key) {
+    if (steps <= maxSteps) return;
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "makes a run of %.3g steps (allowed: at most %.0e steps, years of computing "
+                  "for any bed)",
+                  steps, maxSteps);
+    dict.reject(key, buf);
+}
+
 void ResourceCheck::checkOutput(const io::CaseDictionary& dict,
                                 const std::filesystem::path& caseDir, double bytes,
                                 const std::string& key, const std::string& what) {

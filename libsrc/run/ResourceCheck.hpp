@@ -27,6 +27,10 @@ public:
     /// Bytes of one particle in one VTK snapshot (particles and bridges, zlib-compressed).
     static constexpr double bytesPerSnapshotParticle = 200.0;
 
+    /// Largest number of steps of a run: years of computing even for a tiny bed, and far below
+    /// where a step count would overflow the 64-bit integers that count steps.
+    static constexpr double maxSteps = 1e12;
+
     /// MemAvailable of /proc/meminfo [bytes] (physical memory if that cannot be read).
     static double availableMemory();
     /// Free space [bytes] for an unprivileged user on the file system of dir.
@@ -40,6 +44,10 @@ public:
     /// on the file system of caseDir.
     static void checkOutput(const io::CaseDictionary& dict, const std::filesystem::path& caseDir,
                             double bytes, const std::string& key, const std::string& what);
+
+    /// Throws io::InputError naming key (with its value) when steps (the run's end over its
+    /// step, before any rounding to an integer) is more than maxSteps or not a number.
+    static void checkSteps(const io::CaseDictionary& dict, double steps, const std::string& key);
 
     /// "1.2 GiB"-style text.
     static std::string bytesText(double bytes);

@@ -32,11 +32,11 @@ using core::Range;
 
 namespace {
 
-/// Steps of an output interval given in strain (0: never).
+/// Steps of an output interval given in strain (0: never); an interval longer than any run
+/// (ResourceCheck::maxSteps) is capped there, so that the rounding cannot overflow.
 long long stepsOf(double interval, double strainPerStep) {
-    return interval > 0.0 ? std::max<long long>(
-                                1, static_cast<long long>(std::llround(interval / strainPerStep)))
-                          : 0;
+    const double steps = std::min(interval / strainPerStep, 2.0 * ResourceCheck::maxSteps);
+    return interval > 0.0 ? std::max<long long>(1, static_cast<long long>(std::llround(steps))) : 0;
 }
 
 /// What one series row of a shear run is taken from: the transport measurements (docs/physics.md
@@ -139,10 +139,15 @@ void addClassSample(std::map<std::string, measure::BlockAverage>& avg,
 
 /// summary.json's `sizeClasses` block: per class its bounds and averaged values with errors,
 /// per pairing the share of the conductive flux (mean q_cond,ab over Σ of the means = mean
-/// q_cond,y; its error is that of the numerator).
+/// q_cond,y; its error is that of the numerator). A class that no sphere of the bed belongs to
+/// (a discrete fraction too small for the box) is marked `"particles": 0` with null values,
+/// and so are its pairings: it was not measured, its zeros are no result.
 nlohmann::json classSummary(std::map<std::string, measure::BlockAverage>& avg,
                             const measure::SizeClasses& classes,
-                            const setup::SizeDistribution& sizes) {
+                            const setup::SizeDistribution& sizes, const core::Particles& bed) {
+    std::vector<std::size_t> members(classes.count(), 0);
+    for (const double r : bed.radius()) ++members[classes.classOf(2.0 * r)];
+    const auto empty = [&](std::size_t k) { return members[k] == 0; };
     using Kind = setup::SizeDistribution::Kind;
     nlohmann::json out = {{"count", classes.count()},
                           {"spacing", sizes.kind() == Kind::discrete    ? "discrete"
@@ -154,11 +159,12 @@ nlohmann::json classSummary(std::map<std::string, measure::BlockAverage>& avg,
         nlohmann::json c = {{"lowerDiameter", classes.lower(k)},
                             {"upperDiameter", classes.upper(k)}};
         const std::string head = prefix + std::to_string(k) + ".";
+        if (empty(k)) c["particles"] = 0;
         for (auto& [key, a] : avg) {
             if (!key.starts_with(head)) continue;
             const std::string name = key.substr(head.size());
-            c[name] = a.mean();
-            c[name + "Error"] = a.error();
+            c[name] = empty(k) ? nlohmann::json() : nlohmann::json(a.mean());
+            c[name + "Error"] = empty(k) ? nlohmann::json() : nlohmann::json(a.error());
         }
         list.push_back(c);
     }
@@ -170,6 +176,14 @@ nlohmann::json classSummary(std::map<std::string, measure::BlockAverage>& avg,
     for (std::size_t a = 0; a < classes.count(); ++a)
         for (std::size_t b = a; b < classes.count(); ++b) {
             auto& q = avg[pairingKey(a, b)];
+            if (empty(a) || empty(b)) {
+                pairs.push_back({{"classes", {a, b}},
+                                 {"qcondY", nullptr},
+                                 {"qcondYError", nullptr},
+                                 {"qcondShare", nullptr},
+                                 {"qcondShareError", nullptr}});
+                continue;
+            }
             pairs.push_back(
                 {{"classes", {a, b}},
                  {"qcondY", q.mean()},
@@ -313,6 +327,10 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
                       minStepsPerStrain, minSteps);
         dict.reject("shear.gammaStar", buf);
     }
+    transport_->checkTimeStep(dict, params_.timeStep);
+    // Bounded before it is rounded to an integer (a huge end strain would overflow it).
+    ResourceCheck::checkSteps(dict, endStrain_ / strainPerStep_,
+                              steady_ ? "run.maxStrain" : "run.endStrain");
     totalSteps_ = static_cast<long long>(std::ceil(endStrain_ / strainPerStep_ - 1e-9));
     seriesSteps_ = stepsOf(seriesInterval_, strainPerStep_);
     vtkSteps_ = stepsOf(vtkInterval_, strainPerStep_);
@@ -626,7 +644,7 @@ void ShearFlowRun::execute() {
         summary[key] = a.mean();
         summary[key + "Error"] = a.error();
     }
-    if (classes_) summary["sizeClasses"] = classSummary(avg, *classes_, *sizes_);
+    if (classes_) summary["sizeClasses"] = classSummary(avg, *classes_, *sizes_, dem.particles());
     if (!sizes_->isMono()) {
         nlohmann::json sizes = SizeDistributionInput::toJson(*sizes_, dem.particles());
         sizes["shortestContactTime"] = params_.shortestContactTime;

@@ -221,9 +221,12 @@ void StaticBedRun::prepare() {
     probe.step();
     const double timeScale = transport_->transferTime(probe);
     const double dt = timeScale / stepsPerTransfer_;
+    transport_->checkTimeStep(*dict_, dt);
     const double endTime = endTime_.value_or(endTransferTimes_ * timeScale);
     const double averageFrom = averageFrom_.value_or(0.8 * endTime);
     const double seriesInterval = seriesInterval_.value_or(endTime / 200.0);
+    ResourceCheck::checkSteps(*dict_, endTime / dt,
+                              endTime_ ? "run.endTime" : "run.endTransferTimes");
     const auto totalSteps = static_cast<long long>(std::ceil(endTime / dt - 1e-9));
     const auto seriesSteps =
         std::max<long long>(1, static_cast<long long>(std::llround(seriesInterval / dt)));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "boundary/FixedLayers.hpp"
+#include "io/CaseDictionary.hpp"
 #include "measure/AveragingRegion.hpp"
 #include "measure/SizeClasses.hpp"
 #include "run/RunPlan.hpp"
@@ -99,6 +100,13 @@ public:
 
     /// Derived parameters for --dry-run (RunPlan entries).
     virtual void describe(RunPlan& plan) const = 0;
+    /// Refuses (io::InputError naming the key) a time step dt [s] at which one pair's exchange
+    /// would need more sub-steps than the transfer pass allows
+    /// (transfer::SspRk2::maxPairRatePerStep); called once dt is known, before any file.
+    virtual void checkTimeStep(const io::CaseDictionary& dict, double dt) const {
+        (void)dict;
+        (void)dt;
+    }
     /// The time scale of the transfer in a frozen bed [s], from which a static bed takes its
     /// time step: t_ref (liquid), the fastest thermal relaxation (heat).
     virtual double transferTime(const solver::DemSolver& frozenBed) const = 0;

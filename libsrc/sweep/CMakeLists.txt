@@ -6,8 +6,8 @@ add_library(pendularSweep SHARED
   SweepDict.cpp
   SweepPoint.cpp
 )
-target_link_libraries(pendularSweep PUBLIC pendularIO PRIVATE Boost::program_options
-                      pendular_warnings pendular_optimise)
+target_link_libraries(pendularSweep PUBLIC pendularIO PRIVATE pendular_warnings
+                      pendular_optimise)
 if(MPI_C_FOUND)
   target_sources(pendularSweep PRIVATE MpiPool.cpp)
   target_link_libraries(pendularSweep PUBLIC MPI::MPI_C)

@@ -1,6 +1,7 @@
 // The description of a parameter sweep: system/sweepDict of a sweep case.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -22,14 +23,22 @@ namespace pendular::sweep {
 /// The grid is the product of the value lists in the order the keys appear, without the
 /// combinations an `exclude` line names (every key=value of the line must match; a line may name
 /// any subset of the varied keys). Everything else of a point comes from the sweep case's own
-/// system/ and constant/ files, the base case. Problems are io::InputError naming the file and
-/// key: a missing or unknown solver, no [values], an empty list, a value given twice, an exclude
-/// naming a key that is not varied or a value not in its list, an unknown section or key.
+/// system/ and constant/ files, the base case. The file is read by the parser of the case files
+/// (io::IniFile: plain UTF-8 text, no BOM, NUL or control characters). Problems are
+/// io::InputError naming the file, line and key: a missing or unknown solver, a solver or
+/// steadyState given twice, no [values], an empty list, a value given twice (as text, or as a
+/// number: 0.5 and 5e-1 are one value), a grid of more than maxPoints points, an exclude naming
+/// a key that is not varied or a value not in its list, an unknown section or key.
 struct SweepDict {
+    /// Largest grid, the product of the list lengths (before excludes): beyond it a sweep is
+    /// refused before its points are enumerated (each point is a case directory and a row).
+    static constexpr std::size_t maxPoints = 100000;
+
     std::filesystem::path file;  ///< where it was read from (for messages)
     std::string solver;
     bool steadyState = true;
-    /// The varied keys with their values (as written), in the order of the file.
+    /// The varied keys with their values (as written), in the order of the file. An exclude's
+    /// values are those of the lists (as the lists write them).
     std::vector<std::pair<std::string, std::vector<std::string>>> values;
     std::vector<std::map<std::string, std::string>> excludes;
 

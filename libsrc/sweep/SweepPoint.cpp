@@ -1,21 +1,34 @@
 // One point of a sweep: its values, its name and its own case directory under points/.
 #include "sweep/SweepPoint.hpp"
 
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 
 #include "io/CaseDictionary.hpp"
+#include "io/NumberText.hpp"
 
 namespace pendular::sweep {
 
 namespace {
 
+/// Longest value text a name takes as written; a longer number is named by its shortest exact
+/// text (io::exactText, at most 24 characters), so 0.5000…0 of any length gives `0.5`.
+constexpr std::size_t longestValueText = 32;
+/// Longest point name (a file name has at most 255 bytes): a longer one keeps its first
+/// characters and ends in a hash of the whole name, stable across runs and machines.
+constexpr std::size_t longestName = 200;
+
 /// The part of a point's name for one value: a word (a model, a rule) stands alone; a number
 /// follows a short name of its key (phi, eps, the last part of other keys).
-std::string namePart(const std::string& key, const std::string& value) {
+std::string namePart(const std::string& key, const std::string& given) {
     char* end = nullptr;
-    std::strtod(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size()) return value;
+    std::strtod(given.c_str(), &end);
+    if (given.empty() || end != given.c_str() + given.size()) return given;
+    const auto number = io::numberOf(given);
+    const std::string value =
+        given.size() > longestValueText && number ? io::exactText(*number) : given;
     if (key == "particles.volumeFraction") return "phi" + value;
     if (key == "liquid.epsilon") return "eps" + value;
     if (key == "run.stepsPerTransferTime") return "steps" + value;
@@ -32,6 +45,19 @@ std::string safe(const std::string& text) {
     return out;
 }
 
+/// name, or (longer than longestName) its first characters and the FNV-1a hash of all of it.
+std::string bounded(const std::string& name) {
+    if (name.size() <= longestName) return name;
+    std::uint64_t hash = 14695981039346656037ull;
+    for (const char c : name) {
+        hash ^= static_cast<unsigned char>(c);
+        hash *= 1099511628211ull;
+    }
+    char tail[24];
+    std::snprintf(tail, sizeof tail, "_%016llx", static_cast<unsigned long long>(hash));
+    return name.substr(0, longestName - 17) + tail;
+}
+
 }  // namespace
 
 std::vector<SweepPoint> SweepPoint::grid(const SweepDict& dict) {
@@ -45,6 +71,7 @@ std::vector<SweepPoint> SweepPoint::grid(const SweepDict& dict) {
             const std::string part = safe(namePart(key, list[index[k]]));
             p.name += (p.name.empty() ? "" : "_") + part;
         }
+        p.name = bounded(p.name);
         bool excluded = false;
         for (const auto& ex : dict.excludes) {
             bool all = true;

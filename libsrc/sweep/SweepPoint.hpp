@@ -13,7 +13,9 @@ namespace pendular::sweep {
 /// and the case directory `<sweep>/points/<name>` that holds its own copy of the case (the base
 /// case's values with the point's values and the sweep's settings written in), its outputs and
 /// its checkpoint, so it can be opened, rerun or looked at in ParaView alone. The name is built
-/// from the values, e.g. `phi0.5_gammaStar1e-4_Gamma0.01`.
+/// from the values, e.g. `phi0.5_gammaStar1e-4_Gamma0.01`: a number as written, or by its
+/// shortest exact text if that is longer than 32 characters; a name longer than 200 characters
+/// is cut and ends in a hash of the whole, so every name fits a file name.
 struct SweepPoint {
     std::vector<std::pair<std::string, std::string>> values;
     std::string name;

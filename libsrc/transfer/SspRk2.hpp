@@ -20,6 +20,10 @@ public:
     static constexpr double stageLimit = 0.5;
     /// Sub-steps beyond this mean a mis-set case (Δt far too large for the transfer rate).
     static constexpr int maxSubSteps = 100000;
+    /// Largest Δt times the rate of one exchanging pair that a case may ask for, checked before
+    /// the run (run::LiquidTransport::checkTransferStep, run::HeatTransport): a particle with up
+    /// to 50 partners at that rate still needs at most maxSubSteps. The study's range reaches 32.
+    static constexpr double maxPairRatePerStep = maxSubSteps * stageLimit / 50.0;
 
     /// n_sub for a step dt [s] and the rate bound maxRate [1/s]. Beyond maxSubSteps (or for a
     /// rate that is not a number) throws std::runtime_error "<what> would need <n> sub-steps per

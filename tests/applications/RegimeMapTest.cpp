@@ -261,3 +261,15 @@ TEST(RegimeMap, BadSweepInputStopsBeforeAnyPointRuns) {
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_TRUE(contains(r.output, "unknown solver")) << r.output;
 }
+
+// A value longer than a file name (0.5 followed by 300 zeros) names its point by its shortest
+// exact text; on 77fe909 "File name too long", exit 1, after sweep.csv and points/ existed.
+TEST(RegimeMap, AValueLongerThanAFileNameNamesItsPointByItsNumber) {
+    CaseCopy c("shearFlowLiquid/modelC");
+    makeSweep(c, "particles.volumeFraction = 0.5" + std::string(300, '0') + "\n");
+    const auto r = runApplication("regimeMap", c.path(), "");
+    ASSERT_EQ(r.status, 0) << r.output;
+    expectTableMatchesSummaries(c.path(), 1);
+    EXPECT_TRUE(std::filesystem::exists(c.path() / "points" / "phi0.5" / "postProcessing" /
+                                        "summary.json"));
+}

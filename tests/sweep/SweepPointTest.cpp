@@ -50,5 +50,27 @@ TEST(SweepPointTest, CaseFilesHoldTheBaseCaseWithThePointsValues) {
     EXPECT_THAT(byName.at("system/controlDict"), HasSubstr("endStrain = 2\n"));
 }
 
+// A value of any length makes a name that fits a file name (at most 255 bytes): a long number
+// is named by its shortest exact text, a long name is cut and ends in a stable hash.
+TEST(SweepPointTest, NamesOfLongValuesAreBounded) {
+    SweepDict d;
+    const std::string longHalf = "0.5" + std::string(300, '0');
+    d.values = {{"particles.volumeFraction", {"0.3", longHalf}}};
+    const auto g = SweepPoint::grid(d);
+    ASSERT_EQ(g.size(), 2u);
+    EXPECT_EQ(g[0].name, "phi0.3");
+    EXPECT_EQ(g[1].name, "phi0.5");
+    EXPECT_EQ(g[1].values[0].second, longHalf);  // the point runs with the value as written
+    SweepDict words;
+    words.values = {{"liquid.model", {std::string(150, 'a'), std::string(150, 'a') + "b"}},
+                    {"liquid.bridgeLifetime", {std::string(150, 'c')}}};
+    const auto w = SweepPoint::grid(words);
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_LE(w[0].name.size(), 200u);
+    EXPECT_LE(w[1].name.size(), 200u);
+    EXPECT_NE(w[0].name, w[1].name);
+    EXPECT_EQ(w[0].name, SweepPoint::grid(words)[0].name);  // stable
+}
+
 }  // namespace
 }  // namespace pendular::sweep
