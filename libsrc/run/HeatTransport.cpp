@@ -118,6 +118,9 @@ void HeatTransport::sampleClasses(const solver::DemSolver& dem, measure::SizeCla
 }
 
 void HeatTransport::checkTimeStep(const io::CaseDictionary& dict, double dt) const {
+    // A static bed takes its step from the fastest relaxation of its actual contacts
+    // (transferTime): nothing to bound there.
+    if (context_.shearRate == 0.0) return;
     const double d = context_.diameter;
     const double mass = context_.density * std::numbers::pi * d * d * d / 6.0;
     double perStep = 0.0, constant = 1.0;
@@ -130,9 +133,7 @@ void HeatTransport::checkTimeStep(const io::CaseDictionary& dict, double dt) con
         },
         model_);
     if (perStep <= transfer::SspRk2::maxPairRatePerStep) return;
-    const std::string key = constant > 1.0              ? "heat.conductanceConstant"
-                            : context_.shearRate == 0.0 ? "heat.conductivity"
-                                                        : "heat.Pe";
+    const std::string key = constant > 1.0 ? "heat.conductanceConstant" : "heat.Pe";
     char buf[400];
     std::snprintf(buf, sizeof buf,
                   "makes one contact conduct too fast for the time step: C K delta/(m c_p) "

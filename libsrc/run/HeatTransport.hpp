@@ -42,8 +42,9 @@ public:
     void sampleClasses(const solver::DemSolver& dem, measure::SizeClasses& classes,
                        ClassSample& out) const override;
     void describe(RunPlan& plan) const override;
-    /// The fastest pair: C K δ/(m c_p) of two spheres of d_p at the overlap δ = d_p/2 (more
-    /// than any contact the law describes; a static bed's step resolves its actual contacts).
+    /// Shear runs: the fastest pair, C K δ/(m c_p) of two spheres of d_p at the overlap
+    /// δ = d_p/2 (more than any contact the law describes). A static bed's step resolves its
+    /// actual contacts (transferTime), so it is not checked.
     void checkTimeStep(const io::CaseDictionary& dict, double dt) const override;
     /// The fastest relaxation time of a particle, min_i m c_p / Σ_j C K δ_ij [s], of the
     /// contacts of the frozen bed (a bed of equal spheres); throws if no particle touches.
