@@ -52,6 +52,8 @@ TEST(InputBounds, LiquidTransferTooFastForTheStep) {
                   {"liquid.Gamma = 1e-08", "h_c", "sub-steps"});
     expectRefused("binaryCollision", "binaryCollision/modelsB2vsC",
                   "--set liquid.fillingRate=1e300", {"liquid.fillingRate = 1e+300", "sub-steps"});
+    expectRefused("staticBed", "staticBed/chainModelC", "--set liquid.fillingRate=1e300",
+                  {"liquid.fillingRate = 1e+300", "sub-steps"});
 }
 
 TEST(InputBounds, HeatConductionTooFastForTheStep) {
@@ -112,6 +114,8 @@ TEST(InputBounds, StepCountsAreBoundedBeforeTheyOverflow) {
                   {"run.maxStrain = 1e+300", "at most 1e+12 steps"});
     expectRefused("binaryCollision", "binaryCollision/headOn", "--set run.endTime=1e300",
                   {"run.endTime = 1e+300", "at most 1e+12 steps"});
+    expectRefused("staticBed", "staticBed/chainModelC", "--set run.endTransferTimes=1e300",
+                  {"run.endTransferTimes = 1e+300", "at most 1e+12 steps"});
 }
 
 TEST(InputBounds, RegimeMapJobsAndGridAreBounded) {
