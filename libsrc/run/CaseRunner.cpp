@@ -16,6 +16,9 @@ void CaseRunner::run(const io::CommandLineOptions& options, const std::string& a
             out << "note: the case is in use by " << *holder << "; a run now would stop\n";
         return;
     }
+    // The plan derives what the run will do (a static bed builds its bed and time step for
+    // it), so what it refuses is refused before the lock, the case's first file, is written.
+    (void)plan();
     const auto lock = io::CaseLock::acquire(options.caseDir, appName);
     execute();
 }
