@@ -219,9 +219,7 @@ void BinaryCollisionRun::execute() {
     const double vnInitial = vrel.dot(n);
     double tStart = -1.0, tEnd = -1.0, vnBefore = 0.0, vnAfter = 0.0, maxOverlap = 0.0;
     const long long steps = static_cast<long long>(std::ceil(endTime_ / params_.timeStep));
-    const long long vtkSteps =
-        vtkInterval_ > 0.0 ? std::max<long long>(1, std::llround(vtkInterval_ / params_.timeStep))
-                           : 0;
+    const long long vtkSteps = ResourceCheck::intervalSteps(vtkInterval_, params_.timeStep);
     if (vtkSteps > 0) series.writeSnapshot(dem, lp0);
     ProgressReporter progress(std::cout, "time", endTime_, progressInterval_, 2);
     for (long long s = 0; s < steps; ++s) {

@@ -4,6 +4,7 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -69,6 +70,12 @@ void ResourceCheck::checkSteps(const io::CaseDictionary& dict, double steps,
                   "for any bed)",
                   steps, maxSteps);
     dict.reject(key, buf);
+}
+
+long long ResourceCheck::intervalSteps(double interval, double step) {
+    if (!(interval > 0.0)) return 0;
+    const double steps = std::min(interval / step, 2.0 * maxSteps);
+    return std::max<long long>(1, std::llround(steps));
 }
 
 void ResourceCheck::checkOutput(const io::CaseDictionary& dict,

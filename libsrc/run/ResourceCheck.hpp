@@ -49,6 +49,11 @@ public:
     /// step, before any rounding to an integer) is more than maxSteps or not a number.
     static void checkSteps(const io::CaseDictionary& dict, double steps, const std::string& key);
 
+    /// Steps of an output interval (in the unit of step, e.g. strain or s): llround(interval /
+    /// step), at least 1, capped at 2 maxSteps (longer than any run, so that the rounding
+    /// cannot overflow); 0 (never) for interval <= 0.
+    static long long intervalSteps(double interval, double step);
+
     /// "1.2 GiB"-style text.
     static std::string bytesText(double bytes);
 };

@@ -32,13 +32,6 @@ using core::Range;
 
 namespace {
 
-/// Steps of an output interval given in strain (0: never); an interval longer than any run
-/// (ResourceCheck::maxSteps) is capped there, so that the rounding cannot overflow.
-long long stepsOf(double interval, double strainPerStep) {
-    const double steps = std::min(interval / strainPerStep, 2.0 * ResourceCheck::maxSteps);
-    return interval > 0.0 ? std::max<long long>(1, static_cast<long long>(std::llround(steps))) : 0;
-}
-
 /// What one series row of a shear run is taken from: the transport measurements (docs/physics.md
 /// §6) and the stress scaled as Eqs. 27–28 (§3).
 struct ShearSample {
@@ -332,9 +325,9 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
     ResourceCheck::checkSteps(dict, endStrain_ / strainPerStep_,
                               steady_ ? "run.maxStrain" : "run.endStrain");
     totalSteps_ = static_cast<long long>(std::ceil(endStrain_ / strainPerStep_ - 1e-9));
-    seriesSteps_ = stepsOf(seriesInterval_, strainPerStep_);
-    vtkSteps_ = stepsOf(vtkInterval_, strainPerStep_);
-    checkpointSteps_ = stepsOf(checkpointInterval_, strainPerStep_);
+    seriesSteps_ = ResourceCheck::intervalSteps(seriesInterval_, strainPerStep_);
+    vtkSteps_ = ResourceCheck::intervalSteps(vtkInterval_, strainPerStep_);
+    checkpointSteps_ = ResourceCheck::intervalSteps(checkpointInterval_, strainPerStep_);
 
     // Samples in the averaging window: the rows on the interval from averageFrom on, and the
     // row of the last step when that is off the interval.

@@ -228,12 +228,8 @@ void StaticBedRun::prepare() {
     ResourceCheck::checkSteps(*dict_, endTime / dt,
                               endTime_ ? "run.endTime" : "run.endTransferTimes");
     const auto totalSteps = static_cast<long long>(std::ceil(endTime / dt - 1e-9));
-    const auto seriesSteps =
-        std::max<long long>(1, static_cast<long long>(std::llround(seriesInterval / dt)));
-    const long long vtkSteps =
-        vtkInterval_ > 0.0
-            ? std::max<long long>(1, static_cast<long long>(std::llround(vtkInterval_ / dt)))
-            : 0;
+    const auto seriesSteps = std::max(1LL, ResourceCheck::intervalSteps(seriesInterval, dt));
+    const long long vtkSteps = ResourceCheck::intervalSteps(vtkInterval_, dt);
     // Outputs within the free disk space.
     const double rows = static_cast<double>(totalSteps) / static_cast<double>(seriesSteps) + 2.0;
     const auto columns = static_cast<double>(bedSeries(transport_->quantity()).size());

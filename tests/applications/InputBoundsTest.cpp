@@ -176,3 +176,19 @@ TEST(InputBounds, AnEmptySizeClassIsMarked) {
         EXPECT_EQ(p["qcondY"].is_null(), withEmpty) << p.dump();
     }
 }
+
+// An output interval longer than any run writes what one longer than this run writes (on
+// 77fe909 1e300 overflowed the step count to 1: a snapshot every step, 402 files).
+TEST(InputBounds, AnOutputIntervalBeyondAnyRunIsNotRoundedToOneStep) {
+    const auto snapshots = [](const std::string& interval) {
+        CaseCopy c("binaryCollision/headOn");
+        const auto r =
+            runApplication("binaryCollision", c.path(), "--set write.vtkInterval=" + interval);
+        EXPECT_EQ(r.status, 0) << r.output;
+        std::size_t n = 0;
+        for (const auto& e : std::filesystem::recursive_directory_iterator(c.path()))
+            n += e.path().extension() == ".vtp" ? 1 : 0;
+        return n;
+    };
+    EXPECT_EQ(snapshots("1e300"), snapshots("1"));  // the run lasts about 1e-4 s
+}
