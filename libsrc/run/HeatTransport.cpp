@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -134,16 +133,10 @@ void HeatTransport::checkTimeStep(const io::CaseDictionary& dict, double dt) con
         model_);
     if (perStep <= transfer::SspRk2::maxPairRatePerStep) return;
     const std::string key = constant > 1.0 ? "heat.conductanceConstant" : "heat.Pe";
-    char buf[400];
-    std::snprintf(buf, sizeof buf,
-                  "makes one contact conduct too fast for the time step: C K delta/(m c_p) "
-                  "at delta = d_p/2 times dt = %.3g s is %.3g, so conduction would need about "
-                  "%.3g sub-steps per step for each contact of a particle (allowed: at most "
-                  "%.0f, i.e. rate dt <= %.0f)",
-                  dt, perStep, perStep / transfer::SspRk2::stageLimit,
-                  transfer::SspRk2::maxPairRatePerStep / transfer::SspRk2::stageLimit,
-                  transfer::SspRk2::maxPairRatePerStep);
-    dict.reject(key, buf);
+    dict.reject(key,
+                "makes one contact conduct too fast for the time step: C K delta/(m c_p) at "
+                "delta = d_p/2 times " +
+                    transfer::SspRk2::pairBoundText(dt, perStep));
 }
 
 void HeatTransport::describe(RunPlan& plan) const {

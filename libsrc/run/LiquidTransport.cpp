@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -230,17 +229,9 @@ void LiquidTransport::checkTransferStep(const io::CaseDictionary& dict,
         key = "liquid.referenceTime";
     else if (dict.contains("liquid.referenceTimeOverContactTime"))
         key = "liquid.referenceTimeOverContactTime";
-    char buf[400];
-    std::snprintf(
-        buf, sizeof buf,
-        "makes one pair exchange too fast for the time step: %s times dt = %.3g s is "
-        "%.3g, so the transfer would need about %.3g sub-steps per step for each "
-        "partner of a particle (allowed: at most %.0f, i.e. rate dt <= %.0f; %s)",
-        what.c_str(), dt, perStep, perStep / transfer::SspRk2::stageLimit,
-        transfer::SspRk2::maxPairRatePerStep / transfer::SspRk2::stageLimit,
-        transfer::SspRk2::maxPairRatePerStep,
-        key == "liquid.fillingRate" ? "lower liquid.fillingRate" : ("raise " + key).c_str());
-    dict.reject(key, buf);
+    dict.reject(key, "makes one pair exchange too fast for the time step: " + what + " times " +
+                         transfer::SspRk2::pairBoundText(dt, perStep) + "; " +
+                         (key == "liquid.fillingRate" ? "lower " : "raise ") + key);
 }
 
 double LiquidTransport::transferTime(const solver::DemSolver&) const { return referenceTime_; }

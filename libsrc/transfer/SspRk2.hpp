@@ -1,6 +1,7 @@
 // SSP-RK2 (Heun) sub-cycling of a stiff pair exchange over one time step (liquid A, C; heat).
 #pragma once
 
+#include <string>
 #include <string_view>
 
 namespace pendular::transfer {
@@ -24,6 +25,11 @@ public:
     /// the run (run::LiquidTransport::checkTransferStep, run::HeatTransport): a particle with up
     /// to 50 partners at that rate still needs at most maxSubSteps. The study's range reaches 32.
     static constexpr double maxPairRatePerStep = maxSubSteps * stageLimit / 50.0;
+
+    /// The end of a message refusing a case whose fastest pair rate times Δt is perStep (more
+    /// than maxPairRatePerStep): "dt = <dt> s is <perStep>, so the pass would need about <n>
+    /// sub-steps per step for each partner of a particle (allowed: ...)".
+    static std::string pairBoundText(double dt, double perStep);
 
     /// n_sub for a step dt [s] and the rate bound maxRate [1/s]. Beyond maxSubSteps (or for a
     /// rate that is not a number) throws std::runtime_error "<what> would need <n> sub-steps per
