@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "measure/TransportMeasurement.hpp"
+#include "transfer/SspRk2.hpp"
 #include "transfer/heat/HeatModelRegistry.hpp"
 
 namespace pendular::run {
@@ -113,6 +114,29 @@ void HeatTransport::sampleClasses(const solver::DemSolver& dem, measure::SizeCla
     out.contents.resize(1);
     out.contents[0].first = "temperature";
     classes.meanOf(p, geometry().region, p.temperature(), out.contents[0].second);
+}
+
+void HeatTransport::checkTimeStep(const io::CaseDictionary& dict, double dt) const {
+    // A static bed takes its step from the fastest relaxation of its actual contacts
+    // (transferTime): nothing to bound there.
+    if (context_.shearRate == 0.0) return;
+    const double d = context_.diameter;
+    const double mass = context_.density * std::numbers::pi * d * d * d / 6.0;
+    double perStep = 0.0, constant = 1.0;
+    std::visit(
+        [&](const auto& m) {
+            if constexpr (requires { m.conductance(d); }) {
+                perStep = m.conductance(0.5 * d) / (mass * m.heatCapacity()) * dt;
+                constant = m.coefficients().conductanceConstant;
+            }
+        },
+        model_);
+    if (perStep <= transfer::SspRk2::maxPairRatePerStep) return;
+    const std::string key = constant > 1.0 ? "heat.conductanceConstant" : "heat.Pe";
+    dict.reject(key,
+                "makes one contact conduct too fast for the time step: C K delta/(m c_p) at "
+                "delta = d_p/2 times " +
+                    transfer::SspRk2::pairBoundText(dt, perStep));
 }
 
 void HeatTransport::describe(RunPlan& plan) const {

@@ -4,6 +4,7 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -58,6 +59,23 @@ void ResourceCheck::checkParticles(const io::CaseDictionary& dict, double partic
                              bytesText(need) + " of memory (about " + bytesText(bytesPerParticle) +
                              " per particle); this machine has " + bytesText(have) + " available");
     }
+}
+
+void ResourceCheck::checkSteps(const io::CaseDictionary& dict, double steps,
+                               const std::string& key) {
+    if (steps <= maxSteps) return;
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "makes a run of %.3g steps (allowed: at most %.0e steps, years of computing "
+                  "for any bed)",
+                  steps, maxSteps);
+    dict.reject(key, buf);
+}
+
+long long ResourceCheck::intervalSteps(double interval, double step) {
+    if (!(interval > 0.0)) return 0;
+    const double steps = std::min(interval / step, 2.0 * maxSteps);
+    return std::max<long long>(1, std::llround(steps));
 }
 
 void ResourceCheck::checkOutput(const io::CaseDictionary& dict,

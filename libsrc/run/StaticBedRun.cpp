@@ -221,16 +221,15 @@ void StaticBedRun::prepare() {
     probe.step();
     const double timeScale = transport_->transferTime(probe);
     const double dt = timeScale / stepsPerTransfer_;
+    transport_->checkTimeStep(*dict_, dt);
     const double endTime = endTime_.value_or(endTransferTimes_ * timeScale);
     const double averageFrom = averageFrom_.value_or(0.8 * endTime);
     const double seriesInterval = seriesInterval_.value_or(endTime / 200.0);
+    ResourceCheck::checkSteps(*dict_, endTime / dt,
+                              endTime_ ? "run.endTime" : "run.endTransferTimes");
     const auto totalSteps = static_cast<long long>(std::ceil(endTime / dt - 1e-9));
-    const auto seriesSteps =
-        std::max<long long>(1, static_cast<long long>(std::llround(seriesInterval / dt)));
-    const long long vtkSteps =
-        vtkInterval_ > 0.0
-            ? std::max<long long>(1, static_cast<long long>(std::llround(vtkInterval_ / dt)))
-            : 0;
+    const auto seriesSteps = std::max(1LL, ResourceCheck::intervalSteps(seriesInterval, dt));
+    const long long vtkSteps = ResourceCheck::intervalSteps(vtkInterval_, dt);
     // Outputs within the free disk space.
     const double rows = static_cast<double>(totalSteps) / static_cast<double>(seriesSteps) + 2.0;
     const auto columns = static_cast<double>(bedSeries(transport_->quantity()).size());
