@@ -113,24 +113,66 @@ void GnuplotScript::plotCurves(const fs::path& png, const Axes& axes, std::vecto
     if (axes.logy) text_ += "set format y '%g'\n";
     // A margin inside the axes, so that points on the edge of the range stay whole.
     text_ += "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n";
+    // A curve drawn with error bars whose error is unknown (non-finite) at some points: those
+    // points get no bar, as if exact, but an open symbol of their own in the key ("error
+    // unknown"), and the curve's line still runs through them. Its pieces share one colour, so
+    // the colours are then given explicitly (gnuplot's own sequence, 1, 2, ...).
+    const auto resolved = [](const Curve& c) {
+        const bool anyErrors = std::any_of(c.points.begin(), c.points.end(), hasErrorBar);
+        return c.style == Style::automatic ? (anyErrors ? Style::errorLines : Style::linesPoints)
+                                           : c.style;
+    };
+    const auto unknownError = [](const Point& p) { return !std::isfinite(p.yError); };
+    const auto marksUnknown = [&](const Curve& c) {
+        const Style style = resolved(c);
+        return (style == Style::errorLines || style == Style::errorBars) &&
+               std::any_of(c.points.begin(), c.points.end(), unknownError);
+    };
+    const bool explicitColours = std::any_of(curves.begin(), curves.end(), marksUnknown);
+    const auto rowsOf = [](const std::vector<Point>& points) {
+        std::vector<std::vector<double>> rows;
+        rows.reserve(points.size());
+        for (const auto& p : points) rows.push_back({p.x, p.y, hasErrorBar(p) ? p.yError : 0.0});
+        return rows;
+    };
     std::string plot = "plot ";
+    const auto element = [&](const std::string& text) {
+        if (plot != "plot ") plot += ", \\\n     ";
+        plot += text;
+    };
     for (std::size_t s = 0; s < curves.size(); ++s) {
         auto& c = curves[s];
         std::stable_sort(c.points.begin(), c.points.end(),
                          [](const Point& a, const Point& b) { return a.x < b.x; });
-        const bool anyErrors = std::any_of(c.points.begin(), c.points.end(), hasErrorBar);
-        std::vector<std::vector<double>> rows;
-        rows.reserve(c.points.size());
-        for (const auto& p : c.points) rows.push_back({p.x, p.y, hasErrorBar(p) ? p.yError : 0.0});
-        const std::string block = addData(rows, c.title.empty() ? "" : "curve " + c.title);
-        if (s != 0) plot += ", \\\n     ";
-        plot += block + " " + withClause(c.style, anyErrors);
-        if (c.style != Style::lines) {
-            const int type = c.pointType ? c.pointType : 5 + 2 * static_cast<int>(s % 4);
-            plot += " pointtype " + std::to_string(type);
+        const Style style = resolved(c);
+        const int type = c.pointType ? c.pointType : 5 + 2 * static_cast<int>(s % 4);
+        const int colour = c.lineType ? c.lineType : explicitColours ? static_cast<int>(s) + 1 : 0;
+        const std::string colourText = colour ? " linecolor " + std::to_string(colour) : "";
+        const std::string title = c.title.empty() ? " notitle" : " title " + quoted(c.title);
+        const std::string comment = c.title.empty() ? "" : "curve " + c.title;
+        if (!marksUnknown(c)) {
+            std::string e = addData(rowsOf(c.points), comment) + " " + withClause(style, true);
+            if (style != Style::lines) e += " pointtype " + std::to_string(type);
+            element(e + colourText + title);
+            continue;
         }
-        if (c.lineType) plot += " linecolor " + std::to_string(c.lineType);
-        plot += c.title.empty() ? " notitle" : " title " + quoted(c.title);
+        std::vector<Point> known, unknown;
+        for (const auto& p : c.points) (unknownError(p) ? unknown : known).push_back(p);
+        if (style == Style::errorLines) {
+            element(addData(rowsOf(c.points), comment + " (all points: the line)") +
+                    " using 1:2 with lines linewidth 2" + colourText + " notitle");
+        }
+        if (!known.empty()) {
+            element(addData(rowsOf(known), comment + " (known errors)") + " " +
+                    withClause(style, true) + " pointtype " + std::to_string(type) + colourText +
+                    title);
+        }
+        // The open symbol of a filled one (gnuplot 5, 7, 9, 11 are filled 4, 6, 8, 10).
+        const int open = type >= 5 && type % 2 == 1 ? type - 1 : 6;
+        element(addData(rowsOf(unknown), comment + " (error unknown)") +
+                " using 1:2 with points pointsize 1.5 pointtype " + std::to_string(open) +
+                colourText + " title " +
+                quoted((c.title.empty() ? "" : c.title + ": ") + "error unknown, no bar"));
     }
     setOutput(png);
     text_ += plot + "\nunset output\n";

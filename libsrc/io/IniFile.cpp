@@ -1,9 +1,14 @@
 // One INI-style case file, parsed line by line so that every key keeps its line number.
 #include "io/IniFile.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -156,22 +161,56 @@ std::vector<IniFile::Entry> IniFile::parse(std::string_view text, const std::str
 
 std::vector<IniFile::Entry> IniFile::read(const std::filesystem::path& path,
                                           const std::string& name) {
-    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                               std::fclose);
-    if (!file) {
+    return parse(readText(path, name), name);
+}
+
+std::string IniFile::readText(const std::filesystem::path& path, const std::string& name) {
+    // O_NONBLOCK: opening a named pipe without a writer must not wait; fstat then refuses it.
+    struct Descriptor {
+        int fd;
+        ~Descriptor() {
+            if (fd >= 0) ::close(fd);
+        }
+    } const file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+    const int fd = file.fd;
+    if (fd < 0) {
         throw InputError(name + ": cannot open " + path.string() + ": " + std::strerror(errno));
+    }
+    struct stat info {};
+    if (::fstat(fd, &info) != 0) {
+        throw InputError(name + ": cannot read " + path.string() + ": " + std::strerror(errno));
+    }
+    if (!S_ISREG(info.st_mode)) {
+        const char* what = S_ISFIFO(info.st_mode)   ? "a named pipe (FIFO)"
+                           : S_ISCHR(info.st_mode)  ? "a character device"
+                           : S_ISBLK(info.st_mode)  ? "a block device"
+                           : S_ISDIR(info.st_mode)  ? "a directory"
+                           : S_ISSOCK(info.st_mode) ? "a socket"
+                                                    : "not a regular file";
+        throw InputError(name + ": " + path.string() + " is " + what +
+                         ", not a regular file; a case file must be a plain text file");
+    }
+    const auto tooLarge = [&](std::uintmax_t bytes) {
+        return InputError(name + ": " + path.string() + " is " + std::to_string(bytes) +
+                          " bytes, larger than a case file may be (" + std::to_string(maxBytes) +
+                          " bytes, 1 MiB); is it a case file?");
+    };
+    if (static_cast<std::uintmax_t>(info.st_size) > maxBytes) {
+        throw tooLarge(static_cast<std::uintmax_t>(info.st_size));
     }
     std::string text;
     std::array<char, 65536> buffer{};
     for (;;) {
-        const std::size_t got = std::fread(buffer.data(), 1, buffer.size(), file.get());
-        text.append(buffer.data(), got);
-        if (got < buffer.size()) break;
+        const ssize_t got = ::read(fd, buffer.data(), buffer.size());
+        if (got < 0 && errno == EINTR) continue;
+        if (got < 0) {
+            throw InputError(name + ": cannot read " + path.string() + ": " + std::strerror(errno));
+        }
+        if (got == 0) break;
+        text.append(buffer.data(), static_cast<std::size_t>(got));
+        if (text.size() > maxBytes) throw tooLarge(text.size());  // it grew while read
     }
-    if (std::ferror(file.get())) {
-        throw InputError(name + ": cannot read " + path.string() + ": " + std::strerror(errno));
-    }
-    return parse(text, name);
+    return text;
 }
 
 }  // namespace pendular::io

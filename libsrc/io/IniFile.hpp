@@ -1,6 +1,7 @@
 // One INI-style case file, parsed line by line so that every key keeps its line number.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -33,9 +34,16 @@ public:
     /// Parses text; name labels the messages (e.g. "constant/particleProperties").
     static std::vector<Entry> parse(std::string_view text, const std::string& name);
 
-    /// Reads path and parses it; a file that cannot be read is an InputError naming path and
-    /// the system's reason.
+    /// Reads path and parses it (readText, then parse).
     static std::vector<Entry> read(const std::filesystem::path& path, const std::string& name);
+
+    /// The largest case file read: 1 MiB (the largest case file of the tutorials is 3 kB).
+    static constexpr std::size_t maxBytes = std::size_t{1} << 20;
+
+    /// The text of the case file path, labelled name in messages. An InputError names the file
+    /// and the reason if it cannot be read, is not a regular file (a named pipe, /dev/zero, a
+    /// directory: refused without waiting on it, never read) or is larger than maxBytes.
+    static std::string readText(const std::filesystem::path& path, const std::string& name);
 };
 
 }  // namespace pendular::io

@@ -67,7 +67,7 @@ void TableWriter::writeH5(const std::filesystem::path& path) const {
     std::filesystem::path tmp = path;
     tmp += ".tmp";
     const std::string where = "cannot write " + tmp.string();
-    {
+    try {
         const auto fcpl = H5Handle::checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, where);
         if (H5Pset_link_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) <
             0)
@@ -116,6 +116,10 @@ void TableWriter::writeH5(const std::filesystem::path& path) const {
             }
         }
         file.close(where);
+    } catch (...) {
+        std::error_code ignored;  // no temporary left behind (a full disk)
+        std::filesystem::remove(tmp, ignored);
+        throw;
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);

@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <boost/program_options.hpp>
-#include <fstream>
 #include <sstream>
 
 #include "io/CaseDictionary.hpp"
+#include "io/IniFile.hpp"
 #include "io/InputError.hpp"
 
 namespace pendular::sweep {
@@ -31,11 +31,11 @@ SweepDict SweepDict::read(const std::filesystem::path& file) {
     d.file = file;
     const std::string name = file.string();
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
+    if (!std::filesystem::exists(file, ec))
         throw io::InputError(name +
                              ": the sweep description does not exist (a sweep case needs "
                              "system/sweepDict with [sweep] solver and [values])");
-    std::ifstream in(file);
+    std::istringstream in(io::IniFile::readText(file, name));  // a regular file of at most 1 MiB
     po::parsed_options parsed(nullptr);
     try {
         parsed = po::parse_config_file(in, po::options_description(), true);

@@ -2,14 +2,17 @@
 #pragma once
 
 #include <fcntl.h>
+#include <fnmatch.h>
 #include <spawn.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,17 +27,53 @@ inline RunResult runApplication(const std::string& app, const std::filesystem::p
                       "' " + args);
 }
 
+/// The names (shell patterns) of what a run writes into a case: etc/caseOutputs, the list that
+/// the tutorials' Allclean scripts remove.
+inline std::vector<std::string> caseOutputPatterns() {
+    std::ifstream in(std::filesystem::path(PENDULAR_SOURCE_DIR) / "etc" / "caseOutputs");
+    if (!in) throw std::runtime_error("cannot read etc/caseOutputs");
+    std::vector<std::string> patterns;
+    for (std::string line; std::getline(in, line);) {
+        line = line.substr(0, line.find('#'));
+        std::erase_if(line, [](char c) { return c == ' ' || c == '\t' || c == '\r'; });
+        if (!line.empty()) patterns.push_back(line);
+    }
+    return patterns;
+}
+
+/// Whether name, an entry of a case directory, is an output of a run (etc/caseOutputs).
+inline bool isCaseOutput(const std::string& name) {
+    static const std::vector<std::string> patterns = caseOutputPatterns();
+    for (const auto& p : patterns)
+        if (::fnmatch(p.c_str(), name.c_str(), FNM_PERIOD) == 0) return true;
+    return false;
+}
+
+/// The tutorials the tests copy: tutorials/ of the source tree, or $PENDULAR_TEST_TUTORIALS (the
+/// test tutorial.readmeOrder points it at a tree in which ./Allrun has run).
+inline std::filesystem::path tutorialsDirectory() {
+    const char* other = std::getenv("PENDULAR_TEST_TUTORIALS");
+    return other != nullptr && *other != '\0'
+               ? std::filesystem::path(other)
+               : std::filesystem::path(PENDULAR_SOURCE_DIR) / "tutorials";
+}
+
 /// A fresh copy of tutorials/<name> in a unique temporary directory, removed at destruction.
+/// Only the case's input is copied: the outputs of runs made in the tutorial (./Allrun in the
+/// source tree) are left out, so no test depends on whether a tutorial has been run.
 class CaseCopy {
 public:
-    explicit CaseCopy(const std::string& tutorial) {
+    explicit CaseCopy(const std::string& tutorial,
+                      const std::filesystem::path& tutorials = tutorialsDirectory()) {
         std::random_device rd;
         dir_ = std::filesystem::temp_directory_path() /
                ("pendular-test-" + std::to_string(rd()) + "-" + std::to_string(rd()));
         std::filesystem::create_directories(dir_);
-        std::filesystem::copy(std::filesystem::path(PENDULAR_SOURCE_DIR) / "tutorials" / tutorial,
-                              dir_, std::filesystem::copy_options::recursive);
-        std::filesystem::remove_all(dir_ / "postProcessing");
+        for (const auto& e : std::filesystem::directory_iterator(tutorials / tutorial)) {
+            const std::string name = e.path().filename().string();
+            if (isCaseOutput(name)) continue;
+            std::filesystem::copy(e.path(), dir_ / name, std::filesystem::copy_options::recursive);
+        }
     }
     ~CaseCopy() { std::filesystem::remove_all(dir_); }
     CaseCopy(const CaseCopy&) = delete;

@@ -5,10 +5,15 @@
 # device", whichever output hits the full disk first (series, checkpoint, VTK snapshot). HDF5
 # 1.10 used to crash at exit after such a failure (SIGSEGV, status 139) and VTK printed its
 # pipeline dump. (The run's own check of the free space before it starts passes: the disk
-# fills only later.)
-# Usage: fullDisk.sh <source dir> <bin dir>
+# fills only later.) No temporary file (*.tmp: checkpoint/state.h5.tmp, a snapshot's .vtp.tmp)
+# may be left behind. The case is a copy of the tutorial's input only (pendularCopyCase), so
+# the test does not depend on whether the tutorial has been run in the source tree.
+# Usage: fullDisk.sh <source dir> <bin dir> [label...]: only the runs named (default: all).
 set -uo pipefail
 src=$1 bin=$2
+shift 2
+only=" $* "
+. "$src/etc/pendularFunctions"
 if [ "$(id -u)" != 0 ]; then echo "fullDisk: skipped: mounting a tmpfs needs root"; exit 77; fi
 mnt=$(mktemp -d)
 if ! mount -t tmpfs -o size=48m tmpfs "$mnt" 2>/dev/null; then
@@ -23,8 +28,9 @@ status=0
 run() {
     local label=$1 tutorial=$2 started=$3
     shift 3
+    [ "$only" = "  " ] || [[ $only == *" $label "* ]] || return 0
     rm -rf "${mnt:?}"/*
-    cp -r "$src/tutorials/$tutorial" "$mnt/case"
+    pendularCopyCase "$src/tutorials/$tutorial" "$mnt/case"
     if [ "${CSV_OUTSIDE:-0}" = 1 ]; then
         mkdir -p "$mnt/case/postProcessing"
         ln -s "$outside/series.csv" "$mnt/case/postProcessing/series.csv"
@@ -37,6 +43,12 @@ run() {
     head -c 100m /dev/zero > "$mnt/filler" 2>/dev/null  # stops at the full disk
     wait $pid
     local rc=$?
+    local temporaries
+    temporaries=$(cd "$mnt/case" && find . -name '*.tmp' | sort | tr '\n' ' ')
+    if [ -n "$temporaries" ]; then
+        echo "fullDisk: $label: temporary files left behind: $temporaries" >&2
+        status=1
+    fi
     if [ $rc != 1 ] || [ "$(grep -c "error" "$mnt/log")" != 1 ] ||
        ! grep -q "^shearFlowLiquid: error: .*$mnt/case/.*: No space left on device" "$mnt/log" ||
        grep -q -e $'\x1b' -e "ERR|" -e "infinite loop" -e "HDF5-DIAG" "$mnt/log"; then

@@ -17,6 +17,7 @@ pendular_add_test_binary(ioTests
     SeriesWriterTest.cpp
     SummaryWriterTest.cpp
     VtkWriterTest.cpp
+    WriterTemporariesTest.cpp
   LIBS pendular::pendularIO GTest::gmock)
 # VtkWriterTest reads the snapshots back with VTK's own readers.
 target_link_libraries(ioTests PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -1,6 +1,7 @@
 // Tests of IniFile: the INI dialect of the case files, line numbers and the refusal of non-text.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <functional>
 #include <string>
@@ -140,6 +141,31 @@ TEST(IniFile, ReadNamesAFileThatCannotBeOpened) {
     const auto entries = IniFile::read(dir.path() / "file", "g");
     ASSERT_EQ(entries.size(), 1u);
     EXPECT_EQ(entries[0].key, "run.x");
+}
+
+// A named pipe (opening one waits for a writer), /dev/zero (endless) and a directory are refused
+// at once, naming the file and what it is; so is a file larger than 1 MiB. A file of exactly
+// the limit is read.
+TEST(IniFile, ReadRefusesWhatIsNotARegularFileOrTooLarge) {
+    const test::TempDirectory dir;
+    const auto pipe = dir.path() / "particleProperties";
+    ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+    EXPECT_THAT(inputErrorOf([&] { IniFile::read(pipe, "constant/particleProperties"); }),
+                HasSubstr("constant/particleProperties: " + pipe.string() +
+                          " is a named pipe (FIFO), not a regular file"));
+    EXPECT_THAT(inputErrorOf([&] { IniFile::read("/dev/zero", "h"); }),
+                HasSubstr("h: /dev/zero is a character device, not a regular file"));
+    EXPECT_THAT(inputErrorOf([&] { IniFile::read(dir.path(), "d"); }),
+                HasSubstr("is a directory, not a regular file"));
+
+    std::string text = "[run]\nx = 1\n";
+    text.resize(IniFile::maxBytes, '\n');
+    dir.write("limit", text);
+    EXPECT_EQ(IniFile::read(dir.path() / "limit", "l").size(), 1u);
+    dir.write("large", text + "\n");
+    EXPECT_THAT(inputErrorOf([&] { IniFile::read(dir.path() / "large", "big"); }),
+                HasSubstr("big: " + (dir.path() / "large").string() +
+                          " is 1048577 bytes, larger than a case file may be (1048576 bytes"));
 }
 
 }  // namespace

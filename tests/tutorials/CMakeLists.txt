@@ -100,3 +100,11 @@ pendular_tutorial_test(regimeMap.table3
   env "TUTORIAL_CHECKS=csv postProcessing/sweep.csv point=A_lian_referenceTimeOverContactTime6.25e-3 movedToSphere1Star 0.5 0.001|csv postProcessing/sweep.csv point=B2_lian_referenceTimeOverContactTime6.25e-3 movedToSphere1Star 0.0335 0.002"
   ${run} regimeMap/table3
   "postProcessing/sweep*.csv postProcessing/sweep*.h5")
+
+# The README's ./Allrun then ./Alltest on a tree laid out as a clone (its build/ a link to this
+# one): the tests that copy tutorials see none of the outputs ./Allrun leaves; ./Allrun twice;
+# ./Allclean (readmeOrder.sh says what it proves). Serial: it mounts a tmpfs (fullDisk.sh, as
+# root) and runs ./Allwmake on this build, which must find everything built.
+add_test(NAME tutorial.readmeOrder
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readmeOrder.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(tutorial.readmeOrder PROPERTIES LABELS tutorial TIMEOUT 300 RUN_SERIAL TRUE)

@@ -19,8 +19,8 @@ tutorial=staticBed/chainModelA
 args="--set run.endTransferTimes=20"
 clean() { env -i HOME="$work" PATH=/usr/local/bin:/usr/bin:/bin bash -c "$1" > "$work/log" 2>&1; }
 
-cp -r "$src/tutorials/$tutorial" "$work/copy"
-rm -rf "$work/copy/postProcessing"
+. "$src/etc/pendularFunctions"
+pendularCopyCase "$src/tutorials/$tutorial" "$work/copy"  # its input only
 clean "source '$src/etc/bashrc' && '$work/copy/Allrun' $args" || {
     cat "$work/log"; fail "1: the copied tutorial did not run after source etc/bashrc"; }
 [ -s "$work/copy/postProcessing/summary.json" ] || fail "1: no summary"

@@ -14,8 +14,8 @@ src=$1 bin=$2 tutorial=$3 outputs=$4
 shift 4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cp -r "$src/tutorials/$tutorial" "$work/case"
-rm -rf "$work/case/postProcessing" "$work/case/VTK" "$work/case/checkpoint" "$work/case/runs" "$work/case/points"
+. "$src/etc/pendularFunctions"
+pendularCopyCase "$src/tutorials/$tutorial" "$work/case"  # its input only, whether it has run or not
 export PENDULAR_BIN=$bin PENDULAR_ETC=$src/etc  # as etc/bashrc does
 "$work/case/Allrun" "$@"
 status=0

@@ -173,5 +173,51 @@ TEST(PlotSweepInput, HelpAndMissingGnuplot) {
     EXPECT_TRUE(fs::exists(dir.path() / "t_y_vs_x.gp"));
 }
 
+// A nan error (a point whose block average has too few blocks) is not drawn as a zero error
+// bar, which would look exact: the point gets an open symbol of its own and no bar, the line
+// still runs through it, and a warning names the rows and the column.
+TEST_F(PlotSweepTest, ANanErrorIsSaidAndNotDrawnAsAZeroBar) {
+    TempCase t;
+    t.write("t.csv",
+            "status,phi,qcondStar,qcondStarError\n"
+            "done,0.3,0.1,0.01\n"
+            "done,0.4,0.2,nan\n"
+            "done,0.5,0.3,0.02\n"
+            "done,0.6,0.4,nan\n");
+    const auto r = runUtility("plotSweep", "--table " + t.quoted("t.csv") +
+                                               " --x phi --y qcondStar --script-only --output " +
+                                               t.quoted("q.png"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("plotSweep: warning: 2 rows plotted have no error: qcondStarError "
+                            "is not a finite number (nan) in rows 2, 4 of "),
+              std::string::npos)
+        << r.output;
+    const std::string script = TempCase::read(t.path() / "q.gp");
+    // The bars: the two points with an error only; the open symbols: the two without.
+    EXPECT_NE(script.find("(known errors)\n$data2 << EOD\n0.3 0.1 0.01\n0.5 0.3 0.02\nEOD\n"),
+              std::string::npos)
+        << script;
+    EXPECT_NE(script.find("(error unknown)\n$data3 << EOD\n0.4 0.2 0\n0.6 0.4 0\nEOD\n"),
+              std::string::npos)
+        << script;
+    EXPECT_NE(script.find("$data1 using 1:2 with lines linewidth 2 linecolor 1 notitle"),
+              std::string::npos)
+        << script;
+    EXPECT_NE(
+        script.find("$data2 using 1:2:3 with yerrorlines linewidth 2 pointtype 5 linecolor 1"),
+        std::string::npos)
+        << script;
+    EXPECT_NE(script.find("$data3 using 1:2 with points pointsize 1.5 pointtype 4 linecolor 1 "
+                          "title 'qcondStar: error unknown, no bar'"),
+              std::string::npos)
+        << script;
+    // A table whose errors are all known draws as before, without a warning.
+    t.write("k.csv", "phi,qcondStar,qcondStarError\n0.3,0.1,0.01\n0.4,0.2,0.03\n");
+    const auto k = runUtility(
+        "plotSweep", "--table " + t.quoted("k.csv") + " --x phi --y qcondStar --script-only");
+    ASSERT_EQ(k.status, 0) << k.output;
+    EXPECT_EQ(k.output.find("warning"), std::string::npos) << k.output;
+}
+
 }  // namespace
 }  // namespace pendular::utilities::test

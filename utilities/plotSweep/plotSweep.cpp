@@ -69,7 +69,9 @@ std::string help(const po::options_description& options) {
          "                 [--output FILE.png]\n\n"
          "Plots one column of a parameter-sweep table against another, one line per distinct\n"
          "combination of the --group columns, with error bars from the column <y>Error if the\n"
-         "table has it (for --ratio A/B, propagated from AError and BError when both exist).\n"
+         "table has it (for --ratio A/B, propagated from AError and BError when both exist);\n"
+         "a point whose error is nan gets an open symbol and no bar, with a warning naming\n"
+         "its rows.\n"
          "Only rows whose status is done are used (all rows if the table has no status\n"
          "column). Rows with a non-finite x or y are left out, and so are values <= 0 on a\n"
          "logarithmic axis, each with a note. Points are sorted by x within a line. It\n"
@@ -195,6 +197,7 @@ void run(const Options& o) {
     const bool hasStatus = table.hasColumn("status");
 
     std::size_t notDone = 0, filtered = 0, nonFinite = 0, nonPositiveX = 0, nonPositiveY = 0;
+    std::vector<std::size_t> unknownErrors;  // rows plotted whose error is not a finite number
     std::vector<Group> groups;
     for (std::size_t r = 0; r < table.rows(); ++r) {
         if (hasStatus && table.cell(r, "status") != "done") {
@@ -245,7 +248,8 @@ void run(const Options& o) {
             groups.push_back({key, {title, {}, style, 0, 0}});
             g = groups.end() - 1;
         }
-        g->curve.points.push_back({x, y, std::isfinite(error) ? error : 0.0});
+        if (withErrors && !std::isfinite(error)) unknownErrors.push_back(r + 1);
+        g->curve.points.push_back({x, y, error});  // a non-finite error: drawn without a bar
     }
 
     const auto note = [](std::size_t count, const std::string& why) {
@@ -259,6 +263,19 @@ void run(const Options& o) {
     note(nonFinite, "dropped: non-finite " + o.x + " or " + o.y);
     note(nonPositiveX, "dropped: " + o.x + " <= 0 on the logarithmic x axis");
     note(nonPositiveY, "dropped: " + o.y + " <= 0 on the logarithmic y axis");
+    if (!unknownErrors.empty()) {
+        std::string rows;
+        for (std::size_t k = 0; k < unknownErrors.size() && k < 10; ++k)
+            rows += (k ? ", " : "") + std::to_string(unknownErrors[k]);
+        if (unknownErrors.size() > 10) rows += ", ...";
+        const std::string column =
+            o.ratio ? o.ratio->first + "Error or " + o.ratio->second + "Error" : o.y + "Error";
+        std::cerr << appName << ": warning: " << unknownErrors.size() << " rows plotted have no "
+                  << "error: " << column << " is not a finite number (nan) in row"
+                  << (unknownErrors.size() > 1 ? "s " : " ") << rows << " of " << o.table.string()
+                  << " (1 = the first row after the header); "
+                  << "they are drawn as open symbols without an error bar, not as exact values\n";
+    }
     if (groups.empty())
         throw InputError("nothing to plot: no row of " + o.table.string() + " left");
 
