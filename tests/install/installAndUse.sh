@@ -17,8 +17,15 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log" || {
 for f in lib/cmake/pendular/pendularConfig.cmake lib/cmake/pendular/pendularConfigVersion.cmake \
          include/pendular/core/Version.hpp include/pendular/io/CaseDictionary.hpp \
          share/pendular/etc/bashrc share/pendular/etc/pendularFunctions \
-         share/pendular/tutorials/staticBed/chainModelA/Allrun; do
+         share/pendular/etc/caseOutputs share/pendular/tutorials/staticBed/chainModelA/Allrun \
+         share/pendular/tutorials/staticBed/chainModelA/Allclean; do
     [ -f "$prefix/$f" ] || fail "the installation has no $f"
+done
+# The tutorials are installed without the outputs of runs made in the source tree (./Allrun).
+. "$src/etc/pendularFunctions"
+for c in "$prefix"/share/pendular/tutorials/*/*/; do
+    outputs=$(pendularOutputsIn "${c%/}")
+    [ -z "$outputs" ] || fail "the installed ${c#"$prefix"/} has outputs of a run: $outputs"
 done
 for app in binaryCollision shearFlowLiquid shearFlowHeat staticBed regimeMap timeSeries plotSeries \
            plotSweep collapseFit particlesToVTK benchmarkShear; do
@@ -74,4 +81,9 @@ env -i HOME="$work" PATH=/usr/local/bin:/usr/bin:/bin bash -c \
      '$work/chain/Allrun' --set run.endTransferTimes=20" > "$work/tutorial.log" 2>&1 || {
     cat "$work/tutorial.log"; fail "the copied installed tutorial did not run"; }
 [ -s "$work/chain/postProcessing/summary.json" ] || fail "the copied tutorial wrote no summary"
+env -i HOME="$work" PATH=/usr/local/bin:/usr/bin:/bin bash -c \
+    "source '$prefix/share/pendular/etc/bashrc' && '$work/chain/Allclean'" > "$work/clean.log" 2>&1 || {
+    cat "$work/clean.log"; fail "the copied installed tutorial's Allclean failed"; }
+[ ! -e "$work/chain/postProcessing" ] && [ -f "$work/chain/system/controlDict" ] ||
+    fail "the copied installed tutorial's Allclean did not remove its outputs only"
 echo "installAndUse: installed into a temporary prefix; downstream project and tutorial ran"

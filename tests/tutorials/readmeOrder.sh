@@ -28,6 +28,12 @@ fail() { echo "readmeOrder: $*" >&2; exit 1; }
 . "$src/etc/pendularFunctions"
 default=tutorials/shearFlowLiquid/denseModelC
 
+# git ignores what Allclean removes (etc/caseOutputs), so a clone's tutorials hold input only.
+while read -r p; do
+    grep -qxF -e "/tutorials/**/$p" -e "/tutorials/**/$p/" "$src/.gitignore" ||
+        fail ".gitignore does not ignore the case output $p (etc/caseOutputs)"
+done < <(pendularCaseOutputs)
+
 # A tree as a clone has it, with the existing build.
 tree=$work/pendular
 mkdir -p "$tree/tutorials"
@@ -80,7 +86,7 @@ listed=$(grep -o 'particles_[0-9]*\.vtp' "$tree/$default/VTK/particles.pvd" | so
 # --restart continues the run instead of starting afresh.
 "$tree/$default/Allrun" --restart --set run.endStrain=1 --set run.averageFromStrain=0.25 \
     > "$work/restart.log" 2>&1 || { tail -20 "$work/restart.log"; fail "3: --restart failed"; }
-grep -q "^restart from " "$work/restart.log" || fail "3: Allrun --restart did not continue"
+grep -q "^shearFlowLiquid: restart from " "$work/restart.log" || fail "3: Allrun --restart did not continue"
 # A sweep tutorial's second ./Allrun continues the sweep.
 for n in 1 2; do
     JOBS=2 "$tree/tutorials/binaryCollision/hertz/Allrun" > "$work/hertz$n.log" 2>&1 || {
