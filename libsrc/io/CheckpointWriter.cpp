@@ -97,9 +97,13 @@ CheckpointWriter::CheckpointWriter(const std::filesystem::path& path)
             H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI) < 0) {
             throw std::runtime_error(where + H5ErrorScope::describeCurrent());
         }
-        // Owned from before H5Fcreate: it makes the file and may then fail on a full disk,
-        // leaving a 0-byte state.h5.tmp (H5F_ACC_TRUNC replaces any earlier one anyway).
-        ownsTemporary_ = true;
+        // Owned from before H5Fcreate, which makes the file and may then fail on a full disk,
+        // leaving a 0-byte state.h5.tmp; unless something other than a file (an earlier run's
+        // temporary, which H5F_ACC_TRUNC replaces anyway) is in the way: that is not ours.
+        std::error_code ec;
+        const auto existing = std::filesystem::symlink_status(tmpPath_, ec).type();
+        ownsTemporary_ = existing == std::filesystem::file_type::not_found ||
+                         existing == std::filesystem::file_type::regular;
         h5_->file = H5Handle::checked(
             H5Fcreate(tmpPath_.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose, where);
         const auto root = h5_->openParent("", false, "");

@@ -26,7 +26,9 @@ public:
     /// positive error, else lines with points.
     enum class Style { automatic, lines, points, linesPoints, errorLines, errorBars };
 
-    /// One point of a curve; a non-finite or zero yError draws no bar.
+    /// One point of a curve; a zero yError draws no bar. In a curve drawn with error bars, a
+    /// non-finite yError (unknown) draws no bar either, but an open symbol with its own key entry
+    /// ("error unknown, no bar"), so that the point does not look exact; the line runs through it.
     struct Point {
         double x = 0.0, y = 0.0, yError = 0.0;
     };

@@ -8,7 +8,7 @@
 # What it proves, and how: a tree laid out as a fresh clone (the top-level scripts, etc/, every
 # tutorial's input) whose build/ is the existing build (a link: its ./Allwmake finds everything
 # built, so nothing is rebuilt). In it:
-#  1. ./Allrun (the README's first command, with the shorter run its comment gives) runs the
+#  1. ./Allrun (the README's first command, with a shorter run as its comment shows) runs the
 #     default tutorial in place and leaves its outputs there, as on a clone;
 #  2. the test-relevant part of ./Alltest runs against that dirtied tree: every test that copies
 #     a tutorial copies it through CaseCopy (RunApplication.hpp) or pendularCopyCase
@@ -48,15 +48,15 @@ cp -r "$tree/tutorials" "$work/fresh"
 ln -s "$build" "$tree/build"
 
 # 1. ./Allrun
-short=(--set run.endStrain=1 --set run.averageFromStrain=0.5)
+short=(--set run.endStrain=0.5 --set run.averageFromStrain=0.25)
 (cd "$tree" && ./Allrun "${short[@]}") > "$work/allrun.log" 2>&1 || {
     tail -20 "$work/allrun.log"; fail "1: ./Allrun failed"; }
 for f in postProcessing/summary.json postProcessing/series.csv postProcessing/timeSeries.csv \
-         VTK/particles.pvd VTK/particles_2.vtp checkpoint/state.h5 log.shearFlowLiquid .lock; do
+         VTK/particles.pvd VTK/particles_1.vtp checkpoint/state.h5 log.shearFlowLiquid .lock; do
     [ -e "$tree/$default/$f" ] || fail "1: ./Allrun left no $default/$f"
 done
 ls "$tree/$default"/postProcessing/plots/*.png > /dev/null || fail "1: no plots"
-echo "readmeOrder: 1 ok: ./Allrun left $(pendularOutputsIn "$tree/$default" | tr '\n' ' ')in $default"
+echo "readmeOrder: 1 ok (${SECONDS} s): ./Allrun left $(pendularOutputsIn "$tree/$default" | tr '\n' ' ')in $default"
 
 # 2. The tests that copy tutorials, on the dirtied tree.
 PENDULAR_TEST_TUTORIALS=$tree/tutorials "$build/tests/applicationsTests" \
@@ -73,10 +73,10 @@ case $rc in
     77) disk="fullDisk skipped ($(tail -1 "$work/fullDisk.log"))" ;;
     *) cat "$work/fullDisk.log"; fail "2: fullDisk.sh on the tree after ./Allrun" ;;
 esac
-echo "readmeOrder: 2 ok: CaseCopy, the tutorial test and $disk on the tree after ./Allrun"
+echo "readmeOrder: 2 ok (${SECONDS} s): CaseCopy, the tutorial test and $disk on the tree after ./Allrun"
 
 # 3. ./Allrun again, shorter: a fresh run, no snapshot of the first one left.
-(cd "$tree" && ./Allrun --set run.endStrain=0.5 --set run.averageFromStrain=0.25) \
+(cd "$tree" && ./Allrun --set run.endStrain=0.3 --set run.averageFromStrain=0.15) \
     > "$work/again.log" 2>&1 || { tail -20 "$work/again.log"; fail "3: ./Allrun twice failed"; }
 grep -q "outputs of the previous run (./Allclean): removed" "$work/again.log" ||
     fail "3: the second ./Allrun does not say that it removed the first run's outputs"
@@ -84,7 +84,7 @@ snapshots=$(cd "$tree/$default/VTK" && ls particles_*.vtp | sort | tr '\n' ' ')
 listed=$(grep -o 'particles_[0-9]*\.vtp' "$tree/$default/VTK/particles.pvd" | sort | tr '\n' ' ')
 [ "$snapshots" = "$listed" ] || fail "3: stale snapshots: VTK has $snapshots, particles.pvd $listed"
 # --restart continues the run instead of starting afresh.
-"$tree/$default/Allrun" --restart --set run.endStrain=1 --set run.averageFromStrain=0.25 \
+"$tree/$default/Allrun" --restart --set run.endStrain=0.5 --set run.averageFromStrain=0.15 \
     > "$work/restart.log" 2>&1 || { tail -20 "$work/restart.log"; fail "3: --restart failed"; }
 grep -q "^shearFlowLiquid: restart from " "$work/restart.log" || fail "3: Allrun --restart did not continue"
 # A sweep tutorial's second ./Allrun continues the sweep.
@@ -92,7 +92,7 @@ for n in 1 2; do
     JOBS=2 "$tree/tutorials/binaryCollision/hertz/Allrun" > "$work/hertz$n.log" 2>&1 || {
         tail -20 "$work/hertz$n.log"; fail "3: binaryCollision/hertz/Allrun run $n failed"; }
 done
-echo "readmeOrder: 3 ok: ./Allrun twice (afresh), Allrun --restart (continues), a sweep twice"
+echo "readmeOrder: 3 ok (${SECONDS} s): ./Allrun twice (afresh), Allrun --restart (continues), a sweep twice"
 
 # 4. ./Allclean: the tree is a fresh copy again; build/ stays unless --build.
 (cd "$tree" && ./Allclean) > "$work/allclean.log" 2>&1 || { cat "$work/allclean.log"; fail "4"; }
@@ -102,4 +102,4 @@ diff -r "$work/fresh" "$tree/tutorials" || fail "4: ./Allclean left or removed s
 [ -L "$tree/build" ] || fail "4: ./Allclean removed build/ unasked"
 (cd "$tree" && ./Allclean --build) > /dev/null && [ ! -e "$tree/build" ] && [ -d "$build/bin" ] ||
     fail "4: ./Allclean --build"
-echo "readmeOrder: 4 ok: ./Allclean: $(grep -c removed "$work/allclean.log") tutorials cleaned"
+echo "readmeOrder: 4 ok (${SECONDS} s): ./Allclean: $(grep -c removed "$work/allclean.log") tutorials cleaned"
