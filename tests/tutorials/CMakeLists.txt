@@ -107,4 +107,5 @@ pendular_tutorial_test(regimeMap.table3
 # root) and runs ./Allwmake on this build, which must find everything built.
 add_test(NAME tutorial.readmeOrder
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readmeOrder.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(tutorial.readmeOrder PROPERTIES LABELS tutorial TIMEOUT 300 RUN_SERIAL TRUE)
+set_tests_properties(tutorial.readmeOrder PROPERTIES LABELS tutorial TIMEOUT 300 RUN_SERIAL TRUE
+                     SKIP_RETURN_CODE 77)

@@ -28,6 +28,16 @@ fail() { echo "readmeOrder: $*" >&2; exit 1; }
 . "$src/etc/pendularFunctions"
 default=tutorials/shearFlowLiquid/denseModelC
 
+# ./Allwmake (run by ./Allrun) installs missing Debian packages as root: where this build did
+# without one of them (e.g. another VTK, -DVTK_DIR), ./Allrun is not run here.
+eval "$(sed -n '/^packages=(/,/)$/p' "$src/Allwmake")"
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2> /dev/null | grep -q "install ok installed"; then
+        echo "readmeOrder: skipped: ./Allwmake would ask for the package $p, which this build did without"
+        exit 77
+    fi
+done
+
 # git ignores what Allclean removes (etc/caseOutputs), so a clone's tutorials hold input only.
 while read -r p; do
     grep -qxF -e "/tutorials/**/$p" -e "/tutorials/**/$p/" "$src/.gitignore" ||
@@ -100,6 +110,10 @@ grep -q "^$default: removed .*VTK.*checkpoint" "$work/allclean.log" ||
     { cat "$work/allclean.log"; fail "4: ./Allclean does not say what it removed"; }
 diff -r "$work/fresh" "$tree/tutorials" || fail "4: ./Allclean left or removed something"
 [ -L "$tree/build" ] || fail "4: ./Allclean removed build/ unasked"
+mkdir "$work/notACase" && touch "$work/notACase/log.keep"
+if pendularCleanCase "$work/notACase" 2> /dev/null || [ ! -e "$work/notACase/log.keep" ]; then
+    fail "4: pendularCleanCase cleaned a directory that is not a case"
+fi
 (cd "$tree" && ./Allclean --build) > /dev/null && [ ! -e "$tree/build" ] && [ -d "$build/bin" ] ||
     fail "4: ./Allclean --build"
 echo "readmeOrder: 4 ok (${SECONDS} s): ./Allclean: $(grep -c removed "$work/allclean.log") tutorials cleaned"
