@@ -52,7 +52,7 @@ SweepDict SweepDict::read(const std::filesystem::path& file) {
     d.file = file;
     const std::string name = file.string();
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
+    if (!std::filesystem::exists(file, ec))
         throw io::InputError(name +
                              ": the sweep description does not exist (a sweep case needs "
                              "system/sweepDict with [sweep] solver and [values])");
