@@ -288,6 +288,7 @@ void BinaryCollisionRun::execute() {
         if (const auto rules = transfer::LiquidModelRegistry::bridgeRulesOf(*liquid_)) {
             summary["bridgeLifetime"] = transfer::BridgeRules::name(rules->lifetime);
             summary["mobileSharing"] = transfer::BridgeRules::name(rules->sharing);
+            if (!rules->preset.empty()) summary["rules"] = rules->preset;
         }
         summary["maxBridgeVolumeStar"] = maxBridge / lp0;
         summary["bridgeVolumeAtRuptureStar"] = ruptureVolume >= 0.0 ? ruptureVolume / lp0 : 0.0;

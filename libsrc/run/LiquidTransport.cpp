@@ -231,6 +231,7 @@ void LiquidTransport::addModelSummary(nlohmann::json& summary) const {
     if (const auto rules = transfer::LiquidModelRegistry::bridgeRulesOf(model_)) {
         summary["bridgeLifetime"] = transfer::BridgeRules::name(rules->lifetime);
         summary["mobileSharing"] = transfer::BridgeRules::name(rules->sharing);
+        if (!rules->preset.empty()) summary["rules"] = rules->preset;
     }
 }
 

@@ -147,6 +147,40 @@ std::vector<std::vector<double>> seriesRows(const std::filesystem::path& caseDir
 
 }  // namespace
 
+TEST(BinaryCollision, RulesPresetIsTheTwoRulesAndIsRecorded) {
+    // liquid.rules = study2014 runs exactly as filmContact + sharedAmongBridges given one by one,
+    // is listed among the inputs and in the summary, and an individual rule that contradicts
+    // it is refused before anything is written.
+    const std::string common =
+        " --set liquid.model=C --set liquid.epsilon=0.05 --set collision.gap=0.1";
+    CaseCopy preset("binaryCollision/modelsB2vsC"), single("binaryCollision/modelsB2vsC");
+    const auto a =
+        runApplication("binaryCollision", preset.path(), "--set liquid.rules=study2014" + common);
+    ASSERT_EQ(a.status, 0) << a.output;
+    const auto b = runApplication(
+        "binaryCollision", single.path(),
+        "--set liquid.bridgeLifetime=filmContact --set liquid.mobileSharing=sharedAmongBridges" +
+            common);
+    ASSERT_EQ(b.status, 0) << b.output;
+    EXPECT_EQ(seriesRows(preset.path()), seriesRows(single.path()));
+    const auto s = preset.summary();
+    EXPECT_EQ(s["rules"].get<std::string>(), "study2014");
+    EXPECT_EQ(s["bridgeLifetime"].get<std::string>(), "filmContact");
+    EXPECT_EQ(s["mobileSharing"].get<std::string>(), "sharedAmongBridges");
+    EXPECT_EQ(s["inputs"]["liquid.rules"].get<std::string>(), "study2014");
+    EXPECT_FALSE(single.summary().contains("rules"));
+
+    CaseCopy bad("binaryCollision/modelsB2vsC");
+    const auto before = bad.snapshot();
+    const auto r = runApplication(
+        "binaryCollision", bad.path(),
+        "--set liquid.rules=study2014 --set liquid.mobileSharing=perBridge" + common);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("liquid.mobileSharing = perBridge"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("liquid.rules = study2014"), std::string::npos) << r.output;
+    EXPECT_EQ(bad.snapshot(), before);
+}
+
 TEST(BinaryCollision, BridgeLifetimeRules) {
     // Thick films (ε = 0.05: the films' reach h_0 + h_0 = 0.05 d_p spans tens of steps) and a
     // start beyond it. A bridge survives step m exactly while s_c(m) <= h_0(m−1) + h_1(m−1)

@@ -55,6 +55,12 @@ namespace pendular::transfer {
 ///    0.067) is reproduced. The liquid moved stays conserved and non-negative: see
 ///    LiquidTransfer for the stiffness bound it changes.
 ///
+/// **Preset** (case key liquid.rules, optional): both rules at once, by the reading they stand
+/// for. `equations` = lian + perBridge (the equations as written, and the defaults);
+/// `study2014` = filmContact + sharedAmongBridges (the reading under which the study's sheared
+/// and frozen-bed results are reproduced together; docs/bridgeRules.md). An individual key given
+/// beside a preset must agree with it, or the case is refused.
+///
 /// Models without bridges (none, A, B1) do not use the rules. A case may still give the keys
 /// (sweeps switch liquid.model and keep the rest of transferProperties), as for the other
 /// coefficients of models it does not use; their values are validated for every model.
@@ -64,18 +70,24 @@ struct BridgeRules {
 
     Lifetime lifetime = Lifetime::lian;
     Sharing sharing = Sharing::perBridge;
+    /// The liquid.rules preset the rules came from; empty when the case did not name one.
+    std::string_view preset;
 
     static constexpr std::string_view lifetimeKey = "liquid.bridgeLifetime";
     static constexpr std::string_view sharingKey = "liquid.mobileSharing";
+    static constexpr std::string_view presetKey = "liquid.rules";
 
     /// The words of the case keys, default first.
     static std::vector<std::string> lifetimeNames();
     static std::vector<std::string> sharingNames();
+    static std::vector<std::string> presetNames();
     static std::string_view name(Lifetime lifetime);
     static std::string_view name(Sharing sharing);
 
-    /// Reads liquid.bridgeLifetime (lian) and liquid.mobileSharing (perBridge); an unknown word
-    /// is rejected by the dictionary's getWord, whose message lists the valid ones.
+    /// Reads liquid.rules (optional) and liquid.bridgeLifetime (lian, or the preset's) and
+    /// liquid.mobileSharing (perBridge, or the preset's); an unknown word is rejected by the
+    /// dictionary's getWord, whose message lists the valid ones, and an individual rule that
+    /// contradicts the preset by the dictionary's reject.
     static BridgeRules read(const core::Dictionary& dict);
 
     bool operator==(const BridgeRules&) const = default;

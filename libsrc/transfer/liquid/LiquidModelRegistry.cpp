@@ -9,7 +9,8 @@ namespace pendular::transfer {
 void LiquidModelKind::checkUnread(const LiquidModel& model, const core::Dictionary& dict) {
     if (!LiquidModelRegistry::bridgeRulesOf(model) &&
         (dict.contains(std::string(BridgeRules::lifetimeKey)) ||
-         dict.contains(std::string(BridgeRules::sharingKey))))
+         dict.contains(std::string(BridgeRules::sharingKey)) ||
+         dict.contains(std::string(BridgeRules::presetKey))))
         (void)BridgeRules::read(dict);
 }
 

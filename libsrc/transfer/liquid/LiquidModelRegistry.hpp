@@ -19,8 +19,8 @@ struct LiquidModelKind {
     using Context = LiquidContext;
     static constexpr std::string_view name = "liquid";
     static constexpr std::string_view modelKey = "liquid.model";
-    /// Every key some liquid model reads. (liquid.bridgeLifetime and liquid.mobileSharing, used
-    /// only by B2 and C, are validated for every model: checkUnread.)
+    /// Every key some liquid model reads. (liquid.rules, liquid.bridgeLifetime and
+    /// liquid.mobileSharing, used only by B2 and C, are validated for every model: checkUnread.)
     static constexpr std::string_view keys[] = {"liquid.model",
                                                 "liquid.epsilon",
                                                 "liquid.Gamma",
@@ -29,7 +29,8 @@ struct LiquidModelKind {
                                                 "liquid.fillingRate",
                                                 "liquid.contactAngle",
                                                 BridgeRules::lifetimeKey,
-                                                BridgeRules::sharingKey};
+                                                BridgeRules::sharingKey,
+                                                BridgeRules::presetKey};
 
     /// The bridge rules of B2 and C may stay in a case whose model has no bridges (sweeps switch
     /// liquid.model); a misspelt word is still an error, whatever the model.

@@ -86,5 +86,42 @@ TEST(BridgeRules, ModelsWithoutBridgesAcceptButValidateThem) {
         EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
 }
 
+TEST(BridgeRules, PresetsSetBothRules) {
+    EXPECT_EQ(BridgeRules::presetNames(), (std::vector<std::string>{"equations", "study2014"}));
+    MapDictionary study{{"liquid.rules", "study2014"}};
+    const BridgeRules s = BridgeRules::read(study);
+    EXPECT_EQ(s.lifetime, BridgeRules::Lifetime::filmContact);
+    EXPECT_EQ(s.sharing, BridgeRules::Sharing::sharedAmongBridges);
+    EXPECT_EQ(s.preset, "study2014");
+    MapDictionary equations{{"liquid.rules", "equations"}};
+    const BridgeRules e = BridgeRules::read(equations);
+    EXPECT_EQ(e.lifetime, BridgeRules::Lifetime::lian);
+    EXPECT_EQ(e.sharing, BridgeRules::Sharing::perBridge);
+    EXPECT_EQ(e.preset, "equations");
+    MapDictionary none;
+    EXPECT_TRUE(BridgeRules::read(none).preset.empty());
+}
+
+TEST(BridgeRules, IndividualRuleBesideAPresetMustAgree) {
+    MapDictionary agree{{"liquid.rules", "study2014"}, {"liquid.bridgeLifetime", "filmContact"}};
+    EXPECT_EQ(BridgeRules::read(agree).sharing, BridgeRules::Sharing::sharedAmongBridges);
+    for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+             {"liquid.bridgeLifetime", "lian"}, {"liquid.mobileSharing", "perBridge"}}) {
+        MapDictionary d{{"liquid.rules", "study2014"}, {key, value}};
+        try {
+            BridgeRules::read(d);
+            FAIL() << "accepted " << key << " = " << value << " beside study2014";
+        } catch (const std::invalid_argument& err) {
+            const std::string what = err.what();
+            EXPECT_NE(what.find(key), std::string::npos) << what;
+            EXPECT_NE(what.find("liquid.rules = study2014"), std::string::npos) << what;
+        }
+    }
+    MapDictionary misspelt{{"liquid.rules", "study"}};
+    EXPECT_THROW(BridgeRules::read(misspelt), std::invalid_argument);
+    const auto keys = LiquidModelRegistry::keys();
+    EXPECT_NE(std::find(keys.begin(), keys.end(), "liquid.rules"), keys.end());
+}
+
 }  // namespace
 }  // namespace pendular::transfer
