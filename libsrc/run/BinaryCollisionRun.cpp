@@ -285,6 +285,12 @@ void BinaryCollisionRun::execute() {
             summary["referenceTimeOverContactTime"] =
                 c->coefficients().referenceTime / params_.contactTime;
         }
+        if (const auto* a = std::get_if<transfer::ModelA>(&*liquid_)) {  // t_ref = 1/h_c
+            summary["transferCoefficient"] = a->transferCoefficient();
+            summary["referenceTime"] = 1.0 / a->transferCoefficient();
+            summary["referenceTimeOverContactTime"] =
+                1.0 / (a->transferCoefficient() * params_.contactTime);
+        }
         if (const auto rules = transfer::LiquidModelRegistry::bridgeRulesOf(*liquid_)) {
             summary["bridgeLifetime"] = transfer::BridgeRules::name(rules->lifetime);
             summary["mobileSharing"] = transfer::BridgeRules::name(rules->sharing);

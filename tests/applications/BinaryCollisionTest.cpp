@@ -147,6 +147,20 @@ std::vector<std::vector<double>> seriesRows(const std::filesystem::path& caseDir
 
 }  // namespace
 
+TEST(BinaryCollision, ModelASummaryGivesTransferCoefficientAndReferenceTime) {
+    CaseCopy c("binaryCollision/modelsB2vsC");
+    const auto r =
+        runApplication("binaryCollision", c.path(),
+                       "--set liquid.model=A --set liquid.referenceTimeOverContactTime=2");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto s = c.summary();
+    const double tc = s["parameters"]["contactTime"].get<double>();
+    EXPECT_NEAR(s["referenceTimeOverContactTime"].get<double>(), 2.0, 1e-12);
+    EXPECT_NEAR(s["referenceTime"].get<double>(), 2.0 * tc, 1e-12 * tc);
+    EXPECT_NEAR(s["transferCoefficient"].get<double>() * s["referenceTime"].get<double>(), 1.0,
+                1e-12);
+}
+
 TEST(BinaryCollision, RulesPresetIsTheTwoRulesAndIsRecorded) {
     // liquid.rules = study2014 runs exactly as filmContact + sharedAmongBridges given one by one,
     // is listed among the inputs and in the summary, and an individual rule that contradicts
