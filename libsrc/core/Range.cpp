@@ -11,6 +11,18 @@ bool Range::contains(double v) const {
     return true;
 }
 
+bool Range::within(const Range& outer) const {
+    if (outer.lower) {
+        if (!lower || *lower < *outer.lower) return false;
+        if (*lower == *outer.lower && lowerInclusive && !outer.lowerInclusive) return false;
+    }
+    if (outer.upper) {
+        if (!upper || *upper > *outer.upper) return false;
+        if (*upper == *outer.upper && upperInclusive && !outer.upperInclusive) return false;
+    }
+    return true;
+}
+
 std::string Range::describe() const {
     std::ostringstream s;
     s.precision(12);

@@ -36,6 +36,8 @@ struct Range {
     static Range atLeast(double a) { return {.lower = a}; }
 
     bool contains(double v) const;
+    /// Whether every value this range allows is allowed by outer as well.
+    bool within(const Range& outer) const;
     /// Human-readable form used in messages, e.g. "0 < value <= 1".
     std::string describe() const;
 };

@@ -15,6 +15,7 @@ target_sources(pendularIO PRIVATE
   H5Handle.cpp
   H5Types.cpp
   IniFile.cpp
+  KeyTable.cpp
   NumberText.cpp
   OutputFile.cpp
   PvdCollection.cpp

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "io/IniFile.hpp"
+#include "io/KeyTable.hpp"
 #include "io/NumberText.hpp"
 
 namespace pendular::io {
@@ -192,13 +193,47 @@ CaseDictionary CaseDictionary::read(const std::filesystem::path& caseDir,
         }
     }
     dict.applyOverrides(overrides);
+    dict.validateAgainstTable();
     return dict;
 }
 
 CaseDictionary CaseDictionary::fromOverrides(const std::vector<std::string>& overrides) {
     CaseDictionary dict;
     dict.applyOverrides(overrides);
+    dict.validateAgainstTable();
     return dict;
+}
+
+void CaseDictionary::validateAgainstTable() const {
+    // Every key of the table that the case gives is parsed with its kind and static range,
+    // whether or not this run reads it (keys of unused models, run.maxStrain of a fixed-strain
+    // run). Nothing is recorded as read: summary.json and the restart comparison stay as they
+    // were. Keys outside the table are left to checkAllUsed(), which names the valid ones.
+    for (const auto& [key, entry] : entries_) {
+        const KeySpec* spec = KeyTable::find(key);
+        if (!spec) continue;
+        switch (spec->kind) {
+            case KeySpec::Kind::real:
+                if (std::find(spec->words.begin(), spec->words.end(), entry.value) ==
+                    spec->words.end())
+                    parseRealEntry(key, entry, spec->range);
+                break;
+            case KeySpec::Kind::integer:
+                parseIntEntry(key, entry, spec->range);
+                break;
+            case KeySpec::Kind::boolean:
+                parseBoolEntry(key, entry);
+                break;
+            case KeySpec::Kind::word:
+                checkWordEntry(key, entry, spec->words);
+                break;
+            case KeySpec::Kind::realList:
+                parseListEntry(key, entry, spec->range);
+                break;
+            case KeySpec::Kind::text:
+                break;
+        }
+    }
 }
 
 void CaseDictionary::applyOverrides(const std::vector<std::string>& overrides) {
@@ -231,6 +266,7 @@ void CaseDictionary::applyOverrides(const std::vector<std::string>& overrides) {
 const CaseDictionary::Entry* CaseDictionary::find(const std::string& key) const {
     knownKeys_[sectionOf(key)].insert(splitKey(key).second);
     used_.insert(key);
+    noteTableKey(key);
     const auto it = entries_.find(key);
     return it == entries_.end() ? nullptr : &it->second;
 }
@@ -267,6 +303,7 @@ void CaseDictionary::recordUse(const std::string& key, const Entry* e,
 }
 
 double CaseDictionary::getReal(const std::string& key, const Range& range) const {
+    noteTableRange(key, KeySpec::Kind::real, range);
     const Entry* e = find(key);
     if (!e) {
         throw InputError(fileOfSection(sectionOf(key)) + ": missing required key " + key +
@@ -280,6 +317,7 @@ double CaseDictionary::getReal(const std::string& key, const Range& range) const
 double CaseDictionary::getReal(const std::string& key, double defaultValue,
                                const Range& range) const {
     checkDefault(key, defaultValue, range);
+    noteTableRange(key, KeySpec::Kind::real, range);
     const Entry* e = find(key);
     const double v = e ? parseRealEntry(key, *e, range) : defaultValue;
     recordUse(key, e, formatNumber(v));
@@ -287,6 +325,7 @@ double CaseDictionary::getReal(const std::string& key, double defaultValue,
 }
 
 std::optional<double> CaseDictionary::findReal(const std::string& key, const Range& range) const {
+    noteTableRange(key, KeySpec::Kind::real, range);
     const Entry* e = find(key);
     if (!e) return std::nullopt;
     const double v = parseRealEntry(key, *e, range);
@@ -294,40 +333,52 @@ std::optional<double> CaseDictionary::findReal(const std::string& key, const Ran
     return v;
 }
 
-std::vector<double> CaseDictionary::getRealList(const std::string& key, const Range& range) const {
-    const Entry* e = find(key);
-    if (!e) {
-        throw InputError(fileOfSection(sectionOf(key)) + ": missing required key " + key +
-                         " (a list of numbers" + allowedSuffix(range) + ")");
-    }
+std::vector<double> CaseDictionary::parseListEntry(const std::string& key, const Entry& e,
+                                                   const Range& range,
+                                                   std::string* canonical) const {
     std::vector<double> values;
-    std::string canonical, item;
+    std::string item;
     auto take = [&] {
         if (item.empty()) return;
         const auto v = parseReal(item);
         const std::string place =
-            quoted(e->value) + ": item " + std::to_string(values.size() + 1) + " (" + item + ")";
-        if (!v) fail(key, *e, place + " is not a finite number" + allowedSuffix(range));
-        if (!range.contains(*v)) fail(key, *e, place + " is out of range" + allowedSuffix(range));
+            quoted(e.value) + ": item " + std::to_string(values.size() + 1) + " (" + item + ")";
+        if (!v) fail(key, e, place + " is not a finite number" + allowedSuffix(range));
+        if (!range.contains(*v)) fail(key, e, place + " is out of range" + allowedSuffix(range));
         values.push_back(*v);
-        if (!canonical.empty()) canonical += ' ';
-        canonical += formatNumber(*v);
+        if (canonical) {
+            if (!canonical->empty()) *canonical += ' ';
+            *canonical += formatNumber(*v);
+        }
         item.clear();
     };
-    for (const char c : e->value) {
+    for (const char c : e.value) {
         if (c == ' ' || c == '\t' || c == ',')
             take();
         else
             item.push_back(c);
     }
     take();
-    if (values.empty()) fail(key, *e, quoted(e->value) + " is empty (a list of numbers is needed)");
+    if (values.empty()) fail(key, e, quoted(e.value) + " is empty (a list of numbers is needed)");
+    return values;
+}
+
+std::vector<double> CaseDictionary::getRealList(const std::string& key, const Range& range) const {
+    noteTableRange(key, KeySpec::Kind::realList, range);
+    const Entry* e = find(key);
+    if (!e) {
+        throw InputError(fileOfSection(sectionOf(key)) + ": missing required key " + key +
+                         " (a list of numbers" + allowedSuffix(range) + ")");
+    }
+    std::string canonical;
+    auto values = parseListEntry(key, *e, range, &canonical);
     recordUse(key, e, canonical);
     return values;
 }
 
 long CaseDictionary::getInt(const std::string& key, long defaultValue, const Range& range) const {
     checkDefault(key, static_cast<double>(defaultValue), range);
+    noteTableRange(key, KeySpec::Kind::integer, range);
     const Entry* e = find(key);
     const long v = e ? parseIntEntry(key, *e, range) : defaultValue;
     recordUse(key, e, std::to_string(v));
@@ -335,6 +386,7 @@ long CaseDictionary::getInt(const std::string& key, long defaultValue, const Ran
 }
 
 long CaseDictionary::getInt(const std::string& key, const Range& range) const {
+    noteTableRange(key, KeySpec::Kind::integer, range);
     const Entry* e = find(key);
     if (!e) {
         throw InputError(fileOfSection(sectionOf(key)) + ": missing required key " + key +
@@ -345,20 +397,27 @@ long CaseDictionary::getInt(const std::string& key, const Range& range) const {
     return v;
 }
 
-bool CaseDictionary::getBool(const std::string& key, bool defaultValue) const {
-    const Entry* e = find(key);
-    bool v = defaultValue;
-    if (e) {
-        const auto parsed = parseBool(e->value);
-        if (!parsed) {
-            fail(key, *e,
-                 quoted(e->value) +
-                     " is not a boolean (allowed: true, false, yes, no, on, off, 1, 0)");
-        }
-        v = *parsed;
+bool CaseDictionary::parseBoolEntry(const std::string& key, const Entry& e) const {
+    const auto parsed = parseBool(e.value);
+    if (!parsed) {
+        fail(key, e,
+             quoted(e.value) + " is not a boolean (allowed: true, false, yes, no, on, off, 1, 0)");
     }
+    return *parsed;
+}
+
+bool CaseDictionary::getBool(const std::string& key, bool defaultValue) const {
+    noteTableKind(key, KeySpec::Kind::boolean);
+    const Entry* e = find(key);
+    const bool v = e ? parseBoolEntry(key, *e) : defaultValue;
     recordUse(key, e, v ? "true" : "false");
     return v;
+}
+
+void CaseDictionary::checkWordEntry(const std::string& key, const Entry& e,
+                                    const std::vector<std::string>& allowed) const {
+    if (std::find(allowed.begin(), allowed.end(), e.value) == allowed.end())
+        fail(key, e, quoted(e.value) + " is not valid (allowed: " + join(allowed) + ")");
 }
 
 std::string CaseDictionary::getWord(const std::string& key, const std::string& defaultValue,
@@ -367,10 +426,9 @@ std::string CaseDictionary::getWord(const std::string& key, const std::string& d
         throw std::logic_error("CaseDictionary: default '" + defaultValue + "' of " + key +
                                " is not one of its allowed words (" + join(allowed) + ")");
     }
+    noteTableWords(key, allowed);
     const Entry* e = find(key);
-    if (e && std::find(allowed.begin(), allowed.end(), e->value) == allowed.end()) {
-        fail(key, *e, quoted(e->value) + " is not valid (allowed: " + join(allowed) + ")");
-    }
+    if (e) checkWordEntry(key, *e, allowed);
     const std::string v = e ? e->value : defaultValue;
     recordUse(key, e, v);
     return v;
@@ -388,12 +446,55 @@ bool CaseDictionary::contains(const std::string& key) const {
     // Asking about a key makes it a valid name, but does not consume it: a key that is present
     // and only tested for presence is still reported by checkAllUsed().
     knownKeys_[sectionOf(key)].insert(splitKey(key).second);
+    noteTableKey(key);
     return entries_.count(key) != 0;
 }
 
 void CaseDictionary::markUsed(const std::string& key) const {
     knownKeys_[sectionOf(key)].insert(splitKey(key).second);
+    noteTableKey(key);
     used_.insert(key);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Agreement of the readers with the key table (programming errors, not input errors)
+
+void CaseDictionary::noteTableKey(const std::string& key) const {
+    if (!KeyTable::find(key)) tableMismatches_.insert(key + " is not in the key table");
+}
+
+const KeySpec* CaseDictionary::noteTableKind(const std::string& key, KeySpec::Kind kind) const {
+    const KeySpec* spec = KeyTable::find(key);
+    if (spec && spec->kind != kind)
+        tableMismatches_.insert(key + " is read as another kind than the key table's");
+    return spec && spec->kind == kind ? spec : nullptr;
+}
+
+void CaseDictionary::noteTableRange(const std::string& key, KeySpec::Kind kind,
+                                    const Range& range) const {
+    const KeySpec* spec = noteTableKind(key, kind);
+    if (spec && !range.within(spec->range)) {
+        tableMismatches_.insert(key + " is read with the range " + range.describe() +
+                                ", which is not inside the key table's " + spec->range.describe());
+    }
+}
+
+void CaseDictionary::noteTableWords(const std::string& key,
+                                    const std::vector<std::string>& allowed) const {
+    const KeySpec* spec = noteTableKind(key, KeySpec::Kind::word);
+    if (!spec) return;
+    for (const auto& w : allowed) {
+        if (std::find(spec->words.begin(), spec->words.end(), w) == spec->words.end())
+            tableMismatches_.insert(key + " allows the word '" + w +
+                                    "', which the key table lacks");
+    }
+}
+
+void CaseDictionary::checkKeyTable() const {
+    if (tableMismatches_.empty()) return;
+    std::string message = "CaseDictionary: the readers disagree with io/KeyTable.cpp:";
+    for (const auto& m : tableMismatches_) message += "\n  " + m;
+    throw std::logic_error(message);
 }
 
 void CaseDictionary::checkAllUsed(const std::map<std::string, std::string>& sectionHints) const {

@@ -11,6 +11,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Range.hpp"
 #include "io/InputError.hpp"
+#include "io/KeyTable.hpp"
 
 namespace pendular::io {
 
@@ -40,7 +41,9 @@ public:
     /// Reads the case files in caseDir and applies overrides ("section.key=value"; a later
     /// override wins over an earlier one and over the files). Throws InputError if caseDir is
     /// not a directory, and for syntax errors, a key outside a known section, a key in the
-    /// wrong file, a key given twice in a file, or a malformed override.
+    /// wrong file, a key given twice in a file, or a malformed override, and for a key of
+    /// KeyTable whose value is not of its kind or outside its static range, whether or not the
+    /// run will read it (without counting it as read: usedValues() is unchanged).
     static CaseDictionary read(const std::filesystem::path& caseDir,
                                const std::vector<std::string>& overrides = {});
 
@@ -77,6 +80,12 @@ public:
     /// a section to a sentence saying where its keys belong (e.g. "[heat] is read by
     /// shearFlowHeat"), used instead of the list of valid keys for keys of that section.
     void checkAllUsed(const std::map<std::string, std::string>& sectionHints = {}) const;
+
+    /// Throws std::logic_error if a key read (or marked, or asked about) is not in KeyTable, is
+    /// read as another kind, or with a range or words that are not inside the table's: the
+    /// applications call it after reading, so that a key without a table row fails every test
+    /// that runs them.
+    void checkKeyTable() const;
 
     /// Throws InputError if key is not given: "missing required key <key> (<what>)". When the
     /// key's file does not exist the message says so and lists the files that are there, so
@@ -118,10 +127,22 @@ private:
         std::string where() const;
     };
     void applyOverrides(const std::vector<std::string>& overrides);
+    /// Parses every given key of KeyTable with its kind and static range (see read()).
+    void validateAgainstTable() const;
     /// Looks a key up and records it as read (used) and as a valid name of its section.
     const Entry* find(const std::string& key) const;
     double parseRealEntry(const std::string& key, const Entry& e, const Range& range) const;
     long parseIntEntry(const std::string& key, const Entry& e, const Range& range) const;
+    bool parseBoolEntry(const std::string& key, const Entry& e) const;
+    void checkWordEntry(const std::string& key, const Entry& e,
+                        const std::vector<std::string>& allowed) const;
+    /// The items of a list; canonical (if given) gets them in shortest round-trip form.
+    std::vector<double> parseListEntry(const std::string& key, const Entry& e, const Range& range,
+                                       std::string* canonical = nullptr) const;
+    void noteTableKey(const std::string& key) const;
+    const KeySpec* noteTableKind(const std::string& key, KeySpec::Kind kind) const;
+    void noteTableRange(const std::string& key, KeySpec::Kind kind, const Range& range) const;
+    void noteTableWords(const std::string& key, const std::vector<std::string>& allowed) const;
     [[noreturn]] void fail(const std::string& key, const Entry& e, const std::string& why) const;
 
     void recordUse(const std::string& key, const Entry* e, std::string canonical) const;
@@ -131,6 +152,7 @@ private:
     mutable std::set<std::string> used_;
     mutable std::map<std::string, UsedValue> usedValues_;
     mutable std::map<std::string, std::set<std::string>> knownKeys_;  // section -> keys read
+    mutable std::set<std::string> tableMismatches_;                   // see checkKeyTable()
 };
 
 }  // namespace pendular::io

@@ -74,6 +74,7 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
     liquid_ = transfer::LiquidModelRegistry::create(dict, context);
     for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
     bridgeForces_ = BridgeForceInput::read(dict, *liquid_, context);
+    dict.checkKeyTable();
     dict.checkAllUsed({{"heat", "binaryCollision moves no heat"}});
     // One series row per step: the outputs must fit on the disk.
     const double steps = std::ceil(endTime_ / params_.timeStep);

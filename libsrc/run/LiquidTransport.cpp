@@ -30,7 +30,7 @@ std::unique_ptr<LiquidTransport> LiquidTransport::read(const io::CaseDictionary&
         gamma = dict.getReal("liquid.Gamma", Range::positive());
     }
     if (dict.contains("liquid.epsilon"))
-        epsilon = dict.getReal("liquid.epsilon", Range::positive());
+        epsilon = dict.getReal("liquid.epsilon", Range::leftOpen(0.0, 0.1));
     // Coefficients of the liquid models not chosen may stay (sweeps switch models).
     for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
     auto bridgeForces = BridgeForceInput::read(dict, model, liquidContext);

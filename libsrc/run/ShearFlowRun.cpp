@@ -263,6 +263,7 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
         hint.append(other.name).append("] is read by ").append(other.shearApplication);
         otherSection[std::string(other.name)] = hint + " and staticBed";
     }
+    dict.checkKeyTable();
     dict.checkAllUsed(otherSection);
 
     const auto checkpointPath = caseDir_ / "checkpoint" / "state.h5";

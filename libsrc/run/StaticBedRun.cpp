@@ -155,6 +155,7 @@ StaticBedRun::StaticBedRun(const std::filesystem::path& caseDir, const io::CaseD
             otherSection[std::string(k.name)] =
                 "this bed moves " + section + "; [" + std::string(k.name) + "] keys apply with " +
                 keyOf(k) + " = " + TransportRegistry::modelList(k, false);
+    dict.checkKeyTable();
     dict.checkAllUsed(otherSection);
     const double particles = bedType_ == "chain"
                                  ? static_cast<double>(chainLength_)

@@ -7,6 +7,14 @@ pendular_add_test_binary(applicationsTests
 add_dependencies(applicationsTests binaryCollision shearFlowLiquid shearFlowHeat staticBed
                  particlesToVTK regimeMap)
 
+# The systematic hostile-input test (every key of io::KeyTable, sweepDict, the command line):
+# a binary of its own, so that ctest -j runs it beside the others.
+pendular_add_test_binary(hostileInputTests
+  SOURCES HostileInputTest.cpp
+  LIBS pendular::pendularIO nlohmann_json::nlohmann_json)
+add_dependencies(hostileInputTests binaryCollision shearFlowLiquid shearFlowHeat staticBed
+                 regimeMap)
+
 # A disk that fills up during a run (a small tmpfs: root only, skipped otherwise).
 add_test(NAME applications.fullDisk
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fullDisk.sh ${PROJECT_SOURCE_DIR}

@@ -9,6 +9,7 @@ pendular_add_test_binary(ioTests
     CommandLineTest.cpp
     GnuplotScriptTest.cpp
     IniFileTest.cpp
+    KeyTableTest.cpp
     NumberTextTest.cpp
     OutputFileTest.cpp
     SeriesH5WriterTest.cpp

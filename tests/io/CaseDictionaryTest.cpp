@@ -28,6 +28,9 @@ std::string inputErrorOf(const std::function<void()>& f) {
     return {};
 }
 
+// The tests of a getter's own messages use keys that are not in io::KeyTable (e.g. run.workers
+// for run.threads): read() checks the table's keys itself, with the same messages, before any
+// getter runs (KeyTableTest).
 class CaseDictionaryTest : public ::testing::Test {
 protected:
     CaseDictionary readCase(const std::vector<std::string>& overrides = {}) const {
@@ -145,11 +148,10 @@ TEST_F(CaseDictionaryTest, OverridesWinOverFilesAndLaterOverridesWin) {
 }
 
 TEST_F(CaseDictionaryTest, OverriddenValueErrorsNameSetAsOrigin) {
-    dir_.write(particleProperties, "[particles]\nvolumeFraction = 0.3\n");
-    const auto dict = readCase({"particles.volumeFraction=0.8"});
-    EXPECT_EQ(
-        inputErrorOf([&] { dict.getReal("particles.volumeFraction", Range::open(0.0, 0.7)); }),
-        "--set: particles.volumeFraction = 0.8 is out of range (allowed: 0 < value < 0.7)");
+    dir_.write(particleProperties, "[particles]\nfraction = 0.3\n");
+    const auto dict = readCase({"particles.fraction=0.8"});
+    EXPECT_EQ(inputErrorOf([&] { dict.getReal("particles.fraction", Range::open(0.0, 0.7)); }),
+              "--set: particles.fraction = 0.8 is out of range (allowed: 0 < value < 0.7)");
 }
 
 TEST_F(CaseDictionaryTest, OverrideValueMayContainEquals) {
@@ -225,39 +227,36 @@ TEST_F(CaseDictionaryTest, MissingRequiredKeyNamesFileKeyAndRange) {
 }
 
 TEST_F(CaseDictionaryTest, NonIntegerIsATypeError) {
-    dir_.write(controlDict, "[run]\nstepsPerContactTime = abc\nseed = 50.5\nthreads = 1e3\n");
+    dir_.write(controlDict, "[run]\nsteps = abc\ncount = 50.5\nworkers = 1e3\n");
     const auto dict = readCase();
-    const auto message =
-        inputErrorOf([&] { dict.getInt("run.stepsPerContactTime", 50, Range::atLeast(1)); });
-    EXPECT_THAT(
-        message,
-        HasSubstr("system/controlDict:2: run.stepsPerContactTime = 'abc' is not an integer"));
+    const auto message = inputErrorOf([&] { dict.getInt("run.steps", 50, Range::atLeast(1)); });
+    EXPECT_THAT(message, HasSubstr("system/controlDict:2: run.steps = 'abc' is not an integer"));
     EXPECT_THAT(message, HasSubstr("(allowed: 1 <= value)"));
-    EXPECT_THAT(inputErrorOf([&] { dict.getInt("run.seed", 1, Range::any()); }),
-                HasSubstr("system/controlDict:3: run.seed = '50.5' is not an integer"));
-    EXPECT_THAT(inputErrorOf([&] { dict.getInt("run.threads", 1, Range::atLeast(1)); }),
-                HasSubstr("run.threads = '1e3' is not an integer"));
+    EXPECT_THAT(inputErrorOf([&] { dict.getInt("run.count", 1, Range::any()); }),
+                HasSubstr("system/controlDict:3: run.count = '50.5' is not an integer"));
+    EXPECT_THAT(inputErrorOf([&] { dict.getInt("run.workers", 1, Range::atLeast(1)); }),
+                HasSubstr("run.workers = '1e3' is not an integer"));
 }
 
 TEST_F(CaseDictionaryTest, NonNumberIsATypeError) {
     for (const std::string bad :
          {"0.5x", "abc", "nan", "NaN", "inf", "-inf", "infinity", "1e999", "0x10", "1,5", "--1"}) {
         SCOPED_TRACE(bad);
-        dir_.write(particleProperties, "[particles]\ndensity = " + bad + "\n");
+        dir_.write(particleProperties, "[particles]\nmass = " + bad + "\n");
         const auto dict = readCase();
         const auto message =
-            inputErrorOf([&] { dict.getReal("particles.density", 1000.0, Range::positive()); });
-        EXPECT_THAT(message, HasSubstr("constant/particleProperties:2: particles.density = '" +
-                                       bad + "' is not a finite number"));
+            inputErrorOf([&] { dict.getReal("particles.mass", 1000.0, Range::positive()); });
+        EXPECT_THAT(message, HasSubstr("constant/particleProperties:2: particles.mass = '" + bad +
+                                       "' is not a finite number"));
         EXPECT_THAT(message, HasSubstr("(allowed: 0 < value)"));
     }
 }
 
 TEST_F(CaseDictionaryTest, EmptyValueIsATypeError) {
-    dir_.write(particleProperties, "[particles]\ndensity =\n");
+    dir_.write(particleProperties, "[particles]\nmass =\n");
     const auto dict = readCase();
-    EXPECT_THAT(inputErrorOf([&] { dict.getReal("particles.density", Range::positive()); }),
-                HasSubstr("particles.density = '' is not a finite number"));
+    EXPECT_THAT(inputErrorOf([&] { dict.getReal("particles.mass", Range::positive()); }),
+                HasSubstr("particles.mass = '' is not a finite number"));
 }
 
 TEST_F(CaseDictionaryTest, NonBooleanIsATypeError) {
@@ -268,19 +267,19 @@ TEST_F(CaseDictionaryTest, NonBooleanIsATypeError) {
 }
 
 TEST_F(CaseDictionaryTest, WordNotInListNamesTheAllowedWords) {
-    dir_.write(transferProperties, "[liquid]\nmodel = D\n");
+    dir_.write(transferProperties, "[liquid]\nlaw = D\n");
     const auto dict = readCase();
     EXPECT_EQ(inputErrorOf([&] {
-                  dict.getWord("liquid.model", "none", {"none", "A", "B1", "B2", "C"});
+                  dict.getWord("liquid.law", "none", {"none", "A", "B1", "B2", "C"});
               }),
-              "constant/transferProperties:2: liquid.model = 'D' is not valid "
+              "constant/transferProperties:2: liquid.law = 'D' is not valid "
               "(allowed: none, A, B1, B2, C)");
 }
 
 TEST_F(CaseDictionaryTest, WordsAreCaseSensitive) {
-    const auto dict = CaseDictionary::fromOverrides({"liquid.model=b1"});
+    const auto dict = CaseDictionary::fromOverrides({"liquid.law=b1"});
     EXPECT_THAT(inputErrorOf([&] {
-                    dict.getWord("liquid.model", "none", {"none", "B1"});
+                    dict.getWord("liquid.law", "none", {"none", "B1"});
                 }),
                 HasSubstr("'b1' is not valid"));
 }
@@ -317,14 +316,14 @@ TEST_F(CaseDictionaryTest, OutOfRangeForEveryRangeKind) {
         SCOPED_TRACE(c.name);
         EXPECT_EQ(c.range.describe(), c.description);
         for (const auto& v : c.inside) {
-            const auto dict = CaseDictionary::fromOverrides({"contact.restitution=" + v});
-            EXPECT_NO_THROW(dict.getReal("contact.restitution", c.range)) << v;
+            const auto dict = CaseDictionary::fromOverrides({"contact.coefficient=" + v});
+            EXPECT_NO_THROW(dict.getReal("contact.coefficient", c.range)) << v;
         }
         for (const auto& v : c.outside) {
-            dir_.write(particleProperties, "[contact]\nrestitution = " + v + "\n");
+            dir_.write(particleProperties, "[contact]\ncoefficient = " + v + "\n");
             const auto dict = readCase();
-            EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.restitution", c.range); }),
-                      "constant/particleProperties:2: contact.restitution = " + v +
+            EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.coefficient", c.range); }),
+                      "constant/particleProperties:2: contact.coefficient = " + v +
                           " is out of range (allowed: " + c.description + ")");
         }
     }
@@ -339,32 +338,32 @@ TEST_F(CaseDictionaryTest, RealListsAreSplitAtSpacesAndCommas) {
 }
 
 TEST_F(CaseDictionaryTest, RealListErrorsNameTheItem) {
-    dir_.write(particleProperties, "[particles]\ndiameters = 0.8 -1\nfractions = 0.5 x\n");
+    dir_.write(particleProperties, "[particles]\nsizes = 0.8 -1\nfractions = 0.5 x\n");
     const auto dict = readCase();
-    EXPECT_EQ(inputErrorOf([&] { dict.getRealList("particles.diameters", Range::positive()); }),
+    EXPECT_EQ(inputErrorOf([&] { dict.getRealList("particles.sizes", Range::positive()); }),
               particleProperties +
-                  ":2: particles.diameters = '0.8 -1': item 2 (-1) is out of range (allowed: 0 < "
+                  ":2: particles.sizes = '0.8 -1': item 2 (-1) is out of range (allowed: 0 < "
                   "value)");
     EXPECT_THAT(inputErrorOf([&] { dict.getRealList("particles.fractions", Range::positive()); }),
                 HasSubstr(":3: particles.fractions = '0.5 x': item 2 (x) is not a finite number"));
     EXPECT_THAT(inputErrorOf([&] { dict.getRealList("particles.missing", Range::positive()); }),
                 HasSubstr("missing required key particles.missing"));
-    const auto empty = CaseDictionary::fromOverrides({"particles.diameters= , "});
-    EXPECT_THAT(inputErrorOf([&] { empty.getRealList("particles.diameters", Range::positive()); }),
+    const auto empty = CaseDictionary::fromOverrides({"particles.sizes= , "});
+    EXPECT_THAT(inputErrorOf([&] { empty.getRealList("particles.sizes", Range::positive()); }),
                 HasSubstr("is empty"));
 }
 
 TEST_F(CaseDictionaryTest, IntegerOutOfRange) {
-    dir_.write(controlDict, "[run]\nthreads = 0\n");
+    dir_.write(controlDict, "[run]\nworkers = 0\n");
     const auto dict = readCase();
-    EXPECT_EQ(inputErrorOf([&] { dict.getInt("run.threads", 1, Range::atLeast(1)); }),
-              "system/controlDict:2: run.threads = 0 is out of range (allowed: 1 <= value)");
+    EXPECT_EQ(inputErrorOf([&] { dict.getInt("run.workers", 1, Range::atLeast(1)); }),
+              "system/controlDict:2: run.workers = 0 is out of range (allowed: 1 <= value)");
 }
 
 TEST_F(CaseDictionaryTest, OptionalRealIsRangeChecked) {
-    const auto dict = CaseDictionary::fromOverrides({"run.endTime=-1"});
-    EXPECT_THAT(inputErrorOf([&] { dict.findReal("run.endTime", Range::positive()); }),
-                HasSubstr("--set: run.endTime = -1 is out of range (allowed: 0 < value)"));
+    const auto dict = CaseDictionary::fromOverrides({"run.stopTime=-1"});
+    EXPECT_THAT(inputErrorOf([&] { dict.findReal("run.stopTime", Range::positive()); }),
+                HasSubstr("--set: run.stopTime = -1 is out of range (allowed: 0 < value)"));
 }
 
 // Models in the physics library refuse a value that does not fit the rest of the case through
@@ -432,40 +431,40 @@ TEST_F(CaseDictionaryTest, EveryMessageAboutAValueFromAFileGivesItsLine) {
                "\n"
                "[particles]\n"
                "diameter = 1e-3   # [m]\n"
-               "density = heavy\n"
+               "mass = heavy\n"
                "\n"
                "[contact]\n"
-               "model = hertz\n"
-               "friction = yes\n"
+               "law = hertz\n"
+               "grip = yes\n"
                "\n"
                "\n"
-               "restitution = 2\n"
-               "stiffnessRatio = 1\n");
-    const auto dict = readCase({"contact.stiffnessRatio=-1"});
-    EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.restitution", Range::leftOpen(0.0, 1.0)); }),
-              "constant/particleProperties:12: contact.restitution = 2 is out of range "
+               "coefficient = 2\n"
+               "ratio = 1\n");
+    const auto dict = readCase({"contact.ratio=-1"});
+    EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.coefficient", Range::leftOpen(0.0, 1.0)); }),
+              "constant/particleProperties:12: contact.coefficient = 2 is out of range "
               "(allowed: 0 < value <= 1)");
-    EXPECT_THAT(inputErrorOf([&] { dict.getReal("particles.density", Range::positive()); }),
-                HasSubstr("constant/particleProperties:5: particles.density = 'heavy' is not a "
+    EXPECT_THAT(inputErrorOf([&] { dict.getReal("particles.mass", Range::positive()); }),
+                HasSubstr("constant/particleProperties:5: particles.mass = 'heavy' is not a "
                           "finite number"));
-    EXPECT_THAT(inputErrorOf([&] { dict.getWord("contact.model", "none", {"none"}); }),
-                HasSubstr("constant/particleProperties:8: contact.model = 'hertz' is not valid"));
-    EXPECT_THAT(inputErrorOf([&] { dict.getInt("contact.friction", 1, Range::any()); }),
-                HasSubstr("constant/particleProperties:9: contact.friction = 'yes' is not an "
+    EXPECT_THAT(inputErrorOf([&] { dict.getWord("contact.law", "none", {"none"}); }),
+                HasSubstr("constant/particleProperties:8: contact.law = 'hertz' is not valid"));
+    EXPECT_THAT(inputErrorOf([&] { dict.getInt("contact.grip", 1, Range::any()); }),
+                HasSubstr("constant/particleProperties:9: contact.grip = 'yes' is not an "
                           "integer"));
     // An override replaces the file's value, and its messages name --set, without a line.
-    EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.stiffnessRatio", Range::positive()); }),
-              "--set: contact.stiffnessRatio = -1 is out of range (allowed: 0 < value)");
+    EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.ratio", Range::positive()); }),
+              "--set: contact.ratio = -1 is out of range (allowed: 0 < value)");
     EXPECT_THAT(inputErrorOf([&] { dict.checkAllUsed(); }),
                 HasSubstr("constant/particleProperties:4: unknown key particles.diameter"));
 }
 
 TEST_F(CaseDictionaryTest, LineNumbersCountCrlfLineEnds) {
-    dir_.write(controlDict, "[run]\r\nendStrain = 2\r\n\r\nthreads = 0\r\n");
+    dir_.write(controlDict, "[run]\r\nendStrain = 2\r\n\r\nworkers = 0\r\n");
     const auto dict = readCase();
     EXPECT_DOUBLE_EQ(dict.getReal("run.endStrain", Range::positive()), 2.0);
-    EXPECT_EQ(inputErrorOf([&] { dict.getInt("run.threads", 1, Range::atLeast(1)); }),
-              "system/controlDict:4: run.threads = 0 is out of range (allowed: 1 <= value)");
+    EXPECT_EQ(inputErrorOf([&] { dict.getInt("run.workers", 1, Range::atLeast(1)); }),
+              "system/controlDict:4: run.workers = 0 is out of range (allowed: 1 <= value)");
 }
 
 TEST_F(CaseDictionaryTest, AFileWithAByteOrderMarkIsRefused) {
@@ -521,14 +520,14 @@ TEST_F(CaseDictionaryTest, UnicodeTextInCommentsAndValuesIsFine) {
 }
 
 TEST_F(CaseDictionaryTest, ModelsReadThroughTheCoreDictionaryInterface) {
-    dir_.write(particleProperties, "[contact]\nrestitution = 0.8\nfriction = -1\n");
+    dir_.write(particleProperties, "[contact]\nrestitution = 0.8\ngrip = -1\n");
     const auto dict = readCase();
     const core::Dictionary& coefficients = dict;
     EXPECT_DOUBLE_EQ(coefficients.getReal("contact.restitution", Range::leftOpen(0.0, 1.0)), 0.8);
-    EXPECT_TRUE(coefficients.contains("contact.friction"));
+    EXPECT_TRUE(coefficients.contains("contact.grip"));
     EXPECT_EQ(
-        inputErrorOf([&] { coefficients.getReal("contact.friction", 0.1, Range::nonNegative()); }),
-        "constant/particleProperties:3: contact.friction = -1 is out of range "
+        inputErrorOf([&] { coefficients.getReal("contact.grip", 0.1, Range::nonNegative()); }),
+        "constant/particleProperties:3: contact.grip = -1 is out of range "
         "(allowed: 0 <= value)");
     EXPECT_NO_THROW(dict.checkAllUsed());
 }

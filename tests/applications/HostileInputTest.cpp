@@ -1,0 +1,447 @@
+// End-to-end, systematic: every key of io::KeyTable, in every application that reads it, gets
+// the hostile values (NaN, ±inf, 1e400, 0, −1, 1e±300, its bounds ±1 ulp, an empty string, and
+// each allowed word), and so do the keys of system/sweepDict and the main command-line options.
+// Each run must exit 2 naming the key and leave the case as it was, or exit 0 with finite
+// output; none may exit 1, end by a signal or take longer than the bound. A value the table
+// itself forbids must be refused (exit 2), whether or not the run reads the key. Values that a
+// dry run accepts for a key that enters the dynamics are then run for a few steps on a tiny box,
+// whose summary must be finite.
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "RunApplication.hpp"
+#include "io/CaseDictionary.hpp"
+#include "io/KeyTable.hpp"
+
+using pendular::io::KeySpec;
+using pendular::io::KeyTable;
+using pendular::test::CaseCopy;
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+/// The longest a single run may take (a dry run takes tens of ms, a short run well under 2 s).
+constexpr double boundSeconds = 20.0;
+
+/// The base case of each application: a tutorial, and the --set that make a real run short.
+struct Base {
+    std::string app;
+    KeySpec::App bit;
+    std::string tutorial;
+    std::vector<std::string> shortRun;
+};
+
+const std::vector<Base>& bases() {
+    static const std::vector<Base> b = {
+        {"shearFlowLiquid",
+         KeySpec::shearFlowLiquid,
+         "shearFlowLiquid/cohesiveC",
+         {"particles.boxLength=4", "run.endStrain=0.04", "run.averageFromStrain=0.02",
+          "write.seriesInterval=0.01", "write.progressInterval=0", "particles.volumeFraction=0.3"}},
+        {"shearFlowHeat",
+         KeySpec::shearFlowHeat,
+         "shearFlowHeat/conduction",
+         {"particles.boxLength=4", "run.endStrain=0.04", "run.averageFromStrain=0.02",
+          "write.seriesInterval=0.01", "write.progressInterval=0", "particles.volumeFraction=0.3"}},
+        {"staticBed",
+         KeySpec::staticBed,
+         "staticBed/denseModelAC",
+         {"particles.boxLength=4", "run.endTransferTimes=2"}},
+        {"binaryCollision", KeySpec::binaryCollision, "binaryCollision/viscousCapture", {}},
+    };
+    return b;
+}
+
+/// A run's end: exit status, or the signal that ended it, or a timeout (killed by the test).
+struct Outcome {
+    int status = -1;
+    int signal = 0;
+    bool timedOut = false;
+    double seconds = 0.0;
+    std::string output;
+};
+
+/// Runs argv with stdout and stderr to a temporary file; kills it after boundSeconds.
+Outcome runBounded(const std::vector<std::string>& args, const fs::path& log) {
+    std::vector<std::string> a = args;
+    std::vector<char*> argv;
+    for (auto& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    const std::string logPath = log.string();
+    posix_spawn_file_actions_addopen(&actions, 1, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    Outcome o;
+    const auto start = Clock::now();
+    pid_t pid = -1;
+    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    if (pid < 0) {
+        o.output = "could not start " + args[0];
+        return o;
+    }
+    int raw = 0;
+    while (true) {
+        const pid_t w = waitpid(pid, &raw, WNOHANG);
+        if (w == pid) break;
+        if (std::chrono::duration<double>(Clock::now() - start).count() > boundSeconds) {
+            o.timedOut = true;
+            kill(pid, SIGKILL);
+            waitpid(pid, &raw, 0);
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
+    o.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (WIFEXITED(raw)) o.status = WEXITSTATUS(raw);
+    if (WIFSIGNALED(raw)) o.signal = WTERMSIG(raw);
+    std::ifstream in(log);
+    o.output.assign(std::istreambuf_iterator<char>(in), {});
+    return o;
+}
+
+/// Names, sizes and times of every entry below dir: what a run must not change.
+std::string listing(const fs::path& dir) {
+    std::ostringstream s;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); it != fs::end(it); it.increment(ec)) {
+        s << fs::relative(it->path(), dir).string();
+        if (it->is_regular_file(ec))
+            s << ' ' << it->file_size(ec) << ' '
+              << fs::last_write_time(it->path(), ec).time_since_epoch().count();
+        s << '\n';
+    }
+    return s.str();
+}
+
+std::string exact(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+/// The hostile values of a key: the common ones, its bounds ±1 ulp (±1 for an integer), and
+/// each allowed word.
+std::vector<std::string> hostileValues(const KeySpec& spec) {
+    std::vector<std::string> v = {"nan", "inf", "-inf", "1e400", "0", "-1", "1e300", "1e-300", ""};
+    const bool isInt = spec.kind == KeySpec::Kind::integer;
+    for (const auto& bound : {spec.range.lower, spec.range.upper}) {
+        if (!bound) continue;
+        if (isInt) {
+            v.push_back(std::to_string(static_cast<long>(*bound) - 1));
+            v.push_back(std::to_string(static_cast<long>(*bound) + 1));
+        } else {
+            v.push_back(exact(std::nextafter(*bound, -HUGE_VAL)));
+            v.push_back(exact(*bound));
+            v.push_back(exact(std::nextafter(*bound, HUGE_VAL)));
+        }
+    }
+    if (isInt) v.push_back("9223372036854775808");
+    for (const auto& w : spec.words) v.push_back(w);
+    // Keep each value once (a bound may be 0 or −1).
+    std::vector<std::string> unique;
+    for (const auto& s : v)
+        if (std::find(unique.begin(), unique.end(), s) == unique.end()) unique.push_back(s);
+    return unique;
+}
+
+/// Whether the table alone forbids the value (it must then be refused, read or not).
+bool tableForbids(const KeySpec& spec, const std::string& value) {
+    const auto dict = [&] {
+        return pendular::io::CaseDictionary::fromOverrides({spec.key + "=" + value});
+    };
+    if (value.empty()) return spec.kind != KeySpec::Kind::text;
+    try {
+        dict();
+        return false;
+    } catch (const pendular::io::InputError&) {
+        return true;
+    }
+}
+
+/// Keys whose value only a run can judge (they enter the forces or the transfer).
+bool needsRun(const std::string& key) {
+    for (const char* prefix : {"write.", "run.threads", "run.seed"})
+        if (key.rfind(prefix, 0) == 0) return false;
+    return true;
+}
+
+/// Rewrites the key's file so that it gives key = value (for values --set cannot carry).
+void setInFile(const fs::path& caseDir, const std::string& key, const std::string& value) {
+    const auto dot = key.find('.');
+    const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
+    const auto file = caseDir / pendular::io::CaseDictionary::fileOfSection(section);
+    std::ifstream in(file);
+    std::string line, text, current;
+    while (std::getline(in, line)) {
+        const auto first = line.find_first_not_of(" \t");
+        if (first != std::string::npos && line[first] == '[') {
+            current = line.substr(first + 1, line.find(']') - first - 1);
+        } else if (current == section && first != std::string::npos &&
+                   line.compare(first, name.size(), name) == 0 &&
+                   line.find_first_not_of(" \t", first + name.size()) ==
+                       line.find('=', first + name.size())) {
+            continue;  // the key's own line
+        }
+        text += line + "\n";
+    }
+    in.close();
+    std::ofstream(file) << text << "\n[" << section << "]\n" << name << " = " << value << "\n";
+}
+
+/// A problem found: which run, which input, what happened.
+struct Finding {
+    std::string what;
+    std::string detail;
+};
+
+/// The tally of the summary table: outcome -> count.
+struct Tally {
+    std::mutex mutex;
+    std::map<std::string, std::map<std::string, int>> counts;  // group -> outcome -> n
+    std::vector<Finding> findings;
+    void add(const std::string& group, const std::string& outcome) {
+        std::lock_guard lock(mutex);
+        ++counts[group][outcome];
+    }
+    void fail(const std::string& what, const std::string& detail) {
+        std::lock_guard lock(mutex);
+        findings.push_back({what, detail});
+    }
+};
+
+/// Temporary: (application key value) of failures in the areas of the other engineers of
+/// issue 23, to be emptied once their branches are merged. The assertions are not weakened:
+/// these runs are still made and reported, only not counted as failures of this test.
+const std::set<std::string>& knownFailing() {
+    static const std::set<std::string> k = {};
+    return k;
+}
+
+/// Judges one run: exit 2 naming `name` with the case unchanged, or exit 0 with finite output.
+/// Returns the outcome's class for the tally, and records a finding when it is not allowed.
+std::string judge(Tally& tally, const std::string& id, const std::string& phase, const Outcome& o,
+                  const std::string& name, bool mustRefuse, bool changed, bool dryRun) {
+    std::string problem, outcome;
+    if (o.timedOut) {
+        outcome = "timeout";
+        problem = "took longer than " + exact(boundSeconds) + " s";
+    } else if (o.signal != 0) {
+        outcome = "signal";
+        problem = "ended by signal " + std::to_string(o.signal);
+    } else if (o.status == 2) {
+        outcome = "exit 2";
+        if (!name.empty() && o.output.find(name) == std::string::npos)
+            problem = "exit 2 without naming " + name;
+        else if (changed)
+            problem = "exit 2, but the case directory changed";
+    } else if (o.status == 0) {
+        outcome = "exit 0";
+        if (mustRefuse)
+            problem = "accepted a value outside the key table's range";
+        else if (dryRun && changed)
+            problem = "a dry run changed the case directory";
+    } else {
+        outcome = "exit " + std::to_string(o.status);
+        problem = "exit status " + std::to_string(o.status);
+    }
+    if (!problem.empty()) {
+        if (knownFailing().count(id)) {
+            outcome += " (known failing)";
+        } else {
+            std::string out = o.output.substr(0, 600);
+            tally.fail(id + " (" + phase + ")", problem + " [" + exact(o.seconds) + " s]: " + out);
+        }
+    }
+    return outcome;
+}
+
+/// Whether every number in a JSON document is finite (a summary of a run that diverged is not).
+bool allFinite(const nlohmann::json& j) {
+    if (j.is_number_float()) return std::isfinite(j.get<double>());
+    if (j.is_string()) {
+        const auto s = j.get<std::string>();
+        return s != "nan" && s != "inf" && s != "-inf";
+    }
+    if (j.is_structured())
+        for (const auto& e : j)
+            if (!allFinite(e)) return false;
+    return true;
+}
+
+/// Whether a dry run's table of derived values holds a non-finite number.
+bool printsNonFinite(const std::string& output) {
+    std::istringstream in(output);
+    std::string word;
+    while (in >> word) {
+        for (auto& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (word == "nan" || word == "inf" || word == "-inf" || word == "-nan") return true;
+    }
+    return false;
+}
+
+/// One probe: an application, a key, a value; made by the workers below.
+struct Probe {
+    const Base* base;
+    const KeySpec* spec;
+    std::string value;
+    bool mustRefuse;
+};
+
+/// A worker's own copies of the base cases (runs in parallel must not share a case).
+struct Workspace {
+    std::map<std::string, std::unique_ptr<CaseCopy>> cases;
+    fs::path log;
+    CaseCopy& of(const Base& b) {
+        auto& c = cases[b.app];
+        if (!c) c = std::make_unique<CaseCopy>(b.tutorial);
+        return *c;
+    }
+};
+
+std::string bin(const std::string& app) { return std::string(PENDULAR_BIN_DIR) + "/" + app; }
+
+/// Runs fn(i, workspace) for i < n on two threads.
+template <class Fn>
+void parallelFor(std::size_t n, Fn fn) {
+    std::atomic<std::size_t> next{0};
+    auto work = [&](int id) {
+        Workspace ws;
+        ws.log = fs::temp_directory_path() /
+                 ("pendular-hostile-" + std::to_string(getpid()) + "-" + std::to_string(id));
+        for (std::size_t i = next++; i < n; i = next++) fn(i, ws);
+        fs::remove(ws.log);
+    };
+    std::thread other(work, 1);
+    work(0);
+    other.join();
+}
+
+void printTally(Tally& t, const std::string& title) {
+    std::cout << "\n" << title << "\n";
+    for (const auto& [group, outcomes] : t.counts) {
+        int total = 0;
+        std::string line;
+        for (const auto& [o, n] : outcomes) {
+            total += n;
+            line += "  " + o + ": " + std::to_string(n);
+        }
+        std::printf("  %-34s %5d runs%s\n", group.c_str(), total, line.c_str());
+    }
+    std::cout << "  findings: " << t.findings.size() << "\n";
+    for (const auto& f : t.findings) ADD_FAILURE() << f.what << ": " << f.detail;
+}
+
+}  // namespace
+
+// Every key of the table in every application that reads it: a dry run per hostile value, then
+// a short run on a tiny box for accepted values of keys that enter the dynamics.
+TEST(HostileInput, EveryKeyOfEveryApplication) {
+    std::vector<Probe> probes;
+    for (const auto& spec : KeyTable::all())
+        for (const auto& base : bases())
+            if (spec.readBy(base.bit))
+                for (const auto& value : hostileValues(spec))
+                    probes.push_back({&base, &spec, value, tableForbids(spec, value)});
+    Tally tally;
+    std::mutex acceptedMutex;
+    std::vector<const Probe*> accepted;
+    const auto start = Clock::now();
+    parallelFor(probes.size(), [&](std::size_t i, Workspace& ws) {
+        const Probe& p = probes[i];
+        auto& c = ws.of(*p.base);
+        const std::string id = p.base->app + " " + p.spec->key + " '" + p.value + "'";
+        std::vector<std::string> args = {bin(p.base->app), "--case", c.path().string(),
+                                         "--dry-run"};
+        const auto dir = c.path();
+        std::string backup;
+        const auto file = dir / pendular::io::CaseDictionary::fileOfSection(
+                                    p.spec->key.substr(0, p.spec->key.find('.')));
+        if (p.value.empty()) {
+            std::ifstream in(file);
+            backup.assign(std::istreambuf_iterator<char>(in), {});
+            setInFile(dir, p.spec->key, p.value);
+        } else {
+            args.push_back("--set");
+            args.push_back(p.spec->key + "=" + p.value);
+        }
+        const auto before = listing(dir);
+        const auto o = runBounded(args, ws.log);
+        const bool changed = listing(dir) != before;
+        auto outcome = judge(tally, id, "dry run", o, p.spec->key, p.mustRefuse, changed, true);
+        if (o.status == 0 && printsNonFinite(o.output) && !knownFailing().count(id)) {
+            outcome = "exit 0, non-finite";
+            tally.fail(id + " (dry run)", "printed a non-finite value: " + o.output.substr(0, 600));
+        }
+        if (p.value.empty()) std::ofstream(file) << backup;
+        tally.add("dry run: " + p.base->app, outcome);
+        if (o.status == 0 && !p.value.empty() && needsRun(p.spec->key)) {
+            std::lock_guard lock(acceptedMutex);
+            accepted.push_back(&p);
+        }
+    });
+    const double dryTime = std::chrono::duration<double>(Clock::now() - start).count();
+
+    // Short runs of the accepted values: a fresh copy each (a run writes its outputs).
+    parallelFor(accepted.size(), [&](std::size_t i, Workspace& ws) {
+        const Probe& p = *accepted[i];
+        CaseCopy c(p.base->tutorial);
+        std::vector<std::string> args = {bin(p.base->app), "--case", c.path().string()};
+        for (const auto& s : p.base->shortRun) {
+            if (s.rfind(p.spec->key + "=", 0) == 0) continue;  // the probed key wins
+            args.push_back("--set");
+            args.push_back(s);
+        }
+        args.push_back("--set");
+        args.push_back(p.spec->key + "=" + p.value);
+        const auto before = listing(c.path());
+        const auto o = runBounded(args, ws.log);
+        const std::string id = p.base->app + " " + p.spec->key + " '" + p.value + "'";
+        auto outcome = judge(tally, id, "short run", o, p.spec->key, false,
+                             listing(c.path()) != before, false);
+        if (o.status == 0) {
+            const auto summaryFile = c.path() / "postProcessing" / "summary.json";
+            std::ifstream in(summaryFile);
+            const auto summary = nlohmann::json::parse(in, nullptr, false);
+            if (summary.is_discarded() || !allFinite(summary)) {
+                outcome = "exit 0, non-finite";
+                if (!knownFailing().count(id))
+                    tally.fail(id + " (short run)", "summary.json is missing or not finite");
+            }
+        }
+        tally.add("short run: " + p.base->app, outcome);
+    });
+    const double total = std::chrono::duration<double>(Clock::now() - start).count();
+
+    std::size_t keys = 0, pairs = 0;
+    for (const auto& spec : KeyTable::all()) {
+        ++keys;
+        pairs += hostileValues(spec).size();
+    }
+    std::ostringstream title;
+    title << "HostileInput: " << keys << " keys, " << pairs << " key x value pairs, "
+          << probes.size() << " dry runs (" << dryTime << " s), " << accepted.size()
+          << " short runs (" << total - dryTime << " s); outcomes:";
+    printTally(tally, title.str());
+}
