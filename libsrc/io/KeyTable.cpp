@@ -84,7 +84,7 @@ std::vector<KeySpec> makeTable() {
         real("contact.stiffness", BC, Range::positive(), "-"),
         real("contact.youngsModulus", BC, Range::positive(), "5e6"),
         // [shear]
-        real("shear.gammaStar", shear, Range::leftOpen(0.0, 10.0), "required"),
+        real("shear.gammaStar", shear, Range::positive(), "required"),
         real("shear.shearRate", shear, Range::positive(), "10"),
         // [bed]
         word("bed.type", SB, {"random", "chain"}, "random"),
@@ -106,12 +106,12 @@ std::vector<KeySpec> makeTable() {
         word("liquid.bridgeLifetime", liquid, {"lian", "filmContact"}, "lian"),
         word("liquid.mobileSharing", liquid, {"perBridge", "sharedAmongBridges"}, "perBridge"),
         real("liquid.layerThickness", SL | SB, Range::positive(), "1"),
-        word("liquid.bridgeForce", SL | BC, {"none", "willett", "rabinovich"}, "none"),
-        word("liquid.viscousForce", SL | BC, {"none", "pitois"}, "none"),
-        real("liquid.surfaceTension", SL | BC, Range::positive(), "required (or derived)"),
-        real("liquid.viscosity", SL | BC, Range::positive(), "required (or derived)"),
-        real("liquid.viscousMinSeparation", SL | BC, Range::leftOpen(0.0, 1.0), "1e-3"),
-        word("liquid.viscousBelowMinSeparation", SL | BC, {"hold", "zero"}, "hold"),
+        word("liquid.bridgeForce", liquid, {"none", "willett", "rabinovich"}, "none"),
+        word("liquid.viscousForce", liquid, {"none", "pitois"}, "none"),
+        real("liquid.surfaceTension", liquid, Range::positive(), "required (or derived)"),
+        real("liquid.viscosity", liquid, Range::positive(), "required (or derived)"),
+        real("liquid.viscousMinSeparation", liquid, Range::leftOpen(0.0, 1.0), "1e-3"),
+        word("liquid.viscousBelowMinSeparation", liquid, {"hold", "zero"}, "hold"),
         // [heat]
         word("heat.model", heat, {"none", "conduction"}, "required"),
         real("heat.Pe", heat, Range::positive(), "required there"),

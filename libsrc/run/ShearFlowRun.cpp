@@ -239,8 +239,11 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
     seed_ = dict.getInt("run.seed", 1, Range::nonNegative());
     threads_ = dict.getInt("run.threads", 1, Range::atLeast(1));
     skin_ = dict.getReal("run.neighbourSkin", 0.2, Range::open(0.0, 1.0));
-    innerSkin_ =
-        dict.getReal("run.innerSkin", ShearSetup::defaultInnerSkin, Range::rightOpen(0.0, skin_));
+    // A neighbour skin at or below the default inner skin leaves the inner list off by default
+    // (results do not depend on it) instead of a default outside its own range.
+    const double innerDefault =
+        skin_ > ShearSetup::defaultInnerSkin ? ShearSetup::defaultInnerSkin : 0.0;
+    innerSkin_ = dict.getReal("run.innerSkin", innerDefault, Range::rightOpen(0.0, skin_));
     seriesInterval_ = dict.getReal("write.seriesInterval", 0.01, Range::positive());
     vtkInterval_ = dict.getReal("write.vtkInterval", 0.0, Range::nonNegative());
     checkpointInterval_ = dict.getReal("write.checkpointInterval", 0.0, Range::nonNegative());

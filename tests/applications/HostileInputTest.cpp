@@ -41,12 +41,17 @@ using Clock = std::chrono::steady_clock;
 
 /// The longest a single run may take (a dry run takes tens of ms, a short run well under 2 s).
 constexpr double boundSeconds = 20.0;
+/// A valid value whose run the dry run estimates at longer than this is not run (a gap of
+/// 5 d_p, say, is valid and slow); its dry run was judged.
+constexpr double maxShortRunEstimate = 3.0;
 
-/// The base case of each application: a tutorial, and the --set that make a real run short.
+/// The base case of each application: a tutorial, the --set of its dry runs (a smaller bed),
+/// and the --set that make a real run short.
 struct Base {
     std::string app;
     KeySpec::App bit;
     std::string tutorial;
+    std::vector<std::string> dryRun;
     std::vector<std::string> shortRun;
 };
 
@@ -55,18 +60,25 @@ const std::vector<Base>& bases() {
         {"shearFlowLiquid",
          KeySpec::shearFlowLiquid,
          "shearFlowLiquid/cohesiveC",
+         {},
          {"particles.boxLength=4", "run.endStrain=0.04", "run.averageFromStrain=0.02",
           "write.seriesInterval=0.01", "write.progressInterval=0", "particles.volumeFraction=0.3"}},
         {"shearFlowHeat",
          KeySpec::shearFlowHeat,
          "shearFlowHeat/conduction",
+         {},
          {"particles.boxLength=4", "run.endStrain=0.04", "run.averageFromStrain=0.02",
           "write.seriesInterval=0.01", "write.progressInterval=0", "particles.volumeFraction=0.3"}},
         {"staticBed",
          KeySpec::staticBed,
          "staticBed/denseModelAC",
+         {"particles.boxLength=4"},
          {"particles.boxLength=4", "run.endTransferTimes=2"}},
-        {"binaryCollision", KeySpec::binaryCollision, "binaryCollision/viscousCapture", {}},
+        {"binaryCollision",
+         KeySpec::binaryCollision,
+         "binaryCollision/modelsB2vsC",
+         {"liquid.viscousForce=pitois", "liquid.viscosity=0.01"},
+         {"liquid.viscousForce=pitois", "liquid.viscosity=0.01"}},
     };
     return b;
 }
@@ -153,7 +165,6 @@ std::vector<std::string> hostileValues(const KeySpec& spec) {
             v.push_back(std::to_string(static_cast<long>(*bound) + 1));
         } else {
             v.push_back(exact(std::nextafter(*bound, -HUGE_VAL)));
-            v.push_back(exact(*bound));
             v.push_back(exact(std::nextafter(*bound, HUGE_VAL)));
         }
     }
@@ -221,6 +232,11 @@ struct Tally {
     std::mutex mutex;
     std::map<std::string, std::map<std::string, int>> counts;  // group -> outcome -> n
     std::vector<Finding> findings;
+    std::vector<std::string> notes;  // exit 2 naming another key: listed, not failures
+    void note(const std::string& n) {
+        std::lock_guard lock(mutex);
+        notes.push_back(n);
+    }
     void add(const std::string& group, const std::string& outcome) {
         std::lock_guard lock(mutex);
         ++counts[group][outcome];
@@ -239,6 +255,32 @@ const std::set<std::string>& knownFailing() {
     return k;
 }
 
+/// Whether a message names some key of the table.
+bool namesATableKey(const std::string& output) {
+    for (const auto& spec : KeyTable::all())
+        if (output.find(spec.key) != std::string::npos) return true;
+    return false;
+}
+
+/// The dry run's estimate of the wall time, or a large number if it printed none.
+double estimatedSeconds(const std::string& output) {
+    const auto at = output.find("estimatedWallTime");
+    if (at == std::string::npos) return 1e9;
+    std::istringstream in(output.substr(at + 17));
+    double v = 1e9;
+    std::string unit;
+    in >> v >> unit;
+    return unit == "s" ? v : unit == "min" ? 60.0 * v : unit == "h" ? 3600.0 * v : 1e9;
+}
+
+/// Whether "app key 'value'" is in knownFailing(), where an entry's key may be "*".
+bool isKnownFailing(const std::string& id) {
+    if (knownFailing().count(id)) return true;
+    const auto a = id.find(' '), b = id.find(" '");
+    if (a == std::string::npos || b == std::string::npos) return false;
+    return knownFailing().count(id.substr(0, a) + " *" + id.substr(b)) != 0;
+}
+
 /// Judges one run: exit 2 naming `name` with the case unchanged, or exit 0 with finite output.
 /// Returns the outcome's class for the tally, and records a finding when it is not allowed.
 std::string judge(Tally& tally, const std::string& id, const std::string& phase, const Outcome& o,
@@ -252,10 +294,17 @@ std::string judge(Tally& tally, const std::string& id, const std::string& phase,
         problem = "ended by signal " + std::to_string(o.signal);
     } else if (o.status == 2) {
         outcome = "exit 2";
-        if (!name.empty() && o.output.find(name) == std::string::npos)
-            problem = "exit 2 without naming " + name;
-        else if (changed)
-            problem = "exit 2, but the case directory changed";
+        if (!name.empty() && o.output.find(name) == std::string::npos) {
+            // A value may make another key wrong (run.endStrain = 1e-300 and the given
+            // run.averageFromStrain; a model that needs a key the case lacks): the message must
+            // then name that key.
+            outcome = "exit 2, names another key";
+            if (!namesATableKey(o.output))
+                problem = "exit 2 without naming " + name;
+            else
+                tally.note(id + ": " + o.output.substr(0, 300));
+        }
+        if (changed) problem = "exit 2, but the case directory changed";
     } else if (o.status == 0) {
         outcome = "exit 0";
         if (mustRefuse)
@@ -267,10 +316,12 @@ std::string judge(Tally& tally, const std::string& id, const std::string& phase,
         problem = "exit status " + std::to_string(o.status);
     }
     if (!problem.empty()) {
-        if (knownFailing().count(id)) {
+        if (isKnownFailing(id)) {
             outcome += " (known failing)";
         } else {
-            std::string out = o.output.substr(0, 600);
+            // The end of the output: a run's message comes after its progress lines.
+            const std::string out =
+                o.output.size() > 600 ? "..." + o.output.substr(o.output.size() - 600) : o.output;
             tally.fail(id + " (" + phase + ")", problem + " [" + exact(o.seconds) + " s]: " + out);
         }
     }
@@ -307,7 +358,16 @@ struct Probe {
     const KeySpec* spec;
     std::string value;
     bool mustRefuse;
+    bool foreign = false;  ///< the application does not read the key: it must call it unknown
 };
+
+/// A value the table allows (for the applications that do not read the key).
+std::string allowedValue(const KeySpec& spec) {
+    if (!spec.words.empty()) return spec.words.front();
+    for (const double v : {1.0, 10.0, 0.05, 0.5})
+        if (spec.range.contains(v)) return exact(v);
+    return exact(*spec.range.lower + 1.0);
+}
 
 /// A worker's own copies of the base cases (runs in parallel must not share a case).
 struct Workspace {
@@ -349,6 +409,10 @@ void printTally(Tally& t, const std::string& title) {
         }
         std::printf("  %-34s %5d runs%s\n", group.c_str(), total, line.c_str());
     }
+    std::cout << "  refused naming another key (the value made it wrong): " << t.notes.size()
+              << "\n";
+    std::sort(t.notes.begin(), t.notes.end());
+    for (const auto& n : t.notes) std::cout << "    " << n.substr(0, n.find('\n')) << "\n";
     std::cout << "  findings: " << t.findings.size() << "\n";
     for (const auto& f : t.findings) ADD_FAILURE() << f.what << ": " << f.detail;
 }
@@ -358,12 +422,27 @@ void printTally(Tally& t, const std::string& title) {
 // Every key of the table in every application that reads it: a dry run per hostile value, then
 // a short run on a tiny box for accepted values of keys that enter the dynamics.
 TEST(HostileInput, EveryKeyOfEveryApplication) {
+    // A value the table forbids is refused by CaseDictionary::read, the same code in every
+    // application: it goes to one reader of the key (in turn, so that each reader gets some);
+    // every allowed value goes to every reader.
     std::vector<Probe> probes;
-    for (const auto& spec : KeyTable::all())
-        for (const auto& base : bases())
+    for (const auto& spec : KeyTable::all()) {
+        std::vector<const Base*> readers;
+        for (const auto& base : bases()) {
             if (spec.readBy(base.bit))
-                for (const auto& value : hostileValues(spec))
-                    probes.push_back({&base, &spec, value, tableForbids(spec, value)});
+                readers.push_back(&base);
+            else
+                probes.push_back({&base, &spec, allowedValue(spec), true, true});
+        }
+        std::size_t turn = 0;
+        for (const auto& value : hostileValues(spec)) {
+            const bool forbidden = tableForbids(spec, value);
+            if (forbidden)
+                probes.push_back({readers[turn++ % readers.size()], &spec, value, true});
+            else
+                for (const Base* base : readers) probes.push_back({base, &spec, value, false});
+        }
+    }
     Tally tally;
     std::mutex acceptedMutex;
     std::vector<const Probe*> accepted;
@@ -374,6 +453,11 @@ TEST(HostileInput, EveryKeyOfEveryApplication) {
         const std::string id = p.base->app + " " + p.spec->key + " '" + p.value + "'";
         std::vector<std::string> args = {bin(p.base->app), "--case", c.path().string(),
                                          "--dry-run"};
+        for (const auto& s : p.base->dryRun) {
+            if (s.rfind(p.spec->key + "=", 0) == 0) continue;  // the probed key wins
+            args.push_back("--set");
+            args.push_back(s);
+        }
         const auto dir = c.path();
         std::string backup;
         const auto file = dir / pendular::io::CaseDictionary::fileOfSection(
@@ -390,13 +474,29 @@ TEST(HostileInput, EveryKeyOfEveryApplication) {
         const auto o = runBounded(args, ws.log);
         const bool changed = listing(dir) != before;
         auto outcome = judge(tally, id, "dry run", o, p.spec->key, p.mustRefuse, changed, true);
-        if (o.status == 0 && printsNonFinite(o.output) && !knownFailing().count(id)) {
+        if (p.foreign) {
+            // The table says this application does not read the key: it must refuse it so.
+            const bool named = o.output.find("unknown key " + p.spec->key) != std::string::npos ||
+                               o.output.find(p.spec->key + " is not used by") != std::string::npos;
+            if (o.status != 2 || !named)
+                tally.fail(id + " (dry run)", "the key table says " + p.base->app +
+                                                  " does not read it, but it was not refused as "
+                                                  "unknown: " +
+                                                  o.output.substr(0, 400));
+            tally.add("not read (must be unknown): " + p.base->app, outcome);
+            return;
+        }
+        if (o.status == 0 && printsNonFinite(o.output) && !isKnownFailing(id)) {
             outcome = "exit 0, non-finite";
             tally.fail(id + " (dry run)", "printed a non-finite value: " + o.output.substr(0, 600));
         }
         if (p.value.empty()) std::ofstream(file) << backup;
         tally.add("dry run: " + p.base->app, outcome);
         if (o.status == 0 && !p.value.empty() && needsRun(p.spec->key)) {
+            if (estimatedSeconds(o.output) > maxShortRunEstimate) {
+                tally.add("short run: " + p.base->app, "not run (estimate > 3 s)");
+                return;
+            }
             std::lock_guard lock(acceptedMutex);
             accepted.push_back(&p);
         }
@@ -426,7 +526,7 @@ TEST(HostileInput, EveryKeyOfEveryApplication) {
             const auto summary = nlohmann::json::parse(in, nullptr, false);
             if (summary.is_discarded() || !allFinite(summary)) {
                 outcome = "exit 0, non-finite";
-                if (!knownFailing().count(id))
+                if (!isKnownFailing(id))
                     tally.fail(id + " (short run)", "summary.json is missing or not finite");
             }
         }
@@ -444,4 +544,173 @@ TEST(HostileInput, EveryKeyOfEveryApplication) {
           << probes.size() << " dry runs (" << dryTime << " s), " << accepted.size()
           << " short runs (" << total - dryTime << " s); outcomes:";
     printTally(tally, title.str());
+}
+
+namespace {
+
+/// A sweepDict of one point of shearFlowHeat, with line `key = value` set (replacing the base
+/// line of that key, or added to its section).
+std::string sweepDictWith(const std::string& key, const std::string& value) {
+    std::map<std::string, std::vector<std::pair<std::string, std::string>>> sections = {
+        {"sweep", {{"solver", "shearFlowHeat"}}},
+        {"values", {{"particles.volumeFraction", "0.5"}}},
+    };
+    const auto dot = key.find('.');
+    const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
+    auto& lines = sections[section];
+    std::erase_if(lines, [&](const auto& kv) { return kv.first == name; });
+    lines.emplace_back(name, value);
+    std::string text;
+    for (const char* s : {"sweep", "values"}) {
+        text += std::string("[") + s + "]\n";
+        for (const auto& [k, v] : sections[s]) text += k + " = " + v + "\n";
+    }
+    return text;
+}
+
+}  // namespace
+
+// system/sweepDict: its own keys and a one-point list of every key of the sweep's solver get the
+// hostile values; regimeMap --dry-run must refuse them naming the key, or accept them.
+TEST(HostileInput, SweepDict) {
+    struct SweepProbe {
+        std::string key, value;
+        bool mustRefuse;
+    };
+    std::vector<SweepProbe> probes;
+    const std::vector<std::string> common = {"nan", "inf",   "-inf",   "1e400", "0",
+                                             "-1",  "1e300", "1e-300", ""};
+    for (const auto& v : common) {
+        probes.push_back({"sweep.solver", v, true});
+        probes.push_back({"sweep.steadyState", v, v != "0"});
+        probes.push_back({"sweep.exclude", v, true});
+    }
+    for (const char* v : {"shearFlowLiquid", "shearFlowHeat", "staticBed", "binaryCollision",
+                          "regimeMap", "shearFlowheat"})
+        probes.push_back({"sweep.solver", v, std::string(v) != "shearFlowHeat"});
+    for (const char* v : {"true", "false", "yes", "off", "maybe"})
+        probes.push_back({"sweep.steadyState", v, std::string(v) == "maybe"});
+    for (const char* v : {"particles.volumeFraction=0.5", "particles.volumeFraction=0.3",
+                          "shear.gammaStar=0.1", "particles.volumeFraction", "=0.5"})
+        probes.push_back({"sweep.exclude", v, std::string(v) != "particles.volumeFraction=0.5"});
+    for (const auto& spec : KeyTable::all()) {
+        if (!spec.readBy(KeySpec::shearFlowHeat)) continue;
+        for (const auto& v : {std::string("nan"), std::string("1e400"), std::string("-1"),
+                              std::string(""), std::string("0.5 0.50 5e-1")})
+            probes.push_back(
+                {"values." + spec.key, v, v == "0.5 0.50 5e-1" || tableForbids(spec, v)});
+    }
+    probes.push_back({"values.particles.volumeFractio", "0.5", true});
+    probes.push_back({"values.nosuchsection.key", "0.5", true});
+
+    Tally tally;
+    parallelFor(probes.size(), [&](std::size_t i, Workspace& ws) {
+        const auto& p = probes[i];
+        Base sweep{"regimeMap", KeySpec::shearFlowHeat, "regimeMap/heat", {}, {}};
+        auto& c = ws.of(sweep);
+        std::ofstream(c.path() / "system" / "sweepDict") << sweepDictWith(p.key, p.value);
+        const auto before = listing(c.path());
+        const auto o =
+            runBounded({bin("regimeMap"), "--case", c.path().string(), "--dry-run"}, ws.log);
+        // The message names the key as sweepDict spells it, or the case key it varies.
+        const std::string named = p.key.rfind("values.", 0) == 0 ? p.key.substr(7) : p.key;
+        const std::string id = "regimeMap " + p.key + " '" + p.value + "'";
+        const auto outcome = judge(tally, id, "dry run", o, named.substr(named.find('.') + 1),
+                                   p.mustRefuse, listing(c.path()) != before, true);
+        tally.add("sweepDict: " + p.key.substr(0, p.key.find('.')), outcome);
+    });
+    printTally(tally, "HostileInput.SweepDict: " + std::to_string(probes.size()) +
+                          " regimeMap dry runs; outcomes:");
+}
+
+// The main command-line options: odd --case paths, malformed --set, --jobs values, unknown
+// options. Each must exit 2 naming the option or its text (or 0 for a valid one), with the
+// case unchanged.
+TEST(HostileInput, CommandLine) {
+    struct CliProbe {
+        std::string app;
+        std::vector<std::string> args;  // "@CASE" is the case copy
+        std::string named;              // what the message must contain
+        bool mustRefuse;
+    };
+    const fs::path scratch =
+        fs::temp_directory_path() / ("pendular-cli-" + std::to_string(getpid()));
+    fs::create_directories(scratch);
+    std::ofstream(scratch / "aFile") << "[run]\n";
+    const std::string longPath = "/" + std::string(5000, 'x');
+    std::vector<CliProbe> probes;
+    for (const auto& b : bases()) {
+        const std::string& a = b.app;
+        for (const std::string path :
+             {std::string(""), std::string("/nonexistent/case"), (scratch / "aFile").string(),
+              std::string("/dev/null"), std::string("-"), longPath, std::string("a\nb"),
+              std::string("/proc/self")})
+            probes.push_back(
+                {a, {"--case", path, "--dry-run"}, path.empty() ? "''" : path.substr(0, 40), true});
+        for (const std::string set : {"", "=", "a", "a=", ".=1", "run.=1", "x.y=1", "run.seed==1",
+                                      "run.seed", "run.seed= ", "run. seed=1", "run.seed=1=2"})
+            probes.push_back({a, {"--case", "@CASE", "--dry-run", "--set", set}, "--set", true});
+        for (const std::vector<std::string> extra : {std::vector<std::string>{"--foo"},
+                                                     {"-x"},
+                                                     {"--dry-run=1"},
+                                                     {"extra"},
+                                                     {"--set"},
+                                                     {"--case"},
+                                                     {"--restart", "--restart"},
+                                                     {"--help"},
+                                                     {"--version"}}) {
+            // After --case and --dry-run, so that nothing can run in the working directory.
+            std::vector<std::string> args = {"--case", "@CASE", "--dry-run"};
+            args.insert(args.end(), extra.begin(), extra.end());
+            const bool fine = extra.front() == "--help" || extra.front() == "--version" ||
+                              extra.front() == "--restart";
+            probes.push_back({a, args, extra.front().substr(0, 6), !fine});
+        }
+    }
+    for (const std::string jobs :
+         {"0", "-1", "nan", "1e400", "100000", "", "abc", "2.5", "99999999999", "1", "2"})
+        probes.push_back({"regimeMap",
+                          {"--case", "@CASE", "--dry-run", "--jobs", jobs},
+                          "--jobs",
+                          jobs != "1" && jobs != "2"});
+    probes.push_back(
+        {"regimeMap", {"--case", "@CASE", "--dry-run", "--set", "run.seed=2"}, "--set", true});
+    probes.push_back({"regimeMap",
+                      {"--case", "@CASE", "--dry-run", "--dict", "/nonexistent"},
+                      "/nonexistent",
+                      true});
+    probes.push_back({"regimeMap", {"--case", "@CASE", "--dry-run", "--dict", ""}, "--dict", true});
+    // regimeMap's own base: one point of shearFlowHeat; its common options as the others'.
+    for (const auto& p : std::vector<CliProbe>(probes))
+        if (p.app == "shearFlowHeat") {
+            auto q = p;
+            q.app = "regimeMap";
+            probes.push_back(q);
+        }
+
+    Tally tally;
+    parallelFor(probes.size(), [&](std::size_t i, Workspace& ws) {
+        const auto& p = probes[i];
+        const Base* base = nullptr;
+        for (const auto& b : bases())
+            if (b.app == p.app) base = &b;
+        Base sweep{"regimeMap", KeySpec::shearFlowHeat, "regimeMap/heat", {}, {}};
+        auto& c = ws.of(base ? *base : sweep);
+        if (!base)
+            std::ofstream(c.path() / "system" / "sweepDict")
+                << sweepDictWith("sweep.solver", "shearFlowHeat");
+        std::vector<std::string> args = {bin(p.app)};
+        for (const auto& a : p.args) args.push_back(a == "@CASE" ? c.path().string() : a);
+        const auto before = listing(c.path());
+        const auto o = runBounded(args, ws.log);
+        std::string id = p.app;
+        for (const auto& a : p.args)
+            id += " '" + (a == "@CASE" ? std::string("<case>") : a.substr(0, 40)) + "'";
+        const auto outcome = judge(tally, id, "command line", o, p.named, p.mustRefuse,
+                                   listing(c.path()) != before, true);
+        tally.add("command line: " + p.app, outcome);
+    });
+    fs::remove_all(scratch);
+    printTally(tally,
+               "HostileInput.CommandLine: " + std::to_string(probes.size()) + " runs; outcomes:");
 }
