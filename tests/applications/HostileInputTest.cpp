@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -782,4 +783,67 @@ TEST(HostileInput, CommandLine) {
     fs::remove_all(scratch);
     printTally(tally,
                "HostileInput.CommandLine: " + std::to_string(probes.size()) + " runs; outcomes:");
+}
+
+// Issue 23, defect 6: keys the run does not read were not checked at all (exit 0 on 77fe909).
+// Now a run and its dry run refuse them with exit 2, naming the key, before any file is written.
+TEST(HostileInput, KeysTheRunDoesNotReadAreChecked) {
+    const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+        {"shearFlowLiquid", {"run.maxStrain=nan"}},
+        {"shearFlowLiquid", {"run.steadyTolerance=inf"}},
+        {"shearFlowLiquid", {"run.steadyMinStrain=1e400"}},
+        {"shearFlowLiquid", {"run.maxStrain=-inf"}},
+        {"shearFlowLiquid", {"liquid.referenceTime=nan"}},
+        {"shearFlowHeat", {"run.maxStrain=-5"}},
+        {"shearFlowHeat", {"run.steadyTolerance=5"}},
+        {"shearFlowLiquid", {"liquid.contactAngle=9"}},
+        {"shearFlowLiquid", {"liquid.model=A", "liquid.fillingRate=nan"}},
+    };
+    for (const auto& [app, sets] : cases) {
+        const std::string tutorial =
+            app == "shearFlowLiquid" ? "shearFlowLiquid/modelC" : "shearFlowHeat/conduction";
+        const std::string key = sets.back().substr(0, sets.back().find('='));
+        for (const bool dryRun : {true, false}) {
+            SCOPED_TRACE(app + " " + sets.back() + (dryRun ? " --dry-run" : ""));
+            CaseCopy c(tutorial);
+            std::string args = dryRun ? "--dry-run" : "";
+            for (const auto& s : sets) args += " --set " + s;
+            const auto before = c.snapshot();
+            const auto r = pendular::test::runApplication(app, c.path(), args);
+            EXPECT_EQ(r.status, 2) << r.output;
+            EXPECT_NE(r.output.find("--set: " + key + " = "), std::string::npos) << r.output;
+            EXPECT_EQ(c.snapshot(), before);
+        }
+    }
+}
+
+// Every key that the tutorials' cases make an application read (or mark as known) is in the key
+// table, read with its kind and a range inside the table's: the applications check it
+// (CaseDictionary::checkKeyTable, an internal error otherwise), so a dry run of every tutorial
+// exits 0.
+TEST(HostileInput, EveryTutorialReadsOnlyKeysOfTheTable) {
+    const fs::path root = fs::path(PENDULAR_SOURCE_DIR) / "tutorials";
+    std::vector<std::pair<std::string, std::string>> runs;  // application, tutorial
+    for (const auto& appDir : fs::directory_iterator(root)) {
+        if (!appDir.is_directory()) continue;
+        for (const auto& caseDir : fs::directory_iterator(appDir.path()))
+            if (fs::exists(caseDir.path() / "system"))
+                runs.emplace_back(
+                    appDir.path().filename().string(),
+                    appDir.path().filename().string() + "/" + caseDir.path().filename().string());
+    }
+    ASSERT_GE(runs.size(), 15u);
+    std::sort(runs.begin(), runs.end());
+    Tally tally;
+    parallelFor(runs.size(), [&](std::size_t i, Workspace& ws) {
+        const auto& [app, tutorial] = runs[i];
+        CaseCopy c(tutorial);
+        const auto o = runBounded({bin(app), "--case", c.path().string(), "--dry-run"}, ws.log);
+        if (o.status != 0 || o.output.find("KeyTable") != std::string::npos)
+            tally.fail(tutorial, "dry run: exit " + std::to_string(o.status) + ": " + o.output);
+        tally.add("tutorials: " + app,
+                  o.status == 0 ? "exit 0" : "exit " + std::to_string(o.status));
+    });
+    printTally(tally, "HostileInput.EveryTutorialReadsOnlyKeysOfTheTable: " +
+                          std::to_string(runs.size()) + " dry runs; outcomes:");
 }
