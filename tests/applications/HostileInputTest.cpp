@@ -487,32 +487,34 @@ void printTally(Tally& t, const std::string& title) {
     for (const auto& f : t.findings) ADD_FAILURE() << f.what << ": " << f.detail;
 }
 
-}  // namespace
-
 // Every key of the table in every application that reads it: a dry run per hostile value, then
-// a short run on a tiny box for accepted values of keys that enter the dynamics.
-TEST(HostileInput, EveryKeyOfEveryApplication) {
+// a short run on a tiny box for accepted values of keys that enter the dynamics. One test per
+// application, so that ctest can run them beside the others.
+void probeEveryKey(const std::string& app) {
     // A value the table forbids is refused by CaseDictionary::read, the same code in every
     // application: it goes to one reader of the key (in turn, so that each reader gets some);
     // every allowed value goes to every reader.
-    std::vector<Probe> probes;
+    std::vector<Probe> all;
     for (const auto& spec : KeyTable::all()) {
         std::vector<const Base*> readers;
         for (const auto& base : bases()) {
             if (spec.readBy(base.bit))
                 readers.push_back(&base);
             else
-                probes.push_back({&base, &spec, allowedValue(spec), true, true});
+                all.push_back({&base, &spec, allowedValue(spec), true, true});
         }
         std::size_t turn = 0;
         for (const auto& value : hostileValues(spec)) {
             const bool forbidden = tableForbids(spec, value);
             if (forbidden)
-                probes.push_back({readers[turn++ % readers.size()], &spec, value, true});
+                all.push_back({readers[turn++ % readers.size()], &spec, value, true});
             else
-                for (const Base* base : readers) probes.push_back({base, &spec, value, false});
+                for (const Base* base : readers) all.push_back({base, &spec, value, false});
         }
     }
+    std::vector<Probe> probes;
+    for (const auto& p : all)
+        if (p.base->app == app) probes.push_back(p);
     Tally tally;
     std::mutex acceptedMutex;
     std::vector<const Probe*> accepted;
@@ -610,11 +612,18 @@ TEST(HostileInput, EveryKeyOfEveryApplication) {
         pairs += hostileValues(spec).size();
     }
     std::ostringstream title;
-    title << "HostileInput: " << keys << " keys, " << pairs << " key x value pairs, "
-          << probes.size() << " dry runs (" << dryTime << " s), " << accepted.size()
-          << " short runs (" << total - dryTime << " s); outcomes:";
+    title << "HostileInput " << app << " (the table: " << keys << " keys, " << pairs
+          << " key x value pairs): " << probes.size() << " dry runs (" << dryTime << " s), "
+          << accepted.size() << " short runs (" << total - dryTime << " s); outcomes:";
     printTally(tally, title.str());
 }
+
+}  // namespace
+
+TEST(HostileInput, EveryKeyOfShearFlowLiquid) { probeEveryKey("shearFlowLiquid"); }
+TEST(HostileInput, EveryKeyOfShearFlowHeat) { probeEveryKey("shearFlowHeat"); }
+TEST(HostileInput, EveryKeyOfStaticBed) { probeEveryKey("staticBed"); }
+TEST(HostileInput, EveryKeyOfBinaryCollision) { probeEveryKey("binaryCollision"); }
 
 namespace {
 
@@ -711,7 +720,7 @@ TEST(HostileInput, CommandLine) {
     std::vector<CliProbe> probes;
     for (const auto& b : bases()) {
         const std::string& a = b.app;
-        for (const std::string path :
+        for (const std::string& path :
              {std::string(""), std::string("/nonexistent/case"), (scratch / "aFile").string(),
               std::string("/dev/null"), std::string("-"), longPath, std::string("a\nb"),
               std::string("/proc/self")})
@@ -720,15 +729,15 @@ TEST(HostileInput, CommandLine) {
         for (const std::string set : {"", "=", "a", "a=", ".=1", "run.=1", "x.y=1", "run.seed==1",
                                       "run.seed", "run.seed= ", "run. seed=1", "run.seed=1=2"})
             probes.push_back({a, {"--case", "@CASE", "--dry-run", "--set", set}, "--set", true});
-        for (const std::vector<std::string> extra : {std::vector<std::string>{"--foo"},
-                                                     {"-x"},
-                                                     {"--dry-run=1"},
-                                                     {"extra"},
-                                                     {"--set"},
-                                                     {"--case"},
-                                                     {"--restart", "--restart"},
-                                                     {"--help"},
-                                                     {"--version"}}) {
+        for (const std::vector<std::string>& extra : {std::vector<std::string>{"--foo"},
+                                                      {"-x"},
+                                                      {"--dry-run=1"},
+                                                      {"extra"},
+                                                      {"--set"},
+                                                      {"--case"},
+                                                      {"--restart", "--restart"},
+                                                      {"--help"},
+                                                      {"--version"}}) {
             // After --case and --dry-run, so that nothing can run in the working directory.
             std::vector<std::string> args = {"--case", "@CASE", "--dry-run"};
             args.insert(args.end(), extra.begin(), extra.end());
