@@ -76,6 +76,7 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
     for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
     bridgeForces_ = BridgeForceInput::read(dict, *liquid_, context);
     LiquidTransport::checkTransferStep(dict, *liquid_, params_.timeStep);
+    dict.checkKeyTable();
     dict.checkAllUsed({{"heat", "binaryCollision moves no heat"}});
     checkCollision(dict, approach);
     // One series row per step: the outputs must fit on the disk.
