@@ -3,6 +3,7 @@
 target_sources(pendular PRIVATE
   BridgeForceContext.cpp
   BridgeForceParameters.cpp
+  BridgeForceResolution.cpp
   NoCapillaryForce.cpp
   NoViscousForce.cpp
   PitoisViscous.cpp

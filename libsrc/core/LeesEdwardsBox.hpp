@@ -80,7 +80,11 @@ public:
 
     /// Maps a particle that left the box back in: through y = H it re-enters at y − H with
     /// x − Δ and v_x − γH; through y = 0 the reverse; x and z are plainly periodic.
-    void wrap(Vec3& x, Vec3& v) const;
+    /// Constant time whatever x: a point several images away (only a diverged run gets there)
+    /// is shifted by all of them at once. Returns whether x and v are finite afterwards; a NaN
+    /// or infinite position stays non-finite, for the caller's divergence check
+    /// (run::DivergenceGuard).
+    bool wrap(Vec3& x, Vec3& v) const;
 
 private:
     double h_;

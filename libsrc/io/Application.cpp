@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "io/CommandLine.hpp"
+#include "io/Diverged.hpp"
 #include "io/H5ErrorScope.hpp"
 #include "io/InputError.hpp"
 #include "io/Interrupted.hpp"
@@ -73,6 +74,9 @@ int runGuarded(const std::string& appName, const std::function<int()>& body) {
     } catch (const Interrupted& stop) {
         std::cerr << appName << ": " << stop.what() << '\n';
         return 128 + stop.signal();
+    } catch (const Diverged& err) {
+        std::cerr << appName << ": error: " << err.what() << '\n';
+        return Diverged::exitStatus;
     } catch (const InputError& err) {
         std::cerr << appName << ": error: " << err.what() << '\n';
         return 2;

@@ -13,7 +13,8 @@ namespace pendular::io {
 /// one line. Exit status: 0 on success or after --help/--version; 2 for an InputError (bad
 /// command line or case, reported before any step runs); 1 for any other exception. Errors are
 /// printed to stderr as "<appName>: error: <message>". A run stopped by SIGINT/SIGTERM
-/// (io::Interrupted) exits with 128 + signal. Calls returnFreedMemoryToSystem() first.
+/// (io::Interrupted) exits with 128 + signal; a run whose state diverged (io::Diverged) with 3.
+/// Calls returnFreedMemoryToSystem() first.
 int runApplication(int argc, char** argv, const std::string& appName,
                    const std::string& description,
                    const std::function<void(const CommandLineOptions&)>& body);
@@ -39,7 +40,8 @@ int runApplication(int argc, char** argv, const std::string& appName,
                                             const boost::program_options::variables_map&)>& body);
 
 /// Runs body and turns what it throws into a message on stderr and an exit status, as
-/// runApplication does (2 for InputError, 128 + signal for Interrupted, 1 otherwise); returns
+/// runApplication does (2 for InputError, 128 + signal for Interrupted, 3 for Diverged, 1
+/// otherwise); returns
 /// body's status when it returns. For tools that parse their own command line. Keeps HDF5 quiet
 /// for the process (pendular's messages carry HDF5's reasons; H5ErrorScope::quietProcess).
 int runGuarded(const std::string& appName, const std::function<int()>& body);

@@ -6,6 +6,7 @@
 
 #include "contact/ContactParameters.hpp"
 #include "io/SummaryWriter.hpp"
+#include "run/DivergenceGuard.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
 #include "run/RunOutputs.hpp"
@@ -74,6 +75,14 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
     liquid_ = transfer::LiquidModelRegistry::create(dict, context);
     for (const auto key : transfer::LiquidModelRegistry::keys()) dict.markUsed(std::string(key));
     bridgeForces_ = BridgeForceInput::read(dict, *liquid_, context);
+    bridgeForces_.checkResolved(dict,
+                                {.timeStep = params_.timeStep,
+                                 .stepsPerContactTime = params_.stepsPerContactTime,
+                                 .density = params_.density,
+                                 .diameter = params_.diameter,
+                                 .smallestDiameter = params_.diameter,
+                                 .stiffness = params_.kn,
+                                 .stiffer = "raise contact.youngsModulus or contact.stiffness"});
     dict.checkAllUsed({{"heat", "binaryCollision moves no heat"}});
     // One series row per step: the outputs must fit on the disk.
     const double steps = std::ceil(endTime_ / params_.timeStep);
@@ -114,6 +123,11 @@ void BinaryCollisionRun::execute() {
     p.velocity()[0] = Vec3(velocity_, transverse_, 0.0);
 
     solver::DemSettings settings{params_.timeStep, 0.1 * d, 0};
+    const std::string forceKeys = bridgeForces_.forceKeys();
+    const DivergenceGuard guard(
+        settings.skin,
+        (forceKeys.empty() ? "the contact keys (contact.*, collision.velocity)" : forceKeys) +
+            ", or run.stepsPerContactTime = " + std::to_string(params_.stepsPerContactTime));
     solver::DemSolver dem(std::move(p), core::LeesEdwardsBox(h, 0.0), params_.contactModel(),
                           settings);
     dem.setBridgeForces(bridgeForces_.pass);
@@ -163,6 +177,8 @@ void BinaryCollisionRun::execute() {
         Vec3 nPrev = n, vPrev = vrel;
         if (wet) liquidRange();
         dem.step();
+        guard.afterStep(dem);  // before anything of the step is used or written
+        guard.check(dem);
         double bridge = 0.0;
         bool hasBridge = false;
         if (wet) {

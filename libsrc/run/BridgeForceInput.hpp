@@ -27,6 +27,25 @@ struct BridgeForceInput {
     static BridgeForceInput read(const io::CaseDictionary& dict, const transfer::LiquidModel& model,
                                  const transfer::LiquidContext& context);
 
+    /// The step the forces are checked against (docs/physics.md §11).
+    struct Step {
+        double timeStep;           ///< Δt [s]
+        long stepsPerContactTime;  ///< N_tc (run.stepsPerContactTime)
+        double density;            ///< ρ_p [kg/m³]
+        double diameter;           ///< d_p [m]
+        double smallestDiameter;   ///< d_min [m] (d_p for equal spheres)
+        double stiffness;          ///< k_n [N/m]
+        const char* stiffer;       ///< how the case makes k_n larger, for the message
+    };
+    /// Refuses (io::InputError, naming liquid.viscosity or liquid.surfaceTension, or the key
+    /// given when the other is derived by Eq. 21) forces that the step does not resolve:
+    /// the Pitois dashpot beyond cohesion::BridgeForceResolution::maxViscousPerStep, a capillary
+    /// force beyond maxCapillaryOverlap. Nothing to check without bridge forces.
+    void checkResolved(const io::CaseDictionary& dict, const Step& step) const;
+    /// The keys that set the forces, with their values, for the message of a run that diverged
+    /// ("" without bridge forces).
+    std::string forceKeys() const;
+
     /// The laws, σ_l and μ_l (and whether derived), and with a capillary law the dimensionless
     /// cohesion F_cap/(ρ_p d_p⁴ γ²) (shear only) and F_cap/(k_n d_p), F_cap = 2π σ_l r_eff
     /// (cohesion::CohesionNumbers; kn > 0 only): summary.json's "bridgeForces".

@@ -48,6 +48,13 @@ public:
     double referenceFilm() const override { return referenceFilm_; }
     bool bridgeForces() const override { return !frozen() && bridgeForces_.pass.active(); }
     const transfer::LiquidModel& model() const { return model_; }
+    void checkResolved(const io::CaseDictionary& dict,
+                       const BridgeForceInput::Step& step) const override {
+        if (!frozen()) bridgeForces_.checkResolved(dict, step);
+    }
+    std::string forceKeys() const override {
+        return bridgeForces() ? bridgeForces_.forceKeys() : std::string();
+    }
 
     void beforeStep(solver::DemSolver& dem) override;
     void afterStep(solver::DemSolver& dem) override;

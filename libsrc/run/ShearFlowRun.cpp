@@ -16,6 +16,7 @@
 #include "measure/SteadyState.hpp"
 #include "measure/StressTensor.hpp"
 #include "run/CostModel.hpp"
+#include "run/DivergenceGuard.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
 #include "run/RunOutputs.hpp"
@@ -313,6 +314,14 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
                       minStepsPerStrain, minSteps);
         dict.reject("shear.gammaStar", buf);
     }
+    transport_->checkResolved(
+        dict, {.timeStep = params_.timeStep,
+               .stepsPerContactTime = params_.stepsPerContactTime,
+               .density = params_.density,
+               .diameter = params_.diameter,
+               .smallestDiameter = sizes_->minDiameter(),
+               .stiffness = params_.kn,
+               .stiffer = "lower shear.gammaStar, k_n = rho_p d_p^3 (gamma/gamma*)^2"});
     totalSteps_ = static_cast<long long>(std::ceil(endStrain_ / strainPerStep_ - 1e-9));
     seriesSteps_ = stepsOf(seriesInterval_, strainPerStep_);
     vtkSteps_ = stepsOf(vtkInterval_, strainPerStep_);
@@ -407,7 +416,7 @@ std::string ShearFlowRun::appName() const { return std::string(kind_->shearAppli
 
 void ShearFlowRun::execute() {
     omp_set_num_threads(static_cast<int>(threads_));
-    StopRequest::install();
+    StopRequest::installWithWatchdog(appName());
     const double d = params_.diameter;
     const double gamma = params_.shearRate;
     const std::filesystem::path checkpointPath = caseDir_ / "checkpoint" / "state.h5";
@@ -453,6 +462,12 @@ void ShearFlowRun::execute() {
     const double scale = d / params_.kn;
     const double lp0 = transport.referenceFilm();
 
+    const std::string forceKeys = transport.forceKeys();
+    DivergenceGuard guard(
+        skin_ * d,
+        (forceKeys.empty() ? "the contact keys (contact.*, shear.gammaStar)" : forceKeys) +
+            ", or run.stepsPerContactTime = " + std::to_string(params_.stepsPerContactTime));
+    if (checkpoint_) guard.checkpointWritten(dem.strain());
     auto writeCheckpoint = [&] {
         io::CheckpointWriter w(checkpointPath);
         w.putStringAttribute("application", appName());
@@ -462,6 +477,7 @@ void ShearFlowRun::execute() {
         StateCheckpoint::saveAverages(w, avg);
         out.save(w);
         w.commit();
+        guard.checkpointWritten(dem.strain());
     };
     Transport::ClassSample classSample;  // buffers of the per-class measurements
     // One series row of the current state, added to the averages once they have started.
@@ -534,18 +550,25 @@ void ShearFlowRun::execute() {
 
     if (dem.stepCount() == 0 && vtkSteps_ > 0) out.writeSnapshot(dem, lp0);
     ProgressReporter progress(std::cout, "strain", endStrain_, progressInterval_, n);
-    for (long long s = dem.stepCount() + 1; s <= totalSteps; ++s) {
+    const long long firstStep = dem.stepCount() + 1;
+    for (long long s = firstStep; s <= totalSteps; ++s) {
         const bool regular = s % seriesSteps_ == 0;
         const bool last = s == totalSteps;
         if (regular || last) dem.requestStatistics();
         transport.beforeStep(dem);
         dem.step();
+        // Before anything of the step is used or written.
+        guard.afterStep(dem);
+        if (regular || last) guard.check(dem);
         transport.afterStep(dem);
         progress.update(dem.strain(), s);
         if (vtkSteps_ > 0 && s % vtkSteps_ == 0) out.writeSnapshot(dem, lp0);
         if (regular) {
             sampleRow();
             converged = checkSteady();
+            // A stop signal waits for the end of the step: 20 mean steps (and checkpoints).
+            StopRequest::setGrace(20.0 * progress.elapsedSeconds() /
+                                  static_cast<double>(s - firstStep + 1));
         }
         const bool end = last || converged;
         if ((checkpointSteps_ > 0 && s % checkpointSteps_ == 0) || end) writeCheckpoint();
@@ -565,6 +588,7 @@ void ShearFlowRun::execute() {
                                   StopRequest::signal());
         }
     }
+    StopRequest::setGrace(0.0);  // no more polls: the results are written
     const long long stepsRun = dem.stepCount();
     progress.finish(dem.strain(), stepsRun);
     // The averages: over the window after the steady-state rule's truncation (auto), or from

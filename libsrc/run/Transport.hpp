@@ -11,6 +11,7 @@
 #include "boundary/FixedLayers.hpp"
 #include "measure/AveragingRegion.hpp"
 #include "measure/SizeClasses.hpp"
+#include "run/BridgeForceInput.hpp"
 #include "run/RunPlan.hpp"
 #include "run/TransportBooks.hpp"
 #include "run/TransportSample.hpp"
@@ -78,6 +79,13 @@ public:
     virtual double referenceFilm() const { return 0.0; }
     /// Whether the quantity's bridges exert forces in the pair loop (liquid bridge forces).
     virtual bool bridgeForces() const { return false; }
+
+    /// Refuses (io::InputError) forces of the quantity's bridges that the step does not
+    /// resolve (docs/physics.md §11; BridgeForceInput::checkResolved). None by default.
+    virtual void checkResolved(const io::CaseDictionary&, const BridgeForceInput::Step&) const {}
+    /// The keys that set the forces of the quantity's bridges, for the message of a run that
+    /// diverged ("" without such forces).
+    virtual std::string forceKeys() const { return {}; }
 
     /// Fresh run: contents on the linear profile between the layers, books opened.
     void start(solver::DemSolver& dem, const Geometry& geometry);

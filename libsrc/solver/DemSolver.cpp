@@ -105,7 +105,8 @@ void DemSolver::syncHeld() {
     heldRevision_ = list_.revision();
 }
 
-double DemSolver::moveBlock(std::size_t i0, std::size_t i1, double& maxInnerOut) {
+double DemSolver::moveBlock(std::size_t i0, std::size_t i1, double& maxInnerOut,
+                            std::uint8_t& nonFiniteOut) {
     const std::size_t n = particles_.size();
     const double dt = settings_.timeStep;
     const double h = 0.5 * dt;
@@ -125,16 +126,18 @@ double DemSolver::moveBlock(std::size_t i0, std::size_t i1, double& maxInnerOut)
     const double length = box.length();
     const double sinceInner = now - inner_.time();
     double maxA2 = 0.0, maxInner = 0.0;
+    std::uint8_t nonFinite = 0;
     for (std::size_t i = i0; i < i1; ++i) {
         const Vec3 fi = f[i], ti = t[i];
         const double hm = h * im[i], hi = h * ii[i];
         Vec3 vi = v[i] + hm * fi;
         const Vec3 wi = w[i] + hi * ti;
         Vec3 xi = x[i] + dt * vi;
-        // wrap() leaves a point inside the box unchanged; skip its fmod calls then.
+        // wrap() leaves a point inside the box unchanged; skip its fmod calls then. A NaN or
+        // infinite position fails the test too, and wrap() tells it (nonFinite()).
         if (!(xi.x() >= 0.0 && xi.x() < length && xi.y() >= 0.0 && xi.y() < length &&
               xi.z() >= 0.0 && xi.z() < length)) [[unlikely]]
-            box.wrap(xi, vi);
+            nonFinite |= box.wrap(xi, vi) ? 0 : 1;
         x[i] = xi;
         v[i] = vi;
         w[i] = wi;
@@ -151,6 +154,7 @@ double DemSolver::moveBlock(std::size_t i0, std::size_t i1, double& maxInnerOut)
             maxInner = std::max(maxInner, inner_.displacementSquared(i, xi, box, sinceInner));
     }
     maxInnerOut = maxInner;
+    nonFiniteOut = nonFinite;
     return maxA2;
 }
 
@@ -182,6 +186,7 @@ void DemSolver::step() {
     syncWithList(threads);  // nothing to do unless the list or the thread count changed
     near_.prepare(blocks_);
     threadMax_.resize(static_cast<std::size_t>(threads));
+    threadNonFinite_.assign(static_cast<std::size_t>(threads), 0);
     inner_.setThreads(threads);
 
     // One parallel region for the motion and, unless the list must be rebuilt, the pair loop.
@@ -192,8 +197,9 @@ void DemSolver::step() {
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const int tid = threads > 1 ? omp_get_thread_num() : 0;
-        threadMax_[static_cast<std::size_t>(tid)] = moveBlock(
-            blockStart(n, tid, threads), blockStart(n, tid + 1, threads), inner_.threadMax(tid));
+        threadMax_[static_cast<std::size_t>(tid)] =
+            moveBlock(blockStart(n, tid, threads), blockStart(n, tid + 1, threads),
+                      inner_.threadMax(tid), threadNonFinite_[static_cast<std::size_t>(tid)]);
         if (threads > 1) {
 #pragma omp barrier
         }
@@ -213,6 +219,9 @@ void DemSolver::step() {
             pairRowsFor<true>(stats, tid, threads, select);
         }
     }
+    for (const std::uint8_t bad : threadNonFinite_) nonFinite_ = nonFinite_ || bad != 0;
+    // A lost state is not sorted into cells nor given forces: the caller stops the run.
+    if (nonFinite_) return;
     double t2 = t1;
     if (rebuild) {
         rebuildNeighbours();

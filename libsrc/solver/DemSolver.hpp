@@ -158,6 +158,12 @@ public:
     /// Accumulated shear strain γ t.
     double strain() const { return box_.shearRate() * time_; }
 
+    /// Whether a position or velocity became NaN or infinite in the motion of a step (seen
+    /// where the wrap into the box is tested, at no cost to the normal step). The state is then
+    /// lost: that step stopped after the motion (no list build, no forces), and the caller must
+    /// stop (run::DivergenceGuard); further steps are not meaningful.
+    bool nonFinite() const { return nonFinite_; }
+
     /// Statistics of the last force evaluation that asked for them.
     const PairStatistics& statistics() const { return stats_; }
     /// Request statistics at the next step().
@@ -194,7 +200,8 @@ private:
     /// forces in one pass over particles [i0, i1); returns their max |a_i|² for the list's
     /// rebuild test and sets maxInner to that of the inner list's. Called by each thread for
     /// its block.
-    double moveBlock(std::size_t i0, std::size_t i1, double& maxInner);
+    /// nonFinite to 1 if a position or velocity of the block became NaN or infinite.
+    double moveBlock(std::size_t i0, std::size_t i1, double& maxInner, std::uint8_t& nonFinite);
     /// Sums the per-thread statistics in thread order.
     void combineStatistics(PairStatistics* stats, int threads) const;
     /// Forces without moving: prediction = current velocities.
@@ -246,6 +253,8 @@ private:
     // pairs and their slots in the list.
     std::vector<PairStatistics> threadStats_;
     std::vector<double> threadMax_;
+    std::vector<std::uint8_t> threadNonFinite_;
+    bool nonFinite_ = false;
     std::vector<ContactBatch> batches_;
     std::vector<std::vector<std::uint32_t>> batchSlots_;
 };
