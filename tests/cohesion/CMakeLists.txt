@@ -3,6 +3,7 @@ pendular_add_test_binary(cohesionTests
   SOURCES
     BridgeForceContextTest.cpp
     BridgeForceParametersTest.cpp
+    BridgeForceResolutionTest.cpp
     BridgeLaneTest.cpp
     CapillaryModelRegistryTest.cpp
     CohesionNumbersTest.cpp

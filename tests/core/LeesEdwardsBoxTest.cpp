@@ -208,3 +208,84 @@ TEST(LeesEdwardsBox, MinimumImageMatchesBruteForceOverImages) {
 
 }  // namespace
 }  // namespace pendular::core
+
+namespace pendular::core {
+namespace {
+
+// The wrap of a point one image away, as a loop over images (what wrap() did before it became
+// constant time): the normal case must stay bit-identical to it.
+void wrapByLoop(const LeesEdwardsBox& box, Vec3& x, Vec3& v) {
+    const double h = box.length();
+    while (x.y() >= h) {
+        x.y() -= h;
+        x.x() -= box.offset();
+        v.x() -= box.imageVelocity();
+    }
+    while (x.y() < 0.0) {
+        x.y() += h;
+        x.x() += box.offset();
+        v.x() += box.imageVelocity();
+    }
+    for (int k : {0, 2}) {
+        x[k] = std::fmod(x[k], h);
+        if (x[k] < 0.0) x[k] += h;
+        if (x[k] >= h) x[k] -= h;
+    }
+}
+
+TEST(LeesEdwardsBox, WrapWithinOneBoxLengthIsBitIdenticalToTheLoopOverImages) {
+    LeesEdwardsBox box(kH, kGamma);
+    box.setOffset(0.37 * kH);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-kH, 2.0 * kH);
+    for (int k = 0; k < 100000; ++k) {
+        Vec3 x(u(rng), u(rng), u(rng)), v(u(rng), u(rng), u(rng));
+        if (k % 7 == 0) x.y() = -1e-300;  // rounds to y = H, as before
+        Vec3 xr = x, vr = v;
+        EXPECT_TRUE(box.wrap(x, v));
+        wrapByLoop(box, xr, vr);
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_EQ(x[c], xr[c]) << k << " " << c;
+            ASSERT_EQ(v[c], vr[c]) << k << " " << c;
+        }
+    }
+}
+
+TEST(LeesEdwardsBox, WrapOfAFarPointIsOneShiftIntoTheBoxAndEnds) {
+    // A diverged run: the loop over images never ended on these.
+    LeesEdwardsBox box(kH, kGamma);
+    box.setOffset(0.25 * kH);
+    for (const double y : {1e300, -1e300, 1e20, -3.5e12, 1e6 * kH + 0.5 * kH}) {
+        Vec3 x(0.5 * kH, y, 0.5 * kH), v(0.0, 0.0, 0.0);
+        EXPECT_TRUE(box.wrap(x, v)) << y;
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_GE(x[c], 0.0) << y;
+            EXPECT_LT(x[c], kH) << y;
+        }
+        // v_x shifted by k images' γH, k = floor(y/H).
+        EXPECT_NEAR(v.x(), -std::floor(y / kH) * box.imageVelocity(),
+                    1e-12 * std::abs(std::floor(y / kH) * box.imageVelocity()))
+            << y;
+    }
+    // 10⁶ images up: y mod H exactly, x moved by 10⁶ Δ (mod H).
+    Vec3 x(0.5 * kH, 1e6 * kH + 0.5 * kH, 0.5 * kH), v(0.0, 0.0, 0.0);
+    box.wrap(x, v);
+    EXPECT_NEAR(x.y(), std::fmod(1e6 * kH + 0.5 * kH, kH), 1e-18);
+    EXPECT_NEAR(x.x(), 0.5 * kH, 1e-9);  // 10⁶ quarter boxes: a whole number of boxes
+}
+
+TEST(LeesEdwardsBox, WrapOfANonFinitePointEndsAndSaysSo) {
+    const LeesEdwardsBox box(kH, kGamma);
+    const double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const Vec3& bad : {Vec3(0.0, inf, 0.0), Vec3(0.0, -inf, 0.0), Vec3(0.0, nan, 0.0),
+                            Vec3(inf, 0.5 * kH, 0.0), Vec3(0.0, 0.5 * kH, nan)}) {
+        Vec3 x = bad, v(0.0, 0.0, 0.0);
+        EXPECT_FALSE(box.wrap(x, v)) << bad.x() << " " << bad.y() << " " << bad.z();
+    }
+    Vec3 x(0.5 * kH, 0.5 * kH, 0.5 * kH), v(nan, 0.0, 0.0);
+    EXPECT_FALSE(box.wrap(x, v));  // a non-finite velocity too
+}
+
+}  // namespace
+}  // namespace pendular::core

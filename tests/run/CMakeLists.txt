@@ -5,6 +5,7 @@ pendular_add_test_binary(runTests
     RunInputsTest.cpp
     RunPlanTest.cpp
     SeriesLayoutTest.cpp
+    StopRequestTest.cpp
     ShearSetupTest.cpp
     SizeDistributionInputTest.cpp
     TransportTest.cpp
