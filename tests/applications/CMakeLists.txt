@@ -2,7 +2,7 @@
 pendular_add_test_binary(applicationsTests
   SOURCES BinaryCollisionTest.cpp ShearFlowLiquidTest.cpp CaseErrorsTest.cpp StaticBedTest.cpp
           TransportTutorialsTest.cpp RestartTest.cpp SafeRunsTest.cpp RegimeMapTest.cpp
-          SteadyStateRunTest.cpp OutputErrorsTest.cpp
+          SteadyStateRunTest.cpp OutputErrorsTest.cpp DivergenceTest.cpp
   LIBS pendular::pendularIO nlohmann_json::nlohmann_json)
 add_dependencies(applicationsTests binaryCollision shearFlowLiquid shearFlowHeat staticBed
                  particlesToVTK regimeMap)
