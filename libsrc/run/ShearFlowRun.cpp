@@ -467,7 +467,7 @@ void ShearFlowRun::execute() {
         skin_ * d,
         (forceKeys.empty() ? "the contact keys (contact.*, shear.gammaStar)" : forceKeys) +
             ", or run.stepsPerContactTime = " + std::to_string(params_.stepsPerContactTime));
-    if (checkpoint_) guard.checkpointWritten(dem.strain());
+    if (dem.stepCount() > 0) guard.checkpointWritten(dem.strain());  // restarted from it
     auto writeCheckpoint = [&] {
         io::CheckpointWriter w(checkpointPath);
         w.putStringAttribute("application", appName());

@@ -141,6 +141,11 @@ TEST(DivergenceGuard, ADivergedRunStopsWithItsOwnStatusAndKeepsTheLastCheckpoint
         pendular::io::CheckpointFile::open(c.path() / "checkpoint" / "state.h5");
     EXPECT_LT(checkpoint.doubleAttribute("solver/time") * 10.0, diverged);
     EXPECT_TRUE(contains(r.output, "the last checkpoint (strain")) << r.output;
+    // Continued from it, the run diverges again and says the checkpoint it started from stays.
+    const auto again = runFor(60, "shearFlowLiquid", c.path(),
+                              unresolvedContact + "--set write.checkpointInterval=0.002 --restart");
+    EXPECT_EQ(again.status, 3) << again.output;
+    EXPECT_TRUE(contains(again.output, "the last checkpoint (strain")) << again.output;
 
     // With bridge forces, the message names their keys.
     CaseCopy wet("shearFlowLiquid/modelC");
