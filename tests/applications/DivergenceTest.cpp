@@ -52,8 +52,9 @@ const std::string unresolvedContact =
     "--set particles.volumeFraction=0.6 --set contact.stiffnessRatio=1e4 "
     "--set contact.friction=1e6 ";
 
-// How long after SIGTERM a run may take to end: the watchdog's grace (5 s) and margin.
-constexpr double kGraceLimit = 15.0;
+// How long after SIGTERM a run may take to end: the watchdog's grace (5 s) and margin; a
+// set-up of these beds takes longer (16 s measured on 77fe909, which waited for it).
+constexpr double kGraceLimit = 10.0;
 
 double seconds(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -191,7 +192,7 @@ namespace {
 
 // A bed whose set-up (packing and relaxation) takes seconds: a run far from its first step.
 const std::vector<std::string> slowSetUp = {
-    "--set", "particles.boxLength=40",    "--set", "particles.volumeFraction=0.6",
+    "--set", "particles.boxLength=50",    "--set", "particles.volumeFraction=0.6",
     "--set", "run.endStrain=0.02",        "--set", "run.averageFromStrain=0.01",
     "--set", "write.seriesInterval=0.001"};
 
@@ -224,7 +225,7 @@ TEST(StopSignal, ASweepsPointDiesWithItsSweepAndTheRerunIsNotRefused) {
     CaseCopy c("shearFlowLiquid/modelC");
     std::ofstream(c.path() / "system" / "sweepDict")
         << "[sweep]\nsolver = shearFlowLiquid\nsteadyState = false\n[values]\n"
-           "particles.boxLength = 40\n";
+           "particles.boxLength = 50\n";
     std::ofstream(c.path() / "system" / "controlDict")
         << "[run]\nendStrain = 0.02\naverageFromStrain = 0.01\n[write]\nseriesInterval = "
            "0.001\nprogressInterval = 0\n";
@@ -238,7 +239,7 @@ TEST(StopSignal, ASweepsPointDiesWithItsSweepAndTheRerunIsNotRefused) {
     argv.push_back(nullptr);
     pid_t pid = -1;
     ASSERT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
-    const auto point = c.path() / "points" / "boxLength40";
+    const auto point = c.path() / "points" / "boxLength50";
     const auto start = std::chrono::steady_clock::now();
     while (seconds(start) < 60 && !pendular::io::CaseLock::holder(point))
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
