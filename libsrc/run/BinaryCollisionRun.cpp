@@ -6,8 +6,8 @@
 
 #include "contact/ContactParameters.hpp"
 #include "io/SummaryWriter.hpp"
-#include "run/LiquidTransport.hpp"
 #include "run/DivergenceGuard.hpp"
+#include "run/LiquidTransport.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
 #include "run/RunOutputs.hpp"
