@@ -7,7 +7,6 @@
 // dry run accepts for a key that enters the dynamics are then run for a few steps on a tiny box,
 // whose summary must be finite.
 #include <gtest/gtest.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -34,6 +33,7 @@
 using pendular::io::KeySpec;
 using pendular::io::KeyTable;
 using pendular::test::CaseCopy;
+using pendular::test::spawnLogged;
 
 namespace {
 
@@ -95,21 +95,9 @@ struct Outcome {
 
 /// Runs argv with stdout and stderr to a temporary file; kills it after boundSeconds.
 Outcome runBounded(const std::vector<std::string>& args, const fs::path& log) {
-    std::vector<std::string> a = args;
-    std::vector<char*> argv;
-    for (auto& s : a) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    const std::string logPath = log.string();
-    posix_spawn_file_actions_addopen(&actions, 1, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
     Outcome o;
     const auto start = Clock::now();
-    pid_t pid = -1;
-    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-    posix_spawn_file_actions_destroy(&actions);
+    const pid_t pid = spawnLogged(args, log);
     if (pid < 0) {
         o.output = "could not start " + args[0];
         return o;
@@ -252,76 +240,7 @@ struct Tally {
 /// issue 23, to be emptied once their branches are merged. The assertions are not weakened:
 /// these runs are still made and reported, only not counted as failures of this test.
 const std::set<std::string>& knownFailing() {
-    static const std::set<std::string> k = {
-        // checks (issue 23 defect 5): internal errors or messages naming no key, before the run
-        "shearFlowLiquid particles.diameter '1e300'",
-        "shearFlowLiquid particles.diameter '1e-300'",
-        "shearFlowLiquid particles.diameter '4.9406564584124654e-324'",
-        "shearFlowHeat particles.diameter '1e300'",
-        "shearFlowHeat particles.diameter '1e-300'",
-        "shearFlowHeat particles.diameter '4.9406564584124654e-324'",
-        "binaryCollision particles.diameter '1e300'",
-        "binaryCollision particles.diameter '1e-300'",
-        "binaryCollision particles.diameter '4.9406564584124654e-324'",
-        "staticBed particles.diameter '4.9406564584124654e-324'",
-        "shearFlowLiquid particles.density '1e300'",
-        "shearFlowLiquid particles.density '1e-300'",
-        "shearFlowLiquid particles.density '4.9406564584124654e-324'",
-        "shearFlowHeat particles.density '1e300'",
-        "shearFlowHeat particles.density '1e-300'",
-        "shearFlowHeat particles.density '4.9406564584124654e-324'",
-        "binaryCollision particles.density '1e300'",
-        "binaryCollision particles.density '1e-300'",
-        "binaryCollision particles.density '4.9406564584124654e-324'",
-        "shearFlowLiquid shear.gammaStar '1e-300'",
-        "shearFlowLiquid shear.gammaStar '4.9406564584124654e-324'",
-        "shearFlowHeat shear.gammaStar '1e-300'",
-        "shearFlowHeat shear.gammaStar '4.9406564584124654e-324'",
-        "shearFlowLiquid shear.shearRate '1e300'",
-        "shearFlowLiquid shear.shearRate '1e-300'",
-        "shearFlowLiquid shear.shearRate '4.9406564584124654e-324'",
-        "shearFlowHeat shear.shearRate '1e300'",
-        "shearFlowHeat shear.shearRate '1e-300'",
-        "shearFlowHeat shear.shearRate '4.9406564584124654e-324'",
-        "shearFlowLiquid liquid.Gamma '4.9406564584124654e-324'",
-        "binaryCollision liquid.referenceTimeOverContactTime '4.9406564584124654e-324'",
-        "shearFlowHeat heat.heatCapacity '4.9406564584124654e-324'",
-        // checks (defect 4): passes the checks, exit 1 at run time (transfer sub-steps, spheres
-        // that do not meet, a zero time step), or a non-finite value in the dry run's table
-        "shearFlowLiquid liquid.Gamma '1e-300'",
-        "shearFlowLiquid liquid.fillingRate '1e300'",
-        "binaryCollision liquid.fillingRate '1e300'",
-        "binaryCollision liquid.referenceTime '1e-300'",
-        "binaryCollision liquid.referenceTime '4.9406564584124654e-324'",
-        "binaryCollision liquid.referenceTimeOverContactTime '1e-300'",
-        "shearFlowHeat heat.Pe '1e-300'",
-        "shearFlowHeat heat.Pe '4.9406564584124654e-324'",
-        "shearFlowHeat heat.conductanceConstant '1e300'",
-        "staticBed liquid.referenceTime '4.9406564584124654e-324'",
-        "binaryCollision run.endTime '1e-300'",
-        "binaryCollision run.endTime '4.9406564584124654e-324'",
-        "binaryCollision contact.characteristicVelocity '4.9406564584124654e-324'",
-        "binaryCollision contact.youngsModulus '1e-300'",
-        "binaryCollision contact.youngsModulus '4.9406564584124654e-324'",
-        "binaryCollision collision.velocity '1e-300'",
-        "binaryCollision collision.velocity '4.9406564584124654e-324'",
-        "binaryCollision collision.gap '4.9999999999999991'",
-        // safety (defect 1): a run that hangs, or ends with a non-finite summary (exit 1)
-        "shearFlowLiquid liquid.surfaceTension '1e300'",
-        "shearFlowLiquid liquid.epsilon '1e-300'",
-        "shearFlowLiquid liquid.Gamma '1e300'",
-        "shearFlowLiquid liquid.fillingRate '1e-300'",
-        "binaryCollision liquid.epsilon '4.9406564584124654e-324'",
-        "staticBed particles.diameter '1e300'",
-        "shearFlowHeat heat.Pe '1e300'",
-        // checks (defects 7, 8): sweepDict values equal by number, --jobs without a bound
-        "regimeMap * '0.5 0.50 5e-1'",
-        "regimeMap '--case' '<case>' '--dry-run' '--jobs' '100000'",
-        // no owner yet: regimeMap --dict '' falls back to system/sweepDict; staticBed cannot pack a
-        // bed of 4 d_p at phi just below 0.7 (exit 1)
-        "regimeMap '--case' '<case>' '--dry-run' '--dict' ''",
-        "staticBed particles.volumeFraction '0.69999999999999984'",
-    };
+    static const std::set<std::string> k = {};
     return k;
 }
 

@@ -106,14 +106,9 @@ private:
     std::filesystem::path dir_;
 };
 
-/// Starts the application on the case in the background with the extra arguments, its stdout
-/// and stderr to log; returns its pid (waitpid it), or -1 if it could not be started.
-inline pid_t spawnApplication(const std::string& app, const std::filesystem::path& caseDir,
-                              const std::vector<std::string>& extra,
-                              const std::filesystem::path& log) {
-    std::vector<std::string> args = {std::string(PENDULAR_BIN_DIR) + "/" + app, "--case",
-                                     caseDir.string()};
-    args.insert(args.end(), extra.begin(), extra.end());
+/// Starts argv[0] (a path) with the arguments in the background, its stdout and stderr to log;
+/// returns its pid (waitpid it), or -1 if it could not be started.
+inline pid_t spawnLogged(std::vector<std::string> args, const std::filesystem::path& log) {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -127,6 +122,17 @@ inline pid_t spawnApplication(const std::string& app, const std::filesystem::pat
     if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
     posix_spawn_file_actions_destroy(&actions);
     return pid;
+}
+
+/// Starts the application on the case in the background with the extra arguments, its stdout
+/// and stderr to log; returns its pid (waitpid it), or -1 if it could not be started.
+inline pid_t spawnApplication(const std::string& app, const std::filesystem::path& caseDir,
+                              const std::vector<std::string>& extra,
+                              const std::filesystem::path& log) {
+    std::vector<std::string> args = {std::string(PENDULAR_BIN_DIR) + "/" + app, "--case",
+                                     caseDir.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return spawnLogged(std::move(args), log);
 }
 
 }  // namespace pendular::test
