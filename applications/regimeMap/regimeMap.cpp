@@ -78,7 +78,13 @@ int main(int argc, char** argv) {
         [&](const io::CommandLineOptions& o, const po::variables_map& vm) {
             sweep::Sweep::Options so;
             so.caseDir = o.caseDir;
-            if (vm.count("dict")) so.dictFile = vm["dict"].as<std::string>();
+            if (vm.count("dict")) {
+                so.dictFile = vm["dict"].as<std::string>();
+                if (so.dictFile.empty())
+                    throw io::InputError(
+                        "--dict '' names no file (allowed: the path of a sweep description; "
+                        "without --dict, <case>/system/sweepDict)");
+            }
             so.retryFailed = vm["retry-failed"].as<bool>();
             // Each job is a process of run.threads threads: beyond maxJobs a machine is
             // oversubscribed many times over (and the processes could exhaust its limits).

@@ -107,6 +107,18 @@ std::string formatNumber(double v) { return exactText(v); }
 // Parses the whole string as a finite double (io::numberOf).
 std::optional<double> parseReal(const std::string& text) { return numberOf(text); }
 
+// The magnitudes a case may give (docs/cases.md, "Every key is checked"): no input of a run in SI
+// units lies beyond them, and within them products of a few inputs neither overflow nor
+// underflow (1e300 or 1e-300 would, and then surface as NaN deep in a run).
+constexpr double smallestMagnitude = 1e-100, largestMagnitude = 1e100;
+bool magnitudeAllowed(double v) {
+    const double a = std::abs(v);
+    return a == 0.0 || (a >= smallestMagnitude && a <= largestMagnitude);
+}
+const char* const magnitudeText =
+    " is beyond the magnitudes a case may give (allowed: 0, or "
+    "1e-100 <= |value| <= 1e100)";
+
 std::optional<long> parseInt(const std::string& text) {
     std::string_view s = text;
     if (s.size() > 1 && s.front() == '+') s.remove_prefix(1);
@@ -276,6 +288,7 @@ double CaseDictionary::parseRealEntry(const std::string& key, const Entry& e,
     const auto v = parseReal(e.value);
     if (!v) fail(key, e, quoted(e.value) + " is not a finite number" + allowedSuffix(range));
     if (!range.contains(*v)) fail(key, e, e.value + " is out of range" + allowedSuffix(range));
+    if (!magnitudeAllowed(*v)) fail(key, e, e.value + magnitudeText);
     return *v;
 }
 
@@ -337,6 +350,7 @@ std::vector<double> CaseDictionary::parseListEntry(const std::string& key, const
             quoted(e.value) + ": item " + std::to_string(values.size() + 1) + " (" + item + ")";
         if (!v) fail(key, e, place + " is not a finite number" + allowedSuffix(range));
         if (!range.contains(*v)) fail(key, e, place + " is out of range" + allowedSuffix(range));
+        if (!magnitudeAllowed(*v)) fail(key, e, place + magnitudeText);
         values.push_back(*v);
         if (canonical) {
             if (!canonical->empty()) *canonical += ' ';

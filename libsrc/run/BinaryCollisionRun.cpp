@@ -1,8 +1,10 @@
 // Binary collision of two equal spheres: restitution and contact time against Eqs. 5–7.
 #include "run/BinaryCollisionRun.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <numbers>
 
 #include "contact/ContactParameters.hpp"
 #include "io/SummaryWriter.hpp"
@@ -148,14 +150,26 @@ void BinaryCollisionRun::checkCollision(const io::CaseDictionary& dict, double a
         dict.reject(fast > soft || !std::isfinite(soft) ? "collision.velocity" : stiffnessKey, buf);
     }
     // Without bridge forces nothing slows the approach: the run must last until the surfaces
-    // have met and parted (with them, a pair may be captured before).
-    const double needed = approach + contactDuration();
-    if (!bridgeForces_.pass.active() && !(endTime_ >= needed)) {
+    // have met and parted. With them a bridge may hold the pair from the moment the films touch
+    // (h_i = L_i/(pi d^2)), but nothing slows it before: the run must last until then.
+    const double d2 = params_.diameter * params_.diameter;
+    const double lp0 = std::visit([](const auto& m) { return m.referenceFilm(); }, *liquid_);
+    const double reach = (film0_ + film1_) * lp0 / (std::numbers::pi * d2);
+    const bool cohesive = bridgeForces_.pass.active();
+    const double needed = cohesive ? std::max(0.0, gap_ * params_.diameter - reach) / velocity_
+                                   : approach + contactDuration();
+    if (!(endTime_ >= needed)) {
         char buf[320];
-        std::snprintf(buf, sizeof buf,
-                      "ends before the spheres have met and parted: the gap closes after %.4g s "
-                      "and the contact lasts %.4g s (allowed: run.endTime >= %.4g s)",
-                      approach, needed - approach, needed);
+        if (cohesive)
+            std::snprintf(buf, sizeof buf,
+                          "ends before the films of the spheres touch: they meet after %.4g s "
+                          "(allowed: run.endTime >= %.4g s)",
+                          needed, needed);
+        else
+            std::snprintf(buf, sizeof buf,
+                          "ends before the spheres have met and parted: the gap closes after "
+                          "%.4g s and the contact lasts %.4g s (allowed: run.endTime >= %.4g s)",
+                          approach, needed - approach, needed);
         dict.reject("run.endTime", buf);
     }
 }

@@ -205,7 +205,19 @@ void StaticBedRun::prepare() {
                                               .seed = static_cast<std::uint64_t>(seed_),
                                               .maxOverlapFraction = 0.05};
         std::cout << "staticBed: packing phi = " << volumeFraction_ << " ..." << std::flush;
-        auto packing = setup::RandomPacking::generate(ps);
+        // A volume fraction this protocol cannot pack (above jamming, in a small box) is a
+        // property of the input: refused naming it, before anything is written.
+        setup::RandomPackingResult packing{};
+        try {
+            packing = setup::RandomPacking::generate(ps);
+        } catch (const std::runtime_error& err) {
+            std::cout << std::endl;
+            dict_->reject("particles.volumeFraction",
+                          std::string("cannot be packed as a frozen bed in this box: ") +
+                              err.what() +
+                              " (allowed: a volume fraction the packing reaches with overlaps "
+                              "below 5 % of d_p; it jams near 0.64)");
+        }
         h = packing.boxLength;
         std::cout << " N = " << packing.particles.size() << ", max overlap "
                   << packing.maxOverlap / d << " d_p\n";

@@ -78,8 +78,8 @@ const std::vector<Base>& bases() {
         {"binaryCollision",
          KeySpec::binaryCollision,
          "binaryCollision/modelsB2vsC",
-         {"liquid.viscousForce=pitois", "liquid.viscosity=0.01"},
-         {"liquid.viscousForce=pitois", "liquid.viscosity=0.01"}},
+         {"liquid.viscousForce=pitois", "liquid.viscosity=0.001"},
+         {"liquid.viscousForce=pitois", "liquid.viscosity=0.001"}},
     };
     return b;
 }
@@ -236,14 +236,6 @@ struct Tally {
     }
 };
 
-/// Temporary: (application key value) of failures in the areas of the other engineers of
-/// issue 23, to be emptied once their branches are merged. The assertions are not weakened:
-/// these runs are still made and reported, only not counted as failures of this test.
-const std::set<std::string>& knownFailing() {
-    static const std::set<std::string> k = {};
-    return k;
-}
-
 /// Whether a message names some key of the table.
 bool namesATableKey(const std::string& output) {
     for (const auto& spec : KeyTable::all())
@@ -260,14 +252,6 @@ double estimatedSeconds(const std::string& output) {
     std::string unit;
     in >> v >> unit;
     return unit == "s" ? v : unit == "min" ? 60.0 * v : unit == "h" ? 3600.0 * v : 1e9;
-}
-
-/// Whether "app key 'value'" is in knownFailing(), where an entry's key may be "*".
-bool isKnownFailing(const std::string& id) {
-    if (knownFailing().count(id)) return true;
-    const auto a = id.find(' '), b = id.find(" '");
-    if (a == std::string::npos || b == std::string::npos) return false;
-    return knownFailing().count(id.substr(0, a) + " *" + id.substr(b)) != 0;
 }
 
 /// Judges one run: exit 2 naming `name` with the case unchanged, or exit 0 with finite output.
@@ -305,14 +289,10 @@ std::string judge(Tally& tally, const std::string& id, const std::string& phase,
         problem = "exit status " + std::to_string(o.status);
     }
     if (!problem.empty()) {
-        if (isKnownFailing(id)) {
-            outcome += " (known failing)";
-        } else {
-            // The end of the output: a run's message comes after its progress lines.
-            const std::string out =
-                o.output.size() > 600 ? "..." + o.output.substr(o.output.size() - 600) : o.output;
-            tally.fail(id + " (" + phase + ")", problem + " [" + exact(o.seconds) + " s]: " + out);
-        }
+        // The end of the output: a run's message comes after its progress lines.
+        const std::string out =
+            o.output.size() > 600 ? "..." + o.output.substr(o.output.size() - 600) : o.output;
+        tally.fail(id + " (" + phase + ")", problem + " [" + exact(o.seconds) + " s]: " + out);
     }
     return outcome;
 }
@@ -477,7 +457,7 @@ void probeEveryKey(const std::string& app) {
             tally.add("not read (must be unknown): " + p.base->app, outcome);
             return;
         }
-        if (o.status == 0 && printsNonFinite(o.output) && !isKnownFailing(id)) {
+        if (o.status == 0 && printsNonFinite(o.output)) {
             outcome = "exit 0, non-finite";
             tally.fail(id + " (dry run)", "printed a non-finite value: " + o.output.substr(0, 600));
         }
@@ -517,8 +497,7 @@ void probeEveryKey(const std::string& app) {
             const auto summary = nlohmann::json::parse(in, nullptr, false);
             if (summary.is_discarded() || !allFinite(summary)) {
                 outcome = "exit 0, non-finite";
-                if (!isKnownFailing(id))
-                    tally.fail(id + " (short run)", "summary.json is missing or not finite");
+                tally.fail(id + " (short run)", "summary.json is missing or not finite");
             }
         }
         tally.add("short run: " + p.base->app, outcome);

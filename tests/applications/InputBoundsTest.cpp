@@ -43,41 +43,41 @@ void expectRefused(const std::string& app, const std::string& tutorial, const st
 TEST(InputBounds, LiquidTransferTooFastForTheStep) {
     expectRefused("shearFlowLiquid", "shearFlowLiquid/modelC", "--set liquid.Gamma=1e-8",
                   {"liquid.Gamma = 1e-08", "sub-steps", "rate dt <= 1000"});
-    expectRefused("shearFlowLiquid", "shearFlowLiquid/modelC", "--set liquid.Gamma=1e-300",
-                  {"liquid.Gamma = 1e-300", "sub-steps"});
-    expectRefused("shearFlowLiquid", "shearFlowLiquid/modelC", "--set liquid.fillingRate=1e300",
-                  {"liquid.fillingRate = 1e+300", "sub-steps"});
+    expectRefused("shearFlowLiquid", "shearFlowLiquid/modelC", "--set liquid.Gamma=1e-90",
+                  {"liquid.Gamma = 1e-90", "sub-steps"});
+    expectRefused("shearFlowLiquid", "shearFlowLiquid/modelC", "--set liquid.fillingRate=1e90",
+                  {"liquid.fillingRate = 1e+90", "sub-steps"});
     expectRefused("shearFlowLiquid", "shearFlowLiquid/modelC",
                   "--set liquid.model=A --set liquid.Gamma=1e-8",
                   {"liquid.Gamma = 1e-08", "h_c", "sub-steps"});
-    expectRefused("binaryCollision", "binaryCollision/modelsB2vsC",
-                  "--set liquid.fillingRate=1e300", {"liquid.fillingRate = 1e+300", "sub-steps"});
-    expectRefused("staticBed", "staticBed/chainModelC", "--set liquid.fillingRate=1e300",
-                  {"liquid.fillingRate = 1e+300", "sub-steps"});
+    expectRefused("binaryCollision", "binaryCollision/modelsB2vsC", "--set liquid.fillingRate=1e90",
+                  {"liquid.fillingRate = 1e+90", "sub-steps"});
+    expectRefused("staticBed", "staticBed/chainModelC", "--set liquid.fillingRate=1e90",
+                  {"liquid.fillingRate = 1e+90", "sub-steps"});
 }
 
 TEST(InputBounds, HeatConductionTooFastForTheStep) {
-    expectRefused("shearFlowHeat", "shearFlowHeat/conduction", "--set heat.Pe=1e-300",
-                  {"heat.Pe = 1e-300", "sub-steps"});
+    expectRefused("shearFlowHeat", "shearFlowHeat/conduction", "--set heat.Pe=1e-90",
+                  {"heat.Pe = 1e-90", "sub-steps"});
     expectRefused("shearFlowHeat", "shearFlowHeat/conduction",
-                  "--set heat.conductanceConstant=1e300",
-                  {"heat.conductanceConstant = 1e+300", "sub-steps"});
+                  "--set heat.conductanceConstant=1e90",
+                  {"heat.conductanceConstant = 1e+90", "sub-steps"});
 }
 
 // Predicted before the run: the overlap of the impact, and a run.endTime before the contact
 // has ended (on 77fe909: "the spheres did not meet", exit 1, series written).
 TEST(InputBounds, CollisionThatCannotBeMeasured) {
-    expectRefused("binaryCollision", "binaryCollision/headOn", "--set contact.youngsModulus=1e-300",
-                  {"contact.youngsModulus = 1e-300", "overlap", "at most 0.5 d_p"});
-    expectRefused("binaryCollision", "binaryCollision/headOn", "--set collision.velocity=1e300",
-                  {"collision.velocity = 1e+300", "overlap"});
+    expectRefused("binaryCollision", "binaryCollision/headOn", "--set contact.youngsModulus=1e-90",
+                  {"contact.youngsModulus = 1e-90", "overlap", "at most 0.5 d_p"});
+    expectRefused("binaryCollision", "binaryCollision/headOn", "--set collision.velocity=1e90",
+                  {"collision.velocity = 1e+90", "overlap"});
     // (Hertz's contact time at that speed overflows already.)
-    expectRefused("binaryCollision", "binaryCollision/hertz", "--set collision.velocity=1e300",
-                  {"collision.velocity = 1e+300", "t_c = inf s"});
+    expectRefused("binaryCollision", "binaryCollision/hertz", "--set collision.velocity=1e90",
+                  {"collision.velocity = 1e+90", "overlap", "hertzMindlin"});
     expectRefused("binaryCollision", "binaryCollision/headOn", "--set run.endTime=1e-6",
                   {"run.endTime = 1e-06", "met and parted", "allowed: run.endTime >="});
-    expectRefused("binaryCollision", "binaryCollision/headOn", "--set collision.film0=1e300",
-                  {"collision.film0 = 1e300", "0 <= value <= 100"});
+    expectRefused("binaryCollision", "binaryCollision/headOn", "--set collision.film0=1e90",
+                  {"collision.film0 = 1e90", "0 <= value <= 100"});
 }
 
 // On 77fe909: "CaseDictionary::reject: key contact.stiffness was not read", exit 1, and the
@@ -92,30 +92,34 @@ TEST(InputBounds, StiffnessOfTheLinearSpringWithHertzMindlinInAShearCase) {
     }
 }
 
-// On 77fe909 "contact is overdamped" (exit 1), naming no key: k_n or m_eff overflowed.
+// On 77fe909 "contact is overdamped" (exit 1), naming no key: k_n or m_eff overflowed. The values
+// of the issue (1e+-300) are now refused by their magnitude; within the magnitudes a case may give
+// (1e+-100), a product of them can still overflow, and is refused naming its input.
 TEST(InputBounds, OverflowingContactCoefficientsNameTheirInput) {
     for (const std::string kv : {"particles.diameter=1e300", "particles.density=1e-300",
                                  "shear.shearRate=1e300", "particles.density=1e300"}) {
         const std::string key = kv.substr(0, kv.find('='));
-        const std::string value = kv.find("e-") != std::string::npos ? "1e-300" : "1e+300";
-        expectRefused("shearFlowLiquid", "shearFlowLiquid/dry", "--set " + kv,
-                      {key + " = " + value, "not finite positive numbers"});
+        expectRefused(
+            "shearFlowLiquid", "shearFlowLiquid/dry", "--set " + kv,
+            {key + " = " + kv.substr(kv.find('=') + 1), "beyond the magnitudes a case may give"});
     }
-    expectRefused("binaryCollision", "binaryCollision/headOn", "--set particles.diameter=1e300",
-                  {"particles.diameter = 1e+300", "not finite positive numbers"});
+    expectRefused("shearFlowLiquid", "shearFlowLiquid/dry", "--set particles.diameter=1e90",
+                  {"particles.diameter = 1e+90", "not finite positive numbers"});
+    expectRefused("binaryCollision", "binaryCollision/headOn", "--set particles.diameter=1e90",
+                  {"particles.diameter = 1e+90", "not finite positive numbers"});
 }
 
 // On 77fe909 "-297528130221121849 sample(s)": the step count overflowed.
 TEST(InputBounds, StepCountsAreBoundedBeforeTheyOverflow) {
-    expectRefused("shearFlowLiquid", "shearFlowLiquid/dry", "--set run.endStrain=1e300",
-                  {"run.endStrain = 1e+300", "steps (allowed: at most 1e+12 steps"});
+    expectRefused("shearFlowLiquid", "shearFlowLiquid/dry", "--set run.endStrain=1e90",
+                  {"run.endStrain = 1e+90", "steps (allowed: at most 1e+12 steps"});
     expectRefused("shearFlowLiquid", "shearFlowLiquid/dry",
-                  "--set run.endStrain=auto --set run.maxStrain=1e300",
-                  {"run.maxStrain = 1e+300", "at most 1e+12 steps"});
-    expectRefused("binaryCollision", "binaryCollision/headOn", "--set run.endTime=1e300",
-                  {"run.endTime = 1e+300", "at most 1e+12 steps"});
-    expectRefused("staticBed", "staticBed/chainModelC", "--set run.endTransferTimes=1e300",
-                  {"run.endTransferTimes = 1e+300", "at most 1e+12 steps"});
+                  "--set run.endStrain=auto --set run.maxStrain=1e90",
+                  {"run.maxStrain = 1e+90", "at most 1e+12 steps"});
+    expectRefused("binaryCollision", "binaryCollision/headOn", "--set run.endTime=1e90",
+                  {"run.endTime = 1e+90", "at most 1e+12 steps"});
+    expectRefused("staticBed", "staticBed/chainModelC", "--set run.endTransferTimes=1e90",
+                  {"run.endTransferTimes = 1e+90", "at most 1e+12 steps"});
 }
 
 TEST(InputBounds, RegimeMapJobsAndGridAreBounded) {
@@ -178,7 +182,7 @@ TEST(InputBounds, AnEmptySizeClassIsMarked) {
 }
 
 // An output interval longer than any run writes what one longer than this run writes (on
-// 77fe909 1e300 overflowed the step count to 1: a snapshot every step, 402 files).
+// 77fe909 1e90 overflowed the step count to 1: a snapshot every step, 402 files).
 TEST(InputBounds, AnOutputIntervalBeyondAnyRunIsNotRoundedToOneStep) {
     const auto snapshots = [](const std::string& interval) {
         CaseCopy c("binaryCollision/headOn");
@@ -190,5 +194,5 @@ TEST(InputBounds, AnOutputIntervalBeyondAnyRunIsNotRoundedToOneStep) {
             n += e.path().extension() == ".vtp" ? 1 : 0;
         return n;
     };
-    EXPECT_EQ(snapshots("1e300"), snapshots("1"));  // the run lasts about 1e-4 s
+    EXPECT_EQ(snapshots("1e90"), snapshots("1"));  // the run lasts about 1e-4 s
 }

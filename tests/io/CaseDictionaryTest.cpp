@@ -295,9 +295,26 @@ struct RangeCase {
     const char* description;
 };
 
+// Beyond 1e+-100 a real is refused whatever its range: products of a few such inputs overflow or
+// underflow (docs/cases.md, "Every key is checked").
+TEST_F(CaseDictionaryTest, MagnitudesBeyondTheBoundsAreRefused) {
+    for (const char* v : {"0", "1e-100", "1e100", "-1e100", "-1e-100", "5"}) {
+        const auto dict = CaseDictionary::fromOverrides({std::string("contact.coefficient=") + v});
+        EXPECT_NO_THROW(dict.getReal("contact.coefficient", Range::any())) << v;
+    }
+    for (const char* v : {"1e-101", "1e101", "-1e101", "1e300", "1e-300", "4.9e-324"}) {
+        dir_.write(particleProperties, std::string("[contact]\ncoefficient = ") + v + "\n");
+        const auto dict = readCase();
+        EXPECT_EQ(inputErrorOf([&] { dict.getReal("contact.coefficient", Range::any()); }),
+                  std::string("constant/particleProperties:2: contact.coefficient = ") + v +
+                      " is beyond the magnitudes a case may give (allowed: 0, or 1e-100 <= "
+                      "|value| <= 1e100)");
+    }
+}
+
 TEST_F(CaseDictionaryTest, OutOfRangeForEveryRangeKind) {
     const std::vector<RangeCase> cases{
-        {"positive", Range::positive(), {"1e-300", "5"}, {"0", "-1"}, "0 < value"},
+        {"positive", Range::positive(), {"1e-100", "5"}, {"0", "-1"}, "0 < value"},
         {"nonNegative", Range::nonNegative(), {"0", "3"}, {"-1e-9"}, "0 <= value"},
         {"open",
          Range::open(0.0, 0.7),
