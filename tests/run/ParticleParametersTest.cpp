@@ -62,8 +62,9 @@ TEST(ParticleParametersTest, UnresolvedRestitutionIsRefusedWithTheBounds) {
         errorOf({"shear.gammaStar=0.01", "contact.restitution=" + std::to_string(eMin * 0.99)},
                 ParticleParameters::Stiffness::fromGammaStar, 50),
         HasSubstr("not resolved"));
-    // e_n = 1e-300 (which once ran with all-zero results) is refused as well.
-    EXPECT_THAT(errorOf({"shear.gammaStar=0.01", "contact.restitution=1e-300"},
+    // A tiny e_n (1e-300 once ran with all-zero results; it is now refused by its magnitude) is
+    // refused as unresolved.
+    EXPECT_THAT(errorOf({"shear.gammaStar=0.01", "contact.restitution=1e-100"},
                         ParticleParameters::Stiffness::fromGammaStar, 50),
                 HasSubstr("not resolved"));
 }
