@@ -48,8 +48,7 @@ bool LeesEdwardsBox::wrap(Vec3& x, Vec3& v) const {
         if (x[k] < 0.0) x[k] += h_;
         if (x[k] >= h_) x[k] -= h_;  // fmod of a tiny negative number rounds up to h_
     }
-    return std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z()) &&
-           std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+    return x.allFinite() && v.allFinite();
 }
 
 }  // namespace pendular::core

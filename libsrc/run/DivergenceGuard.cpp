@@ -9,12 +9,6 @@
 
 namespace pendular::run {
 
-namespace {
-bool finite(const Vec3& a) {
-    return std::isfinite(a.x()) && std::isfinite(a.y()) && std::isfinite(a.z());
-}
-}  // namespace
-
 DivergenceGuard::DivergenceGuard(double skin, std::string likelyCause)
     : skin_(skin), likelyCause_(std::move(likelyCause)) {}
 
@@ -27,7 +21,7 @@ void DivergenceGuard::check(const solver::DemSolver& dem) const {
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3& x = p.position()[i];
         const Vec3& v = p.velocity()[i];
-        if (!finite(x) || !finite(v))
+        if (!x.allFinite() || !v.allFinite())
             fail(dem, "particle " + std::to_string(p.id()[i]) +
                           " has a NaN or infinite position or velocity");
         const double dvx = v.x() - box.meanVelocity(x.y());

@@ -111,10 +111,7 @@ public:
     /// Refuses (io::InputError naming the key) a time step dt [s] at which one pair's exchange
     /// would need more sub-steps than the transfer pass allows
     /// (transfer::SspRk2::maxPairRatePerStep); called once dt is known, before any file.
-    virtual void checkTimeStep(const io::CaseDictionary& dict, double dt) const {
-        (void)dict;
-        (void)dt;
-    }
+    virtual void checkTimeStep(const io::CaseDictionary&, double) const {}
     /// The time scale of the transfer in a frozen bed [s], from which a static bed takes its
     /// time step: t_ref (liquid), the fastest thermal relaxation (heat).
     virtual double transferTime(const solver::DemSolver& frozenBed) const = 0;
