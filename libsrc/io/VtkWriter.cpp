@@ -18,8 +18,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -114,8 +116,11 @@ void writePolyData(vtkPolyData* data, const std::filesystem::path& file) {
         std::filesystem::remove(tmp, ignored);
         // Codes below vtkErrorCode::FirstVTKErrorCode are errno values ("No space left on
         // device"); without a code, VTK's own first message is the best reason there is.
-        std::string reason = code != 0 ? vtkErrorCode::GetStringFromErrorCode(code)
-                                       : "VTK: " + vtkErrors.firstMessage();
+        // VTK's own OutOfDiskSpaceError (its stream check, not a failed system call) is the
+        // system's ENOSPC: said in the system's words, as the other writers say it.
+        std::string reason = code == vtkErrorCode::OutOfDiskSpaceError ? std::strerror(ENOSPC)
+                             : code != 0 ? vtkErrorCode::GetStringFromErrorCode(code)
+                                         : "VTK: " + vtkErrors.firstMessage();
         if (reason == "VTK: ") reason = "VTK gives no reason";
         throw std::runtime_error("cannot write VTK snapshot " + tmp.string() + ": " + reason);
     }
