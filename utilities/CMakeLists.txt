@@ -21,5 +21,9 @@ target_link_libraries(collapseFit PRIVATE pendularAnalysis Boost::program_option
 add_executable(particlesToVTK particlesToVTK/particlesToVTK.cpp)
 target_link_libraries(particlesToVTK PRIVATE pendular::pendularIO pendular_warnings)
 
-install(TARGETS benchmarkShear timeSeries plotSeries plotSweep collapseFit particlesToVTK
+add_executable(lammpsToVTK lammpsToVTK/lammpsToVTK.cpp)
+target_link_libraries(lammpsToVTK PRIVATE pendular::pendularIO Boost::program_options
+                      pendular_warnings)
+
+install(TARGETS benchmarkShear timeSeries plotSeries plotSweep collapseFit particlesToVTK lammpsToVTK
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,6 +16,7 @@ target_sources(pendularIO PRIVATE
   H5Types.cpp
   IniFile.cpp
   KeyTable.cpp
+  LammpsDump.cpp
   NumberText.cpp
   OutputFile.cpp
   PvdCollection.cpp

@@ -163,12 +163,56 @@ void VtkWriter::writeParticles(int index, double time, const core::Particles& p,
             withBridges[j] += (1.0 - h.bridgeRatio) * h.bridgeVolume;
         }
     });
+    std::vector<Vec3> fluctuating(n);
+    std::vector<double> relative(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& x = p.position()[i];
+        const Vec3& v = p.velocity()[i];
+        fluctuating[i] = Vec3(v.x() - box.meanVelocity(x.y()), v.y(), v.z());
+        relative[i] = referenceFilm > 0.0 ? p.liquid()[i] / referenceFilm : 0.0;
+    }
+    ParticleFields fields;
+    fields.id = p.id();
+    fields.position = p.position();
+    fields.radius = p.radius();
+    fields.velocity = p.velocity();
+    fields.fluctuatingVelocity = fluctuating;
+    fields.angularVelocity = p.angularVelocity();
+    fields.liquid = p.liquid();
+    fields.liquidRelative = relative;
+    fields.liquidWithBridges = withBridges;
+    fields.temperature = p.temperature();
+    fields.contacts = contacts;
+    fields.bridges = bridges;
+    writeParticles(index, time, fields);
+}
+
+void VtkWriter::writeParticles(int index, double time, const ParticleFields& f) {
+    checkSnapshot(index, time, directory_);
+    const std::size_t n = f.id.size();
+    const auto check = [&](std::size_t size, const char* name, bool required) {
+        if ((required || size != 0) && size != n) {
+            throw std::invalid_argument("VTK snapshot " + std::to_string(index) + ": field " +
+                                        name + " has " + std::to_string(size) + " entries for " +
+                                        std::to_string(n) + " particles");
+        }
+    };
+    check(f.position.size(), "position", true);
+    check(f.radius.size(), "radius", true);
+    check(f.velocity.size(), "velocity", false);
+    check(f.fluctuatingVelocity.size(), "fluctuatingVelocity", false);
+    check(f.angularVelocity.size(), "angularVelocity", false);
+    check(f.liquid.size(), "liquid", false);
+    check(f.liquidRelative.size(), "liquidRelative", false);
+    check(f.liquidWithBridges.size(), "liquidWithBridges", false);
+    check(f.temperature.size(), "temperature", false);
+    check(f.contacts.size(), "contacts", false);
+    check(f.bridges.size(), "bridges", false);
 
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t{0});
-    const auto& id = p.id();
     std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+                     [&](std::size_t a, std::size_t b) { return f.id[a] < f.id[b]; });
 
     const auto tuples = static_cast<vtkIdType>(n);
     vtkNew<vtkPoints> points;
@@ -178,55 +222,54 @@ void VtkWriter::writeParticles(int index, double time, const core::Particles& p,
     vtkNew<vtkTypeInt64Array> ids;
     ids->SetName("id");
     ids->SetNumberOfTuples(tuples);
-    auto radius = doubleArray("radius", 1, tuples);
-    auto velocity = doubleArray("velocity", 3, tuples);
-    auto fluctuating = doubleArray("fluctuatingVelocity", 3, tuples);
-    auto angular = doubleArray("angularVelocity", 3, tuples);
-    auto liquid = doubleArray("liquid", 1, tuples);
-    auto relative = doubleArray("liquidRelative", 1, tuples);
-    auto liquidWithBridges = doubleArray("liquidWithBridges", 1, tuples);
-    auto temperature = doubleArray("temperature", 1, tuples);
-    vtkNew<vtkIntArray> contactCount, bridgeCount;
-    contactCount->SetName("contacts");
-    contactCount->SetNumberOfTuples(tuples);
-    bridgeCount->SetName("bridges");
-    bridgeCount->SetNumberOfTuples(tuples);
-
     for (vtkIdType k = 0; k < tuples; ++k) {
         const std::size_t i = order[static_cast<std::size_t>(k)];
-        const Vec3& x = p.position()[i];
-        const Vec3& v = p.velocity()[i];
-        const Vec3& w = p.angularVelocity()[i];
+        const Vec3& x = f.position[i];
         points->SetPoint(k, x.x(), x.y(), x.z());
         vertices->InsertNextCell(1, &k);
-        ids->SetValue(k, id[i]);
-        radius->SetValue(k, p.radius()[i]);
-        velocity->SetTuple3(k, v.x(), v.y(), v.z());
-        fluctuating->SetTuple3(k, v.x() - box.meanVelocity(x.y()), v.y(), v.z());
-        angular->SetTuple3(k, w.x(), w.y(), w.z());
-        liquid->SetValue(k, p.liquid()[i]);
-        relative->SetValue(k, referenceFilm > 0.0 ? p.liquid()[i] / referenceFilm : 0.0);
-        liquidWithBridges->SetValue(k, withBridges[i]);
-        temperature->SetValue(k, p.temperature()[i]);
-        contactCount->SetValue(k, contacts[i]);
-        bridgeCount->SetValue(k, bridges[i]);
+        ids->SetValue(k, f.id[i]);
     }
-
     vtkNew<vtkPolyData> data;
     data->SetPoints(points);
     data->SetVerts(vertices);
     auto* pd = data->GetPointData();
     pd->AddArray(ids);
-    pd->AddArray(radius);
-    pd->AddArray(velocity);
-    pd->AddArray(fluctuating);
-    pd->AddArray(angular);
-    pd->AddArray(liquid);
-    pd->AddArray(relative);
-    pd->AddArray(liquidWithBridges);
-    pd->AddArray(temperature);
-    pd->AddArray(contactCount);
-    pd->AddArray(bridgeCount);
+    // Each given field in id order, in the order of the class comment.
+    const auto scalars = [&](const char* name, std::span<const double> values) {
+        if (values.empty()) return;
+        auto a = doubleArray(name, 1, tuples);
+        for (vtkIdType k = 0; k < tuples; ++k)
+            a->SetValue(k, values[order[static_cast<std::size_t>(k)]]);
+        pd->AddArray(a);
+    };
+    const auto vectors = [&](const char* name, std::span<const Vec3> values) {
+        if (values.empty()) return;
+        auto a = doubleArray(name, 3, tuples);
+        for (vtkIdType k = 0; k < tuples; ++k) {
+            const Vec3& v = values[order[static_cast<std::size_t>(k)]];
+            a->SetTuple3(k, v.x(), v.y(), v.z());
+        }
+        pd->AddArray(a);
+    };
+    const auto counts = [&](const char* name, std::span<const int> values) {
+        if (values.empty()) return;
+        vtkNew<vtkIntArray> a;
+        a->SetName(name);
+        a->SetNumberOfTuples(tuples);
+        for (vtkIdType k = 0; k < tuples; ++k)
+            a->SetValue(k, values[order[static_cast<std::size_t>(k)]]);
+        pd->AddArray(a);
+    };
+    scalars("radius", f.radius);
+    vectors("velocity", f.velocity);
+    vectors("fluctuatingVelocity", f.fluctuatingVelocity);
+    vectors("angularVelocity", f.angularVelocity);
+    scalars("liquid", f.liquid);
+    scalars("liquidRelative", f.liquidRelative);
+    scalars("liquidWithBridges", f.liquidWithBridges);
+    scalars("temperature", f.temperature);
+    counts("contacts", f.contacts);
+    counts("bridges", f.bridges);
     setTime(data, time);
 
     writePolyData(data, directory_ / particles_.dataFileName(index));
@@ -239,19 +282,22 @@ void VtkWriter::writeBridges(int index, double time, const core::Particles& p,
     checkList(p, list);
     const auto& id = p.id();
     const auto& x = p.position();
-
-    struct Bridge {
-        std::size_t a, b;  // particle indices, id[a] < id[b]
-        double volume;
-    };
-    std::vector<Bridge> found;
+    std::vector<BridgeLine> lines;
     forEachPair(list, [&](std::size_t i, std::size_t j, const neighbour::PairHistory& h) {
         if (!holdsLiquid(h)) return;
         if (id[j] < id[i]) std::swap(i, j);
-        found.push_back({i, j, h.bridgeVolume});
+        // From the particle a of smaller id to a's side of b (minimum image).
+        Vec3 r = x[i] - x[j];
+        box.minimumImage(r);
+        lines.push_back({id[i], id[j], x[i], x[i] - r, h.bridgeVolume});
     });
-    std::sort(found.begin(), found.end(), [&](const Bridge& l, const Bridge& r) {
-        return std::pair(id[l.a], id[l.b]) < std::pair(id[r.a], id[r.b]);
+    writeBridges(index, time, std::move(lines));
+}
+
+void VtkWriter::writeBridges(int index, double time, std::vector<BridgeLine> found) {
+    checkSnapshot(index, time, directory_);
+    std::sort(found.begin(), found.end(), [](const BridgeLine& l, const BridgeLine& r) {
+        return std::pair(l.a, l.b) < std::pair(r.a, r.b);
     });
 
     const auto lines = static_cast<vtkIdType>(found.size());
@@ -265,17 +311,14 @@ void VtkWriter::writeBridges(int index, double time, const core::Particles& p,
     ids->SetNumberOfComponents(2);
     ids->SetNumberOfTuples(lines);
     for (vtkIdType c = 0; c < lines; ++c) {
-        const Bridge& bridge = found[static_cast<std::size_t>(c)];
-        Vec3 r = x[bridge.a] - x[bridge.b];
-        box.minimumImage(r);
-        const Vec3 end = x[bridge.a] - r;
-        points->SetPoint(2 * c, x[bridge.a].x(), x[bridge.a].y(), x[bridge.a].z());
-        points->SetPoint(2 * c + 1, end.x(), end.y(), end.z());
+        const BridgeLine& bridge = found[static_cast<std::size_t>(c)];
+        points->SetPoint(2 * c, bridge.from.x(), bridge.from.y(), bridge.from.z());
+        points->SetPoint(2 * c + 1, bridge.to.x(), bridge.to.y(), bridge.to.z());
         const std::array<vtkIdType, 2> ends{2 * c, 2 * c + 1};
         cells->InsertNextCell(2, ends.data());
         volume->SetValue(c, bridge.volume);
-        ids->SetTypedComponent(c, 0, id[bridge.a]);
-        ids->SetTypedComponent(c, 1, id[bridge.b]);
+        ids->SetTypedComponent(c, 0, bridge.a);
+        ids->SetTypedComponent(c, 1, bridge.b);
     }
 
     vtkNew<vtkPolyData> data;

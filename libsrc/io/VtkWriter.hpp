@@ -1,7 +1,9 @@
 // ParaView snapshots of a run: particles and liquid bridges as VTK XML poly data with .pvd lists.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
 #include <vector>
 
 #include "core/LeesEdwardsBox.hpp"
@@ -41,6 +43,24 @@ namespace pendular::io {
 /// The Verlet list must be built for the current particle order (as it is after every step).
 class VtkWriter {
 public:
+    /// The particle fields of one snapshot, from any source (a run, or another code's dump:
+    /// utilities/lammpsToVTK), one entry per particle in any order. id, position and radius are
+    /// required; every other field is written only when given (size n), with the names above.
+    struct ParticleFields {
+        std::span<const std::int64_t> id;
+        std::span<const Vec3> position;
+        std::span<const double> radius;
+        std::span<const Vec3> velocity, fluctuatingVelocity, angularVelocity;
+        std::span<const double> liquid, liquidRelative, liquidWithBridges, temperature;
+        std::span<const int> contacts, bridges;
+    };
+    /// One bridge line: particle ids (a < b), its two ends [m] and V_b [m³].
+    struct BridgeLine {
+        std::int64_t a, b;
+        Vec3 from, to;
+        double volume;
+    };
+
     /// The snapshot lists of both collections, for checkpoints.
     struct Entries {
         std::vector<PvdCollection::Entry> particles;
@@ -58,9 +78,16 @@ public:
                         const core::LeesEdwardsBox& box, const neighbour::VerletList& list,
                         double referenceFilm);
 
+    /// The same from fields of any source (sorted by id here). Throws std::invalid_argument
+    /// for a field of the wrong size, and as writeParticles() above.
+    void writeParticles(int index, double time, const ParticleFields& fields);
+
     /// Writes bridges_<index>.vtp and rewrites bridges.pvd (errors as writeParticles()).
     void writeBridges(int index, double time, const core::Particles& particles,
                       const core::LeesEdwardsBox& box, const neighbour::VerletList& list);
+
+    /// The same from lines of any source (sorted by (a, b) here).
+    void writeBridges(int index, double time, std::vector<BridgeLine> lines);
 
     /// writeParticles() and writeBridges() with the same index and time.
     void writeSnapshot(int index, double time, const core::Particles& particles,

@@ -10,6 +10,7 @@ pendular_add_test_binary(ioTests
     GnuplotScriptTest.cpp
     IniFileTest.cpp
     KeyTableTest.cpp
+    LammpsDumpTest.cpp
     NumberTextTest.cpp
     OutputFileTest.cpp
     SeriesH5WriterTest.cpp

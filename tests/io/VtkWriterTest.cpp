@@ -487,6 +487,50 @@ TEST(VtkWriterTest, ParticlesWithoutAListHaveNoContacts) {
     for (vtkIdType k = 0; k < 6; ++k) EXPECT_EQ(contacts->GetComponent(k, 0), 0.0);
 }
 
+TEST(VtkWriterTest, FieldsOfAnySourceAreSortedByIdAndOnlyTheGivenOnesWritten) {
+    test::TempDirectory dir;
+    VtkWriter writer(dir.path());
+    const std::vector<std::int64_t> id{7, 3};
+    const std::vector<Vec3> x{Vec3(1, 2, 3), Vec3(4, 5, 6)};
+    const std::vector<double> r{0.5, 0.25}, liquid{2e-12, 1e-12};
+    const std::vector<int> bridges{1, 0};
+    VtkWriter::ParticleFields f;
+    f.id = id;
+    f.position = x;
+    f.radius = r;
+    f.liquid = liquid;
+    f.bridges = bridges;
+    writer.writeParticles(3, 0.5, f);
+    auto data = readPolyData(dir.path() / "particles_3.vtp");
+    EXPECT_EQ(arrayNames(data->GetPointData()),
+              (std::set<std::string>{"id", "radius", "liquid", "bridges"}));
+    ASSERT_EQ(data->GetNumberOfPoints(), 2);
+    // id 3 first.
+    EXPECT_EQ(data->GetPointData()->GetArray("id")->GetComponent(0, 0), 3.0);
+    EXPECT_EQ(data->GetPoint(0)[0], 4.0);
+    EXPECT_EQ(data->GetPointData()->GetArray("liquid")->GetComponent(0, 0), 1e-12);
+    EXPECT_EQ(data->GetPointData()->GetArray("bridges")->GetComponent(1, 0), 1.0);
+    EXPECT_EQ(timeValue(data), 0.5);
+
+    const std::vector<double> wrongSize{1.0};
+    f.temperature = wrongSize;
+    EXPECT_THROW(writer.writeParticles(4, 0.5, f), std::invalid_argument);
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "particles_4.vtp"));
+}
+
+TEST(VtkWriterTest, BridgeLinesOfAnySourceAreSortedByTheirIds) {
+    test::TempDirectory dir;
+    VtkWriter writer(dir.path());
+    writer.writeBridges(
+        1, 0.0,
+        {{5, 9, Vec3(0, 0, 0), Vec3(1, 0, 0), 2e-12}, {1, 2, Vec3(0, 1, 0), Vec3(0, 2, 0), 1e-12}});
+    auto data = readPolyData(dir.path() / "bridges_1.vtp");
+    ASSERT_EQ(data->GetNumberOfCells(), 2);
+    EXPECT_EQ(data->GetCellData()->GetArray("bridgeVolume")->GetComponent(0, 0), 1e-12);
+    EXPECT_EQ(data->GetCellData()->GetArray("ids")->GetComponent(1, 1), 9.0);
+    EXPECT_EQ(data->GetPoint(1)[1], 2.0);
+}
+
 TEST(VtkWriterPvdCollectionTest, AddReplacesTheTimeOfAnIndexAndKeepsIndexOrder) {
     test::TempDirectory dir;
     PvdCollection pvd(dir.path() / "a" / "x.pvd", "x");
