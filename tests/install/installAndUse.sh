@@ -28,7 +28,7 @@ for c in "$prefix"/share/pendular/tutorials/*/*/; do
     [ -z "$outputs" ] || fail "the installed ${c#"$prefix"/} has outputs of a run: $outputs"
 done
 for app in binaryCollision shearFlowLiquid shearFlowHeat staticBed regimeMap timeSeries plotSeries \
-           plotSweep collapseFit particlesToVTK benchmarkShear; do
+           plotSweep collapseFit particlesToVTK lammpsToVTK benchmarkShear; do
     [ -x "$prefix/bin/$app" ] || fail "the installation has no bin/$app"
 done
 for private in "$prefix"/include/pendular/io/H5*.hpp "$prefix"/include/pendular/io/VtkErrorScope.hpp; do
