@@ -3,6 +3,8 @@
 
 #include "core/LeesEdwardsBox.hpp"
 #include "core/Particles.hpp"
+#include "neighbour/PairHistory.hpp"
+#include "neighbour/VerletList.hpp"
 #include "transfer/TransferHost.hpp"
 
 namespace pendular::transfer {
@@ -27,11 +29,21 @@ public:
     static TransferParticles heatView(core::Particles& p) {
         return {p.position(), p.radius(), p.temperature(), p.mass()};
     }
+    /// The list's pairs (rows and neighbours) with their PairHistory, identified by the list
+    /// and its revision.
+    static TransferPairs<neighbour::PairHistory> pairs(neighbour::VerletList& list) {
+        return {slots(list), list.history(), &list, list.revision()};
+    }
+    static PairSlots slots(const neighbour::VerletList& list) {
+        return {list.pairRows(), list.neighbours(), list.threads()};
+    }
 
 private:
     const core::LeesEdwardsBox* box_;
 };
 
 static_assert(TransferHostType<BoxHost>);
+static_assert(LiquidPairStateType<neighbour::PairHistory>);
+static_assert(LiquidPairStateType<LiquidPairState>);
 
 }  // namespace pendular::transfer

@@ -11,6 +11,7 @@
 #include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
 #include "transfer/PassThreads.hpp"
+#include "transfer/TransferHost.hpp"
 #include "transfer/heat/HeatModel.hpp"
 
 namespace pendular::transfer {
@@ -35,8 +36,25 @@ namespace pendular::transfer {
 /// over the step (energy actually moved / Δt); the higher-index particle received −rates()[k].
 /// The array is owned here, not in PairHistory, so that liquid and heat can run together; it is
 /// aligned with the list of the last apply() and resized to pairCount() at every step.
+///
+/// Hosts (TransferHost.hpp): pendular runs the pass on its box (BoxHost) over the VerletList;
+/// another host hands its entries (scalar θ, mass) and pair slots, and rates() is then aligned
+/// with those slots. A host with ghost entries lists every pair of each particle it owns; the
+/// pass refreshes the ghosts' stage-1 temperatures and their temperatures after every sub-step
+/// (Host::refreshGhosts), and λ_max, so n_sub, is the largest over the ranks (Host::globalMax).
 class HeatTransfer {
 public:
+    /// One step Δt [s] of a concrete model for any host: θ is particles.scalar, masses
+    /// particles.mass; near (pendular's) holds slots of pairs. Defined in HeatTransferImpl.hpp,
+    /// which a host's source includes to instantiate it.
+    template <class Model, TransferHostType Host>
+    void apply(const Model& model, const Host& host, TransferParticles particles, PairSlots pairs,
+               double dt, const neighbour::NearPairs* near = nullptr);
+    /// The same for whichever model the variant holds (one std::visit per step).
+    template <TransferHostType Host>
+    void apply(const HeatModel& model, const Host& host, TransferParticles particles,
+               PairSlots pairs, double dt, const neighbour::NearPairs* near = nullptr);
+
     /// One step Δt [s] of a concrete model.
     template <class Model>
     void apply(const Model& model, core::Particles& particles, const core::LeesEdwardsBox& box,

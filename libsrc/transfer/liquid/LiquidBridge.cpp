@@ -5,12 +5,11 @@
 
 namespace pendular::transfer {
 
-double LiquidBridge::maxFilmThickness(const core::Particles& particles) {
-    const auto& film = particles.liquid();
-    const auto& r = particles.radius();
+double LiquidBridge::maxFilmThickness(std::span<const double> films,
+                                      std::span<const double> radii) {
     double h = 0.0;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-        h = std::max(h, filmThickness(film[i], r[i]));
+    for (std::size_t i = 0; i < radii.size(); ++i)
+        h = std::max(h, filmThickness(films[i], radii[i]));
     return h;
 }
 

@@ -3,8 +3,7 @@
 
 #include <cmath>
 #include <numbers>
-
-#include "core/Particles.hpp"
+#include <span>
 
 namespace pendular::transfer {
 
@@ -51,8 +50,9 @@ public:
     }
 
     /// Largest film thickness max_i h_i [m]; films of two particles can touch only within a
-    /// surface separation of twice this.
-    static double maxFilmThickness(const core::Particles& particles);
+    /// surface separation of twice this. Films L_i [m³] and radii r_i [m] of the particles
+    /// (Particles, or the entries of a host, TransferParticles).
+    static double maxFilmThickness(std::span<const double> films, std::span<const double> radii);
 };
 
 }  // namespace pendular::transfer

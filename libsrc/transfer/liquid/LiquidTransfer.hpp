@@ -11,6 +11,7 @@
 #include "neighbour/NearPairs.hpp"
 #include "neighbour/VerletList.hpp"
 #include "transfer/PassThreads.hpp"
+#include "transfer/TransferHost.hpp"
 #include "transfer/liquid/LiquidModel.hpp"
 
 namespace pendular::transfer {
@@ -48,6 +49,18 @@ namespace pendular::transfer {
 ///     (events included) / Δt [m³/s] (docs/physics.md §6); PairHistory::transferContact = (δ > 0).
 /// Model `none` only clears the rates.
 ///
+/// Hosts (TransferHost.hpp): pendular runs the pass on its box (BoxHost) over the VerletList
+/// and PairHistory; another host hands its own entries, pairs and per-pair state. A host with
+/// ghost entries lists every pair of each particle it owns, so owners' results are complete;
+/// the pass calls Host::refreshGhosts where owners' per-particle values are final and the next
+/// part reads ghosts: the takings limits of the events (after they follow from the demands),
+/// n_b of B2's sharing (after counting; B2 and C), the films after the events (B1, B2, C), the
+/// first-stage films of every sub-step and the films after every sub-step. Decisions all ranks
+/// must share go through Host::globalMax: uniform radii (largest and smallest radius), whether
+/// any rank has B2 formations to share, λ_max, and so n_sub. Every rank makes the same calls in
+/// the same order, whatever its pairs. Statistics count a rank's own pairs (with pairs of
+/// ghosts listed twice over the ranks).
+///
 /// Speed: candidate pairs are classified in one pass (on up to list.threads() threads), and
 /// events and exchange then run over compact lists. The candidates are every listed pair, or
 /// the force loop's near pairs and the pairs this pass tracks, or, when the near pairs include
@@ -71,8 +84,22 @@ public:
         std::size_t limitedParticles = 0;  ///< particles whose takings were scaled down
     };
 
-    /// One step Δt [s] of a concrete model; near and held (optional) as in the class comment
-    /// (held is ignored unless it has one flag per listed pair).
+    /// One step Δt [s] of a concrete model for any host (TransferHost.hpp): films are
+    /// particles.scalar, the pair state pairs.state. near and held (optional, pendular's force
+    /// loop's) as in the class comment: slots of pairs, held ignored unless it has one flag per
+    /// pair. Defined in LiquidTransferImpl.hpp, which a host's source includes to instantiate it.
+    template <class Model, TransferHostType Host, LiquidPairStateType State>
+    void apply(const Model& model, const Host& host, TransferParticles particles,
+               TransferPairs<State> pairs, double dt, const neighbour::NearPairs* near = nullptr,
+               std::span<std::uint8_t> held = {});
+    /// The same for whichever model the variant holds (one std::visit per step).
+    template <TransferHostType Host, LiquidPairStateType State>
+    void apply(const LiquidModel& model, const Host& host, TransferParticles particles,
+               TransferPairs<State> pairs, double dt, const neighbour::NearPairs* near = nullptr,
+               std::span<std::uint8_t> held = {});
+
+    /// pendular's pass (transfer::BoxHost): one step Δt [s] of a concrete model over the
+    /// particles' films and the list's PairHistory.
     template <class Model>
     void apply(const Model& model, core::Particles& particles, const core::LeesEdwardsBox& box,
                neighbour::VerletList& list, double dt, const neighbour::NearPairs* near = nullptr,
@@ -92,6 +119,10 @@ public:
     /// DemSolver::setInteractionRange (A, B1: 0; B2, C: 2 max_i h_i). The Verlet list rebuilds
     /// whenever the range grows, so a caller may round it up to avoid rebuilds at every step.
     static double interactionRange(const LiquidModel& model, const core::Particles& particles);
+    /// The same over a host's entries, the largest over all ranks (Host::globalMax).
+    template <TransferHostType Host>
+    static double interactionRange(const LiquidModel& model, TransferParticles particles,
+                                   const Host& host);
 
     const Statistics& statistics() const { return stats_; }
 
@@ -116,29 +147,33 @@ private:
     };
     /// The near pairs themselves (with held flags), near pairs ∪ tracked_ or every pair, the
     /// latter two in candidates_ (see the class comment).
-    Candidates chooseCandidates(neighbour::VerletList& list, const neighbour::NearPairs* near,
+    template <class State>
+    Candidates chooseCandidates(TransferPairs<State> pairs, const neighbour::NearPairs* near,
                                 std::span<const std::uint8_t> held, double neededRange);
     /// Uniform: all particles have the same radius (every φ_mobile is that of equal spheres).
     /// FilmContact: BridgeRules::Lifetime::filmContact (bridge models only).
-    template <class Model, bool FilmContact>
-    void classify(const Model& model, const core::Particles& particles,
-                  const core::LeesEdwardsBox& box, neighbour::VerletList& list, int threads,
-                  bool uniform, const Candidates& candidates, std::span<std::uint8_t> held);
-    template <class Model>
-    void applyEvents(const Model& model, core::Particles& particles, neighbour::VerletList& list);
+    template <class Model, bool FilmContact, class Host, class State>
+    void classify(const Model& model, const Host& host, TransferParticles particles,
+                  TransferPairs<State> pairs, int threads, bool uniform,
+                  const Candidates& candidates, std::span<std::uint8_t> held);
+    template <class Model, class Host, class State>
+    void applyEvents(const Model& model, const Host& host, TransferParticles particles,
+                     TransferPairs<State> pairs);
     /// Shared: BridgeRules::Sharing::sharedAmongBridges (model C only).
-    template <class Model, bool Uniform, bool Shared>
-    void integrate(const Model& model, core::Particles& particles, neighbour::VerletList& list,
-                   double dt);
+    template <class Model, bool Uniform, bool Shared, class Host, class State>
+    void integrate(const Model& model, const Host& host, TransferParticles particles,
+                   TransferPairs<State> pairs, double dt);
     /// φ_mobile,i / n_b,i and φ_mobile,j / n_b,j of every active pair (sharedAmongBridges),
     /// n_b the active pairs of each particle.
-    template <bool Uniform>
-    const Mobile* shareMobile(std::size_t particles);
+    template <bool Uniform, class Host>
+    const Mobile* shareMobile(const Host& host, std::size_t particles);
     /// Largest k_ij/k over the active pairs (1 for uniform radii).
     template <bool Uniform>
     static double maxRateScale(const Mobile* mobile, std::size_t activePairs);
     /// bridgeCount_: per particle, the bridges after this step's events (B2 sharing).
-    void countBridgesAfterEvents(std::size_t particles, const neighbour::VerletList& list);
+    template <class Host, class State>
+    void countBridgesAfterEvents(const Host& host, std::size_t particles,
+                                 TransferPairs<State> pairs);
     /// Largest Σ_j φ_mobile,ij (C) or Z_i (A) over the particles of the active pairs.
     template <class Model, bool Uniform>
     double maxDiagonal(std::size_t particles);
@@ -153,7 +188,7 @@ private:
     // they need not be candidates again); pairs carrying state (and the list they belong to).
     std::vector<std::uint32_t> candidates_, rated_;
     core::BlockOutput<std::uint32_t> tracked_;
-    const neighbour::VerletList* trackedList_ = nullptr;
+    const void* trackedList_ = nullptr;
     std::uint64_t trackedRevision_ = 0;
     // Per event (in list order, from the classification's thread blocks).
     core::BlockOutput<Event> events_;
@@ -167,7 +202,8 @@ private:
     core::BlockOutput<Mobile> activeMobile_;
     std::vector<double> bridgeStage_, q1I_, q1J_, moveI_, moveJ_;
     std::vector<double> filmStage_, diagonal_;
-    std::vector<std::uint32_t> pairCount_, bridgeCount_;
+    std::vector<std::uint32_t> pairCount_;
+    std::vector<double> bridgeCount_;  // n_b per particle (doubles: Host::refreshGhosts)
     std::vector<Mobile> sharedMobile_;
     std::vector<double> distance2_;  // per candidate: |d|² (classify's first loop)
 };

@@ -1,6 +1,7 @@
 // Liquid model "A": conduction-like exchange between touching particles (Eq. 11).
 #pragma once
 
+#include <span>
 #include <string_view>
 
 #include "core/Dictionary.hpp"
@@ -43,6 +44,8 @@ public:
     double transferCoefficient() const { return c_.transferCoefficient; }
     /// Only touching pairs exchange: 0.
     double interactionRange(const core::Particles& particles) const;
+    /// The same over a host's films and radii (LiquidTransfer::interactionRange with a host).
+    double interactionRange(std::span<const double>, std::span<const double>) const { return 0.0; }
     /// q* = 1 − 1/N_p of the steady flux through a static ordered chain of N_p particles
     /// (Eq. 45, docs/physics.md §8).
     double chainFlux(double chainLength) const;

@@ -1,6 +1,7 @@
 // Liquid model "B1": instantaneous redistribution when a contact ends (Eqs. 12–13).
 #pragma once
 
+#include <span>
 #include <string_view>
 
 #include "core/Dictionary.hpp"
@@ -40,6 +41,8 @@ public:
     double referenceFilm() const { return c_.referenceFilm; }
     /// Only pairs in contact exchange: 0.
     double interactionRange(const core::Particles& particles) const;
+    /// The same over a host's films and radii (LiquidTransfer::interactionRange with a host).
+    double interactionRange(std::span<const double>, std::span<const double>) const { return 0.0; }
     /// q* of the steady flux through a static ordered chain (docs/physics.md §8): exactly 0,
     /// as nothing in the chain ever separates.
     double chainFlux(double) const { return 0.0; }

@@ -23,7 +23,12 @@ ModelB2 ModelB2::read(const core::Dictionary& dict, const LiquidContext& context
 }
 
 double ModelB2::interactionRange(const core::Particles& particles) const {
-    return 2.0 * LiquidBridge::maxFilmThickness(particles);
+    return interactionRange(particles.liquid(), particles.radius());
+}
+
+double ModelB2::interactionRange(std::span<const double> films,
+                                 std::span<const double> radii) const {
+    return 2.0 * LiquidBridge::maxFilmThickness(films, radii);
 }
 
 }  // namespace pendular::transfer

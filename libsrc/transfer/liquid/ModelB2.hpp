@@ -1,6 +1,7 @@
 // Liquid model "B2": bridge filled instantly at film contact, emptied at rupture (Eqs. 14–18).
 #pragma once
 
+#include <span>
 #include <string_view>
 
 #include "core/Dictionary.hpp"
@@ -54,6 +55,8 @@ public:
     const BridgeRules& rules() const { return c_.rules; }
     /// 2 max_i h_i [m]: surface separation up to which films can touch and bridges form.
     double interactionRange(const core::Particles& particles) const;
+    /// The same over a host's films [m³] and radii [m] (LiquidTransfer::interactionRange).
+    double interactionRange(std::span<const double> films, std::span<const double> radii) const;
     /// q* of the steady flux through a static ordered chain (docs/physics.md §8): exactly 0,
     /// as nothing in the chain ever separates.
     double chainFlux(double) const { return 0.0; }

@@ -30,7 +30,12 @@ ModelC ModelC::read(const core::Dictionary& dict, const LiquidContext& context) 
 }
 
 double ModelC::interactionRange(const core::Particles& particles) const {
-    return 2.0 * LiquidBridge::maxFilmThickness(particles);
+    return interactionRange(particles.liquid(), particles.radius());
+}
+
+double ModelC::interactionRange(std::span<const double> films,
+                                std::span<const double> radii) const {
+    return 2.0 * LiquidBridge::maxFilmThickness(films, radii);
 }
 
 double ModelC::chainFlux(double chainLength) const {

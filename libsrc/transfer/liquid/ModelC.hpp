@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "core/Dictionary.hpp"
@@ -79,6 +80,8 @@ public:
     }
     /// 2 max_i h_i [m]: surface separation up to which films can touch and bridges form.
     double interactionRange(const core::Particles& particles) const;
+    /// The same over a host's films [m³] and radii [m] (LiquidTransfer::interactionRange).
+    double interactionRange(std::span<const double> films, std::span<const double> radii) const;
     /// q* = (1 − 1/N_p) c_f φ_mobile/2 of the steady flux through a static ordered chain of N_p
     /// touching particles, φ_mobile = 1 − √3/2 (Eq. 47, docs/physics.md §8).
     double chainFlux(double chainLength) const;

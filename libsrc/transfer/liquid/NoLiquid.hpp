@@ -1,6 +1,7 @@
 // Liquid model "none": dry particles, nothing is transferred.
 #pragma once
 
+#include <span>
 #include <string_view>
 
 #include "core/Dictionary.hpp"
@@ -34,6 +35,8 @@ public:
     double referenceFilm() const { return 0.0; }
     /// Nothing interacts beyond contact.
     double interactionRange(const core::Particles& particles) const;
+    /// The same over a host's films and radii (LiquidTransfer::interactionRange with a host).
+    double interactionRange(std::span<const double>, std::span<const double>) const { return 0.0; }
 
 private:
     Coefficients c_;
