@@ -1,6 +1,7 @@
 # Tests of transfer, mirroring libsrc/transfer: liquid/ and heat/.
 pendular_add_test_binary(transferTests
   SOURCES
+    TwoRankHostTest.cpp
     heat/HeatModelRegistryTest.cpp
     heat/HeatTransferTest.cpp
     liquid/BridgeRulesTest.cpp
