@@ -5,6 +5,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "cohesion/BridgeForce.hpp"
 #include "solver/PairScreening.hpp"
 
 namespace pendular::solver {
@@ -46,10 +47,9 @@ void BridgePass::run(const BridgePass& pass, const Input& in, const std::uint32_
                                         .ri = in.r[a],
                                         .rj = in.r[b],
                                         .normalVelocity = rv.dot(normal)};
-        const double fc = capillary(lane);
-        const double fv = viscous(lane);
-        if (fc == 0.0 && fv == 0.0) continue;
-        const Vec3 force = (fv - fc) * normal;
+        const cohesion::BridgeForce bridge = cohesion::BridgeForce::of(capillary, viscous, lane);
+        if (!bridge.acts()) continue;
+        const Vec3 force = bridge.normal() * normal;
         f[a] += force;
         if (b < ownEnd)
             f[b] -= force;
@@ -57,7 +57,7 @@ void BridgePass::run(const BridgePass& pass, const Input& in, const std::uint32_
             bf[b - ownEnd] -= force;
         if (sums) {
             sums->virial += d * force.transpose();
-            sums->capillary += fc;
+            sums->capillary += bridge.capillary;
             ++sums->bridges;
         }
     }

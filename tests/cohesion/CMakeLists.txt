@@ -2,6 +2,7 @@
 pendular_add_test_binary(cohesionTests
   SOURCES
     BridgeForceContextTest.cpp
+    BridgeForceTest.cpp
     BridgeForceParametersTest.cpp
     BridgeForceResolutionTest.cpp
     BridgeLaneTest.cpp

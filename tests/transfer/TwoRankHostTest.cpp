@@ -132,7 +132,8 @@ struct RankHost {
 static_assert(TransferHostType<SingleHost> && TransferHostType<RankHost>);
 
 // A rank's share of a System: its entries (owned, then ghosts: every other-rank particle of a
-// pair it owns a particle of) and the pairs with a particle it owns, in the global order.
+// pair it owns a particle of) and the pairs with a particle it owns, in the global order or
+// (reversed) in the opposite one.
 struct Rank {
     std::vector<std::uint32_t> global;  // per entry: the global index
     std::vector<std::uint32_t> first, second, globalPair;
@@ -141,7 +142,7 @@ struct Rank {
     std::size_t owned = 0;
 };
 
-Rank split(const System& s, int q) {
+Rank split(const System& s, int q, bool reversed) {
     Rank k;
     std::vector<std::int64_t> local(s.size(), -1);
     for (std::uint32_t i = 0; i < s.size(); ++i)
@@ -161,6 +162,11 @@ Rank split(const System& s, int q) {
         k.first.push_back(static_cast<std::uint32_t>(local[i]));
         k.second.push_back(static_cast<std::uint32_t>(local[j]));
         k.globalPair.push_back(static_cast<std::uint32_t>(p));
+    }
+    if (reversed) {
+        std::reverse(k.first.begin(), k.first.end());
+        std::reverse(k.second.begin(), k.second.end());
+        std::reverse(k.globalPair.begin(), k.globalPair.end());
     }
     for (const std::uint32_t g : k.global) {
         k.r.push_back(s.r[g]);
@@ -215,11 +221,12 @@ Outcome runSingle(const System& s, Pass&& pass) {
     return out;
 }
 
-// The same on two ranks, each in its own thread; the owners' values and the pairs' states of
-// both ranks (pairs with a ghost are computed twice, and must agree).
+// The same on two ranks, each in its own thread (rank 1's pairs in reverse order if asked);
+// the owners' values and the pairs' states of both ranks (pairs with a ghost are computed
+// twice).
 template <class Pass>
-std::array<Outcome, 2> runTwoRanks(const System& s, Pass&& pass) {
-    std::array<Rank, 2> ranks{split(s, 0), split(s, 1)};
+std::array<Outcome, 2> runTwoRanks(const System& s, Pass&& pass, bool reverseRank1 = false) {
+    std::array<Rank, 2> ranks{split(s, 0, false), split(s, 1, reverseRank1)};
     Exchange exchange;
     std::array<RankHost, 2> hosts{RankHost{0, &exchange, ranks[0].owned, {}},
                                   RankHost{1, &exchange, ranks[1].owned, {}}};
@@ -346,6 +353,50 @@ TEST(TwoRankHostTest, ModelCEqualsSingleHost) {
             c.referenceRadius = radius;
             expectSameAsSingleHost(lattice(), ModelC(c));
         }
+}
+
+// A rank whose list is in another order (as LAMMPS's is) adds each film's terms in another
+// order: the films and bridges agree with the single host to round-off, 1e-12 L_p,0 (40 steps
+// of up to ≈ 10 sub-steps, each adding ≈ 10 terms of at most L_p,0 into a film: ≈ 4000
+// roundings of 1.1e-16 relative, 4.4e-13 in the worst case; the exchange relaxes differences
+// rather than amplifying them). The pairs with a ghost still agree bit for bit across the
+// ranks: both compute them from the same owners' values.
+TEST(TwoRankHostTest, ModelCInAnotherPairOrderAgreesToRoundOff) {
+    ModelC::Coefficients c{.referenceFilm = lp0, .referenceTime = 2e-5};
+    c.rules = rules(BridgeRules::Lifetime::lian, BridgeRules::Sharing::sharedAmongBridges);
+    c.referenceRadius = radius;
+    const ModelC model(c);
+    const System s = lattice();
+    auto pass = [&](const auto& host, LiquidTransfer& liquid, HeatTransfer&, TransferParticles p,
+                    TransferPairs<LiquidPairState> pairs) {
+        liquid.apply(model, host, p, pairs, dt);
+    };
+    const Outcome one = runSingle(s, pass);
+    const auto two = runTwoRanks(s, pass, true);
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        EXPECT_NEAR(two[s.owner[i]].scalar[i], one.scalar[i], 1e-12 * lp0) << "particle " << i;
+        differing += two[s.owner[i]].scalar[i] != one.scalar[i] ? 1 : 0;
+    }
+    EXPECT_GT(differing, 0u) << "the order changed nothing: the case tests no order";
+    for (std::size_t p = 0; p < s.first.size(); ++p) {
+        const bool both = listedOn(s, p, 0) && listedOn(s, p, 1);
+        const int q = listedOn(s, p, 0) ? 0 : 1;
+        EXPECT_EQ(two[q].state[p].hasBridge, one.state[p].hasBridge) << "pair " << p;
+        EXPECT_NEAR(two[q].state[p].bridgeVolume, one.state[p].bridgeVolume, 1e-12 * lp0);
+        if (both) {
+            EXPECT_EQ(two[0].state[p].bridgeVolume, two[1].state[p].bridgeVolume) << p;
+            EXPECT_EQ(two[0].state[p].rateI, two[1].state[p].rateI) << p;
+        }
+    }
+    double start = 0.0, end = 0.0;
+    for (const double l : s.scalar) start += l;
+    for (std::size_t i = 0; i < s.size(); ++i) end += two[s.owner[i]].scalar[i];
+    for (std::size_t p = 0; p < s.first.size(); ++p) {
+        const auto& h = two[listedOn(s, p, 0) ? 0 : 1].state[p];
+        end += h.hasBridge ? h.bridgeVolume : 0.0;
+    }
+    EXPECT_NEAR(end, start, 1e-13 * start);
 }
 
 // The crowd's limit applies (so ModelB2EqualsSingleHost checks that the ghost copy of the
