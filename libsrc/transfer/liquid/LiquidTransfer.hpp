@@ -54,12 +54,14 @@ namespace pendular::transfer {
 /// ghost entries lists every pair of each particle it owns, so owners' results are complete;
 /// the pass calls Host::refreshGhosts where owners' per-particle values are final and the next
 /// part reads ghosts: the takings limits of the events (after they follow from the demands),
-/// n_b of B2's sharing (after counting; B2 and C), the films after the events (B1, B2, C), the
-/// first-stage films of every sub-step and the films after every sub-step. Decisions all ranks
-/// must share go through Host::globalMax: uniform radii (largest and smallest radius), whether
-/// any rank has B2 formations to share, λ_max, and so n_sub. Every rank makes the same calls in
-/// the same order, whatever its pairs. Statistics count a rank's own pairs (with pairs of
-/// ghosts listed twice over the ranks).
+/// n_b of sharedAmongBridges (B2, C; after counting), the films after the events (B1, B2, C),
+/// the first-stage films of every sub-step and the films after every sub-step. Decisions all
+/// ranks must share go through Host::globalMax: uniform radii (largest and smallest radius),
+/// whether any rank has B2 formations to share, λ_max, and so n_sub. Every rank makes the same
+/// calls in the same order, whatever its pairs, so every rank must run every step. On entry,
+/// ghosts hold their owners' positions, radii and films, and a pair listed on two ranks the same
+/// state on both (as the pass leaves it). Statistics count a rank's own pairs (a pair with a
+/// ghost on each of its two ranks).
 ///
 /// Speed: candidate pairs are classified in one pass (on up to list.threads() threads), and
 /// events and exchange then run over compact lists. The candidates are every listed pair, or
