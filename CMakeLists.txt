@@ -54,6 +54,26 @@ if(PENDULAR_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 
+# pendular-lammps (libsrc/lammps, applications/pendularLammps): pendular's transfer styles in
+# LAMMPS. On by default, built when LAMMPS is found (Debian: lammps liblammps-dev libfmt-dev,
+# which Allwmake installs); without it everything else builds, and this says why.
+option(PENDULAR_LAMMPS "Build pendular-lammps, LAMMPS with pendular's styles" ON)
+set(PENDULAR_WITH_LAMMPS OFF)
+if(PENDULAR_LAMMPS)
+  find_package(LAMMPS QUIET)
+  find_path(PENDULAR_FMT_INCLUDE_DIR fmt/format.h)
+  if(LAMMPS_FOUND AND TARGET LAMMPS::lammps AND PENDULAR_FMT_INCLUDE_DIR)
+    set(PENDULAR_WITH_LAMMPS ON)
+    message(STATUS "pendular-lammps: building against LAMMPS in ${LAMMPS_DIR}")
+  else()
+    message(STATUS "pendular-lammps: NOT built: LAMMPS (find_package(LAMMPS)) or fmt's headers "
+                   "not found; install lammps liblammps-dev libfmt-dev (Debian), or give "
+                   "-DLAMMPS_DIR=<dir of LAMMPSConfig.cmake>; -DPENDULAR_LAMMPS=OFF skips it")
+  endif()
+else()
+  message(STATUS "pendular-lammps: not built (PENDULAR_LAMMPS=OFF)")
+endif()
+
 # One interface target carries the warning set.
 add_library(pendular_warnings INTERFACE)
 target_compile_options(pendular_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -10,3 +10,10 @@ add_executable(regimeMap regimeMap/regimeMap.cpp)
 target_link_libraries(regimeMap PRIVATE pendularSweep pendular_warnings)
 
 install(TARGETS ${pendular_applications} regimeMap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# pendular-lammps: LAMMPS with pendular's styles (libsrc/lammps), when LAMMPS is found.
+if(PENDULAR_WITH_LAMMPS)
+  add_executable(pendular-lammps pendularLammps/pendularLammps.cpp)
+  target_link_libraries(pendular-lammps PRIVATE pendularLammps pendular_warnings)
+  install(TARGETS pendular-lammps RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -3,7 +3,8 @@
 # pendularSweep (libsrc/sweep, for regimeMap). Each concern folder adds its own explicit source
 # list with target_sources. pendular and pendularIO are installed for other projects
 # (find_package(pendular): pendular::pendular, pendular::pendularIO, also the names inside this
-# tree); pendularAnalysis and pendularSweep only as the runtime of the installed tools.
+# tree); pendularAnalysis and pendularSweep only as the runtime of the installed tools; and
+# pendularLammps (libsrc/lammps, with PENDULAR_LAMMPS) the styles of pendular-lammps.
 add_library(pendular SHARED)
 add_library(pendular::pendular ALIAS pendular)
 target_include_directories(pendular PUBLIC
@@ -38,6 +39,9 @@ add_subdirectory(io)
 add_subdirectory(run)
 add_subdirectory(sweep)
 add_subdirectory(analysis)
+if(PENDULAR_WITH_LAMMPS)
+  add_subdirectory(lammps)
+endif()
 
 # 0.x: every minor version may change the binary interface. "$ORIGIN": an installed library
 # finds the others beside it.
@@ -52,10 +56,11 @@ install(TARGETS pendular pendularIO EXPORT pendularTargets
 install(TARGETS pendularAnalysis pendularSweep LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The public headers of pendular and pendularIO, in the layout of this folder. The H5*.hpp
 # helpers and VtkErrorScope.hpp include HDF5's and VTK's headers, which pendularIO keeps
-# private, and are used only inside it; analysis/ and sweep/ belong to libraries not exported.
+# private, and are used only inside it; analysis/, sweep/ and lammps/ belong to libraries not
+# exported.
 install(DIRECTORY ./ DESTINATION ${PENDULAR_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp"
         PATTERN "H5*.hpp" EXCLUDE PATTERN "VtkErrorScope.hpp" EXCLUDE
-        PATTERN "analysis" EXCLUDE PATTERN "sweep" EXCLUDE)
+        PATTERN "analysis" EXCLUDE PATTERN "sweep" EXCLUDE PATTERN "lammps" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/include/core/Version.hpp
         DESTINATION ${PENDULAR_INSTALL_INCLUDEDIR}/core)

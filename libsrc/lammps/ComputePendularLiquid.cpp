@@ -1,0 +1,121 @@
+// compute ID group pendular/liquid FIX-ID (docs/lammps.md).
+#include "lammps/ComputePendularLiquid.hpp"
+
+#include <atom.h>
+#include <domain.h>
+#include <error.h>
+#include <group.h>
+#include <modify.h>
+#include <update.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "lammps/FixPendularLiquid.hpp"
+#include "lammps/StyleKeywords.hpp"
+
+namespace pendular::lammps {
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr const char* style = "compute pendular/liquid";
+}
+
+ComputePendularLiquid::ComputePendularLiquid(LAMMPS* lmp, int narg, char** arg)
+    : Compute(lmp, narg, arg) {
+    if (narg < 4 || (narg - 4) % 2 != 0)
+        error->all(FLERR, std::string(style) +
+                              ": expected the ID of a pendular/liquid fix, then keyword value "
+                              "pairs (compute ID group pendular/liquid FIX-ID [volume V])");
+    fixId_ = arg[3];
+    StyleKeywords dict(style);
+    dict.define("volume", "compute.volume");
+    try {
+        for (int a = 4; a < narg; a += 2) dict.set(arg[a], arg[a + 1]);
+        volume_ = dict.getReal("compute.volume", 0.0, core::Range::nonNegative());
+    } catch (const std::invalid_argument& e) {
+        error->all(FLERR, std::string(e.what()));
+    }
+    fix_ = findFix();
+    vector_flag = 1;
+    size_vector = size;
+    extvector = 0;
+    vector = new double[size]();
+}
+
+ComputePendularLiquid::~ComputePendularLiquid() { delete[] vector; }
+
+FixPendularLiquid* ComputePendularLiquid::findFix() const {
+    const int i = modify->find_fix(fixId_);
+    if (i < 0)
+        error->all(FLERR, std::string(style) + ": fix ID " + fixId_ +
+                              " does not exist (define the pendular/liquid fix first)");
+    auto* f = dynamic_cast<FixPendularLiquid*>(modify->fix[i]);
+    if (!f)
+        error->all(FLERR, std::string(style) + ": fix " + fixId_ + " is of style " +
+                              modify->fix[i]->style + ", not pendular/liquid");
+    return f;
+}
+
+void ComputePendularLiquid::init() { fix_ = findFix(); }
+
+void ComputePendularLiquid::compute_vector() {
+    invoked_vector = update->ntimestep;
+    const int nlocal = atom->nlocal;
+    const int* mask = atom->mask;
+    const int fixBit = group->bitmask[fix_->igroup];
+    double** x = atom->x;
+    double** v = atom->v;
+    const double* r = atom->radius;
+    const auto film = fix_->films();
+    const auto& slots = fix_->pairSlots();
+    const auto state = fix_->pairState();
+
+    // Local sums: films, bridges, N_p, contacts, bridges holding liquid, q_cond, q_conv.
+    double s[13] = {};
+    for (int i = 0; i < nlocal; ++i) {
+        if (!(mask[i] & fixBit)) continue;
+        s[0] += film[static_cast<std::size_t>(i)];
+        s[2] += 1.0;
+        for (int c = 0; c < 3; ++c) s[10 + c] += film[static_cast<std::size_t>(i)] * v[i][c];
+    }
+    for (std::size_t k = 0; k < state.size(); ++k) {
+        if (!fix_->countsPair(k)) continue;
+        const int i = static_cast<int>(slots.first[k]), j = static_cast<int>(slots.second[k]);
+        const auto& p = state[k];
+        if (p.hasBridge) s[1] += p.bridgeVolume;
+        if (p.hasBridge && p.bridgeVolume > 0.0) s[4] += 1.0;
+        double d[3], d2 = 0.0;
+        for (int c = 0; c < 3; ++c) {
+            d[c] = x[i][c] - x[j][c];
+            d2 += d[c] * d[c];
+        }
+        if (std::sqrt(d2) < r[i] + r[j]) s[3] += 1.0;
+        const double half = 0.5 * (p.rateI - p.rateJ);
+        for (int c = 0; c < 3; ++c) s[7 + c] += half * d[c];
+    }
+    double g[13];
+    MPI_Allreduce(s, g, 13, MPI_DOUBLE, MPI_SUM, world);
+
+    const FixPendularLiquid::Books b = fix_->books();
+    const double volume = volume_ > 0.0 ? volume_ : domain->xprd * domain->yprd * domain->zprd;
+    const double total = g[0] + g[1];
+    const double scale =
+        std::max({b.initial + b.injected, fix_->referenceFilm(fix_->referenceRadius()), 1e-300});
+    vector[0] = g[0];
+    vector[1] = g[1];
+    vector[2] = b.injected;
+    vector[3] = b.removed;
+    vector[4] = std::abs(total - (b.initial + b.injected - b.removed)) / scale;
+    vector[5] = g[2] > 0.0 ? 2.0 * g[3] / g[2] : 0.0;
+    vector[6] = g[2] > 0.0 ? 2.0 * g[4] / g[2] : 0.0;
+    for (int c = 0; c < 3; ++c) {
+        vector[7 + c] = g[7 + c] / volume;
+        vector[10 + c] = g[10 + c] / volume;
+    }
+}
+
+}  // namespace pendular::lammps

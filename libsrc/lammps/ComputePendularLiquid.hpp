@@ -1,0 +1,43 @@
+// compute ID group pendular/liquid FIX-ID: the global books, coordination and fluxes of a
+// pendular/liquid fix, for thermo_style and fix ave/time.
+#pragma once
+
+#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
+
+#include <compute.h>
+
+#include <string>
+
+namespace pendular::lammps {
+
+class FixPendularLiquid;
+
+/// Global vector (docs/lammps.md), over the fix's group, summed over all ranks with every pair
+/// counted once (a pair with atoms on two ranks where its lower-tag atom is owned):
+///  1 film liquid Σ L_i [m³]; 2 bridge liquid Σ V_b [m³]; 3 injected and 4 removed by the
+///  reservoirs since the first run [m³]; 5 the balance error |total − (initial + injected −
+///  removed)| / max(initial + injected, L_p,0), as pendular reports it; 6 Z_c = 2 N_contacts/N_p
+///  (surfaces overlap); 7 Z_b = 2 N_bridges/N_p (bridges holding liquid); 8–10 q_cond =
+///  (1/V) Σ_pairs ½ (Q_i − Q_j) (x_i − x_j) [m²/s] with Q the rates of the last step
+///  (docs/physics.md §6); 11–13 q_conv = (1/V) Σ_i L_i v_i [m²/s]. V: keyword volume, default
+///  the box volume.
+class ComputePendularLiquid : public LAMMPS_NS::Compute {
+public:
+    static constexpr const char* styleName = "pendular/liquid";
+    static constexpr int size = 13;
+
+    ComputePendularLiquid(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+    ~ComputePendularLiquid() override;
+
+    void init() override;
+    void compute_vector() override;
+
+private:
+    FixPendularLiquid* findFix() const;
+
+    std::string fixId_;
+    double volume_ = 0.0;  // 0: the box volume
+    FixPendularLiquid* fix_ = nullptr;
+};
+
+}  // namespace pendular::lammps

@@ -1,0 +1,36 @@
+// pendular's LAMMPS styles, registered into a LAMMPS instance.
+#include "lammps/StyleRegistration.hpp"
+
+#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
+
+#include <lammps.h>
+#include <modify.h>
+
+#include "lammps/ComputePendularLiquid.hpp"
+#include "lammps/FixPendularLiquid.hpp"
+
+namespace pendular::lammps {
+
+namespace {
+template <class F>
+LAMMPS_NS::Fix* createFix(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
+    return new F(lmp, narg, arg);
+}
+template <class C>
+LAMMPS_NS::Compute* createCompute(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
+    return new C(lmp, narg, arg);
+}
+}  // namespace
+
+void registerStyles(LAMMPS_NS::LAMMPS* lmp) {
+    (*lmp->modify->fix_map)[FixPendularLiquid::styleName] = &createFix<FixPendularLiquid>;
+    (*lmp->modify->compute_map)[ComputePendularLiquid::styleName] =
+        &createCompute<ComputePendularLiquid>;
+}
+
+std::vector<std::string> styleNames() {
+    return {std::string("fix ") + FixPendularLiquid::styleName,
+            std::string("compute ") + ComputePendularLiquid::styleName};
+}
+
+}  // namespace pendular::lammps
