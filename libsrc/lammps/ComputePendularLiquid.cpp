@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include "lammps/FixPendularLiquid.hpp"
@@ -21,17 +22,17 @@ namespace pendular::lammps {
 using namespace LAMMPS_NS;
 
 namespace {
-constexpr const char* style = "compute pendular/liquid";
+constexpr const char* styleWords = "compute pendular/liquid";
 }
 
 ComputePendularLiquid::ComputePendularLiquid(LAMMPS* lmp, int narg, char** arg)
     : Compute(lmp, narg, arg) {
     if (narg < 4 || (narg - 4) % 2 != 0)
-        error->all(FLERR, std::string(style) +
+        error->all(FLERR, std::string(styleWords) +
                               ": expected the ID of a pendular/liquid fix, then keyword value "
                               "pairs (compute ID group pendular/liquid FIX-ID [volume V])");
     fixId_ = arg[3];
-    StyleKeywords dict(style);
+    StyleKeywords dict(styleWords);
     dict.define("volume", "compute.volume");
     try {
         for (int a = 4; a < narg; a += 2) dict.set(arg[a], arg[a + 1]);
@@ -51,11 +52,11 @@ ComputePendularLiquid::~ComputePendularLiquid() { delete[] vector; }
 FixPendularLiquid* ComputePendularLiquid::findFix() const {
     const int i = modify->find_fix(fixId_);
     if (i < 0)
-        error->all(FLERR, std::string(style) + ": fix ID " + fixId_ +
+        error->all(FLERR, std::string(styleWords) + ": fix ID " + fixId_ +
                               " does not exist (define the pendular/liquid fix first)");
     auto* f = dynamic_cast<FixPendularLiquid*>(modify->fix[i]);
     if (!f)
-        error->all(FLERR, std::string(style) + ": fix " + fixId_ + " is of style " +
+        error->all(FLERR, std::string(styleWords) + ": fix " + fixId_ + " is of style " +
                               modify->fix[i]->style + ", not pendular/liquid");
     return f;
 }
@@ -76,9 +77,12 @@ void ComputePendularLiquid::compute_vector() {
 
     // Local sums: films, bridges, N_p, contacts, bridges holding liquid, q_cond, q_conv.
     double s[13] = {};
+    double minimum[2] = {std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::infinity()};
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & fixBit)) continue;
         s[0] += film[static_cast<std::size_t>(i)];
+        minimum[0] = std::min(minimum[0], film[static_cast<std::size_t>(i)]);
         s[2] += 1.0;
         for (int c = 0; c < 3; ++c) s[10 + c] += film[static_cast<std::size_t>(i)] * v[i][c];
     }
@@ -86,7 +90,10 @@ void ComputePendularLiquid::compute_vector() {
         if (!fix_->countsPair(k)) continue;
         const int i = static_cast<int>(slots.first[k]), j = static_cast<int>(slots.second[k]);
         const auto& p = state[k];
-        if (p.hasBridge) s[1] += p.bridgeVolume;
+        if (p.hasBridge) {
+            s[1] += p.bridgeVolume;
+            minimum[1] = std::min(minimum[1], p.bridgeVolume);
+        }
         if (p.hasBridge && p.bridgeVolume > 0.0) s[4] += 1.0;
         double d[3], d2 = 0.0;
         for (int c = 0; c < 3; ++c) {
@@ -99,6 +106,8 @@ void ComputePendularLiquid::compute_vector() {
     }
     double g[13];
     MPI_Allreduce(s, g, 13, MPI_DOUBLE, MPI_SUM, world);
+    double smallest[2];
+    MPI_Allreduce(minimum, smallest, 2, MPI_DOUBLE, MPI_MIN, world);
 
     const FixPendularLiquid::Books b = fix_->books();
     const double volume = volume_ > 0.0 ? volume_ : domain->xprd * domain->yprd * domain->zprd;
@@ -116,6 +125,8 @@ void ComputePendularLiquid::compute_vector() {
         vector[7 + c] = g[7 + c] / volume;
         vector[10 + c] = g[10 + c] / volume;
     }
+    vector[13] = std::isfinite(smallest[0]) ? smallest[0] : 0.0;
+    vector[14] = std::isfinite(smallest[1]) ? smallest[1] : 0.0;
 }
 
 }  // namespace pendular::lammps

@@ -32,7 +32,7 @@ using namespace LAMMPS_NS;
 
 namespace {
 
-constexpr const char* style = "fix pendular/liquid";
+constexpr const char* styleWords = "fix pendular/liquid";
 constexpr int outputColumns = 4;
 constexpr double bridgeFlag = 1.0, contactFlag = 2.0;
 
@@ -71,7 +71,7 @@ int partnerCapacity(int narg, char** arg) {
 }
 
 std::string withStyle(const std::string& message) {
-    return message.rfind(style, 0) == 0 ? message : std::string(style) + ": " + message;
+    return message.rfind(styleWords, 0) == 0 ? message : std::string(styleWords) + ": " + message;
 }
 
 }  // namespace
@@ -79,19 +79,22 @@ std::string withStyle(const std::string& message) {
 FixPendularLiquid::FixPendularLiquid(LAMMPS* lmp, int narg, char** arg)
     : Fix(lmp, narg, arg), partners_(1) {
     if (narg < 4 || (narg - 3) % 2 != 0)
-        fail("expected keyword value pairs after the style (fix ID group pendular/liquid "
-             "model A|B1|B2|C epsilon value ...)");
+        fail(
+            "expected keyword value pairs after the style (fix ID group pendular/liquid "
+            "model A|B1|B2|C epsilon value ...)");
     if (!atom->radius_flag)
-        fail("atom_style has no per-atom radius (use atom_style sphere): films and bridges are "
-             "sized by the radius");
+        fail(
+            "atom_style has no per-atom radius (use atom_style sphere): films and bridges are "
+            "sized by the radius");
     if (!atom->tag_enable) fail("atoms must have IDs: bridges are stored by partner ID");
     if (std::strcmp(update->unit_style, "si") != 0)
         fail(std::string("units ") + update->unit_style +
              " is not supported (allowed: si): pendular's models take lengths in m, times in s "
              "and volumes in m^3");
     if (force->newton_pair)
-        fail("requires newton_pair off (newton off): then every rank lists every pair of its own "
-             "atoms and owned films need no reverse communication");
+        fail(
+            "requires newton_pair off (newton off): then every rank lists every pair of its own "
+            "atoms and owned films need no reverse communication");
     const int capacity = partnerCapacity(narg, arg);
     if (capacity < 0) fail("maxPartners must be an integer (allowed: 1 <= value <= 1000)");
     partners_ = AtomBridges(capacity);
@@ -123,12 +126,10 @@ FixPendularLiquid::~FixPendularLiquid() {
     memory->destroy(output_);
 }
 
-void FixPendularLiquid::fail(const std::string& text) const {
-    error->all(FLERR, withStyle(text));
-}
+void FixPendularLiquid::fail(const std::string& text) const { error->all(FLERR, withStyle(text)); }
 
 void FixPendularLiquid::readKeywords(int narg, char** arg) {
-    StyleKeywords dict(style);
+    StyleKeywords dict(styleWords);
     for (const auto& [keyword, key] : modelKeywords) dict.define(keyword, key);
     double shearRate = 0.0, diameter = 0.0;
     bool shearGiven = false;
@@ -145,7 +146,7 @@ void FixPendularLiquid::readKeywords(int narg, char** arg) {
                 dict.set(k, v);
                 continue;
             }
-            StyleKeywords one(style);  // the fix's own keywords, with the same messages
+            StyleKeywords one(styleWords);  // the fix's own keywords, with the same messages
             one.define(k, "fix." + k);
             one.set(k, v);
             if (k == "shearRate") {
@@ -175,9 +176,9 @@ void FixPendularLiquid::readKeywords(int narg, char** arg) {
     } catch (const std::invalid_argument& e) {
         fail(e.what());
     }
-    for (const std::string& id : {wetInitial_, wetRegionId_, dryRegionId_})
-        if (!id.empty() && domain->find_region(id) < 0)
-            fail("region " + id + " does not exist (define it before the fix)");
+    (void)regionIndex("wet", wetInitial_);
+    (void)regionIndex("wetRegion", wetRegionId_);
+    (void)regionIndex("dryRegion", dryRegionId_);
     if (!filmVariable_.empty()) {
         const int v = input->variable->find(filmVariable_.c_str());
         if (v < 0) fail("film variable " + filmVariable_ + " does not exist");
@@ -195,16 +196,16 @@ void FixPendularLiquid::readKeywords(int narg, char** arg) {
             }
         MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
         if (global[1] == 0.0)
-            fail("the group has no atoms to take the reference diameter from: give keyword "
-                 "diameter (allowed: 0 < value)");
+            fail(
+                "the group has no atoms to take the reference diameter from: give keyword "
+                "diameter (allowed: 0 < value)");
         diameter = global[0] / global[1];
     }
     referenceRadius_ = 0.5 * diameter;
 
     try {
-        const transfer::LiquidContext context{.shearRate = shearRate,
-                                              .diameter = diameter,
-                                              .effectiveRadius = referenceRadius_};
+        const transfer::LiquidContext context{
+            .shearRate = shearRate, .diameter = diameter, .effectiveRadius = referenceRadius_};
         context.validate();
         model_ = transfer::LiquidModelRegistry::create(dict, context);
         modelName_ = std::string(transfer::LiquidModelRegistry::nameOf(model_));
@@ -234,7 +235,7 @@ double FixPendularLiquid::referenceFilm(double radius) const {
 int FixPendularLiquid::regionIndex(const std::string& keyword, const std::string& id) const {
     if (id.empty()) return -1;
     const int r = domain->find_region(id);
-    if (r < 0) fail("region " + id + " of keyword " + keyword + " does not exist");
+    if (r < 0) fail(keyword + " " + id + ": region " + id + " does not exist (define it first)");
     return r;
 }
 
@@ -245,16 +246,13 @@ void FixPendularLiquid::setInitialFilms() {
         const int v = input->variable->find(filmVariable_.c_str());
         input->variable->compute_atom(v, igroup, relative.data(), 1, 0);
     }
-    Region* wet = nullptr;
-    if (!wetInitial_.empty()) {
-        wet = domain->regions[regionIndex("wet", wetInitial_)];
-        wet->prematch();
-    }
+    const int wet = regionIndex("wet", wetInitial_);
+    if (wet >= 0) domain->regions[wet]->prematch();
     int bad = 0;
     for (int i = 0; i < nlocal; ++i) {
         if (!(atom->mask[i] & groupbit)) continue;
         double f = relative[static_cast<std::size_t>(i)];
-        if (wet && wet->match(atom->x[i][0], atom->x[i][1], atom->x[i][2])) f = 1.0;
+        if (wet >= 0 && inRegion(wet, i)) f = 1.0;
         if (!std::isfinite(f) || f < 0.0) ++bad;
         film_[i] = f * referenceFilm(atom->radius[i]);
     }
@@ -269,12 +267,14 @@ int FixPendularLiquid::setmask() { return FixConst::POST_NEIGHBOR | FixConst::EN
 
 void FixPendularLiquid::init() {
     if (force->newton_pair)
-        fail("requires newton_pair off (newton off): then every rank lists every pair of its own "
-             "atoms and owned films need no reverse communication");
+        fail(
+            "requires newton_pair off (newton off): then every rank lists every pair of its own "
+            "atoms and owned films need no reverse communication");
     if (!force->pair || !force->pair_match("gran", 0))
-        fail(std::string("requires a granular pair style (pair_style granular or gran/*), whose "
-                         "neighbour list reaches every touching pair by the radii; pair style is ") +
-             (force->pair_style ? force->pair_style : "none"));
+        fail(
+            std::string("requires a granular pair style (pair_style granular or gran/*), whose "
+                        "neighbour list reaches every touching pair by the radii; pair style is ") +
+            (force->pair_style ? force->pair_style : "none"));
     if (std::strcmp(update->unit_style, "si") != 0)
         fail(std::string("units ") + update->unit_style + " is not supported (allowed: si)");
     wetRegion_ = regionIndex("wetRegion", wetRegionId_);
@@ -412,9 +412,9 @@ void FixPendularLiquid::storePairs() {
         const transfer::LiquidPairState& s = state_[k];
         if (!s.carriesTransferState()) continue;
         const int i = static_cast<int>(first_[k]), j = static_cast<int>(second_[k]);
-        AtomBridges::Entry e{0.0, s.bridgeVolume, s.bridgeRatio,
-                             (s.hasBridge ? bridgeFlag : 0.0) +
-                                 (s.transferContact ? contactFlag : 0.0)};
+        AtomBridges::Entry e{
+            0.0, s.bridgeVolume, s.bridgeRatio,
+            (s.hasBridge ? bridgeFlag : 0.0) + (s.transferContact ? contactFlag : 0.0)};
         if (i < nlocal) {
             e.partner = static_cast<double>(tag[j]);
             overflow += !partners_.add(i, e);
@@ -431,15 +431,21 @@ void FixPendularLiquid::storePairs() {
              " bridges and touching films: raise maxPartners");
 }
 
+bool FixPendularLiquid::inRegion(int regionIndex, int i) const {
+    // Regions see the atom in the box: between re-neighbourings an owned atom may have left it
+    // through a periodic face (its image inside is where the region must find it).
+    double p[3] = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+    domain->remap(p);
+    return domain->regions[regionIndex]->match(p[0], p[1], p[2]);
+}
+
 void FixPendularLiquid::applyReservoirs() {
     const int nlocal = atom->nlocal;
-    double** x = atom->x;
     auto reset = [&](int regionIndex, bool wet) {
         if (regionIndex < 0) return;
-        Region* r = domain->regions[regionIndex];
-        r->prematch();
+        domain->regions[regionIndex]->prematch();
         for (int i = 0; i < nlocal; ++i) {
-            if (!(atom->mask[i] & groupbit) || !r->match(x[i][0], x[i][1], x[i][2])) continue;
+            if (!(atom->mask[i] & groupbit) || !inRegion(regionIndex, i)) continue;
             const double target = wet ? referenceFilm(atom->radius[i]) : 0.0;
             const double change = target - film_[i];
             if (change > 0.0)
@@ -452,14 +458,19 @@ void FixPendularLiquid::applyReservoirs() {
     reset(wetRegion_, true);
     reset(dryRegion_, false);
     if (dryRegion_ < 0 || !dryBridges_) return;
-    Region* dry = domain->regions[dryRegion_];
+    // Which atoms are dry is decided by their owners and sent to the ghosts, so that both
+    // ranks of a straddling bridge (and both slots of a pair listed twice through periodic
+    // images) empty it alike.
+    const int nall = nlocal + atom->nghost;
+    dry_.assign(static_cast<std::size_t>(nall), 0.0);
+    for (int i = 0; i < nlocal; ++i)
+        if (inRegion(dryRegion_, i)) dry_[static_cast<std::size_t>(i)] = 1.0;
+    forwardToGhosts(dry_.data());
     bool changed = false;
     for (std::size_t k = 0; k < state_.size(); ++k) {
         transfer::LiquidPairState& s = state_[k];
         if (!s.hasBridge || s.bridgeVolume == 0.0) continue;
-        const double* xi = x[first_[k]];
-        const double* xj = x[second_[k]];
-        if (!dry->match(xi[0], xi[1], xi[2]) && !dry->match(xj[0], xj[1], xj[2])) continue;
+        if (dry_[first_[k]] == 0.0 && dry_[second_[k]] == 0.0) continue;
         if (countsPair(k)) removed_ += s.bridgeVolume;
         s.bridgeVolume = 0.0;
         changed = true;

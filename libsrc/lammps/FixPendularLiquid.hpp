@@ -1,8 +1,6 @@
 // fix ID group pendular/liquid: pendular's liquid transfer (models A, B1, B2, C) on LAMMPS atoms.
 #pragma once
 
-#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
-
 #include <fix.h>
 
 #include <cstdint>
@@ -12,6 +10,7 @@
 #include <vector>
 
 #include "lammps/AtomBridges.hpp"
+#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
 #include "transfer/TransferHost.hpp"
 #include "transfer/liquid/LiquidModel.hpp"
 #include "transfer/liquid/LiquidTransfer.hpp"
@@ -91,6 +90,8 @@ private:
     void buildPairs();
     /// The per-atom partners from the per-pair array (after each transfer step).
     void storePairs();
+    /// Whether owned atom i lies in the region (its position mapped into the periodic box).
+    bool inRegion(int regionIndex, int i) const;
     void applyReservoirs();
     void fillOutputs();
     double totalLiquid() const;  // films + bridges over all ranks
@@ -110,6 +111,7 @@ private:
     std::string wetRegionId_, dryRegionId_;
     int wetRegion_ = -1, dryRegion_ = -1;
     bool dryBridges_ = true;
+    std::vector<double> dry_;  // per atom (owned and ghosts): 1 in the dry region
 
     // Per atom: films [m³], partners, the output columns.
     double* film_ = nullptr;

@@ -1,13 +1,12 @@
 // pendular's LAMMPS styles, registered into a LAMMPS instance.
 #include "lammps/StyleRegistration.hpp"
 
-#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
-
 #include <lammps.h>
 #include <modify.h>
 
 #include "lammps/ComputePendularLiquid.hpp"
 #include "lammps/FixPendularLiquid.hpp"
+#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
 
 namespace pendular::lammps {
 

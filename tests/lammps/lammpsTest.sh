@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# pendular-lammps end to end (docs/lammps.md): the closed forms of the frozen chain (Eqs. 45,
+# 47, with staticBed's tolerances), conservation of liquid in a sheared bed on 1-3 ranks,
+# restart, bad input. Usage: lammpsTest.sh <bin dir> <case> [ranks]
+#   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | restart-C | badInput
+set -euo pipefail
+bin=$1 case=$2 np=${3:-1}
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "lammpsTest $case (np $np): $*" >&2; exit 1; }
+cd "$work"
+
+run() {  # run <input> [-var name value ...]: pendular-lammps on np ranks, output in log.out
+    local input=$1
+    shift
+    if [ "$np" = 1 ]; then
+        "$bin/pendular-lammps" -in "$here/cases/$input" -log none -nocite "$@" > log.out 2>&1
+    else
+        mpirun --allow-run-as-root --oversubscribe -np "$np" "$bin/pendular-lammps" \
+            -in "$here/cases/$input" -log none -nocite "$@" > log.out 2>&1
+    fi
+}
+
+# The columns of the thermo lines of the last run (between "Step" and "Loop time").
+thermoRows() { awk '/^ *Step /{on=1; next} /^Loop time/{on=0} on && $1 ~ /^[0-9]+$/' log.out; }
+
+phi=$(awk 'BEGIN { printf "%.17g", 1 - sqrt(3) / 2 }')  # phi_mobile of equal spheres (Eq. 22)
+
+case $case in
+chain-*)
+    IFS=- read -r _ model n <<< "$case"
+    run chain.in -var N "$n" -var model "$model" -var steps 50000 || {
+        cat log.out; fail "pendular-lammps failed"; }
+    line=$(grep '^RESULT' log.out) || { cat log.out; fail "no RESULT line"; }
+    echo "$line"
+    read -r _ _ q _ zc _ zb _ balance _ minFilm _ minBridge <<< "$line"
+    # Eq. 45 (A): q* = 1 - 1/N; Eq. 47 (C, c_f = 1): q* = (1 - 1/N) phi/2. Within 1 %, as
+    # tests/applications/StaticBedTest.cpp checks staticBed's chain.
+    if [ "$model" = A ]; then expected=$(awk -v n="$n" 'BEGIN { printf "%.17g", 1 - 1 / n }')
+    else expected=$(awk -v n="$n" -v p="$phi" 'BEGIN { printf "%.17g", (1 - 1 / n) * p / 2 }'); fi
+    awk -v q="$q" -v e="$expected" 'BEGIN { d = q - e; if (d < 0) d = -d; exit !(d <= 0.01 * e) }' ||
+        fail "q* = $q, expected $expected within 1 %"
+    # Contacts: the N - 1 neighbour pairs, Z_c = 2 (N - 1)/N; bridges (C) the same pairs.
+    zexp=$(awk -v n="$n" 'BEGIN { printf "%.17g", 2 * (n - 1) / n }')
+    awk -v z="$zc" -v e="$zexp" 'BEGIN { d = z - e; if (d < 0) d = -d; exit !(d <= 1e-12) }' ||
+        fail "Z_c = $zc, expected $zexp"
+    if [ "$model" = C ]; then zbexp=$zexp; else zbexp=0; fi
+    awk -v z="$zb" -v e="$zbexp" 'BEGIN { d = z - e; if (d < 0) d = -d; exit !(d <= 1e-12) }' ||
+        fail "Z_b = $zb, expected $zbexp"
+    awk -v b="$balance" 'BEGIN { exit !(b < 1e-12) }' || fail "balance error $balance"
+    awk -v f="$minFilm" -v b="$minBridge" 'BEGIN { exit !(f >= 0 && b >= 0) }' ||
+        fail "a negative volume: film $minFilm, bridge $minBridge"
+    ;;
+conservation-*)
+    model=${case#conservation-}
+    if [ "$model" = C ]; then keys="model C epsilon 1e-3 Gamma 0.1 shearRate 250"
+    else keys="model $model epsilon 1e-3"; fi
+    run shear.in -var keys "$keys" -var res "wetRegion wet dryRegion dry" -var steps 2000 \
+        -var tag shear || { cat log.out; fail "pendular-lammps failed"; }
+    thermoRows > rows
+    [ "$(wc -l < rows)" -ge 100 ] || { cat log.out; fail "no thermo rows"; }
+    # Columns: step films bridges injected removed balance Z_b minFilm minBridge.
+    awk '{ if ($6 > b) b = $6; if ($8 < f) f = $8; if ($9 < v) v = $9; if ($7 > z) z = $7;
+           if ($4 > inj) inj = $4; if ($5 > rem) rem = $5 }
+         END { printf "max balance error %.3e, max Z_b %g, min film %g, min bridge %g, " \
+               "injected %g, removed %g\n", b, z, f, v, inj, rem }' rows
+    awk '$6 > 1e-12 { print; bad = 1 } END { exit bad }' rows ||
+        fail "balance error above 1e-12 relative"
+    awk '$8 < 0 || $9 < 0 { print; bad = 1 } END { exit bad }' rows || fail "a negative volume"
+    # Not a trivial case: liquid was injected and removed by the reservoirs, and (B2, C)
+    # bridges existed.
+    awk '{ if ($4 > inj) inj = $4; if ($5 > rem) rem = $5; if ($7 > z) z = $7 }
+         END { exit !(inj > 0 && rem > 0 && z > 0.5) }' rows ||
+        fail "nothing happened (no injection, removal or bridges)"
+    ;;
+restart-*)
+    model=${case#restart-}
+    keys="model $model epsilon 1e-3 Gamma 0.1 shearRate 250"
+    run shear.in -var keys "$keys" -var res "dryBridges yes" -var steps 500 -var tag shear || {
+        cat log.out; fail "pendular-lammps failed"; }
+    run restart.in -var keys "$keys" -var res "dryBridges yes" -var tag shear || {
+        cat log.out; fail "pendular-lammps failed on the restart"; }
+    sed -n '/ITEM: ATOMS/,$p' shear.before > before
+    sed -n '/ITEM: ATOMS/,$p' shear.after > after
+    [ "$(wc -l < before)" = 126 ] || fail "the dump has $(wc -l < before) lines, not 126"
+    awk 'NR > 1 && $4 > 0 { n++ } END { exit !(n > 0) }' before || fail "no bridges to restore"
+    diff before after > /dev/null || { diff before after | head; fail "restart changed atoms"; }
+    echo "every film and bridge restored ($(awk 'NR > 1 { n += $4 } END { print n / 2 }' before) bridges)"
+    ;;
+badInput)
+    # name | -var settings | what the message must contain
+    status=0
+    while IFS='|' read -r name vars expected; do
+        [ -n "$name" ] || continue
+        eval "set -- $vars"
+        if run bad.in "$@"; then
+            echo "$name: accepted"; status=1; continue
+        fi
+        if grep -q '^RAN' log.out; then echo "$name: ran before failing"; status=1; continue; fi
+        if ! grep -q -- "$expected" log.out; then
+            echo "$name: message without '$expected':"; grep ERROR log.out || tail -3 log.out
+            status=1; continue
+        fi
+        echo "$name: $(grep -m1 ERROR log.out)"
+    done <<'CASES'
+range|-var fixargs "model C epsilon 0.2 referenceTime 1e-3"|ERROR: fix pendular/liquid: epsilon 0.2 is out of range (allowed: 0 < value <= 0.1)
+negative|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 fillingRate -1"|fillingRate -1 is out of range (allowed: 0 < value)
+notNumber|-var fixargs "model C epsilon 1e-3 referenceTime soon"|referenceTime soon is not a finite number
+noModel|-var fixargs "epsilon 1e-3 referenceTime 1e-3"|missing required keyword model
+noEpsilon|-var fixargs "model C referenceTime 1e-3"|missing required keyword epsilon
+noTime|-var fixargs "model C epsilon 1e-3"|missing required keyword referenceTime
+unknownModel|-var fixargs "model D epsilon 1e-3 referenceTime 1e-3"|model D is not valid (allowed: none, A, B1, B2, C)
+unknownKeyword|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 colour red"|unknown keyword colour
+twice|-var fixargs "model C epsilon 1e-3 epsilon 2e-3 referenceTime 1e-3"|keyword epsilon given twice
+noValue|-var fixargs "model C epsilon 1e-3 referenceTime"|expected keyword value pairs
+gammaWithoutShear|-var fixargs "model C epsilon 1e-3 Gamma 0.1"|keyword Gamma needs keyword shearRate
+rulesForA|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 rules study2014"|keyword rules is used only by the bridge models B2 and C
+unusedKeyword|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 fillingRate 2"|keyword fillingRate is not used by model A
+badRule|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeLifetime forever"|bridgeLifetime forever is not valid (allowed: lian, filmContact)
+badRegion|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 wetRegion nowhere"|wetRegion nowhere: region nowhere does not exist
+badBool|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 dryBridges maybe"|dryBridges maybe is not valid (allowed: yes, no)
+atomic|-var atomstyle atomic|atom_style has no per-atom radius
+units|-var units cgs|units cgs is not supported (allowed: si)
+newtonOn|-var newton on|requires newton_pair off
+notGranular|-var pair "zero 1e-3"|requires a granular pair style
+computeWithoutFix|-var computefix nofix|compute pendular/liquid: fix ID nofix does not exist
+CASES
+    [ "$status" = 0 ] || fail "some bad inputs were not refused as they should be"
+    ;;
+*) fail "unknown case $case" ;;
+esac
+echo "lammpsTest $case (np $np): passed"
