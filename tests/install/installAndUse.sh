@@ -42,6 +42,20 @@ for app in shearFlowLiquid:2 regimeMap:3 collapseFit:3; do
     [ "$(echo "$libs" | grep -c "=> $prefix/")" = "${app#*:}" ] ||
         fail "bin/${app%:*} does not load its ${app#*:} pendular libraries from $prefix/lib"
 done
+# pendular-lammps, when the build has it (PENDULAR_LAMMPS with LAMMPS found): installed, on the
+# installed pendular libraries (pendular, pendularIO, pendularLammps), its styles in -h.
+if [ -x "$build/bin/pendular-lammps" ]; then
+    [ -x "$prefix/bin/pendular-lammps" ] || fail "the installation has no bin/pendular-lammps"
+    libs=$(ldd "$prefix/bin/pendular-lammps" | grep libpendular || true)
+    [ "$(echo "$libs" | grep -c "=> $prefix/")" = 3 ] ||
+        fail "bin/pendular-lammps does not load its 3 pendular libraries from $prefix/lib: $libs"
+    (cd "$work" && "$prefix/bin/pendular-lammps" -h) > "$work/lammps-help.txt" 2>&1 ||
+        fail "bin/pendular-lammps -h failed"
+    grep -q "^fix pendular/liquid" "$work/lammps-help.txt" ||
+        fail "bin/pendular-lammps -h does not list fix pendular/liquid"
+    [ ! -e "$prefix/include/pendular/lammps" ] ||
+        fail "include/pendular/lammps (LAMMPS's headers inside) was installed"
+fi
 "$prefix/bin/shearFlowLiquid" --version | grep -q "pendular $(sed -n 's/.*version = "\(.*\)";/\1/p' \
     "$prefix/include/pendular/core/Version.hpp")" || fail "bin/shearFlowLiquid --version"
 
