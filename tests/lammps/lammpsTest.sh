@@ -85,6 +85,7 @@ restart-*)
     sed -n '/ITEM: ATOMS/,$p' shear.after > after
     [ "$(wc -l < before)" = 126 ] || fail "the dump has $(wc -l < before) lines, not 126"
     awk 'NR > 1 && $4 > 0 { n++ } END { exit !(n > 0) }' before || fail "no bridges to restore"
+    # Columns: id film film+half-bridges bridges x y z; all must be restored exactly.
     diff before after > /dev/null || { diff before after | head; fail "restart changed atoms"; }
     echo "every film and bridge restored ($(awk 'NR > 1 { n += $4 } END { print n / 2 }' before) bridges)"
     ;;
