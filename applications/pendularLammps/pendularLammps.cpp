@@ -3,16 +3,18 @@
 // A thin main(): the LAMMPS instance, pendular's styles registered before the input is read
 // (libsrc/lammps/StyleRegistration), and -h, which LAMMPS handles inside its constructor and
 // ends with exit(): pendular's styles are printed after LAMMPS's help by an exit handler.
+// clang-format off
+#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
 #include <input.h>
 #include <lammps.h>
 #include <mpi.h>
+// clang-format on
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include "core/Version.hpp"
-#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
 #include "lammps/StyleRegistration.hpp"
 
 namespace {

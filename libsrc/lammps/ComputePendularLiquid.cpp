@@ -13,6 +13,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "lammps/FixPendularLiquid.hpp"
 #include "lammps/StyleKeywords.hpp"
@@ -75,8 +76,11 @@ void ComputePendularLiquid::compute_vector() {
     const auto& slots = fix_->pairSlots();
     const auto state = fix_->pairState();
 
-    // Local sums: films, bridges, N_p, contacts, bridges holding liquid, q_cond, q_conv.
+    // Local sums: films, bridges, N_p, contacts, bridges holding liquid, bridges to atoms of
+    // other ranks, q_cond, q_conv.
     double s[13] = {};
+    std::unordered_set<tagint> owned;
+    for (int i = 0; i < nlocal; ++i) owned.insert(atom->tag[i]);
     double minimum[2] = {std::numeric_limits<double>::infinity(),
                          std::numeric_limits<double>::infinity()};
     for (int i = 0; i < nlocal; ++i) {
@@ -93,6 +97,7 @@ void ComputePendularLiquid::compute_vector() {
         if (p.hasBridge) {
             s[1] += p.bridgeVolume;
             minimum[1] = std::min(minimum[1], p.bridgeVolume);
+            if (!owned.contains(atom->tag[j])) s[5] += 1.0;  // j is a ghost of another rank
         }
         if (p.hasBridge && p.bridgeVolume > 0.0) s[4] += 1.0;
         double d[3], d2 = 0.0;
@@ -127,6 +132,7 @@ void ComputePendularLiquid::compute_vector() {
     }
     vector[13] = std::isfinite(smallest[0]) ? smallest[0] : 0.0;
     vector[14] = std::isfinite(smallest[1]) ? smallest[1] : 0.0;
+    vector[15] = g[5];
 }
 
 }  // namespace pendular::lammps

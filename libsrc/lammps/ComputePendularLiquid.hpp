@@ -2,11 +2,12 @@
 // pendular/liquid fix, for thermo_style and fix ave/time.
 #pragma once
 
+// clang-format off
+#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
 #include <compute.h>
+// clang-format on
 
 #include <string>
-
-#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
 
 namespace pendular::lammps {
 
@@ -20,12 +21,12 @@ class FixPendularLiquid;
 ///  (surfaces overlap); 7 Z_b = 2 N_bridges/N_p (bridges holding liquid); 8–10 q_cond =
 ///  (1/V) Σ_pairs ½ (Q_i − Q_j) (x_i − x_j) [m²/s] with Q the rates of the last step
 ///  (docs/physics.md §6); 11–13 q_conv = (1/V) Σ_i L_i v_i [m²/s]; 14 the smallest film and
-///  15 the smallest bridge volume [m³] (0 without bridges): both must stay >= 0. V: keyword
-///  volume, default the box volume.
+///  15 the smallest bridge volume [m³] (0 without bridges): both must stay >= 0; 16 the bridges
+///  whose atoms are owned by two ranks. V: keyword volume, default the box volume.
 class ComputePendularLiquid : public LAMMPS_NS::Compute {
 public:
     static constexpr const char* styleName = "pendular/liquid";
-    static constexpr int size = 15;
+    static constexpr int size = 16;
 
     ComputePendularLiquid(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
     ~ComputePendularLiquid() override;

@@ -1,7 +1,10 @@
 // fix ID group pendular/liquid: pendular's liquid transfer (models A, B1, B2, C) on LAMMPS atoms.
 #pragma once
 
+// clang-format off
+#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
 #include <fix.h>
+// clang-format on
 
 #include <cstdint>
 #include <optional>
@@ -10,7 +13,6 @@
 #include <vector>
 
 #include "lammps/AtomBridges.hpp"
-#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
 #include "transfer/TransferHost.hpp"
 #include "transfer/liquid/LiquidModel.hpp"
 #include "transfer/liquid/LiquidTransfer.hpp"

@@ -1,12 +1,14 @@
 // pendular's LAMMPS styles, registered into a LAMMPS instance.
 #include "lammps/StyleRegistration.hpp"
 
+// clang-format off
+#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
 #include <lammps.h>
 #include <modify.h>
+// clang-format on
 
 #include "lammps/ComputePendularLiquid.hpp"
 #include "lammps/FixPendularLiquid.hpp"
-#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
 
 namespace pendular::lammps {
 

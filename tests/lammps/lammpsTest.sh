@@ -2,7 +2,8 @@
 # pendular-lammps end to end (docs/lammps.md): the closed forms of the frozen chain (Eqs. 45,
 # 47, with staticBed's tolerances), conservation of liquid in a sheared bed on 1-3 ranks,
 # restart, bad input. Usage: lammpsTest.sh <bin dir> <case> [ranks]
-#   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | restart-C | badInput
+#   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | ranks-C | restart-C |
+#         badInput
 set -euo pipefail
 bin=$1 case=$2 np=${3:-1}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -60,11 +61,12 @@ conservation-*)
         -var tag shear || { cat log.out; fail "pendular-lammps failed"; }
     thermoRows > rows
     [ "$(wc -l < rows)" -ge 100 ] || { cat log.out; fail "no thermo rows"; }
-    # Columns: step films bridges injected removed balance Z_b minFilm minBridge.
+    # Columns: step films bridges injected removed balance Z_b minFilm minBridge straddling.
     awk '{ if ($6 > b) b = $6; if ($8 < f) f = $8; if ($9 < v) v = $9; if ($7 > z) z = $7;
-           if ($4 > inj) inj = $4; if ($5 > rem) rem = $5 }
+           if ($4 > inj) inj = $4; if ($5 > rem) rem = $5; if ($10 > x) x = $10 }
          END { printf "max balance error %.3e, max Z_b %g, min film %g, min bridge %g, " \
-               "injected %g, removed %g\n", b, z, f, v, inj, rem }' rows
+               "injected %g, removed %g, bridges across ranks up to %d\n", b, z, f, v, inj,
+               rem, x }' rows
     awk '$6 > 1e-12 { print; bad = 1 } END { exit bad }' rows ||
         fail "balance error above 1e-12 relative"
     awk '$8 < 0 || $9 < 0 { print; bad = 1 } END { exit bad }' rows || fail "a negative volume"
@@ -73,6 +75,33 @@ conservation-*)
     awk '{ if ($4 > inj) inj = $4; if ($5 > rem) rem = $5; if ($7 > z) z = $7 }
          END { exit !(inj > 0 && rem > 0 && z > 0.5) }' rows ||
         fail "nothing happened (no injection, removal or bridges)"
+    # On several ranks bridges straddle rank boundaries (on one rank there are none).
+    awk -v np="$np" '{ if ($10 > x) x = $10 } END { exit !(np == 1 ? x == 0 : x > 0) }' rows ||
+        fail "bridges across ranks: expected none on 1 rank, some on $np"
+    ;;
+ranks-*)
+    # The same bed on 1 and on np ranks: the runs differ only in the order forces are summed,
+    # so every film must agree to round-off, 1e-12 of L_p,0 (atoms matched by their initial
+    # positions, which are the same bits on any number of ranks; their IDs are not).
+    model=${case#ranks-}
+    keys="model $model epsilon 1e-3 Gamma 0.1 shearRate 250"
+    ranks=$np
+    for np in 1 "$ranks"; do
+        run shear.in -var keys "$keys" -var res "wetRegion wet dryRegion dry" -var steps 2000 \
+            -var tag np$np || { cat log.out; fail "pendular-lammps failed"; }
+        # initial position -> film, film plus half its bridges
+        join <(sed -n '/ITEM: ATOMS/,$p' np$np.start | awk 'NR > 1 { print $1, $2 "," $3 "," $4 }' | sort) \
+             <(sed -n '/ITEM: ATOMS/,$p' np$np.before | awk 'NR > 1 { print $1, $2, $3 }' | sort) |
+            awk '{ print $2, $3, $4 }' | sort > films$np
+    done
+    np=$ranks
+    [ "$(wc -l < films1)" = 125 ] && [ "$(wc -l < "films$np")" = 125 ] || fail "atoms missing"
+    lp0=$(awk 'BEGIN { printf "%.17g", atan2(0, -1) / 2 * 1e-3 * 1e-9 }')
+    join films1 "films$np" | awk -v lp0="$lp0" -v np="$np" '
+        { for (c = 2; c <= 3; c++) { d = $c - $(c + 2); if (d < 0) d = -d; if (d > m) m = d } }
+        END { printf "1 and %d ranks after 2000 steps: films differ by at most %.3e L_p,0\n",
+              np, m / lp0; exit !(NR == 125 && m <= 1e-12 * lp0) }' ||
+        fail "films on $np ranks differ from 1 rank by more than 1e-12 L_p,0"
     ;;
 restart-*)
     model=${case#restart-}
@@ -81,11 +110,12 @@ restart-*)
         cat log.out; fail "pendular-lammps failed"; }
     run restart.in -var keys "$keys" -var res "dryBridges yes" -var tag shear || {
         cat log.out; fail "pendular-lammps failed on the restart"; }
-    sed -n '/ITEM: ATOMS/,$p' shear.before > before
-    sed -n '/ITEM: ATOMS/,$p' shear.after > after
+    # Columns id film film+half-bridges bridges (x y z follow; write_restart maps them into
+    # the periodic box, which may change their last bits).
+    sed -n '/ITEM: ATOMS/,$p' shear.before | cut -d' ' -f1-4 > before
+    sed -n '/ITEM: ATOMS/,$p' shear.after | cut -d' ' -f1-4 > after
     [ "$(wc -l < before)" = 126 ] || fail "the dump has $(wc -l < before) lines, not 126"
     awk 'NR > 1 && $4 > 0 { n++ } END { exit !(n > 0) }' before || fail "no bridges to restore"
-    # Columns: id film film+half-bridges bridges x y z; all must be restored exactly.
     diff before after > /dev/null || { diff before after | head; fail "restart changed atoms"; }
     echo "every film and bridge restored ($(awk 'NR > 1 { n += $4 } END { print n / 2 }' before) bridges)"
     ;;
