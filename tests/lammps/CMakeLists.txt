@@ -1,6 +1,7 @@
-# pendular-lammps end to end (lammpsTest.sh): the frozen chain's closed forms (Eqs. 45, 47),
-# conservation of liquid in a sheared bed on 1, 2 and 3 ranks, restart, bad input. Without
-# PENDULAR_LAMMPS (or without LAMMPS) one test stands for them and is reported as skipped.
+# pendular-lammps end to end (lammpsTest.sh): the frozen chain's closed forms (Eqs. 45, 47), a
+# wet-dry collision against binaryCollision, conservation of liquid in a sheared bed on 1, 2
+# and 3 ranks, rank independence, restart, bad input. Without PENDULAR_LAMMPS (or without
+# LAMMPS) one test stands for them and is reported as skipped.
 if(NOT PENDULAR_WITH_LAMMPS)
   add_test(NAME lammps.skipped COMMAND sh -c "echo 'pendular-lammps is not built (PENDULAR_LAMMPS off or LAMMPS not found)'; exit 77")
   set_tests_properties(lammps.skipped PROPERTIES SKIP_RETURN_CODE 77 LABELS lammps)
@@ -27,6 +28,8 @@ foreach(ranks 1 2 3)
 endforeach()
 pendular_lammps_test(ranks-C 2)
 pendular_lammps_test(ranks-C 3)
+pendular_lammps_test(collision-B2 1)
+pendular_lammps_test(collision-C 1)
 pendular_lammps_test(restart-C 1)
 pendular_lammps_test(restart-C 2)
 pendular_lammps_test(badInput 1)

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # pendular-lammps end to end (docs/lammps.md): the closed forms of the frozen chain (Eqs. 45,
-# 47, with staticBed's tolerances), conservation of liquid in a sheared bed on 1-3 ranks,
-# restart, bad input. Usage: lammpsTest.sh <bin dir> <case> [ranks]
-#   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | ranks-C | restart-C |
-#         badInput
+# 47, with staticBed's tolerances), a wet-dry collision against binaryCollision, conservation
+# of liquid in a sheared bed on 1-3 ranks, rank independence, restart, bad input.
+# Usage: lammpsTest.sh <bin dir> <case> [ranks]
+#   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | ranks-C |
+#         collision-B2 | collision-C | restart-C | badInput
 set -euo pipefail
 bin=$1 case=$2 np=${3:-1}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -102,6 +103,31 @@ ranks-*)
         END { printf "1 and %d ranks after 2000 steps: films differ by at most %.3e L_p,0\n",
               np, m / lp0; exit !(NR == 125 && m <= 1e-12 * lp0) }' ||
         fail "films on $np ranks differ from 1 rank by more than 1e-12 L_p,0"
+    ;;
+collision-*)
+    # binaryCollision and pendular-lammps on the same head-on wet-dry collision: the same
+    # contact law and time step (k_n, eta_n, dt from binaryCollision's summary.json), so the
+    # bridge volume history (the study's Fig. 6) and the liquid moved must agree at every step
+    # to round-off, 1e-12 L_p,0.
+    model=${case#collision-}
+    cp -r "$here/../../tutorials/binaryCollision/modelsB2vsC/"{system,constant} .
+    "$bin/binaryCollision" --case . --set collision.film1=0 --set liquid.model="$model" \
+        > binaryCollision.log 2>&1 || { cat binaryCollision.log; fail "binaryCollision failed"; }
+    value() { sed -n "s/.*\"$1\": \([^,}]*\).*/\1/p" postProcessing/summary.json | head -1; }
+    if [ "$model" = C ]; then keys="model C epsilon 1e-3 referenceTime $(value referenceTime)"
+    else keys="model $model epsilon 1e-3"; fi
+    run collision.in -var kn "$(value kn)" -var etan "$(value etan)" -var dt "$(value dt)" \
+        -var steps "$(value steps)" -var keys "$keys" || { cat log.out; fail "pendular-lammps failed"; }
+    thermoRows > lammps.rows
+    awk -F, 'NR > 1 { print NR - 1, $7, $9 }' postProcessing/series.csv > pendular.rows
+    awk 'NR == FNR { vb[$1] = $2; dry[$1] = $3; next }
+         ($1 in vb) { n++; d = vb[$1] - $2; if (d < 0) d = -d; if (d > m) m = d
+                      e = dry[$1] - $3; if (e < 0) e = -e; if (e > m) m = e
+                      if (vb[$1] > 0) last = $1; if ($2 > 0) lastP = $1; if ($2 > top) top = $2 }
+         END { printf "%d steps: V_b and the dry film agree within %.3e L_p,0 (largest V_b " \
+               "%.6f L_p,0, last bridged step %d, binaryCollision %d)\n", n, m, top, last, lastP
+               exit !(n > 100 && m <= 1e-12 && top > 0 && last == lastP) }' lammps.rows pendular.rows ||
+        fail "the collision differs from binaryCollision's"
     ;;
 restart-*)
     model=${case#restart-}
