@@ -407,7 +407,16 @@ void FixPendularLiquid::storePairs() {
     const int nlocal = atom->nlocal;
     const tagint* tag = atom->tag;
     for (int a = 0; a < nlocal; ++a) partners_.clear(a);
-    int overflow = 0;
+    // An atom with more partners than its storage stops the run from the rank that owns it
+    // (error->one: no collective call per step for a rare condition).
+    auto store = [&](int atom, const AtomBridges::Entry& e) {
+        if (!partners_.add(atom, e))
+            error->one(FLERR, withStyle("atom " + std::to_string(tag[atom]) +
+                                        " has more than "
+                                        "maxPartners = " +
+                                        std::to_string(partners_.capacity()) +
+                                        " bridges and touching films: raise maxPartners"));
+    };
     for (std::size_t k = 0; k < state_.size(); ++k) {
         const transfer::LiquidPairState& s = state_[k];
         if (!s.carriesTransferState()) continue;
@@ -417,18 +426,13 @@ void FixPendularLiquid::storePairs() {
             (s.hasBridge ? bridgeFlag : 0.0) + (s.transferContact ? contactFlag : 0.0)};
         if (i < nlocal) {
             e.partner = static_cast<double>(tag[j]);
-            overflow += !partners_.add(i, e);
+            store(i, e);
         }
         if (j < nlocal) {
             e.partner = static_cast<double>(tag[i]);
-            overflow += !partners_.add(j, e);
+            store(j, e);
         }
     }
-    int any = 0;
-    MPI_Allreduce(&overflow, &any, 1, MPI_INT, MPI_SUM, world);
-    if (any)
-        fail("an atom has more than maxPartners = " + std::to_string(partners_.capacity()) +
-             " bridges and touching films: raise maxPartners");
 }
 
 bool FixPendularLiquid::inRegion(int regionIndex, int i) const {
