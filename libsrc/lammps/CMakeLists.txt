@@ -1,8 +1,10 @@
-# libsrc/lammps: pendular's LAMMPS styles (fix and compute pendular/liquid) and their host of the
-# transfer passes, for applications/pendularLammps. Built only with PENDULAR_LAMMPS (the
+# libsrc/lammps: pendular's LAMMPS styles (fix and compute pendular/liquid, compute
+# pendular/bridges) and their host of the transfer passes, for applications/pendularLammps.
+# Built only with PENDULAR_LAMMPS (the
 # top-level CMakeLists.txt finds LAMMPS and fmt's headers).
 add_library(pendularLammps SHARED
   AtomBridges.cpp
+  ComputePendularBridges.cpp
   ComputePendularLiquid.cpp
   FixPendularLiquid.cpp
   LammpsHost.cpp

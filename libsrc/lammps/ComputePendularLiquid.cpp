@@ -41,7 +41,7 @@ ComputePendularLiquid::ComputePendularLiquid(LAMMPS* lmp, int narg, char** arg)
     } catch (const std::invalid_argument& e) {
         error->all(FLERR, std::string(e.what()));
     }
-    fix_ = findFix();
+    fix_ = FixPendularLiquid::find(lmp, fixId_, styleWords);
     vector_flag = 1;
     size_vector = size;
     extvector = 0;
@@ -50,19 +50,7 @@ ComputePendularLiquid::ComputePendularLiquid(LAMMPS* lmp, int narg, char** arg)
 
 ComputePendularLiquid::~ComputePendularLiquid() { delete[] vector; }
 
-FixPendularLiquid* ComputePendularLiquid::findFix() const {
-    const int i = modify->find_fix(fixId_);
-    if (i < 0)
-        error->all(FLERR, std::string(styleWords) + ": fix ID " + fixId_ +
-                              " does not exist (define the pendular/liquid fix first)");
-    auto* f = dynamic_cast<FixPendularLiquid*>(modify->fix[i]);
-    if (!f)
-        error->all(FLERR, std::string(styleWords) + ": fix " + fixId_ + " is of style " +
-                              modify->fix[i]->style + ", not pendular/liquid");
-    return f;
-}
-
-void ComputePendularLiquid::init() { fix_ = findFix(); }
+void ComputePendularLiquid::init() { fix_ = FixPendularLiquid::find(lmp, fixId_, styleWords); }
 
 void ComputePendularLiquid::compute_vector() {
     invoked_vector = update->ntimestep;

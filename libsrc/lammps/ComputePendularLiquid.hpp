@@ -35,8 +35,6 @@ public:
     void compute_vector() override;
 
 private:
-    FixPendularLiquid* findFix() const;
-
     std::string fixId_;
     double volume_ = 0.0;  // 0: the box volume
     FixPendularLiquid* fix_ = nullptr;

@@ -8,6 +8,7 @@
 #include <force.h>
 #include <input.h>
 #include <memory.h>
+#include <modify.h>
 #include <neigh_list.h>
 #include <neighbor.h>
 #include <pair.h>
@@ -225,6 +226,19 @@ void FixPendularLiquid::readKeywords(int narg, char** arg) {
     } catch (const std::exception& e) {
         fail(e.what());
     }
+}
+
+FixPendularLiquid* FixPendularLiquid::find(LAMMPS* lmp, const std::string& id,
+                                           const std::string& style) {
+    const int i = lmp->modify->find_fix(id);
+    if (i < 0)
+        lmp->error->all(FLERR, style + ": fix ID " + id +
+                                   " does not exist (define the pendular/liquid fix first)");
+    auto* f = dynamic_cast<FixPendularLiquid*>(lmp->modify->fix[i]);
+    if (!f)
+        lmp->error->all(FLERR, style + ": fix " + id + " is of style " +
+                                   lmp->modify->fix[i]->style + ", not pendular/liquid");
+    return f;
 }
 
 double FixPendularLiquid::referenceFilm(double radius) const {

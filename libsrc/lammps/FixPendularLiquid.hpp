@@ -63,6 +63,11 @@ public:
     void unpack_forward_comm(int n, int first, double* buf) override;
     double memory_usage() override;
 
+    /// The pendular/liquid fix of ID id, for the computes; error->all naming the style (e.g.
+    /// "compute pendular/liquid") unless it exists and is one.
+    static FixPendularLiquid* find(LAMMPS_NS::LAMMPS* lmp, const std::string& id,
+                                   const std::string& style);
+
     /// Copies owners' values of a per-atom array (nlocal + nghost entries) into its ghosts.
     void forwardToGhosts(double* perAtom);
 

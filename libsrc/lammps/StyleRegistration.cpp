@@ -7,6 +7,7 @@
 #include <modify.h>
 // clang-format on
 
+#include "lammps/ComputePendularBridges.hpp"
 #include "lammps/ComputePendularLiquid.hpp"
 #include "lammps/FixPendularLiquid.hpp"
 
@@ -27,11 +28,14 @@ void registerStyles(LAMMPS_NS::LAMMPS* lmp) {
     (*lmp->modify->fix_map)[FixPendularLiquid::styleName] = &createFix<FixPendularLiquid>;
     (*lmp->modify->compute_map)[ComputePendularLiquid::styleName] =
         &createCompute<ComputePendularLiquid>;
+    (*lmp->modify->compute_map)[ComputePendularBridges::styleName] =
+        &createCompute<ComputePendularBridges>;
 }
 
 std::vector<std::string> styleNames() {
     return {std::string("fix ") + FixPendularLiquid::styleName,
-            std::string("compute ") + ComputePendularLiquid::styleName};
+            std::string("compute ") + ComputePendularLiquid::styleName,
+            std::string("compute ") + ComputePendularBridges::styleName};
 }
 
 }  // namespace pendular::lammps

@@ -76,6 +76,16 @@ conservation-*)
     awk '{ if ($4 > inj) inj = $4; if ($5 > rem) rem = $5; if ($7 > z) z = $7 }
          END { exit !(inj > 0 && rem > 0 && z > 0.5) }' rows ||
         fail "nothing happened (no injection, removal or bridges)"
+    # compute pendular/bridges lists every bridge once (lower ID first): its volumes add up
+    # to the bridge liquid of compute pendular/liquid.
+    total=$(sed -n 's/^BRIDGES //p' log.out)
+    awk '/^ITEM: TIMESTEP/ { n++ } n == 2' shear.bridges | sed -n '/ITEM: ENTRIES/,$p' | awk -v total="$total" '
+        NR > 1 { n++; if ($1 >= $2 || seen[$1 " " $2]++) bad = 1; sum += $3 }
+        END { d = sum - total; if (d < 0) d = -d
+              printf "compute pendular/bridges: %d bridges, %.10e m3 (compute pendular/liquid " \
+                     "%.10e)\n", n, sum, total
+              exit !(n > 0 && !bad && d <= 1e-12 * total) }' ||
+        fail "compute pendular/bridges does not list every bridge once"
     # On several ranks bridges straddle rank boundaries (on one rank there are none).
     awk -v np="$np" '{ if ($10 > x) x = $10 } END { exit !(np == 1 ? x == 0 : x > 0) }' rows ||
         fail "bridges across ranks: expected none on 1 rank, some on $np"
