@@ -21,6 +21,11 @@
 #include <exception>
 #include <stdexcept>
 
+#include "cohesion/BridgeForce.hpp"
+#include "cohesion/BridgeForceContext.hpp"
+#include "cohesion/BridgeForceParameters.hpp"
+#include "cohesion/CapillaryModelRegistry.hpp"
+#include "cohesion/ViscousModelRegistry.hpp"
 #include "lammps/LammpsHost.hpp"
 #include "lammps/StyleKeywords.hpp"
 #include "transfer/liquid/LiquidContext.hpp"
@@ -48,6 +53,12 @@ const std::pair<const char*, const char*> modelKeywords[] = {
     {"bridgeLifetime", "liquid.bridgeLifetime"},
     {"mobileSharing", "liquid.mobileSharing"},
     {"rules", "liquid.rules"},
+    {"bridgeForce", "liquid.bridgeForce"},
+    {"viscousForce", "liquid.viscousForce"},
+    {"surfaceTension", "liquid.surfaceTension"},
+    {"viscosity", "liquid.viscosity"},
+    {"viscousMinSeparation", "liquid.viscousMinSeparation"},
+    {"viscousBelowMinSeparation", "liquid.viscousBelowMinSeparation"},
 };
 // Keywords of the fix itself.
 const char* const fixKeywords[] = {"shearRate", "diameter",  "film",       "wet",
@@ -221,6 +232,7 @@ void FixPendularLiquid::readKeywords(int narg, char** arg) {
                                      modelName_);
         if (shearGiven && !dict.contains("liquid.Gamma"))
             throw dict.error("keyword shearRate is used only with keyword Gamma");
+        readBridgeForces(dict, shearRate, diameter);
         dict.checkAllRead(modelName_);
         referenceFilm_ = std::visit([](const auto& m) { return m.referenceFilm(); }, model_);
     } catch (const std::exception& e) {
@@ -239,6 +251,20 @@ FixPendularLiquid* FixPendularLiquid::find(LAMMPS* lmp, const std::string& id,
         lmp->error->all(FLERR, style + ": fix " + id + " is of style " +
                                    lmp->modify->fix[i]->style + ", not pendular/liquid");
     return f;
+}
+
+void FixPendularLiquid::readBridgeForces(const StyleKeywords& dict, double shearRate,
+                                         double diameter) {
+    // pendular's own reading: a law with a model without bridges is refused, σ_l or μ_l may be
+    // derived from t_ref by Eq. 21, and each law checks its range (docs/cases.md).
+    const transfer::LiquidContext context{
+        .shearRate = shearRate, .diameter = diameter, .effectiveRadius = referenceRadius_};
+    const auto parameters = cohesion::BridgeForceParameters::read(
+        dict, cohesion::BridgeForceContext::of(model_, context));
+    capillary_ = cohesion::CapillaryModelRegistry::create(dict, parameters);
+    viscous_ = cohesion::ViscousModelRegistry::create(dict, parameters);
+    bridgeForces_ = !std::holds_alternative<cohesion::NoCapillaryForce>(capillary_) ||
+                    !std::holds_alternative<cohesion::NoViscousForce>(viscous_);
 }
 
 double FixPendularLiquid::referenceFilm(double radius) const {
@@ -277,7 +303,10 @@ void FixPendularLiquid::setInitialFilms() {
              " atoms a negative or non-finite film (allowed: 0 <= value)");
 }
 
-int FixPendularLiquid::setmask() { return FixConst::POST_NEIGHBOR | FixConst::END_OF_STEP; }
+int FixPendularLiquid::setmask() {
+    return FixConst::POST_NEIGHBOR | FixConst::END_OF_STEP |
+           (bridgeForces_ ? FixConst::POST_FORCE : 0);
+}
 
 void FixPendularLiquid::init() {
     if (force->newton_pair)
@@ -299,7 +328,7 @@ void FixPendularLiquid::setup_post_neighbor() { buildPairs(); }
 
 void FixPendularLiquid::post_neighbor() { buildPairs(); }
 
-void FixPendularLiquid::setup(int) {
+void FixPendularLiquid::setup(int vflag) {
     // Films that touch must be listed: the skin must reach twice the thickest film.
     LammpsHost host(*this, world);
     const int nall = atom->nlocal + atom->nghost;
@@ -321,6 +350,47 @@ void FixPendularLiquid::setup(int) {
     applyReservoirs();
     storePairs();
     fillOutputs();
+    // The forces of bridges carried over from a restart act from the first step.
+    post_force(vflag);
+}
+
+void FixPendularLiquid::post_force(int) {
+    if (!bridgeForces_) return;
+    const int nlocal = atom->nlocal;
+    double** x = atom->x;
+    double** v = atom->v;
+    double** f = atom->f;
+    const double* r = atom->radius;
+    // One std::visit per step; the laws' kernels per pair (cohesion::BridgeForce).
+    std::visit(
+        [&](const auto& capillary, const auto& viscous) {
+            const auto& capillaryLaw = capillary.kernel();
+            const auto& viscousLaw = viscous.kernel();
+            for (std::size_t k = 0; k < state_.size(); ++k) {
+                const transfer::LiquidPairState& s = state_[k];
+                if (!s.hasBridge) continue;
+                const int i = static_cast<int>(first_[k]), j = static_cast<int>(second_[k]);
+                const Vec3 d(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+                const double distance = d.norm();
+                if (!(distance > 0.0)) continue;
+                const Vec3 n = d / distance;
+                const double vn = (v[i][0] - v[j][0]) * n.x() + (v[i][1] - v[j][1]) * n.y() +
+                                  (v[i][2] - v[j][2]) * n.z();
+                const cohesion::BridgeLane lane{.separation = distance - r[i] - r[j],
+                                                .bridgeVolume = s.bridgeVolume,
+                                                .ri = r[i],
+                                                .rj = r[j],
+                                                .normalVelocity = vn};
+                const auto b = cohesion::BridgeForce::of(capillaryLaw, viscousLaw, lane);
+                if (!b.acts()) continue;
+                const Vec3 fi = b.normal() * n;
+                if (i < nlocal)
+                    for (int c = 0; c < 3; ++c) f[i][c] += fi[c];
+                if (j < nlocal)
+                    for (int c = 0; c < 3; ++c) f[j][c] -= fi[c];
+            }
+        },
+        capillary_, viscous_);
 }
 
 void FixPendularLiquid::end_of_step() {

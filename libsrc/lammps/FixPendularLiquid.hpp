@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "cohesion/CapillaryModel.hpp"
+#include "cohesion/ViscousModel.hpp"
 #include "lammps/AtomBridges.hpp"
 #include "transfer/TransferHost.hpp"
 #include "transfer/liquid/LiquidModel.hpp"
@@ -34,6 +36,9 @@ namespace pendular::lammps {
 /// The step: end_of_step (positions and forces of the step are final, so thermo, dumps and
 /// fix ave/time of the step see its transfer): forward communication of films, the pass, the
 /// reservoirs (wetRegion, dryRegion), the per-atom copy of the pair state and the outputs.
+/// With bridge forces (keywords bridgeForce, viscousForce), post_force adds each bridge's
+/// cohesion::BridgeForce to the owned atoms of its pair, with the bridges of the last transfer
+/// step, as pendular's force loop does before its transfer pass.
 class FixPendularLiquid : public LAMMPS_NS::Fix {
 public:
     static constexpr const char* styleName = "pendular/liquid";
@@ -46,6 +51,7 @@ public:
     void setup(int) override;
     void setup_post_neighbor() override;
     void post_neighbor() override;
+    void post_force(int vflag) override;
     void end_of_step() override;
 
     void grow_arrays(int nmax) override;
@@ -104,7 +110,14 @@ private:
     double totalLiquid() const;  // films + bridges over all ranks
     [[noreturn]] void fail(const std::string& text) const;
 
+    /// Reads the bridge force keywords through pendular's registries (none unless given).
+    void readBridgeForces(const class StyleKeywords& dict, double shearRate, double diameter);
+
     transfer::LiquidModel model_;
+    // Bridge forces (B2, C): the capillary and viscous laws; active unless both none.
+    cohesion::CapillaryModel capillary_;
+    cohesion::ViscousModel viscous_;
+    bool bridgeForces_ = false;
     transfer::LiquidTransfer transfer_;
     std::string modelName_;
     double referenceFilm_ = 0.0;    // L_p,0 [m³] of the reference diameter

@@ -4,7 +4,7 @@
 # of liquid in a sheared bed on 1-3 ranks, rank independence, restart, bad input.
 # Usage: lammpsTest.sh <bin dir> <case> [ranks]
 #   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | ranks-C |
-#         collision-B2 | collision-C | restart-C | badInput
+#         collision-B2 | collision-C | bridgeForce-willett | restart-C | badInput
 set -euo pipefail
 bin=$1 case=$2 np=${3:-1}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -139,6 +139,22 @@ collision-*)
                exit !(n > 100 && m <= 1e-12 && top > 0 && last == lastP) }' lammps.rows pendular.rows ||
         fail "the collision differs from binaryCollision's"
     ;;
+bridgeForce-*)
+    # Bridge forces (cohesion::BridgeForce on the fix's bridges) on the wet-dry collision, the
+    # spheres on one rank or on two (the bridge then joins atoms of two ranks, each rank adds
+    # the force to its own atom): equal and opposite, so the momentum stays what it was to
+    # 1e-12 relative at every step, while the bridge exists and after it ruptured.
+    law=${case#bridgeForce-}
+    run collision.in -var kn 382.44779337466775 -var etan 6.707864858475793e-4 \
+        -var dt 1.285026936634335e-6 -var steps 234 \
+        -var keys "model C epsilon 1e-3 referenceTime 5.14e-5 bridgeForce $law surfaceTension 0.02" ||
+        { cat log.out; fail "pendular-lammps failed"; }
+    thermoRows | awk 'NR == 1 { p0 = $4 } { d = $4 - p0; if (d < 0) d = -d; if (d > m) m = d
+                                             if ($2 > 0) bridged++ }
+        END { printf "momentum drift %.3e relative over %d steps, %d of them bridged\n",
+              m / p0, NR, bridged; exit !(NR > 200 && bridged > 50 && m <= 1e-12 * p0) }' ||
+        fail "bridge forces changed the momentum (or no bridge formed)"
+    ;;
 restart-*)
     model=${case#restart-}
     keys="model $model epsilon 1e-3 Gamma 0.1 shearRate 250"
@@ -191,6 +207,9 @@ atomic|-var atomstyle atomic|atom_style has no per-atom radius
 units|-var units cgs|units cgs is not supported (allowed: si)
 newtonOn|-var newton on|requires newton_pair off
 notGranular|-var pair "zero 1e-3"|requires a granular pair style
+forceWithoutBridges|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 bridgeForce willett surfaceTension 0.02"|bridgeForce willett needs a liquid model with bridges
+unknownLaw|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce glue"|bridgeForce glue is not valid (allowed: none, willett, rabinovich)
+noSurfaceTension|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett"|bridgeForce willett needs the liquid's surface tension
 computeWithoutFix|-var computefix nofix|compute pendular/liquid: fix ID nofix does not exist
 CASES
     [ "$status" = 0 ] || fail "some bad inputs were not refused as they should be"
