@@ -1,0 +1,219 @@
+#!/usr/bin/env bash
+# pendular-lammps end to end (docs/lammps.md): the closed forms of the frozen chain (Eqs. 45,
+# 47, with staticBed's tolerances), a wet-dry collision against binaryCollision, conservation
+# of liquid in a sheared bed on 1-3 ranks, rank independence, restart, bad input.
+# Usage: lammpsTest.sh <bin dir> <case> [ranks]
+#   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | ranks-C |
+#         collision-B2 | collision-C | bridgeForce-willett | restart-C | badInput
+set -euo pipefail
+bin=$1 case=$2 np=${3:-1}
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "lammpsTest $case (np $np): $*" >&2; exit 1; }
+cd "$work"
+
+run() {  # run <input> [-var name value ...]: pendular-lammps on np ranks, output in log.out
+    local input=$1
+    shift
+    if [ "$np" = 1 ]; then
+        "$bin/pendular-lammps" -in "$here/cases/$input" -log none -nocite "$@" > log.out 2>&1
+    else
+        mpirun --allow-run-as-root --oversubscribe -np "$np" "$bin/pendular-lammps" \
+            -in "$here/cases/$input" -log none -nocite "$@" > log.out 2>&1
+    fi
+}
+
+# The columns of the thermo lines of the last run (between "Step" and "Loop time").
+thermoRows() { awk '/^ *Step /{on=1; next} /^Loop time/{on=0} on && $1 ~ /^[0-9]+$/' log.out; }
+
+phi=$(awk 'BEGIN { printf "%.17g", 1 - sqrt(3) / 2 }')  # phi_mobile of equal spheres (Eq. 22)
+
+case $case in
+chain-*)
+    IFS=- read -r _ model n <<< "$case"
+    run chain.in -var N "$n" -var model "$model" -var steps 50000 || {
+        cat log.out; fail "pendular-lammps failed"; }
+    line=$(grep '^RESULT' log.out) || { cat log.out; fail "no RESULT line"; }
+    echo "$line"
+    read -r _ _ q _ zc _ zb _ balance _ minFilm _ minBridge <<< "$line"
+    # Eq. 45 (A): q* = 1 - 1/N; Eq. 47 (C, c_f = 1): q* = (1 - 1/N) phi/2. Within 1 %, as
+    # tests/applications/StaticBedTest.cpp checks staticBed's chain.
+    if [ "$model" = A ]; then expected=$(awk -v n="$n" 'BEGIN { printf "%.17g", 1 - 1 / n }')
+    else expected=$(awk -v n="$n" -v p="$phi" 'BEGIN { printf "%.17g", (1 - 1 / n) * p / 2 }'); fi
+    awk -v q="$q" -v e="$expected" 'BEGIN { d = q - e; if (d < 0) d = -d; exit !(d <= 0.01 * e) }' ||
+        fail "q* = $q, expected $expected within 1 %"
+    # Contacts: the N - 1 neighbour pairs, Z_c = 2 (N - 1)/N; bridges (C) the same pairs.
+    zexp=$(awk -v n="$n" 'BEGIN { printf "%.17g", 2 * (n - 1) / n }')
+    awk -v z="$zc" -v e="$zexp" 'BEGIN { d = z - e; if (d < 0) d = -d; exit !(d <= 1e-12) }' ||
+        fail "Z_c = $zc, expected $zexp"
+    if [ "$model" = C ]; then zbexp=$zexp; else zbexp=0; fi
+    awk -v z="$zb" -v e="$zbexp" 'BEGIN { d = z - e; if (d < 0) d = -d; exit !(d <= 1e-12) }' ||
+        fail "Z_b = $zb, expected $zbexp"
+    awk -v b="$balance" 'BEGIN { exit !(b < 1e-12) }' || fail "balance error $balance"
+    awk -v f="$minFilm" -v b="$minBridge" 'BEGIN { exit !(f >= 0 && b >= 0) }' ||
+        fail "a negative volume: film $minFilm, bridge $minBridge"
+    ;;
+conservation-*)
+    model=${case#conservation-}
+    if [ "$model" = C ]; then keys="model C epsilon 1e-3 Gamma 0.1 shearRate 250"
+    else keys="model $model epsilon 1e-3"; fi
+    run shear.in -var keys "$keys" -var res "wetRegion wet dryRegion dry" -var steps 2000 \
+        -var tag shear || { cat log.out; fail "pendular-lammps failed"; }
+    thermoRows > rows
+    [ "$(wc -l < rows)" -ge 100 ] || { cat log.out; fail "no thermo rows"; }
+    # Columns: step films bridges injected removed balance Z_b minFilm minBridge straddling.
+    awk '{ if ($6 > b) b = $6; if ($8 < f) f = $8; if ($9 < v) v = $9; if ($7 > z) z = $7;
+           if ($4 > inj) inj = $4; if ($5 > rem) rem = $5; if ($10 > x) x = $10 }
+         END { printf "max balance error %.3e, max Z_b %g, min film %g, min bridge %g, " \
+               "injected %g, removed %g, bridges across ranks up to %d\n", b, z, f, v, inj,
+               rem, x }' rows
+    awk '$6 > 1e-12 { print; bad = 1 } END { exit bad }' rows ||
+        fail "balance error above 1e-12 relative"
+    awk '$8 < 0 || $9 < 0 { print; bad = 1 } END { exit bad }' rows || fail "a negative volume"
+    # Not a trivial case: liquid was injected and removed by the reservoirs, and (B2, C)
+    # bridges existed.
+    awk '{ if ($4 > inj) inj = $4; if ($5 > rem) rem = $5; if ($7 > z) z = $7 }
+         END { exit !(inj > 0 && rem > 0 && z > 0.5) }' rows ||
+        fail "nothing happened (no injection, removal or bridges)"
+    # compute pendular/bridges lists every bridge once (lower ID first): its volumes add up
+    # to the bridge liquid of compute pendular/liquid.
+    total=$(sed -n 's/^BRIDGES //p' log.out)
+    awk '/^ITEM: TIMESTEP/ { n++ } n == 2' shear.bridges | sed -n '/ITEM: ENTRIES/,$p' | awk -v total="$total" '
+        NR > 1 { n++; if ($1 >= $2 || seen[$1 " " $2]++) bad = 1; sum += $3 }
+        END { d = sum - total; if (d < 0) d = -d
+              printf "compute pendular/bridges: %d bridges, %.10e m3 (compute pendular/liquid " \
+                     "%.10e)\n", n, sum, total
+              exit !(n > 0 && !bad && d <= 1e-12 * total) }' ||
+        fail "compute pendular/bridges does not list every bridge once"
+    # On several ranks bridges straddle rank boundaries (on one rank there are none).
+    awk -v np="$np" '{ if ($10 > x) x = $10 } END { exit !(np == 1 ? x == 0 : x > 0) }' rows ||
+        fail "bridges across ranks: expected none on 1 rank, some on $np"
+    ;;
+ranks-*)
+    # The same bed on 1 and on np ranks: the runs differ only in the order forces are summed,
+    # so every film must agree to round-off, 1e-12 of L_p,0 (atoms matched by their initial
+    # positions, which are the same bits on any number of ranks; their IDs are not).
+    model=${case#ranks-}
+    keys="model $model epsilon 1e-3 Gamma 0.1 shearRate 250"
+    ranks=$np
+    for np in 1 "$ranks"; do
+        run shear.in -var keys "$keys" -var res "wetRegion wet dryRegion dry" -var steps 2000 \
+            -var tag np$np || { cat log.out; fail "pendular-lammps failed"; }
+        # initial position -> film, film plus half its bridges
+        join <(sed -n '/ITEM: ATOMS/,$p' np$np.start | awk 'NR > 1 { print $1, $2 "," $3 "," $4 }' | sort) \
+             <(sed -n '/ITEM: ATOMS/,$p' np$np.before | awk 'NR > 1 { print $1, $2, $3 }' | sort) |
+            awk '{ print $2, $3, $4 }' | sort > films$np
+    done
+    np=$ranks
+    [ "$(wc -l < films1)" = 125 ] && [ "$(wc -l < "films$np")" = 125 ] || fail "atoms missing"
+    lp0=$(awk 'BEGIN { printf "%.17g", atan2(0, -1) / 2 * 1e-3 * 1e-9 }')
+    join films1 "films$np" | awk -v lp0="$lp0" -v np="$np" '
+        { for (c = 2; c <= 3; c++) { d = $c - $(c + 2); if (d < 0) d = -d; if (d > m) m = d } }
+        END { printf "1 and %d ranks after 2000 steps: films differ by at most %.3e L_p,0\n",
+              np, m / lp0; exit !(NR == 125 && m <= 1e-12 * lp0) }' ||
+        fail "films on $np ranks differ from 1 rank by more than 1e-12 L_p,0"
+    ;;
+collision-*)
+    # binaryCollision and pendular-lammps on the same head-on wet-dry collision: the same
+    # contact law and time step (k_n, eta_n, dt from binaryCollision's summary.json), so the
+    # bridge volume history (the study's Fig. 6) and the liquid moved must agree at every step
+    # to round-off, 1e-12 L_p,0.
+    model=${case#collision-}
+    cp -r "$here/../../tutorials/binaryCollision/modelsB2vsC/"{system,constant} .
+    "$bin/binaryCollision" --case . --set collision.film1=0 --set liquid.model="$model" \
+        > binaryCollision.log 2>&1 || { cat binaryCollision.log; fail "binaryCollision failed"; }
+    value() { sed -n "s/.*\"$1\": \([^,}]*\).*/\1/p" postProcessing/summary.json | head -1; }
+    if [ "$model" = C ]; then keys="model C epsilon 1e-3 referenceTime $(value referenceTime)"
+    else keys="model $model epsilon 1e-3"; fi
+    run collision.in -var kn "$(value kn)" -var etan "$(value etan)" -var dt "$(value dt)" \
+        -var steps "$(value steps)" -var keys "$keys" || { cat log.out; fail "pendular-lammps failed"; }
+    thermoRows > lammps.rows
+    awk -F, 'NR > 1 { print NR - 1, $7, $9 }' postProcessing/series.csv > pendular.rows
+    awk 'NR == FNR { vb[$1] = $2; dry[$1] = $3; next }
+         ($1 in vb) { n++; d = vb[$1] - $2; if (d < 0) d = -d; if (d > m) m = d
+                      e = dry[$1] - $3; if (e < 0) e = -e; if (e > m) m = e
+                      if (vb[$1] > 0) last = $1; if ($2 > 0) lastP = $1; if ($2 > top) top = $2 }
+         END { printf "%d steps: V_b and the dry film agree within %.3e L_p,0 (largest V_b " \
+               "%.6f L_p,0, last bridged step %d, binaryCollision %d)\n", n, m, top, last, lastP
+               exit !(n > 100 && m <= 1e-12 && top > 0 && last == lastP) }' lammps.rows pendular.rows ||
+        fail "the collision differs from binaryCollision's"
+    ;;
+bridgeForce-*)
+    # Bridge forces (cohesion::BridgeForce on the fix's bridges) on the wet-dry collision, the
+    # spheres on one rank or on two (the bridge then joins atoms of two ranks, each rank adds
+    # the force to its own atom): equal and opposite, so the momentum stays what it was to
+    # 1e-12 relative at every step, while the bridge exists and after it ruptured.
+    law=${case#bridgeForce-}
+    run collision.in -var kn 382.44779337466775 -var etan 6.707864858475793e-4 \
+        -var dt 1.285026936634335e-6 -var steps 234 \
+        -var keys "model C epsilon 1e-3 referenceTime 5.14e-5 bridgeForce $law surfaceTension 0.02" ||
+        { cat log.out; fail "pendular-lammps failed"; }
+    thermoRows | awk 'NR == 1 { p0 = $4 } { d = $4 - p0; if (d < 0) d = -d; if (d > m) m = d
+                                             if ($2 > 0) bridged++ }
+        END { printf "momentum drift %.3e relative over %d steps, %d of them bridged\n",
+              m / p0, NR, bridged; exit !(NR > 200 && bridged > 50 && m <= 1e-12 * p0) }' ||
+        fail "bridge forces changed the momentum (or no bridge formed)"
+    ;;
+restart-*)
+    model=${case#restart-}
+    keys="model $model epsilon 1e-3 Gamma 0.1 shearRate 250"
+    run shear.in -var keys "$keys" -var res "dryBridges yes" -var steps 500 -var tag shear || {
+        cat log.out; fail "pendular-lammps failed"; }
+    run restart.in -var keys "$keys" -var res "dryBridges yes" -var tag shear || {
+        cat log.out; fail "pendular-lammps failed on the restart"; }
+    # Columns id film film+half-bridges bridges (x y z follow; write_restart maps them into
+    # the periodic box, which may change their last bits).
+    sed -n '/ITEM: ATOMS/,$p' shear.before | cut -d' ' -f1-4 > before
+    sed -n '/ITEM: ATOMS/,$p' shear.after | cut -d' ' -f1-4 > after
+    [ "$(wc -l < before)" = 126 ] || fail "the dump has $(wc -l < before) lines, not 126"
+    awk 'NR > 1 && $4 > 0 { n++ } END { exit !(n > 0) }' before || fail "no bridges to restore"
+    diff before after > /dev/null || { diff before after | head; fail "restart changed atoms"; }
+    echo "every film and bridge restored ($(awk 'NR > 1 { n += $4 } END { print n / 2 }' before) bridges)"
+    ;;
+badInput)
+    # name | -var settings | what the message must contain
+    status=0
+    while IFS='|' read -r name vars expected; do
+        [ -n "$name" ] || continue
+        eval "set -- $vars"
+        if run bad.in "$@"; then
+            echo "$name: accepted"; status=1; continue
+        fi
+        if grep -q '^RAN' log.out; then echo "$name: ran before failing"; status=1; continue; fi
+        if ! grep -q -- "$expected" log.out; then
+            echo "$name: message without '$expected':"; grep ERROR log.out || tail -3 log.out
+            status=1; continue
+        fi
+        echo "$name: $(grep -m1 ERROR log.out)"
+    done <<'CASES'
+range|-var fixargs "model C epsilon 0.2 referenceTime 1e-3"|ERROR: fix pendular/liquid: epsilon 0.2 is out of range (allowed: 0 < value <= 0.1)
+negative|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 fillingRate -1"|fillingRate -1 is out of range (allowed: 0 < value)
+notNumber|-var fixargs "model C epsilon 1e-3 referenceTime soon"|referenceTime soon is not a finite number
+noModel|-var fixargs "epsilon 1e-3 referenceTime 1e-3"|missing required keyword model
+noEpsilon|-var fixargs "model C referenceTime 1e-3"|missing required keyword epsilon
+noTime|-var fixargs "model C epsilon 1e-3"|missing required keyword referenceTime
+unknownModel|-var fixargs "model D epsilon 1e-3 referenceTime 1e-3"|model D is not valid (allowed: none, A, B1, B2, C)
+unknownKeyword|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 colour red"|unknown keyword colour
+twice|-var fixargs "model C epsilon 1e-3 epsilon 2e-3 referenceTime 1e-3"|keyword epsilon given twice
+noValue|-var fixargs "model C epsilon 1e-3 referenceTime"|expected keyword value pairs
+gammaWithoutShear|-var fixargs "model C epsilon 1e-3 Gamma 0.1"|keyword Gamma needs keyword shearRate
+rulesForA|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 rules study2014"|keyword rules is used only by the bridge models B2 and C
+unusedKeyword|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 fillingRate 2"|keyword fillingRate is not used by model A
+badRule|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeLifetime forever"|bridgeLifetime forever is not valid (allowed: lian, filmContact)
+badRegion|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 wetRegion nowhere"|wetRegion nowhere: region nowhere does not exist
+badBool|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 dryBridges maybe"|dryBridges maybe is not valid (allowed: yes, no)
+atomic|-var atomstyle atomic|atom_style has no per-atom radius
+units|-var units cgs|units cgs is not supported (allowed: si)
+newtonOn|-var newton on|requires newton_pair off
+notGranular|-var pair "zero 1e-3"|requires a granular pair style
+forceWithoutBridges|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 bridgeForce willett surfaceTension 0.02"|bridgeForce willett needs a liquid model with bridges
+unknownLaw|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce glue"|bridgeForce glue is not valid (allowed: none, willett, rabinovich)
+noSurfaceTension|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett"|bridgeForce willett needs the liquid's surface tension
+computeWithoutFix|-var computefix nofix|compute pendular/liquid: fix ID nofix does not exist
+CASES
+    [ "$status" = 0 ] || fail "some bad inputs were not refused as they should be"
+    ;;
+*) fail "unknown case $case" ;;
+esac
+echo "lammpsTest $case (np $np): passed"
