@@ -101,6 +101,17 @@ pendular_tutorial_test(regimeMap.table3
   ${run} regimeMap/table3
   "postProcessing/sweep*.csv postProcessing/sweep*.h5")
 
+# The LAMMPS tutorials (pendular-lammps), when it is built: a drum of about 200 spheres turned for
+# a tenth of a revolution on 2 ranks per model; its README states the balance at round-off.
+if(PENDULAR_WITH_LAMMPS)
+  pendular_tutorial_test(lammps.rotatingDrum
+    env RD=7 LD=4 SETTLE=0.05 REVOLUTIONS=0.1 NP=2
+    "TUTORIAL_CHECKS=csvBelow postProcessing/mixing.csv max balanceRelError ${roundOff}"
+    ${run} lammps/rotatingDrum
+    "postProcessing/mixing.csv postProcessing/mixing.png postProcessing/drum_C.*.png VTK/C/particles.pvd VTK/C/bridges.pvd VTK/A/particles.pvd")
+  set_tests_properties(tutorial.lammps.rotatingDrum PROPERTIES PROCESSORS 2)
+endif()
+
 # The README's ./Allrun then ./Alltest on a tree laid out as a clone (its build/ a link to this
 # one): the tests that copy tutorials see none of the outputs ./Allrun leaves; ./Allrun twice;
 # ./Allclean (readmeOrder.sh says what it proves). Serial: it mounts a tmpfs (fullDisk.sh, as
