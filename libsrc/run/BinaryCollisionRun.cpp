@@ -206,9 +206,8 @@ void BinaryCollisionRun::execute() {
     solver::DemSettings settings{params_.timeStep, 0.1 * d, 0};
     const std::string forceKeys = bridgeForces_.forceKeys();
     const DivergenceGuard guard(
-        settings.skin,
-        (forceKeys.empty() ? "the contact keys (contact.*, collision.velocity)" : forceKeys) +
-            ", or run.stepsPerContactTime = " + std::to_string(params_.stepsPerContactTime));
+        d, (forceKeys.empty() ? "the contact keys (contact.*, collision.velocity)" : forceKeys) +
+               ", or run.stepsPerContactTime = " + std::to_string(params_.stepsPerContactTime));
     solver::DemSolver dem(std::move(p), core::LeesEdwardsBox(h, 0.0), params_.contactModel(),
                           settings);
     dem.setBridgeForces(bridgeForces_.pass);

@@ -9,8 +9,8 @@
 
 namespace pendular::run {
 
-DivergenceGuard::DivergenceGuard(double skin, std::string likelyCause)
-    : skin_(skin), likelyCause_(std::move(likelyCause)) {}
+DivergenceGuard::DivergenceGuard(double smallestDiameter, std::string likelyCause)
+    : reach_(smallestDiameter), likelyCause_(std::move(likelyCause)) {}
 
 void DivergenceGuard::check(const solver::DemSolver& dem) const {
     const auto& p = dem.particles();
@@ -32,13 +32,13 @@ void DivergenceGuard::check(const solver::DemSolver& dem) const {
         }
     }
     const double step = std::sqrt(fastest) * dt;
-    if (step > skin_) {
+    if (step > reach_) {
         char buf[320];
         std::snprintf(buf, sizeof buf,
                       "particle %lld moved %.3g m in one step relative to the mean flow, more than "
-                      "the neighbour skin (%.3g m): its velocity %.3g m/s is beyond anything the "
-                      "flow gives",
-                      static_cast<long long>(p.id()[at]), step, skin_, std::sqrt(fastest));
+                      "the smallest diameter (%.3g m): its velocity %.3g m/s is beyond anything "
+                      "the flow gives",
+                      static_cast<long long>(p.id()[at]), step, reach_, std::sqrt(fastest));
         fail(dem, buf);
     }
 }

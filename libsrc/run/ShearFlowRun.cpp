@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -512,8 +513,9 @@ void ShearFlowRun::execute() {
     const double lp0 = transport.referenceFilm();
 
     const std::string forceKeys = transport.forceKeys();
+    const auto& radii = dem.particles().radius();
     DivergenceGuard guard(
-        skin_ * d,
+        2.0 * *std::min_element(radii.begin(), radii.end()),
         (forceKeys.empty() ? "the contact keys (contact.*, shear.gammaStar)" : forceKeys) +
             ", or run.stepsPerContactTime = " + std::to_string(params_.stepsPerContactTime));
     if (dem.stepCount() > 0) guard.checkpointWritten(dem.strain());  // restarted from it

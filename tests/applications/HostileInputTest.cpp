@@ -732,7 +732,9 @@ TEST(HostileInput, EveryTutorialReadsOnlyKeysOfTheTable) {
     const fs::path root = fs::path(PENDULAR_SOURCE_DIR) / "tutorials";
     std::vector<std::pair<std::string, std::string>> runs;  // application, tutorial
     for (const auto& appDir : fs::directory_iterator(root)) {
-        if (!appDir.is_directory()) continue;
+        // tutorials/lammps holds LAMMPS inputs for pendular-lammps (tests/tutorials runs them),
+        // not the cases of one pendular application.
+        if (!appDir.is_directory() || appDir.path().filename() == "lammps") continue;
         for (const auto& caseDir : fs::directory_iterator(appDir.path()))
             if (fs::exists(caseDir.path() / "system"))
                 runs.emplace_back(

@@ -1,6 +1,7 @@
 # Tests of run: the drivers between a case and the physics (inputs, restart rules, bounds, plans).
 pendular_add_test_binary(runTests
   SOURCES
+    DivergenceGuardTest.cpp
     ParticleParametersTest.cpp
     RunInputsTest.cpp
     RunPlanTest.cpp
