@@ -8,6 +8,9 @@ add_library(pendularLammps SHARED
   ComputePendularLiquid.cpp
   FixPendularLiquid.cpp
   LammpsHost.cpp
+  PairListView.cpp
+  PendularFix.cpp
+  Reservoirs.cpp
   StyleKeywords.cpp
   StyleRegistration.cpp
 )

@@ -24,7 +24,7 @@ ComputePendularBridges::ComputePendularBridges(LAMMPS* lmp, int narg, char** arg
                               ": expected the ID of a pendular/liquid fix and nothing else "
                               "(compute ID group pendular/bridges FIX-ID)");
     fixId_ = arg[3];
-    fix_ = FixPendularLiquid::find(lmp, fixId_, styleWords);
+    fix_ = PendularFix::find<FixPendularLiquid>(lmp, fixId_, styleWords);
     local_flag = 1;
     size_local_rows = 0;
     size_local_cols = columns;
@@ -32,7 +32,9 @@ ComputePendularBridges::ComputePendularBridges(LAMMPS* lmp, int narg, char** arg
 
 ComputePendularBridges::~ComputePendularBridges() { memory->destroy(array_local); }
 
-void ComputePendularBridges::init() { fix_ = FixPendularLiquid::find(lmp, fixId_, styleWords); }
+void ComputePendularBridges::init() {
+    fix_ = PendularFix::find<FixPendularLiquid>(lmp, fixId_, styleWords);
+}
 
 void ComputePendularBridges::compute_local() {
     invoked_local = update->ntimestep;

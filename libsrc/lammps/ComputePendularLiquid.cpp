@@ -41,7 +41,7 @@ ComputePendularLiquid::ComputePendularLiquid(LAMMPS* lmp, int narg, char** arg)
     } catch (const std::invalid_argument& e) {
         error->all(FLERR, std::string(e.what()));
     }
-    fix_ = FixPendularLiquid::find(lmp, fixId_, styleWords);
+    fix_ = PendularFix::find<FixPendularLiquid>(lmp, fixId_, styleWords);
     vector_flag = 1;
     size_vector = size;
     extvector = 0;
@@ -50,7 +50,9 @@ ComputePendularLiquid::ComputePendularLiquid(LAMMPS* lmp, int narg, char** arg)
 
 ComputePendularLiquid::~ComputePendularLiquid() { delete[] vector; }
 
-void ComputePendularLiquid::init() { fix_ = FixPendularLiquid::find(lmp, fixId_, styleWords); }
+void ComputePendularLiquid::init() {
+    fix_ = PendularFix::find<FixPendularLiquid>(lmp, fixId_, styleWords);
+}
 
 void ComputePendularLiquid::compute_vector() {
     invoked_vector = update->ntimestep;
@@ -102,7 +104,7 @@ void ComputePendularLiquid::compute_vector() {
     double smallest[2];
     MPI_Allreduce(minimum, smallest, 2, MPI_DOUBLE, MPI_MIN, world);
 
-    const FixPendularLiquid::Books b = fix_->books();
+    const Reservoirs::Books b = fix_->books();
     const double volume = volume_ > 0.0 ? volume_ : domain->xprd * domain->yprd * domain->zprd;
     const double total = g[0] + g[1];
     const double scale =

@@ -15,6 +15,7 @@
 #include "cohesion/CapillaryModel.hpp"
 #include "cohesion/ViscousModel.hpp"
 #include "lammps/AtomBridges.hpp"
+#include "lammps/PendularFix.hpp"
 #include "transfer/TransferHost.hpp"
 #include "transfer/liquid/LiquidModel.hpp"
 #include "transfer/liquid/LiquidTransfer.hpp"
@@ -33,18 +34,20 @@ namespace pendular::lammps {
 /// off: then every rank lists every pair of its own atoms and computes a pair with a ghost as
 /// its owner does, so owned films are complete without reverse communication.
 ///
+/// The per-atom plumbing, the set-up checks, the reservoirs and the pair list are PendularFix's
+/// (shared with fix pendular/heat); the films are its value().
+///
 /// The step: end_of_step (positions and forces of the step are final, so thermo, dumps and
 /// fix ave/time of the step see its transfer): forward communication of films, the pass, the
 /// reservoirs (wetRegion, dryRegion), the per-atom copy of the pair state and the outputs.
 /// With bridge forces (keywords bridgeForce, viscousForce), post_force adds each bridge's
 /// cohesion::BridgeForce to the owned atoms of its pair, with the bridges of the last transfer
 /// step, as pendular's force loop does before its transfer pass.
-class FixPendularLiquid : public LAMMPS_NS::Fix {
+class FixPendularLiquid : public PendularFix {
 public:
     static constexpr const char* styleName = "pendular/liquid";
 
     FixPendularLiquid(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
-    ~FixPendularLiquid() override;
 
     int setmask() override;
     void init() override;
@@ -54,61 +57,39 @@ public:
     void post_force(int vflag) override;
     void end_of_step() override;
 
-    void grow_arrays(int nmax) override;
-    void copy_arrays(int i, int j, int delflag) override;
-    void set_arrays(int i) override;
-    int pack_exchange(int i, double* buf) override;
-    int unpack_exchange(int nlocal, double* buf) override;
-    int pack_restart(int i, double* buf) override;
-    void unpack_restart(int nlocal, int nth) override;
-    int size_restart(int i) override;
-    int maxsize_restart() override;
-    void write_restart(FILE* fp) override;
-    void restart(char* buf) override;
-    int pack_forward_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) override;
-    void unpack_forward_comm(int n, int first, double* buf) override;
     double memory_usage() override;
 
-    /// The pendular/liquid fix of ID id, for the computes; error->all naming the style (e.g.
-    /// "compute pendular/liquid") unless it exists and is one.
-    static FixPendularLiquid* find(LAMMPS_NS::LAMMPS* lmp, const std::string& id,
-                                   const std::string& style);
-
-    /// Copies owners' values of a per-atom array (nlocal + nghost entries) into its ghosts.
-    void forwardToGhosts(double* perAtom);
-
     // For compute pendular/liquid.
-    std::span<const double> films() const;
+    std::span<const double> films() const { return values(); }
     /// L_i,0 [m³] of a sphere of radius r: L_p,0 (r/r_ref)² (Eq. 37, docs/physics.md §15).
     double referenceFilm(double radius) const;
     /// r_ref = d_p/2 [m], the radius whose film is L_p,0.
     double referenceRadius() const { return referenceRadius_; }
-    const transfer::PairSlots& pairSlots() const { return slots_; }
+    const transfer::PairSlots& pairSlots() const { return pairs_.slots(); }
     std::span<const transfer::LiquidPairState> pairState() const { return state_; }
-    /// Whether a listed pair is counted on this rank when summing over ranks: both atoms owned,
-    /// or only one owned and it has the lower tag.
-    bool countsPair(std::size_t slot) const;
-    /// Books over all ranks [m³]: initial total, injected and removed by the reservoirs.
-    struct Books {
-        double initial = 0.0, injected = 0.0, removed = 0.0;
-    };
-    Books books() const;
+    // books() [m³]: initial total, injected and removed by the reservoirs (PendularFix).
+
+protected:
+    void growExtra(int nmax) override { partners_.grow(nmax); }
+    void copyExtra(int i, int j) override { partners_.copy(i, j); }
+    void clearExtra(int i) override { partners_.clear(i); }
+    int packExtra(int i, double* buf) const override { return partners_.pack(i, buf); }
+    int unpackExtra(int i, const double* buf) override { return partners_.unpack(i, buf); }
+    int extraSize(int i) const override { return partners_.packedSize(i); }
+    int maxExtraSize() const override { return partners_.maxPackedSize(); }
+    std::string extraLimit() const override;
 
 private:
     void readKeywords(int narg, char** arg);
     void setInitialFilms();
-    int regionIndex(const std::string& keyword, const std::string& id) const;
     /// The per-pair array of the current list from the per-atom partners; partners no longer
     /// listed (beyond the list's reach) rupture, returning the atom's share to its film.
     void buildPairs();
     /// The per-atom partners from the per-pair array (after each transfer step).
     void storePairs();
-    /// Whether owned atom i lies in the region (its position mapped into the periodic box).
-    bool inRegion(int regionIndex, int i) const;
     void applyReservoirs();
     void fillOutputs();
     double totalLiquid() const;  // films + bridges over all ranks
-    [[noreturn]] void fail(const std::string& text) const;
 
     /// Reads the bridge force keywords through pendular's registries (none unless given).
     void readBridgeForces(const class StyleKeywords& dict, double shearRate, double diameter);
@@ -127,29 +108,15 @@ private:
     // Initial films: one value relative to L_i,0, or an atom-style variable, and a wet region.
     double initialFilm_ = 0.0;
     std::string filmVariable_, wetInitial_;
-    // Reservoirs (regions by ID; indices refreshed in init()).
-    std::string wetRegionId_, dryRegionId_;
-    int wetRegion_ = -1, dryRegion_ = -1;
+    // Reservoirs: wetRegion and dryRegion are reservoirs_'s high and low regions.
     bool dryBridges_ = true;
     std::vector<double> dry_;  // per atom (owned and ghosts): 1 in the dry region
 
-    // Per atom: films [m³], partners, the output columns.
-    double* film_ = nullptr;
-    double** output_ = nullptr;
+    // Per atom: the partners (the films are value()).
     AtomBridges partners_;
 
-    // Per pair of force->pair->list (both atoms in the group), first = lower tag.
-    std::vector<std::uint32_t> first_, second_;
+    // Per pair of pairs_ (force->pair->list, both atoms in the group), first = lower tag.
     std::vector<transfer::LiquidPairState> state_;
-    transfer::PairSlots slots_;
-    std::uint64_t revision_ = 0;
-
-    // Books of this rank [m³]; the initial total is global (set at the first setup).
-    double injected_ = 0.0, removed_ = 0.0, initialTotal_ = 0.0;
-    bool booksStarted_ = false;
-    double lostBridges_ = 0.0;  // bridges ruptured because the list no longer held their pair
-
-    double* commArray_ = nullptr;  // the array forward communication carries
 };
 
 }  // namespace pendular::lammps

@@ -1,7 +1,7 @@
 // The transfer host of pendular's LAMMPS styles.
 #include "lammps/LammpsHost.hpp"
 
-#include "lammps/FixPendularLiquid.hpp"
+#include "lammps/PendularFix.hpp"
 
 namespace pendular::lammps {
 
