@@ -1,14 +1,17 @@
-# libsrc/lammps: pendular's LAMMPS styles (fix and compute pendular/liquid, compute
+# libsrc/lammps: pendular's LAMMPS styles (fix and compute pendular/liquid and pendular/heat, compute
 # pendular/bridges) and their host of the transfer passes, for applications/pendularLammps.
 # Built only with PENDULAR_LAMMPS (the
 # top-level CMakeLists.txt finds LAMMPS and fmt's headers).
 add_library(pendularLammps SHARED
   AtomBridges.cpp
   ComputePendularBridges.cpp
+  ComputePendularHeat.cpp
   ComputePendularLiquid.cpp
+  FixPendularHeat.cpp
   FixPendularLiquid.cpp
   LammpsHost.cpp
   PairListView.cpp
+  PendularCompute.cpp
   PendularFix.cpp
   Reservoirs.cpp
   StyleKeywords.cpp

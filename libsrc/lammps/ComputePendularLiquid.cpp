@@ -16,42 +16,18 @@
 #include <unordered_set>
 
 #include "lammps/FixPendularLiquid.hpp"
-#include "lammps/StyleKeywords.hpp"
 
 namespace pendular::lammps {
 
 using namespace LAMMPS_NS;
 
-namespace {
-constexpr const char* styleWords = "compute pendular/liquid";
-}
-
 ComputePendularLiquid::ComputePendularLiquid(LAMMPS* lmp, int narg, char** arg)
-    : Compute(lmp, narg, arg) {
-    if (narg < 4 || (narg - 4) % 2 != 0)
-        error->all(FLERR, std::string(styleWords) +
-                              ": expected the ID of a pendular/liquid fix, then keyword value "
-                              "pairs (compute ID group pendular/liquid FIX-ID [volume V])");
-    fixId_ = arg[3];
-    StyleKeywords dict(styleWords);
-    dict.define("volume", "compute.volume");
-    try {
-        for (int a = 4; a < narg; a += 2) dict.set(arg[a], arg[a + 1]);
-        volume_ = dict.getReal("compute.volume", 0.0, core::Range::nonNegative());
-    } catch (const std::invalid_argument& e) {
-        error->all(FLERR, std::string(e.what()));
-    }
-    fix_ = PendularFix::find<FixPendularLiquid>(lmp, fixId_, styleWords);
-    vector_flag = 1;
-    size_vector = size;
-    extvector = 0;
-    vector = new double[size]();
+    : PendularCompute(lmp, narg, arg, styleName, "pendular/liquid", size) {
+    fix_ = PendularFix::find<FixPendularLiquid>(lmp, fixId_, styleWords_);
 }
-
-ComputePendularLiquid::~ComputePendularLiquid() { delete[] vector; }
 
 void ComputePendularLiquid::init() {
-    fix_ = PendularFix::find<FixPendularLiquid>(lmp, fixId_, styleWords);
+    fix_ = PendularFix::find<FixPendularLiquid>(lmp, fixId_, styleWords_);
 }
 
 void ComputePendularLiquid::compute_vector() {
@@ -105,7 +81,7 @@ void ComputePendularLiquid::compute_vector() {
     MPI_Allreduce(minimum, smallest, 2, MPI_DOUBLE, MPI_MIN, world);
 
     const Reservoirs::Books b = fix_->books();
-    const double volume = volume_ > 0.0 ? volume_ : domain->xprd * domain->yprd * domain->zprd;
+    const double volume = this->volume();
     const double total = g[0] + g[1];
     const double scale =
         std::max({b.initial + b.injected, fix_->referenceFilm(fix_->referenceRadius()), 1e-300});

@@ -2,12 +2,7 @@
 // pendular/liquid fix, for thermo_style and fix ave/time.
 #pragma once
 
-// clang-format off
-#include "lammps/LammpsFmt.hpp"  // before any LAMMPS header
-#include <compute.h>
-// clang-format on
-
-#include <string>
+#include "lammps/PendularCompute.hpp"
 
 namespace pendular::lammps {
 
@@ -23,20 +18,17 @@ class FixPendularLiquid;
 ///  (docs/physics.md §6); 11–13 q_conv = (1/V) Σ_i L_i v_i [m²/s]; 14 the smallest film and
 ///  15 the smallest bridge volume [m³] (0 without bridges): both must stay >= 0; 16 the bridges
 ///  whose atoms are owned by two ranks. V: keyword volume, default the box volume.
-class ComputePendularLiquid : public LAMMPS_NS::Compute {
+class ComputePendularLiquid : public PendularCompute {
 public:
     static constexpr const char* styleName = "pendular/liquid";
     static constexpr int size = 16;
 
     ComputePendularLiquid(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
-    ~ComputePendularLiquid() override;
 
     void init() override;
     void compute_vector() override;
 
 private:
-    std::string fixId_;
-    double volume_ = 0.0;  // 0: the box volume
     FixPendularLiquid* fix_ = nullptr;
 };
 

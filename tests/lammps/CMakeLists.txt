@@ -1,7 +1,8 @@
 # pendular-lammps end to end (lammpsTest.sh): the frozen chain's closed forms (Eqs. 45, 47), a
 # wet-dry collision against binaryCollision, conservation of liquid in a sheared bed on 1, 2
-# and 3 ranks, rank independence, restart, bad input. Without PENDULAR_LAMMPS (or without
-# LAMMPS) one test stands for them and is reported as skipped.
+# and 3 ranks, rank independence, restart, bad input; for fix pendular/heat the heat chain,
+# conservation of energy on 1-3 ranks, restart, both fixes on the same atoms. Without
+# PENDULAR_LAMMPS (or without LAMMPS) one test stands for them and is reported as skipped.
 if(NOT PENDULAR_WITH_LAMMPS)
   add_test(NAME lammps.skipped COMMAND sh -c "echo 'pendular-lammps is not built (PENDULAR_LAMMPS off or LAMMPS not found)'; exit 77")
   set_tests_properties(lammps.skipped PROPERTIES SKIP_RETURN_CODE 77 LABELS lammps)
@@ -36,3 +37,14 @@ pendular_lammps_test(bridgeForce-rabinovich 2)
 pendular_lammps_test(restart-C 1)
 pendular_lammps_test(restart-C 2)
 pendular_lammps_test(badInput 1)
+# fix and compute pendular/heat.
+foreach(n 5 10 20)
+  pendular_lammps_test(heatChain-${n} 1)
+endforeach()
+pendular_lammps_test(heatChain-10 2)
+foreach(ranks 1 2 3)
+  pendular_lammps_test(heatConservation ${ranks})
+endforeach()
+pendular_lammps_test(heatWithLiquid 2)
+pendular_lammps_test(heatRestart 1)
+pendular_lammps_test(heatRestart 2)

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # pendular-lammps end to end (docs/lammps.md): the closed forms of the frozen chain (Eqs. 45,
 # 47, with staticBed's tolerances), a wet-dry collision against binaryCollision, conservation
-# of liquid in a sheared bed on 1-3 ranks, rank independence, restart, bad input.
+# of liquid in a sheared bed on 1-3 ranks, rank independence, restart, bad input; the same for
+# heat (fix pendular/heat): the heat chain's closed form, conservation of energy on 1-3 ranks,
+# restart, heat and liquid fixes on the same atoms.
 # Usage: lammpsTest.sh <bin dir> <case> [ranks]
 #   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | ranks-C |
-#         collision-B2 | collision-C | bridgeForce-willett | restart-C | badInput
+#         collision-B2 | collision-C | bridgeForce-willett | restart-C | badInput |
+#         heatChain-10 | heatConservation | heatWithLiquid | heatRestart
 set -euo pipefail
 bin=$1 case=$2 np=${3:-1}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -170,6 +173,75 @@ restart-*)
     awk 'NR > 1 && $4 > 0 { n++ } END { exit !(n > 0) }' before || fail "no bridges to restore"
     diff before after > /dev/null || { diff before after | head; fail "restart changed atoms"; }
     echo "every film and bridge restored ($(awk 'NR > 1 { n += $4 } END { print n / 2 }' before) bridges)"
+    ;;
+heatChain-*)
+    n=${case#heatChain-}
+    run heatChain.in -var N "$n" -var steps 25000 || { cat log.out; fail "pendular-lammps failed"; }
+    line=$(grep '^RESULT' log.out) || { cat log.out; fail "no RESULT line"; }
+    echo "$line"
+    read -r _ _ q _ zc _ balance _ minT _ maxT <<< "$line"
+    # Steady state of the chain, ends held at theta = 1 and 0 (tests/applications/
+    # StaticBedTest.cpp, HeatChainReachesLinearProfileAndConductanceFlux): q* = C delta s^2
+    # (N - 1)/(N d^3) with delta = d - s, within 1 %, as staticBed's test checks.
+    expected=$(awk -v n="$n" 'BEGIN { d = 1e-3; s = d * (1 - 1e-6)
+                                      printf "%.17g", 1.5 * (d - s) * s * s * (n - 1) / (n * d ^ 3) }')
+    awk -v q="$q" -v e="$expected" 'BEGIN { d = q - e; if (d < 0) d = -d; exit !(d <= 0.01 * e) }' ||
+        fail "q* = $q, expected $expected within 1 %"
+    zexp=$(awk -v n="$n" 'BEGIN { printf "%.17g", 2 * (n - 1) / n }')
+    awk -v z="$zc" -v e="$zexp" 'BEGIN { d = z - e; if (d < 0) d = -d; exit !(d <= 1e-12) }' ||
+        fail "Z_c = $zc, expected $zexp"
+    awk -v b="$balance" 'BEGIN { exit !(b < 1e-12) }' || fail "balance error $balance"
+    awk -v a="$minT" -v b="$maxT" 'BEGIN { exit !(a >= 0 && b <= 1) }' ||
+        fail "theta left [0, 1]: $minT .. $maxT"
+    # A linear profile: theta_k = 1 - (k - 1)/(N - 1) within 1 % of the end-to-end difference.
+    sed -n '/ITEM: ATOMS/,$p' chain.theta | awk -v n="$n" '
+        NR > 1 { e = 1 - ($1 - 1) / (n - 1); d = $3 - e; if (d < 0) d = -d; if (d > m) m = d }
+        END { printf "linear profile within %.3e\n", m; exit !(NR == n + 1 && m <= 0.01) }' ||
+        fail "the profile is not linear"
+    ;;
+heatConservation)
+    # Energy: sum m c_p theta T_ref plus the removed minus the injected heat stays the initial
+    # energy to 1e-12 relative at every row, with heat injected and removed by the reservoirs
+    # and (on several ranks) contacts between atoms of two ranks; theta stays in [0, 1].
+    run heatShear.in -var steps 2000 -var tag shear || { cat log.out; fail "pendular-lammps failed"; }
+    thermoRows > rows
+    [ "$(wc -l < rows)" -ge 100 ] || { cat log.out; fail "no thermo rows"; }
+    # Columns: step energy injected removed balance Z_c minTheta maxTheta acrossRanks.
+    awk '{ if ($5 > b) b = $5; if ($9 > x) x = $9 } END { printf "max balance error %.3e, " \
+         "injected %g J, removed %g J, contacts across ranks up to %d\n", b, $3, $4, x }' rows
+    awk '$5 > 1e-12 { print; bad = 1 } END { exit bad }' rows ||
+        fail "balance error above 1e-12 relative"
+    awk '$7 < 0 || $8 > 1 { print; bad = 1 } END { exit bad }' rows || fail "theta left [0, 1]"
+    awk 'END { exit !($3 > 0 && $4 > 0) }' rows || fail "no heat injected or removed"
+    awk -v np="$np" '{ if ($9 > x) x = $9 } END { exit !(np == 1 ? x == 0 : x > 0) }' rows ||
+        fail "contacts across ranks: expected none on 1 rank, some on $np"
+    ;;
+heatWithLiquid)
+    # A heat fix and a liquid fix on the same atoms (no bridge forces, so the atoms move alike):
+    # every theta is what the heat fix alone gives, and both books balance to 1e-12.
+    run heatShear.in -var steps 1000 -var tag alone || { cat log.out; fail "pendular-lammps failed"; }
+    run heatShear.in -var steps 1000 -var tag both -var liquid yes ||
+        { cat log.out; fail "pendular-lammps failed with both fixes"; }
+    thermoRows | awk '$5 > 1e-12 || $10 > 1e-12 { print; bad = 1 } END { exit bad }' ||
+        fail "a balance error above 1e-12 with both fixes"
+    grep '^LIQUID' log.out | awk '{ exit !($3 > 0) }' || fail "the liquid fix formed no bridges"
+    cmp <(sed -n '/ITEM: ATOMS/,$p' alone.before | cut -d' ' -f1-2) \
+        <(sed -n '/ITEM: ATOMS/,$p' both.before | cut -d' ' -f1-2) ||
+        fail "the liquid fix changed the temperatures"
+    echo "125 temperatures identical with and without the liquid fix"
+    ;;
+heatRestart)
+    run heatShear.in -var steps 500 -var tag shear || { cat log.out; fail "pendular-lammps failed"; }
+    run heatRestart.in -var tag shear || { cat log.out; fail "pendular-lammps failed on the restart"; }
+    # Columns id theta (the contacts of column 3 are recomputed from the positions, which the
+    # restart file holds mapped into the box and its ghosts with the box deformed at the step).
+    sed -n '/ITEM: ATOMS/,$p' shear.before | cut -d' ' -f1-2 > before
+    sed -n '/ITEM: ATOMS/,$p' shear.after | cut -d' ' -f1-2 > after
+    [ "$(wc -l < before)" = 126 ] || fail "the dump has $(wc -l < before) lines, not 126"
+    awk 'NR > 1 && $2 > 0 && $2 < 1 { n++ } END { exit !(n > 10) }' before ||
+        fail "too few temperatures strictly between 0 and 1 to test"
+    diff before after > /dev/null || { diff before after | head; fail "restart changed theta"; }
+    echo "every theta restored"
     ;;
 badInput)
     # name | -var settings | what the message must contain
