@@ -283,6 +283,23 @@ forceWithoutBridges|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 bridge
 unknownLaw|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce glue"|bridgeForce glue is not valid (allowed: none, willett, rabinovich)
 noSurfaceTension|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett"|bridgeForce willett needs the liquid's surface tension
 computeWithoutFix|-var computefix nofix|compute pendular/liquid: fix ID nofix does not exist
+heatRange|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity -1"|ERROR: fix pendular/heat: conductivity -1 is out of range (allowed: 0 < value)
+heatCapacity|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1 heatCapacity 0"|heatCapacity 0 is out of range (allowed: 0 < value)
+heatNotNumber|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1 temperature warm"|temperature warm is not a finite number
+heatNoConductivity|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductanceConstant 2"|missing required keyword conductivity
+heatPeWithoutShear|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "Pe 1e-3"|keyword Pe needs keyword shearRate
+heatShearWithoutPe|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1 shearRate 250"|keyword shearRate is used only with keyword Pe
+heatUnknownKeyword|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1 epsilon 1e-3"|unknown keyword epsilon
+heatUnknownModel|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "model radiation conductivity 1"|model radiation is not valid (allowed: none, conduction)
+heatModelNone|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "model none"|model none moves no heat
+heatBadRegion|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1 coldRegion nowhere"|coldRegion nowhere: region nowhere does not exist
+heatNoVariable|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1 temperature v_none"|temperature variable none does not exist
+heatAtomic|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var atomstyle atomic|fix pendular/heat: atom_style has no per-atom radius
+heatUnits|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var units cgs|fix pendular/heat: units cgs is not supported (allowed: si)
+heatNewtonOn|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var newton on|fix pendular/heat: requires newton_pair off
+heatNotGranular|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var pair "zero 1e-3"|fix pendular/heat: requires a granular pair style
+heatComputeOnLiquid|-var computestyle pendular/heat|compute pendular/heat: fix liq is of style pendular/liquid, not pendular/heat
+heatComputeWithoutFix|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var computefix nofix|compute pendular/heat: fix ID nofix does not exist
 CASES
     [ "$status" = 0 ] || fail "some bad inputs were not refused as they should be"
     ;;
