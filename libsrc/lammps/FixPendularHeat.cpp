@@ -32,9 +32,13 @@ const std::pair<const char*, const char*> modelKeywords[] = {
     {"heatCapacity", "heat.heatCapacity"},
     {"referenceTemperature", "heat.referenceTemperature"},
 };
-// Keywords of the fix itself.
-const char* const fixKeywords[] = {"shearRate", "diameter",  "density",   "temperature",
-                                   "hot",       "hotRegion", "coldRegion"};
+// Keywords of the fix itself: those every transfer fix has (PendularFix), and density.
+const PendularFix::CommonWords commonWords{.initial = "temperature",
+                                           .initialRegion = "hot",
+                                           .highRegion = "hotRegion",
+                                           .lowRegion = "coldRegion",
+                                           .initialRange = core::Range::any()};
+const char* const extraKeywords[] = {"density"};
 
 }  // namespace
 
@@ -51,32 +55,15 @@ FixPendularHeat::FixPendularHeat(LAMMPS* lmp, int narg, char** arg)
 
 void FixPendularHeat::readKeywords(int narg, char** arg) {
     StyleKeywords dict(styleWords);
-    double shearRate = 0.0, diameter = 0.0, density = 0.0;
-    bool shearGiven = false;
-    std::string hotRegion, coldRegion;
+    double density = 0.0;
+    CommonSettings c;
     try {
-        readArguments(dict, narg, arg, modelKeywords, fixKeywords,
-                      [&](const std::string& k, const std::string& v, const StyleKeywords& one) {
-                          if (k == "shearRate") {
-                              shearRate = one.getReal("fix." + k, core::Range::positive());
-                              shearGiven = true;
-                          } else if (k == "diameter") {
-                              diameter = one.getReal("fix." + k, core::Range::positive());
-                          } else if (k == "density") {
-                              density = one.getReal("fix." + k, core::Range::positive());
-                          } else if (k == "temperature") {
-                              if (v.rfind("v_", 0) == 0)
-                                  temperatureVariable_ = v.substr(2);
-                              else
-                                  initialTemperature_ = one.getReal("fix." + k, core::Range::any());
-                          } else if (k == "hot") {
-                              hotInitial_ = v;
-                          } else if (k == "hotRegion") {
-                              hotRegion = v;
-                          } else if (k == "coldRegion") {
-                              coldRegion = v;
-                          }
-                      });
+        c = readArguments(dict, narg, arg, modelKeywords, commonWords, extraKeywords,
+                          [&](const std::string& k, const std::string&, const StyleKeywords& one) {
+                              if (k == "density")
+                                  density = one.getReal("fix." + k, core::Range::positive());
+                          });
+        const bool shearGiven = c.shearGiven;
         if (!dict.contains("heat.model")) dict.set("model", "conduction");
         if (dict.contains("heat.Pe") && !shearGiven)
             throw dict.error(
@@ -86,14 +73,12 @@ void FixPendularHeat::readKeywords(int narg, char** arg) {
     } catch (const std::invalid_argument& e) {
         fail(e.what());
     }
-    (void)reservoirs_.regionIndex("hot", hotInitial_);
-    reservoirs_.setHigh("hotRegion", hotRegion);
-    reservoirs_.setLow("coldRegion", coldRegion);
-    checkVariable("temperature", temperatureVariable_);
-
-    // The reference diameter and density: given, or the means over the group's atoms.
-    if (diameter == 0.0)
-        diameter = groupMean([&](int i) { return 2.0 * atom->radius[i]; }, "diameter");
+    checkCommon(c, commonWords);
+    initialTemperature_ = c.initial;
+    temperatureVariable_ = c.variable;
+    hotInitial_ = c.initialRegion;
+    const double shearRate = c.shearRate, diameter = c.diameter;
+    // The reference density: given, or the mean over the group's atoms.
     if (density == 0.0)
         density = groupMean(
             [&](int i) {

@@ -60,9 +60,13 @@ const std::pair<const char*, const char*> modelKeywords[] = {
     {"viscousMinSeparation", "liquid.viscousMinSeparation"},
     {"viscousBelowMinSeparation", "liquid.viscousBelowMinSeparation"},
 };
-// Keywords of the fix itself.
-const char* const fixKeywords[] = {"shearRate", "diameter",  "film",       "wet",
-                                   "wetRegion", "dryRegion", "dryBridges", "maxPartners"};
+// Keywords of the fix itself: those every transfer fix has (PendularFix), and more.
+const PendularFix::CommonWords commonWords{.initial = "film",
+                                           .initialRegion = "wet",
+                                           .highRegion = "wetRegion",
+                                           .lowRegion = "dryRegion",
+                                           .initialRange = core::Range::nonNegative()};
+const char* const extraKeywords[] = {"dryBridges", "maxPartners"};
 
 // The capacity of AtomBridges must be known before the per-atom arrays are grown.
 int partnerCapacity(int narg, char** arg) {
@@ -95,33 +99,13 @@ std::string FixPendularLiquid::extraLimit() const {
 
 void FixPendularLiquid::readKeywords(int narg, char** arg) {
     StyleKeywords dict(styleWords);
-    double shearRate = 0.0, diameter = 0.0;
-    bool shearGiven = false;
-    std::string wetRegion, dryRegion;
+    CommonSettings c;
     try {
-        readArguments(dict, narg, arg, modelKeywords, fixKeywords,
-                      [&](const std::string& k, const std::string& v, const StyleKeywords& one) {
-                          if (k == "shearRate") {
-                              shearRate = one.getReal("fix." + k, core::Range::nonNegative());
-                              shearGiven = true;
-                          } else if (k == "diameter") {
-                              diameter = one.getReal("fix." + k, core::Range::positive());
-                          } else if (k == "film") {
-                              if (v.rfind("v_", 0) == 0)
-                                  filmVariable_ = v.substr(2);
-                              else
-                                  initialFilm_ =
-                                      one.getReal("fix." + k, core::Range::nonNegative());
-                          } else if (k == "wet") {
-                              wetInitial_ = v;
-                          } else if (k == "wetRegion") {
-                              wetRegion = v;
-                          } else if (k == "dryRegion") {
-                              dryRegion = v;
-                          } else if (k == "dryBridges") {
-                              dryBridges_ = one.getBool("fix." + k, true);
-                          }
-                      });
+        c = readArguments(dict, narg, arg, modelKeywords, commonWords, extraKeywords,
+                          [&](const std::string& k, const std::string&, const StyleKeywords& one) {
+                              if (k == "dryBridges") dryBridges_ = one.getBool("fix." + k, true);
+                          });
+        const bool shearGiven = c.shearGiven;
         if (!dict.contains("liquid.model"))
             throw dict.error("missing required keyword model (allowed: A, B1, B2, C)");
         if (dict.contains("liquid.Gamma") && !shearGiven)
@@ -129,14 +113,12 @@ void FixPendularLiquid::readKeywords(int narg, char** arg) {
     } catch (const std::invalid_argument& e) {
         fail(e.what());
     }
-    (void)reservoirs_.regionIndex("wet", wetInitial_);
-    reservoirs_.setHigh("wetRegion", wetRegion);
-    reservoirs_.setLow("dryRegion", dryRegion);
-    checkVariable("film", filmVariable_);
-
-    // The reference diameter d_p: given, or the mean diameter of the group's atoms.
-    if (diameter == 0.0)
-        diameter = groupMean([&](int i) { return 2.0 * atom->radius[i]; }, "diameter");
+    checkCommon(c, commonWords);
+    initialFilm_ = c.initial;
+    filmVariable_ = c.variable;
+    wetInitial_ = c.initialRegion;
+    const double shearRate = c.shearRate, diameter = c.diameter;
+    const bool shearGiven = c.shearGiven;
     referenceRadius_ = 0.5 * diameter;
 
     try {

@@ -92,33 +92,70 @@ void PendularFix::init() {
     reservoirs_.init();
 }
 
-void PendularFix::readArguments(StyleKeywords& dict, int narg, char** arg, KeywordMap model,
-                                std::span<const char* const> fixWords,
-                                const FixKeyword& onFix) const {
+PendularFix::CommonSettings PendularFix::readArguments(StyleKeywords& dict, int narg, char** arg,
+                                                       KeywordMap model, const CommonWords& words,
+                                                       std::span<const char* const> extraWords,
+                                                       const FixKeyword& onFix) {
     for (const auto& [keyword, key] : model) dict.define(keyword, key);
+    const std::string common[] = {"shearRate",         "diameter",       words.initial,
+                                  words.initialRegion, words.highRegion, words.lowRegion};
     auto isFixKeyword = [&](const std::string& k) {
-        for (const char* f : fixWords)
+        for (const std::string& f : common)
+            if (k == f) return true;
+        for (const char* f : extraWords)
             if (k == f) return true;
         return false;
     };
-    const std::string words = "fix " + style_;
+    const std::string styleWords = "fix " + style_;
+    CommonSettings c;
+    std::string high, low;
     for (int a = 3; a < narg; a += 2) {
         const std::string k = arg[a], v = arg[a + 1];
         if (!isFixKeyword(k)) {
             if (!dict.defines(k)) {
                 std::string all;
                 for (const auto& [kw, key] : model) all += std::string(kw) + " ";
-                for (const char* f : fixWords) all += std::string(f) + " ";
+                for (const std::string& f : common) all += f + " ";
+                for (const char* f : extraWords) all += std::string(f) + " ";
                 throw dict.error("unknown keyword " + k + " (allowed: " + all + ")");
             }
             dict.set(k, v);
             continue;
         }
-        StyleKeywords one(words);  // the fix's own keywords, with the same messages
+        StyleKeywords one(styleWords);  // the fix's own keywords, with the same messages
         one.define(k, "fix." + k);
         one.set(k, v);
-        onFix(k, v, one);
+        if (k == "shearRate") {
+            c.shearRate = one.getReal("fix." + k, core::Range::nonNegative());
+            c.shearGiven = true;
+        } else if (k == "diameter") {
+            c.diameter = one.getReal("fix." + k, core::Range::positive());
+        } else if (k == words.initial) {
+            if (v.rfind("v_", 0) == 0)
+                c.variable = v.substr(2);
+            else
+                c.initial = one.getReal("fix." + k, words.initialRange);
+        } else if (k == words.initialRegion) {
+            c.initialRegion = v;
+        } else if (k == words.highRegion) {
+            high = v;
+        } else if (k == words.lowRegion) {
+            low = v;
+        } else {
+            onFix(k, v, one);
+        }
     }
+    reservoirs_.setHigh(words.highRegion, high);
+    reservoirs_.setLow(words.lowRegion, low);
+    return c;
+}
+
+void PendularFix::checkCommon(CommonSettings& c, const CommonWords& words) {
+    (void)reservoirs_.regionIndex(words.initialRegion, c.initialRegion);
+    checkVariable(words.initial, c.variable);
+    // The reference diameter d_p: given, or the mean diameter of the group's atoms.
+    if (c.diameter == 0.0)
+        c.diameter = groupMean([&](int i) { return 2.0 * atom->radius[i]; }, "diameter");
 }
 
 double PendularFix::groupMean(const std::function<double(int)>& quantity,

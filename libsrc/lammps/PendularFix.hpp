@@ -15,6 +15,7 @@
 #include <string>
 #include <utility>
 
+#include "core/Range.hpp"
 #include "lammps/PairListView.hpp"
 #include "lammps/Reservoirs.hpp"
 #include "transfer/TransferHost.hpp"
@@ -70,6 +71,23 @@ public:
     bool countsPair(std::size_t k) const;
     Reservoirs::Books books() const { return reservoirs_.books(); }
 
+    /// The keywords every transfer fix has, by its own names: the initial value (a number in
+    /// initialRange or v_NAME of an atom-style variable), the region of initial value 1, the
+    /// high and low reservoirs (liquid: film, wet, wetRegion, dryRegion).
+    struct CommonWords {
+        const char* initial;
+        const char* initialRegion;
+        const char* highRegion;
+        const char* lowRegion;
+        core::Range initialRange;
+    };
+    /// What they and shearRate (>= 0) and diameter (> 0) gave; 0 or empty if not given.
+    struct CommonSettings {
+        double shearRate = 0.0, diameter = 0.0, initial = 0.0;
+        bool shearGiven = false;
+        std::string variable, initialRegion;
+    };
+
 protected:
     using KeywordMap = std::span<const std::pair<const char*, const char*>>;
     using FixKeyword = std::function<void(const std::string& keyword, const std::string& value,
@@ -82,10 +100,16 @@ protected:
     /// (once its *Extra storage is set up); extraExchange: the most doubles packExtra writes.
     void startArrays(int extraExchange);
     /// Reads keyword value pairs from arg[3]: the model's keywords (keyword -> case key) into
-    /// dict, the fix's own keywords to onFix (one: a dictionary of that keyword alone, for
-    /// pendular's messages). Throws std::invalid_argument for an unknown keyword, naming all.
-    void readArguments(StyleKeywords& dict, int narg, char** arg, KeywordMap model,
-                       std::span<const char* const> fixWords, const FixKeyword& onFix) const;
+    /// dict, the common ones into the result (and the reservoirs' regions into reservoirs_),
+    /// the fix's other keywords (extraWords) to onFix (one: a dictionary of that keyword
+    /// alone, for pendular's messages). Throws std::invalid_argument for an unknown keyword,
+    /// naming all.
+    CommonSettings readArguments(StyleKeywords& dict, int narg, char** arg, KeywordMap model,
+                                 const CommonWords& words, std::span<const char* const> extraWords,
+                                 const FixKeyword& onFix);
+    /// Checks what readArguments read that LAMMPS knows (the regions, the variable) and sets
+    /// the reference diameter if not given (the group's mean).
+    void checkCommon(CommonSettings& settings, const CommonWords& words);
     /// The mean over the group's atoms of a per-atom quantity (all ranks); fails naming the
     /// keyword that would give it when the group is empty.
     double groupMean(const std::function<double(int)>& quantity, const std::string& keyword) const;
