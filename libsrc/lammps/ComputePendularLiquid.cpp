@@ -2,17 +2,12 @@
 #include "lammps/ComputePendularLiquid.hpp"
 
 #include <atom.h>
-#include <domain.h>
-#include <error.h>
 #include <group.h>
-#include <modify.h>
 #include <update.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
-#include <stdexcept>
 #include <unordered_set>
 
 #include "lammps/FixPendularLiquid.hpp"

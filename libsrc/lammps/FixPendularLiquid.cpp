@@ -2,19 +2,9 @@
 #include "lammps/FixPendularLiquid.hpp"
 
 #include <atom.h>
-#include <comm.h>
-#include <domain.h>
 #include <error.h>
-#include <force.h>
-#include <input.h>
-#include <memory.h>
-#include <modify.h>
-#include <neigh_list.h>
 #include <neighbor.h>
-#include <pair.h>
-#include <region.h>
 #include <update.h>
-#include <variable.h>
 
 #include <cmath>
 #include <cstring>
