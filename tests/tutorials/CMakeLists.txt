@@ -96,6 +96,12 @@ foreach(name thinFilmC models filmThickness heat table4)
     "TUTORIAL_CHECKS=csvBelow postProcessing/sweep.${name}.sweepDict.csv max ${column} ${roundOff}"
     ${run} regimeMap/${name} "postProcessing/sweep*.csv postProcessing/sweep*.h5")
 endforeach()
+# The preset's arm of thinFilmC (a table with a liquid.rules column, fitted and plotted as its
+# own arm by the Allrun): every point conserves liquid.
+pendular_tutorial_test(regimeMap.thinFilmC.study2014
+  env SWEEP_DICT=${CMAKE_CURRENT_SOURCE_DIR}/sweeps/thinFilmCStudy2014.sweepDict JOBS=2
+  "TUTORIAL_CHECKS=csvBelow postProcessing/sweep.thinFilmCStudy2014.sweepDict.csv max liquidBalanceRelError ${roundOff}"
+  ${run} regimeMap/thinFilmC "postProcessing/sweep*.csv postProcessing/qcond-gammaStar-study2014-Gamma1e-3.png")
 pendular_tutorial_test(regimeMap.table3
   env "TUTORIAL_CHECKS=csv postProcessing/sweep.csv point=A_lian_referenceTimeOverContactTime6.25e-3 movedToSphere1Star 0.5 0.001|csv postProcessing/sweep.csv point=B2_lian_referenceTimeOverContactTime6.25e-3 movedToSphere1Star 0.0335 0.002"
   ${run} regimeMap/table3
