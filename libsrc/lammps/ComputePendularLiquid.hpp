@@ -22,7 +22,10 @@ class FixPendularLiquid;
 ///  (1/V) Σ_pairs ½ (Q_i − Q_j) (x_i − x_j) [m²/s] with Q the rates of the last step
 ///  (docs/physics.md §6); 11–13 q_conv = (1/V) Σ_i L_i v_i [m²/s]; 14 the smallest film and
 ///  15 the smallest bridge volume [m³] (0 without bridges): both must stay >= 0; 16 the bridges
-///  whose atoms are owned by two ranks. V: keyword volume, default the box volume.
+///  whose atoms are owned by two ranks. V: keyword volume, default the box volume. With the
+///  keyword region (then volume is required), 6–13 are pendular's averages (docs/physics.md §6):
+///  N_p and q_conv over the atoms in the region, Z_c, Z_b and q_cond over the pairs whose
+///  midpoint is in it; the books (1–5, 14–16) stay those of the whole group.
 class ComputePendularLiquid : public LAMMPS_NS::Compute {
 public:
     static constexpr const char* styleName = "pendular/liquid";
@@ -35,8 +38,14 @@ public:
     void compute_vector() override;
 
 private:
+    void findRegion();
+    /// Whether a point (mapped into the box) lies in the region; true without one.
+    bool inRegion(const double* point) const;
+
     std::string fixId_;
-    double volume_ = 0.0;  // 0: the box volume
+    double volume_ = 0.0;   // 0: the box volume
+    std::string regionId_;  // empty: the whole box
+    int region_ = -1;
     FixPendularLiquid* fix_ = nullptr;
 };
 
