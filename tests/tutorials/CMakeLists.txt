@@ -75,6 +75,21 @@ pendular_tutorial_test(staticBed.denseModelAC
   env TABLE4_RATIOS=0.625 "TUTORIAL_CHECKS=csv postProcessing/table4.csv model=C qcondStar 0.076 0.01"
   ${run} staticBed/denseModelAC "postProcessing/table4.csv postProcessing/table4.png")
 
+# The LAMMPS tutorial, only where pendular-lammps is built (as tests/lammps): the study's box
+# (3223 and 4125 spheres) for 63 steps of each code from the same state; the averages need the
+# long run (docs/lammps.md), what a short one checks is the liquid balance of every run, no
+# negative film or bridge in LAMMPS, and that the table and the series are written.
+if(PENDULAR_WITH_LAMMPS)
+  pendular_tutorial_test(lammps.shearBox
+    env "TUTORIAL_CHECKS=csvBelow postProcessing/crossCheck.csv max liquidBalanceRelError ${roundOff}|csvBelow postProcessing/crossCheck.csv max negativeSamples 0"
+    ${run} lammps/shearBox
+    "postProcessing/crossCheck.csv runs/lammps-*/series.txt runs/pendular-*/postProcessing/summary.json log.crossCheck"
+    --endStrain 0.02 --averageFromStrain 0.01)
+else()
+  add_test(NAME tutorial.lammps.shearBox.skipped COMMAND sh -c "echo 'pendular-lammps is not built (PENDULAR_LAMMPS off or LAMMPS not found)'; exit 77")
+  set_tests_properties(tutorial.lammps.shearBox.skipped PROPERTIES SKIP_RETURN_CODE 77 LABELS tutorial)
+endif()
+
 # How the Allrun scripts find the binaries: etc/bashrc, PATH, PENDULAR_BIN, and the message when
 # they cannot (etc/pendularFunctions).
 add_test(NAME tutorial.findBinaries

@@ -53,7 +53,7 @@ def lammps_point(point, average_from, d, ell, epsilon, shear):
     for name, col, f in (("qcondStar", 2, 1.0 / scale), ("Zc", 3, 1.0), ("Zb", 4, 1.0)):
         out[name] = block_average([r[col] * f for r in used])
     out["balance"] = max(abs(r[5]) for r in rows)
-    out["negative"] = min(min(r[6], r[7]) for r in rows) < 0.0
+    out["negative"] = sum(1 for r in rows if min(r[6], r[7]) < 0.0)
     return out
 
 
@@ -80,10 +80,10 @@ def main():
                         f"{name}LammpsError": me, f"{name}DiffOverCombinedError": z})
         row["within2CombinedErrors"] = "yes" if agree else "no"
         row["liquidBalanceRelError"] = max(lmp["balance"], s["liquidBalanceRelError"])
-        row["negativeVolume"] = "yes" if lmp["negative"] else "no"
+        row["negativeSamples"] = lmp["negative"]  # samples with a film or bridge below 0
         table.append(row)
     with open("postProcessing/crossCheck.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(table[0]))
+        w = csv.DictWriter(f, fieldnames=list(table[0]), lineterminator="\n")
         w.writeheader()
         w.writerows(table)
     print(f"cross-check from strain {average_from} (pendular | LAMMPS, mean ± standard error; "
