@@ -211,6 +211,8 @@ forceWithoutBridges|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 bridge
 unknownLaw|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce glue"|bridgeForce glue is not valid (allowed: none, willett, rabinovich)
 noSurfaceTension|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett"|bridgeForce willett needs the liquid's surface tension
 computeWithoutFix|-var computefix nofix|compute pendular/liquid: fix ID nofix does not exist
+computeNoRegion|-var computefix "liq region nowhere volume 1e-9"|compute pendular/liquid: region nowhere does not exist
+computeRegionNoVolume|-var computefix "liq region box"|compute pendular/liquid: region box needs the keyword volume
 CASES
     [ "$status" = 0 ] || fail "some bad inputs were not refused as they should be"
     ;;
