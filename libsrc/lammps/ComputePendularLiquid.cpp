@@ -2,7 +2,9 @@
 #include "lammps/ComputePendularLiquid.hpp"
 
 #include <atom.h>
+#include <domain.h>
 #include <group.h>
+#include <region.h>
 #include <update.h>
 
 #include <algorithm>
@@ -17,12 +19,13 @@ namespace pendular::lammps {
 using namespace LAMMPS_NS;
 
 ComputePendularLiquid::ComputePendularLiquid(LAMMPS* lmp, int narg, char** arg)
-    : PendularCompute(lmp, narg, arg, styleName, "pendular/liquid", size) {
+    : PendularCompute(lmp, narg, arg, styleName, "pendular/liquid", size, true) {
     fix_ = PendularFix::find<FixPendularLiquid>(lmp, fixId_, styleWords_);
 }
 
 void ComputePendularLiquid::init() {
     fix_ = PendularFix::find<FixPendularLiquid>(lmp, fixId_, styleWords_);
+    findRegion();
 }
 
 void ComputePendularLiquid::compute_vector() {
@@ -44,10 +47,12 @@ void ComputePendularLiquid::compute_vector() {
     for (int i = 0; i < nlocal; ++i) owned.insert(atom->tag[i]);
     double minimum[2] = {std::numeric_limits<double>::infinity(),
                          std::numeric_limits<double>::infinity()};
+    if (region_ >= 0) domain->regions[region_]->prematch();
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & fixBit)) continue;
         s[0] += film[static_cast<std::size_t>(i)];
         minimum[0] = std::min(minimum[0], film[static_cast<std::size_t>(i)]);
+        if (!inRegion(x[i])) continue;  // N_p and q_conv: the atoms of the region
         s[2] += 1.0;
         for (int c = 0; c < 3; ++c) s[10 + c] += film[static_cast<std::size_t>(i)] * v[i][c];
     }
@@ -60,12 +65,16 @@ void ComputePendularLiquid::compute_vector() {
             minimum[1] = std::min(minimum[1], p.bridgeVolume);
             if (!owned.contains(atom->tag[j])) s[5] += 1.0;  // j is a ghost of another rank
         }
-        if (p.hasBridge && p.bridgeVolume > 0.0) s[4] += 1.0;
-        double d[3], d2 = 0.0;
+        // Z_c, Z_b and q_cond: the pairs whose midpoint lies in the region (x_j is the image
+        // of j next to i).
+        double d[3], mid[3], d2 = 0.0;
         for (int c = 0; c < 3; ++c) {
             d[c] = x[i][c] - x[j][c];
+            mid[c] = x[j][c] + 0.5 * d[c];
             d2 += d[c] * d[c];
         }
+        if (!inRegion(mid)) continue;
+        if (p.hasBridge && p.bridgeVolume > 0.0) s[4] += 1.0;
         if (std::sqrt(d2) < r[i] + r[j]) s[3] += 1.0;
         const double half = 0.5 * (p.rateI - p.rateJ);
         for (int c = 0; c < 3; ++c) s[7 + c] += half * d[c];

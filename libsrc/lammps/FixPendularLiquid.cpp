@@ -335,6 +335,8 @@ void FixPendularLiquid::applyReservoirs() {
         value_, groupbit, [&](int i) { return referenceFilm(atom->radius[i]); },
         [](int) { return 1.0; });
     const int dryRegion = reservoirs_.low();
+    // A step's bridge volumes are summed first and then booked (Reservoirs::apply).
+    double removed = 0.0;
     if (dryRegion < 0 || !dryBridges_) return;
     // Which atoms are dry is decided by their owners and sent to the ghosts, so that both
     // ranks of a straddling bridge (and both slots of a pair listed twice through periodic
@@ -349,10 +351,11 @@ void FixPendularLiquid::applyReservoirs() {
         transfer::LiquidPairState& s = state_[k];
         if (!s.hasBridge || s.bridgeVolume == 0.0) continue;
         if (dry_[pairs_.first(k)] == 0.0 && dry_[pairs_.second(k)] == 0.0) continue;
-        if (countsPair(k)) reservoirs_.bookRemoved(s.bridgeVolume);
+        if (countsPair(k)) removed += s.bridgeVolume;
         s.bridgeVolume = 0.0;
         changed = true;
     }
+    reservoirs_.bookRemoved(removed);
     if (changed) pairs_.touch();
 }
 

@@ -300,6 +300,8 @@ heatNewtonOn|-var fixstyle pendular/heat -var computestyle pendular/heat -var fi
 heatNotGranular|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var pair "zero 1e-3"|fix pendular/heat: requires a granular pair style
 heatComputeOnLiquid|-var computestyle pendular/heat|compute pendular/heat: fix liq is of style pendular/liquid, not pendular/heat
 heatComputeWithoutFix|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var computefix nofix|compute pendular/heat: fix ID nofix does not exist
+computeNoRegion|-var computefix "liq region nowhere volume 1e-9"|compute pendular/liquid: region nowhere does not exist
+computeRegionNoVolume|-var computefix "liq region box"|compute pendular/liquid: region box needs the keyword volume
 CASES
     [ "$status" = 0 ] || fail "some bad inputs were not refused as they should be"
     ;;
