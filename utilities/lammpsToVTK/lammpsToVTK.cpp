@@ -150,33 +150,32 @@ std::map<std::int64_t, Vec3> writeParticles(VtkWriter& vtk, const LammpsDump& du
     std::map<std::string, std::vector<Vec3>> vectors;
     std::map<std::string, std::vector<double>> scalars;
     std::map<std::string, std::vector<int>> counts;
+    // A field of one value per atom, made by make(row, columns) from its columns, or empty.
+    const auto take = [&]<class T>(
+                          std::map<std::string, std::vector<T>>& store, const std::string& field,
+                          const std::vector<std::vector<std::string>>& defaults, auto make) {
+        const auto c = columnsOf(s, dump, maps, field, defaults);
+        if (!c) return std::span<const T>();
+        auto& v = store[field];
+        v.resize(n);
+        for (std::size_t i = 0; i < n; ++i) v[i] = make(i, *c);
+        return std::span<const T>(v);
+    };
     const auto vector = [&](const std::string& field,
                             const std::vector<std::vector<std::string>>& defaults) {
-        const auto c = columnsOf(s, dump, maps, field, defaults);
-        if (!c) return std::span<const Vec3>();
-        auto& v = vectors[field];
-        v.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-            v[i] = Vec3(s.at(i, (*c)[0]), s.at(i, (*c)[1]), s.at(i, (*c)[2]));
-        return std::span<const Vec3>(v);
+        return take(vectors, field, defaults, [&](std::size_t i, const auto& c) {
+            return Vec3(s.at(i, c[0]), s.at(i, c[1]), s.at(i, c[2]));
+        });
     };
     const auto scalar = [&](const std::string& field,
                             const std::vector<std::vector<std::string>>& defaults) {
-        const auto c = columnsOf(s, dump, maps, field, defaults);
-        if (!c) return std::span<const double>();
-        auto& v = scalars[field];
-        v.resize(n);
-        for (std::size_t i = 0; i < n; ++i) v[i] = s.at(i, (*c)[0]);
-        return std::span<const double>(v);
+        return take(scalars, field, defaults,
+                    [&](std::size_t i, const auto& c) { return s.at(i, c[0]); });
     };
     const auto count = [&](const std::string& field,
                            const std::vector<std::vector<std::string>>& defaults) {
-        const auto c = columnsOf(s, dump, maps, field, defaults);
-        if (!c) return std::span<const int>();
-        auto& v = counts[field];
-        v.resize(n);
-        for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<int>(s.at(i, (*c)[0]));
-        return std::span<const int>(v);
+        return take(counts, field, defaults,
+                    [&](std::size_t i, const auto& c) { return static_cast<int>(s.at(i, c[0])); });
     };
     const bool fix = !o.fix.empty();
     fields.velocity = vector("velocity", {{"vx", "vy", "vz"}});
