@@ -278,13 +278,14 @@ void FixPendularLiquid::buildPairs() {
         state_.push_back(s);
     });
     // A bridge whose pair left the list (its surfaces more than the skin apart) would lose
-    // track of its liquid: refused, with the remedy.
+    // track of its liquid: refused, with the remedy. An empty one (emptied by a dryRegion, e.g.
+    // below a hopper's orifice where atoms leave the box) holds none and is dropped.
     int lost = 0;
     for (int a = 0; a < nlocal; ++a) {
         const auto e = partners_.entries(a);
         for (std::size_t k = 0; k < e.size(); ++k)
             if (!matched[static_cast<std::size_t>(a) * cap + k] &&
-                (static_cast<int>(e[k].flags) & 1))
+                (static_cast<int>(e[k].flags) & 1) && e[k].bridgeVolume > 0.0)
                 ++lost;
     }
     int anyLost = 0;
