@@ -131,6 +131,16 @@ if(PENDULAR_WITH_LAMMPS)
     ${run} lammps/rotatingDrum
     "postProcessing/mixing.csv postProcessing/mixing.png postProcessing/drum_C.*.png VTK/C/particles.pvd VTK/C/bridges.pvd VTK/A/particles.pvd")
   set_tests_properties(tutorial.lammps.rotatingDrum PROPERTIES PROCESSORS 2)
+  # The hopper of about 230 spheres (a cone of 12 d), discharged for 0.1 s per model on 2 ranks:
+  # spheres leave through the orifice and the box, and the liquid balances to round-off; the
+  # pour region (a wetRegion) gave each of the 80 wet spheres L_p,0 = (pi/2) 1e-3 (2 mm)^3 and
+  # no more (model A: equal films exchange nothing), 80 L_p,0 = 1.0053096e-9 m^3.
+  pendular_tutorial_test(lammps.hopper
+    env HD=12 DRY=150 WET=80 SETTLE=0.12 DISCHARGE=0.1 NP=2
+    "TUTORIAL_CHECKS=csvBelow postProcessing/discharge.csv max balanceRelError ${roundOff}|csv postProcessing/discharge.csv model=A injected 1.0053096e-9 1e-5"
+    ${run} lammps/hopper
+    "postProcessing/discharge.csv postProcessing/stream.csv postProcessing/rate.csv postProcessing/discharge.png postProcessing/stream.png postProcessing/hopper_C.*.png VTK/C/particles.pvd VTK/C/bridges.pvd VTK/A/particles.pvd")
+  set_tests_properties(tutorial.lammps.hopper PROPERTIES PROCESSORS 2)
 endif()
 
 # The README's ./Allrun then ./Alltest on a tree laid out as a clone (its build/ a link to this
