@@ -3,12 +3,12 @@
 
 #include <stdexcept>
 
+#include "io/AtomicFile.hpp"
+
 namespace pendular::io {
 
 std::filesystem::path CheckpointLayout::temporaryPath(const std::filesystem::path& path) {
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
-    return tmp;
+    return AtomicFile::temporaryPath(path);
 }
 
 std::vector<std::string> CheckpointLayout::split(const std::string& name) {

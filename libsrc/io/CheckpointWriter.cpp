@@ -1,16 +1,13 @@
 // Writes a run's full state to checkpoint/state.h5, replacing the previous checkpoint atomically.
 #include "io/CheckpointWriter.hpp"
 
-#include <fcntl.h>
 #include <hdf5.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
 
+#include "io/AtomicFile.hpp"
 #include "io/CheckpointLayout.hpp"
 #include "io/H5Attributes.hpp"
 #include "io/H5ErrorScope.hpp"
@@ -22,21 +19,6 @@ namespace pendular::io {
 
 static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double),
               "putVectors writes std::vector<Eigen::Vector3d> as one contiguous N x 3 block");
-
-namespace {
-
-/// fsync of a file or directory, so the data (or the rename) survives a power cut. Returns
-/// errno, 0 on success.
-int syncPath(const std::filesystem::path& path, bool directory) {
-    const int fd =
-        ::open(path.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDONLY) | O_CLOEXEC);
-    if (fd < 0) return errno;
-    const int rc = ::fsync(fd) == 0 ? 0 : errno;
-    ::close(fd);
-    return rc;
-}
-
-}  // namespace
 
 struct CheckpointWriter::Handles {
     H5Handle file;
@@ -265,15 +247,10 @@ void CheckpointWriter::commit() {
             h5_->groupCreation.reset();
             h5_->file.close(where);
         }
-        if (const int err = syncPath(tmpPath_, false); err != 0) {
-            throw std::runtime_error("CheckpointWriter: cannot sync " + tmpPath_.string() + ": " +
-                                     std::strerror(err));
-        }
-        std::error_code ec;
-        std::filesystem::rename(tmpPath_, path_, ec);
-        if (ec) {
-            throw std::runtime_error("CheckpointWriter: cannot rename " + tmpPath_.string() +
-                                     " to " + path_.string() + ": " + ec.message());
+        try {
+            AtomicFile::commit(tmpPath_, path_);
+        } catch (const std::runtime_error& e) {
+            throw std::runtime_error(std::string("CheckpointWriter: ") + e.what());
         }
     } catch (...) {
         discard();
@@ -282,10 +259,6 @@ void CheckpointWriter::commit() {
     committed_ = true;
     ownsTemporary_ = false;
     h5_.reset();
-    // Best effort: make the rename itself durable; the new checkpoint is in place either way.
-    const auto directory =
-        path_.has_parent_path() ? path_.parent_path() : std::filesystem::path(".");
-    syncPath(directory, true);
 }
 
 }  // namespace pendular::io

@@ -19,10 +19,10 @@ namespace pendular::io {
 /// little-endian IEEE/two's-complement types and read back bit for bit by CheckpointFile.
 ///
 /// Everything goes to "<path>.tmp" (state.h5.tmp) in the same directory; commit() flushes and
-/// closes it, fsyncs it, renames it over path and fsyncs the directory. Until the rename the
-/// previous checkpoint is untouched, so a run killed at any moment, or a writer destroyed
-/// without commit() (e.g. by an exception while the state is being gathered), leaves the last
-/// good checkpoint readable; an abandoned temporary file is removed (a killed run leaves one,
+/// closes it, fsyncs it, renames it over path and fsyncs the directory (AtomicFile::commit). Until
+/// the rename the previous checkpoint is untouched, so a run killed at any moment, or a writer
+/// destroyed without commit() (e.g. by an exception while the state is being gathered), leaves the
+/// last good checkpoint readable; an abandoned temporary file is removed (a killed run leaves one,
 /// which the next writer overwrites).
 ///
 /// The root group carries the format stamp of CheckpointLayout ("format", "formatVersion").

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <system_error>
 
 #include "io/AtomicFile.hpp"
 #include "io/H5ErrorScope.hpp"
@@ -63,11 +62,8 @@ void TableWriter::writeCsv(const std::filesystem::path& path) const {
 
 void TableWriter::writeH5(const std::filesystem::path& path) const {
     const H5ErrorScope quiet;
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
-    const std::string where = "cannot write " + tmp.string();
-    try {
+    AtomicFile::replace(path, [this](const std::filesystem::path& tmp) {
+        const std::string where = "cannot write " + tmp.string();
         const auto fcpl = H5Handle::checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, where);
         if (H5Pset_link_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) <
             0)
@@ -116,17 +112,7 @@ void TableWriter::writeH5(const std::filesystem::path& path) const {
             }
         }
         file.close(where);
-    } catch (...) {
-        std::error_code ignored;  // no temporary left behind (a full disk)
-        std::filesystem::remove(tmp, ignored);
-        throw;
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string());
-    }
+    });
 }
 
 }  // namespace pendular::io

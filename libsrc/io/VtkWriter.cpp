@@ -25,10 +25,9 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <utility>
 
-#include "io/OutputFile.hpp"
+#include "io/AtomicFile.hpp"
 #include "io/VtkErrorScope.hpp"
 
 namespace pendular::io {
@@ -92,46 +91,35 @@ void setTime(vtkPolyData* data, double time) {
     data->GetFieldData()->AddArray(t);
 }
 
-// Binary, appended (raw), zlib-compressed, written to file.tmp and renamed over file. VTK's
-// own messages are collected, not printed (VtkErrorScope); a failure is one exception naming
-// the file and the reason: VTK's error code carries errno for failed system calls.
+// Binary, appended (raw), zlib-compressed, written atomically (AtomicFile). VTK's own messages
+// are collected, not printed (VtkErrorScope); a failure is one exception naming the file and
+// the reason: VTK's error code carries errno for failed system calls.
 void writePolyData(vtkPolyData* data, const std::filesystem::path& file) {
-    OutputFile::createParentDirectories(file);
-    std::filesystem::path tmp = file;
-    tmp += ".tmp";
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    VtkErrorScope vtkErrors;
-    vtkErrors.watch(writer);
-    vtkErrors.watch(writer->GetExecutive());
-    writer->SetInputData(data);
-    writer->SetFileName(tmp.c_str());
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    writer->SetCompressorTypeToZLib();
-    vtkErrors.watch(writer->GetCompressor());
-    writer->SetHeaderTypeToUInt64();
-    const int written = writer->Write();
-    if (const unsigned long code = writer->GetErrorCode(); written != 1 || code != 0) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        // Codes below vtkErrorCode::FirstVTKErrorCode are errno values ("No space left on
-        // device"); without a code, VTK's own first message is the best reason there is.
-        // VTK's own OutOfDiskSpaceError (its stream check, not a failed system call) is the
-        // system's ENOSPC: said in the system's words, as the other writers say it.
-        std::string reason = code == vtkErrorCode::OutOfDiskSpaceError ? std::strerror(ENOSPC)
-                             : code != 0 ? vtkErrorCode::GetStringFromErrorCode(code)
-                                         : "VTK: " + vtkErrors.firstMessage();
-        if (reason == "VTK: ") reason = "VTK gives no reason";
-        throw std::runtime_error("cannot write VTK snapshot " + tmp.string() + ": " + reason);
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw std::runtime_error("cannot rename " + tmp.string() + " to " + file.string() + ": " +
-                                 ec.message());
-    }
+    AtomicFile::replace(file, [data](const std::filesystem::path& tmp) {
+        vtkNew<vtkXMLPolyDataWriter> writer;
+        VtkErrorScope vtkErrors;
+        vtkErrors.watch(writer);
+        vtkErrors.watch(writer->GetExecutive());
+        writer->SetInputData(data);
+        writer->SetFileName(tmp.c_str());
+        writer->SetDataModeToAppended();
+        writer->EncodeAppendedDataOff();
+        writer->SetCompressorTypeToZLib();
+        vtkErrors.watch(writer->GetCompressor());
+        writer->SetHeaderTypeToUInt64();
+        const int written = writer->Write();
+        if (const unsigned long code = writer->GetErrorCode(); written != 1 || code != 0) {
+            // Codes below vtkErrorCode::FirstVTKErrorCode are errno values ("No space left on
+            // device"); without a code, VTK's own first message is the best reason there is.
+            // VTK's own OutOfDiskSpaceError (its stream check, not a failed system call) is the
+            // system's ENOSPC: said in the system's words, as the other writers say it.
+            std::string reason = code == vtkErrorCode::OutOfDiskSpaceError ? std::strerror(ENOSPC)
+                                 : code != 0 ? vtkErrorCode::GetStringFromErrorCode(code)
+                                             : "VTK: " + vtkErrors.firstMessage();
+            if (reason == "VTK: ") reason = "VTK gives no reason";
+            throw std::runtime_error("cannot write VTK snapshot " + tmp.string() + ": " + reason);
+        }
+    });
 }
 
 }  // namespace
