@@ -20,8 +20,9 @@
 #include "run/DivergenceGuard.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
+#include "run/RunKeys.hpp"
 #include "run/RunOutputs.hpp"
-#include "run/SeriesLayout.hpp"
+#include "run/SeriesColumns.hpp"
 #include "run/ShearSetup.hpp"
 #include "run/SizeDistributionInput.hpp"
 #include "run/StateCheckpoint.hpp"
@@ -33,78 +34,6 @@ namespace pendular::run {
 using core::Range;
 
 namespace {
-
-/// What one series row of a shear run is taken from: the transport measurements (docs/physics.md
-/// §6) and the stress scaled as Eqs. 27–28 (§3).
-struct ShearSample {
-    double time = 0.0;
-    double strain = 0.0;
-    TransportSample transport;
-    double pcStar = 0.0;           ///< p_c d_p/k_n
-    double pkStar = 0.0;           ///< p_k d_p/k_n
-    double sigmaxyStar = 0.0;      ///< σ_xy d_p/k_n
-    double temperatureStar = 0.0;  ///< T/(γ d_p)²
-    double maxOverlapStar = 0.0;   ///< largest overlap / d_p
-    /// With bridge forces: the mean capillary force of the bridges that pull, over the inertial
-    /// force scale, F_cap/(ρ_p d_p⁴ γ²), and those bridges per particle.
-    double capillaryForceStar = 0.0;
-    double pullingBridgesPerParticle = 0.0;
-};
-
-/// The columns of series.csv and series.h5 of a shear run moving `quantity` (two more with
-/// bridge forces).
-SeriesLayout<ShearSample> shearSeries(const Transport::Quantity& quantity, bool bridgeForces) {
-    const std::string q(quantity.fluxUnit);
-    const std::string what(quantity.name);
-    using S = const ShearSample&;
-    SeriesLayout<ShearSample> l;
-    l.add("time", "s", "simulation time", [](S s) { return s.time; });
-    l.add("strain", "1", "shear strain gamma t", [](S s) { return s.strain; });
-    l.add("qcondX", q, "conductive " + what + " flux, x (Eq. 31)",
-          [](S s) { return s.transport.qCond.x(); });
-    l.add("qcondY", q, "conductive " + what + " flux, y (Eq. 31)",
-          [](S s) { return s.transport.qCond.y(); });
-    l.add("qcondZ", q, "conductive " + what + " flux, z (Eq. 31)",
-          [](S s) { return s.transport.qCond.z(); });
-    l.add("qconvX", q, "convective " + what + " flux, x",
-          [](S s) { return s.transport.qConv.x(); });
-    l.add("qconvY", q, "convective " + what + " flux, y",
-          [](S s) { return s.transport.qConv.y(); });
-    l.add("qconvZ", q, "convective " + what + " flux, z",
-          [](S s) { return s.transport.qConv.z(); });
-    l.add("qcondStar", "1", "scaled conductive flux, imposed gradient (Eq. 32 / 30)",
-          [](S s) { return s.transport.qCondStar; });
-    l.add("qconvStar", "1", "scaled convective flux, imposed gradient (Eq. 32 / 30)",
-          [](S s) { return s.transport.qConvStar; });
-    l.add("qcondStarFitted", "1", "scaled conductive flux, fitted gradient",
-          [](S s) { return s.transport.qCondStarFitted; });
-    l.add("qconvStarFitted", "1", "scaled convective flux, fitted gradient",
-          [](S s) { return s.transport.qConvStarFitted; });
-    l.add("fittedGradient", std::string(quantity.gradientUnit),
-          "gradient of the binned mean profile", [](S s) { return s.transport.fittedGradient; });
-    l.add("Zc", "1", "contact coordination number in the region (Eq. 33)",
-          [](S s) { return s.transport.Zc; });
-    l.add("Zb", "1", "bridge coordination number in the region (Eq. 33)",
-          [](S s) { return s.transport.Zb; });
-    l.add("pcStar", "1", "contact pressure p_c d_p/k_n (Eq. 28)", [](S s) { return s.pcStar; });
-    l.add("pkStar", "1", "kinetic pressure d_p/k_n", [](S s) { return s.pkStar; });
-    l.add("sigmaxyStar", "1", "shear stress sigma_xy d_p/k_n (Eq. 27)",
-          [](S s) { return s.sigmaxyStar; });
-    l.add("granularTemperatureStar", "1", "granular temperature T/(gamma d_p)^2",
-          [](S s) { return s.temperatureStar; });
-    l.add(what + "BalanceRelError", "1", "relative error of the " + what + " balance",
-          [](S s) { return s.transport.balanceRelError; });
-    l.add("maxOverlapOverDiameter", "1", "largest overlap / d_p",
-          [](S s) { return s.maxOverlapStar; });
-    if (bridgeForces) {
-        l.add("capillaryForceStar", "1",
-              "mean capillary force of the pulling bridges / (rho_p d_p^4 gamma^2)",
-              [](S s) { return s.capillaryForceStar; });
-        l.add("pullingBridgesPerParticle", "1", "bridges whose forces act, per particle",
-              [](S s) { return s.pullingBridgesPerParticle; });
-    }
-    return l;
-}
 
 /// Average key of a per-class value: sizeClass<k>.<name>.
 std::string classKey(std::size_t k, const std::string& name) {
@@ -403,8 +332,8 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
     }
     ResourceCheck::checkParticles(dict, particles, "particles.boxLength");
     const double rows = static_cast<double>(totalSteps_) / static_cast<double>(seriesSteps_) + 2.0;
-    const auto columns =
-        static_cast<double>(shearSeries(transport_->quantity(), transport_->bridgeForces()).size());
+    const auto columns = static_cast<double>(
+        SeriesColumns::shearFlow(transport_->quantity(), transport_->bridgeForces()).size());
     ResourceCheck::checkOutput(dict, caseDir_, rows * columns * ResourceCheck::bytesPerSeriesCell,
                                "write.seriesInterval", "postProcessing/series.csv and series.h5");
     if (vtkSteps_ > 0) {
@@ -455,9 +384,9 @@ measure::SteadyState ShearFlowRun::steadyRule(
     measure::SteadyState::Settings st;
     st.relativeTolerance = steadyTolerance_;
     st.minWindowSamples = steadyWindowSamples();
-    measure::SteadyState steady(std::vector<std::string>{"qcondStar", "Zc"}, st);
-    const auto& q = avg["qcondStar"].samples();
-    const auto& z = avg["Zc"].samples();
+    measure::SteadyState steady(std::vector<std::string>{keys::qcondStar, keys::Zc}, st);
+    const auto& q = avg[keys::qcondStar].samples();
+    const auto& z = avg[keys::Zc].samples();
     for (std::size_t k = 0; k < q.size(); ++k) steady.add({q[k], z[k]});
     return steady;
 }
@@ -502,7 +431,7 @@ void ShearFlowRun::execute() {
     std::map<std::string, measure::BlockAverage> avg;
     if (checkpoint_) avg = StateCheckpoint::loadAverages(*checkpoint_);
     const bool bridgeForces = transport.bridgeForces();
-    const auto series = shearSeries(transport.quantity(), bridgeForces);
+    const auto series = SeriesColumns::shearFlow(transport.quantity(), bridgeForces);
     const double inertialForce = params_.density * d * d * d * d * gamma * gamma;
     RunOutputs out = checkpoint_ ? RunOutputs(caseDir_, series.columns(), *checkpoint_)
                                  : RunOutputs(caseDir_, series.columns());
@@ -537,7 +466,7 @@ void ShearFlowRun::execute() {
     auto sampleRow = [&] {
         const auto& st = dem.statistics();
         const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
-        const ShearSample sample{
+        const RunSample sample{
             .time = dem.time(),
             .strain = dem.strain(),
             .transport = transport.sample(dem),
@@ -559,16 +488,16 @@ void ShearFlowRun::execute() {
             addClassSample(avg, *classes_, classSample);
         }
         if (dem.strain() >= averageFrom_ - 1e-12) {
-            avg["qcondStar"].add(t.qCondStar);
-            avg["qconvStar"].add(t.qConvStar);
-            avg["qcondStarFitted"].add(t.qCondStarFitted);
-            avg["qconvStarFitted"].add(t.qConvStarFitted);
-            avg["Zc"].add(t.Zc);
-            avg["Zb"].add(t.Zb);
-            avg["pcStar"].add(sample.pcStar);
-            avg["sigmaxyStar"].add(sample.sigmaxyStar);
-            avg["granularTemperature"].add(sample.temperatureStar);
-            if (bridgeForces) avg["capillaryForceStar"].add(sample.capillaryForceStar);
+            avg[keys::qcondStar].add(t.qCondStar);
+            avg[keys::qconvStar].add(t.qConvStar);
+            avg[keys::qcondStarFitted].add(t.qCondStarFitted);
+            avg[keys::qconvStarFitted].add(t.qConvStarFitted);
+            avg[keys::Zc].add(t.Zc);
+            avg[keys::Zb].add(t.Zb);
+            avg[keys::pcStar].add(sample.pcStar);
+            avg[keys::sigmaxyStar].add(sample.sigmaxyStar);
+            avg[keys::granularTemperature].add(sample.temperatureStar);
+            if (bridgeForces) avg[keys::capillaryForceStar].add(sample.capillaryForceStar);
         }
     };
 
@@ -584,9 +513,9 @@ void ShearFlowRun::execute() {
     constexpr std::size_t steadyEvery = 10;
     if (steady_) steady.emplace(steadyRule(avg));
     auto checkSteady = [&] {
-        const std::size_t count = avg["qcondStar"].count();
+        const std::size_t count = avg[keys::qcondStar].count();
         if (!steady || count == steady->count()) return false;  // no averaged sample added
-        steady->add({avg["qcondStar"].samples().back(), avg["Zc"].samples().back()});
+        steady->add({avg[keys::qcondStar].samples().back(), avg[keys::Zc].samples().back()});
         if (steady->count() % steadyEvery != 0) return false;
         steadyResult = steadyVerdict(*steady);
         return steadyResult.converged;
@@ -656,27 +585,27 @@ void ShearFlowRun::execute() {
     }
 
     nlohmann::json summary = {
-        {"application", appName()},
-        {"model", modelName},
-        {"inputs", inputs_->summaryEntries()},
-        {"defaultedInputs", inputs_->defaultedKeys()},
-        {"unusedInputs", inputs_->unusedKeys()},
+        {keys::application, appName()},
+        {keys::model, modelName},
+        {keys::inputs, inputs_->summaryEntries()},
+        {keys::defaultedInputs, inputs_->defaultedKeys()},
+        {keys::unusedInputs, inputs_->unusedKeys()},
         {"parameters", params_.toJson()},
-        {"N", n},
-        {"phi", volumeFraction_},
+        {keys::particleCount, n},
+        {keys::phi, volumeFraction_},
         {"boxLengthOverDiameter", h / d},
         {"layerThicknessOverDiameter", layerThickness_},
-        {"gammaStar", params_.gammaStar},
+        {keys::gammaStar, params_.gammaStar},
         {"endStrain", dem.strain()},
         {"averageFromStrain", averagedFrom},
         {"endCriterion", endCriterion()},
-        {"samples", avg["Zc"].count()},
-        {"steps", stepsRun},
-        {"particleSteps", static_cast<double>(stepsRun) * static_cast<double>(n)},
-        {"threads", threads_},
+        {keys::samples, avg[keys::Zc].count()},
+        {keys::steps, stepsRun},
+        {keys::particleSteps, static_cast<double>(stepsRun) * static_cast<double>(n)},
+        {keys::threads, threads_},
         {"neighbourBuilds", dem.neighbours().buildCount()},
-        {"wallTime", progress.elapsedSeconds()},
-        {"particleStepsPerSecond", progress.rate(stepsRun)}};
+        {keys::wallTime, progress.elapsedSeconds()},
+        {keys::particleStepsPerSecond, progress.rate(stepsRun)}};
     if (steady) {
         nlohmann::json st = {{"tolerance", steadyTolerance_},
                              {"minStrain", steadyMinStrain_},
@@ -693,7 +622,7 @@ void ShearFlowRun::execute() {
     for (auto& [key, a] : avg) {
         if (key.starts_with("sizeClass")) continue;  // in their own block, below
         summary[key] = a.mean();
-        summary[key + "Error"] = a.error();
+        summary[key + keys::errorSuffix] = a.error();
     }
     if (classes_) summary["sizeClasses"] = classSummary(avg, *classes_, *sizes_, dem.particles());
     if (!sizes_->isMono()) {
@@ -703,10 +632,11 @@ void ShearFlowRun::execute() {
     }
     transport.summarise(summary, dem);
     io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);
-    std::cout << appName() << " (" << modelName << "): q*_cond = " << avg["qcondStar"].mean()
-              << " ± " << avg["qcondStar"].error() << ", q*_conv = " << avg["qconvStar"].mean()
-              << " ± " << avg["qconvStar"].error() << ", Z_c = " << avg["Zc"].mean()
-              << ", Z_b = " << avg["Zb"].mean() << ", p_c* = " << avg["pcStar"].mean()
+    std::cout << appName() << " (" << modelName << "): q*_cond = " << avg[keys::qcondStar].mean()
+              << " ± " << avg[keys::qcondStar].error()
+              << ", q*_conv = " << avg[keys::qconvStar].mean() << " ± "
+              << avg[keys::qconvStar].error() << ", Z_c = " << avg[keys::Zc].mean()
+              << ", Z_b = " << avg[keys::Zb].mean() << ", p_c* = " << avg[keys::pcStar].mean()
               << "\nresults: " << (caseDir_ / "postProcessing").string()
               << "/{summary.json,series.csv}\n";
 }

@@ -14,8 +14,9 @@
 #include "run/CostModel.hpp"
 #include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
+#include "run/RunKeys.hpp"
 #include "run/RunOutputs.hpp"
-#include "run/SeriesLayout.hpp"
+#include "run/SeriesColumns.hpp"
 #include "run/TransportRegistry.hpp"
 #include "setup/OrderedChain.hpp"
 #include "setup/RandomPacking.hpp"
@@ -31,37 +32,6 @@ namespace {
 contact::LinearSpringDashpot frozenContact() {
     return contact::LinearSpringDashpot(
         {.kn = 1.0, .restitution = 1.0, .stiffnessRatio = 1.0, .friction = 0.0});
-}
-
-/// What one series row of a static bed is taken from (docs/physics.md §6, §8).
-struct BedSample {
-    double time = 0.0;
-    TransportSample transport;
-};
-
-/// The columns of series.csv and series.h5 of a static bed moving `quantity`.
-SeriesLayout<BedSample> bedSeries(const Transport::Quantity& quantity) {
-    const std::string q(quantity.fluxUnit);
-    using S = const BedSample&;
-    SeriesLayout<BedSample> l;
-    l.add("time", "s", "simulation time", [](S s) { return s.time; });
-    l.add("qcondX", q, "conductive flux, x (Eq. 31)", [](S s) { return s.transport.qCond.x(); });
-    l.add("qcondY", q, "conductive flux, y (Eq. 31)", [](S s) { return s.transport.qCond.y(); });
-    l.add("qcondZ", q, "conductive flux, z (Eq. 31)", [](S s) { return s.transport.qCond.z(); });
-    l.add("qconvY", q, "convective flux, y", [](S s) { return s.transport.qConv.y(); });
-    l.add("qcondStar", "1", "scaled conductive flux (Eqs. 43-44 / 30)",
-          [](S s) { return s.transport.qCondStar; });
-    l.add("qconvStar", "1", "scaled convective flux (Eqs. 43-44 / 30)",
-          [](S s) { return s.transport.qConvStar; });
-    l.add("qcondStarFitted", "1", "scaled conductive flux, fitted gradient",
-          [](S s) { return s.transport.qCondStarFitted; });
-    l.add("fittedGradient", std::string(quantity.gradientUnit), "gradient of the binned profile",
-          [](S s) { return s.transport.fittedGradient; });
-    l.add("Zc", "1", "contact coordination number (Eq. 33)", [](S s) { return s.transport.Zc; });
-    l.add("Zb", "1", "bridge coordination number (Eq. 33)", [](S s) { return s.transport.Zb; });
-    l.add(std::string(quantity.name) + "BalanceRelError", "1", "relative balance error",
-          [](S s) { return s.transport.balanceRelError; });
-    return l;
 }
 
 }  // namespace
@@ -245,7 +215,8 @@ void StaticBedRun::prepare() {
     const long long vtkSteps = ResourceCheck::intervalSteps(vtkInterval_, dt);
     // Outputs within the free disk space.
     const double rows = static_cast<double>(totalSteps) / static_cast<double>(seriesSteps) + 2.0;
-    const auto columns = static_cast<double>(bedSeries(transport_->quantity()).size());
+    const auto columns =
+        static_cast<double>(SeriesColumns::staticBed(transport_->quantity()).size());
     ResourceCheck::checkOutput(*dict_, caseDir_, rows * columns * ResourceCheck::bytesPerSeriesCell,
                                seriesInterval_
                                    ? "write.seriesInterval"
@@ -310,7 +281,7 @@ void StaticBedRun::execute() {
     Transport& transport = *transport_;
     transport.start(dem, bed.geometry);
 
-    const auto series = bedSeries(transport.quantity());
+    const auto series = SeriesColumns::staticBed(transport.quantity());
     RunOutputs out(caseDir_, series.columns());
     std::map<std::string, measure::BlockAverage> avg;
     ProgressReporter progress(std::cout, "time", endTime, progressInterval_, n);
@@ -323,54 +294,55 @@ void StaticBedRun::execute() {
         progress.update(dem.time(), s);
         if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps)) out.writeSnapshot(dem, lp0);
         if (s % seriesSteps != 0 && s != totalSteps) continue;
-        const BedSample sample{.time = dem.time(), .transport = transport.sample(dem)};
+        const RunSample sample{.time = dem.time(), .transport = transport.sample(dem)};
         out.writeRow(series.row(sample));
         const TransportSample& t = sample.transport;
         if (dem.time() >= averageFrom - 1e-12 * endTime) {
-            avg["qcondStar"].add(t.qCondStar);
-            avg["qconvStar"].add(t.qConvStar);
-            avg["qcondStarFitted"].add(t.qCondStarFitted);
-            avg["Zc"].add(t.Zc);
-            avg["Zb"].add(t.Zb);
+            avg[keys::qcondStar].add(t.qCondStar);
+            avg[keys::qconvStar].add(t.qConvStar);
+            avg[keys::qcondStarFitted].add(t.qCondStarFitted);
+            avg[keys::Zc].add(t.Zc);
+            avg[keys::Zb].add(t.Zb);
         }
     }
     progress.finish(dem.time(), totalSteps);
 
     nlohmann::json summary = {
-        {"application", "staticBed"},
+        {keys::application, "staticBed"},
         {"bed", bedType_},
-        {"model", modelName},
-        {"inputs", inputs_->summaryEntries()},
-        {"defaultedInputs", inputs_->defaultedKeys()},
-        {"unusedInputs", inputs_->unusedKeys()},
-        {"N", n},
-        {"threads", threads_},
-        {"phi", bedType_ == "random" ? volumeFraction_ : 0.0},
-        {"gammaStar", 0.0},
-        {"pcStar", 0.0},
+        {keys::model, modelName},
+        {keys::inputs, inputs_->summaryEntries()},
+        {keys::defaultedInputs, inputs_->defaultedKeys()},
+        {keys::unusedInputs, inputs_->unusedKeys()},
+        {keys::particleCount, n},
+        {keys::threads, threads_},
+        {keys::phi, bedType_ == "random" ? volumeFraction_ : 0.0},
+        {keys::gammaStar, 0.0},
+        {keys::pcStar, 0.0},
         {"dt", dt},
         {"endTime", dem.time()},
         {"averageFromTime", averageFrom},
-        {"steps", totalSteps},
-        {"particleSteps", static_cast<double>(totalSteps) * static_cast<double>(n)},
-        {"samples", avg["Zc"].count()},
-        {"wallTime", progress.elapsedSeconds()},
-        {"particleStepsPerSecond", progress.rate(totalSteps)}};
+        {keys::steps, totalSteps},
+        {keys::particleSteps, static_cast<double>(totalSteps) * static_cast<double>(n)},
+        {keys::samples, avg[keys::Zc].count()},
+        {keys::wallTime, progress.elapsedSeconds()},
+        {keys::particleStepsPerSecond, progress.rate(totalSteps)}};
     for (auto& [key, a] : avg) {
         summary[key] = a.mean();
-        summary[key + "Error"] = a.error();
+        summary[key + keys::errorSuffix] = a.error();
     }
     transport.summarise(summary, dem);
     // The closed forms of docs/physics.md §8 (Eqs. 45, 47) for comparison, where the model has one.
     if (bedType_ == "chain")
         if (const auto theory = transport.chainFlux(static_cast<double>(chainLength_)))
-            summary["qcondStarTheory"] = *theory;
+            summary[keys::qcondStarTheory] = *theory;
     io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);
     std::cout << "staticBed (" << bedType_ << ", " << modelName
-              << "): q*_cond = " << avg["qcondStar"].mean() << " ± " << avg["qcondStar"].error()
-              << ", Z_c = " << avg["Zc"].mean() << ", Z_b = " << avg["Zb"].mean();
-    if (summary.contains("qcondStarTheory"))
-        std::cout << " (closed form q* = " << summary["qcondStarTheory"].get<double>() << ")";
+              << "): q*_cond = " << avg[keys::qcondStar].mean() << " ± "
+              << avg[keys::qcondStar].error() << ", Z_c = " << avg[keys::Zc].mean()
+              << ", Z_b = " << avg[keys::Zb].mean();
+    if (summary.contains(keys::qcondStarTheory))
+        std::cout << " (closed form q* = " << summary[keys::qcondStarTheory].get<double>() << ")";
     std::cout << "\nresults: " << (caseDir_ / "postProcessing").string()
               << "/{summary.json,series.csv}\n";
 }

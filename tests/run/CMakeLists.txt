@@ -5,6 +5,7 @@ pendular_add_test_binary(runTests
     ParticleParametersTest.cpp
     RunInputsTest.cpp
     RunPlanTest.cpp
+    SeriesColumnsTest.cpp
     SeriesLayoutTest.cpp
     StopRequestTest.cpp
     ShearSetupTest.cpp
