@@ -10,22 +10,22 @@
 #include <map>
 #include <optional>
 
-#include "io/Interrupted.hpp"
-#include "io/SeriesWriter.hpp"
-#include "io/SummaryWriter.hpp"
 #include "measure/BlockAverage.hpp"
-#include "measure/SteadyState.hpp"
 #include "measure/StressTensor.hpp"
+#include "run/CheckpointPolicy.hpp"
 #include "run/CostModel.hpp"
 #include "run/DivergenceGuard.hpp"
-#include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
 #include "run/RunKeys.hpp"
+#include "run/RunLoop.hpp"
 #include "run/RunOutputs.hpp"
+#include "run/RunSummary.hpp"
 #include "run/SeriesColumns.hpp"
+#include "run/SeriesRecorder.hpp"
 #include "run/ShearSetup.hpp"
 #include "run/SizeDistributionInput.hpp"
 #include "run/StateCheckpoint.hpp"
+#include "run/SteadyStateMonitor.hpp"
 #include "run/StopRequest.hpp"
 #include "setup/RandomPacking.hpp"
 
@@ -117,16 +117,6 @@ nlohmann::json classSummary(std::map<std::string, measure::BlockAverage>& avg,
         }
     out["pairings"] = pairs;
     return out;
-}
-
-/// The steady-state rule's verdict on the samples so far. A truncation at the end of MSER's
-/// searched half means the transient may still be going on (the run is too short to tell):
-/// not converged, wait for more samples.
-measure::SteadyState::Result steadyVerdict(const measure::SteadyState& steady) {
-    auto result = steady.evaluate();
-    for (const auto& sr : result.series)
-        if (sr.truncationAtSearchLimit) result.converged = false;
-    return result;
 }
 
 }  // namespace
@@ -248,7 +238,9 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
         // start may have stopped at the same evaluation, so there would be nothing to run.
         if (end && end->criterion == "converged" && steady_) {
             auto averages = StateCheckpoint::loadAverages(*checkpoint_);
-            if (steadyVerdict(steadyRule(averages)).converged)
+            if (SteadyStateMonitor::verdict(
+                    SteadyStateMonitor::rule(averages, steadyTolerance_, steadyWindowSamples()))
+                    .converged)
                 dict.reject("run.steadyTolerance",
                             "is met as well by the averages of the checkpointed run, which "
                             "converged at strain " +
@@ -379,18 +371,6 @@ std::size_t ShearFlowRun::steadyWindowSamples() const {
                     static_cast<std::size_t>(std::ceil(steadyMinStrain_ / interval - 1e-9)));
 }
 
-measure::SteadyState ShearFlowRun::steadyRule(
-    std::map<std::string, measure::BlockAverage>& avg) const {
-    measure::SteadyState::Settings st;
-    st.relativeTolerance = steadyTolerance_;
-    st.minWindowSamples = steadyWindowSamples();
-    measure::SteadyState steady(std::vector<std::string>{keys::qcondStar, keys::Zc}, st);
-    const auto& q = avg[keys::qcondStar].samples();
-    const auto& z = avg[keys::Zc].samples();
-    for (std::size_t k = 0; k < q.size(); ++k) steady.add({q[k], z[k]});
-    return steady;
-}
-
 std::string ShearFlowRun::appName() const { return std::string(kind_->shearApplication); }
 
 void ShearFlowRun::execute() {
@@ -416,31 +396,47 @@ void ShearFlowRun::execute() {
     if (checkpoint_)
         std::cout << "restart from " << checkpointPath.string() << " at strain " << dem.strain()
                   << " (step " << dem.stepCount() << ")" << std::endl;
-    const std::size_t n = dem.particles().size();
     const double h = dem.box().length();
-    const double ell = layerThickness_ * d;
     const auto geometry =
-        Transport::Geometry::betweenLayers(h, ell, static_cast<std::size_t>(bins_));
+        Transport::Geometry::betweenLayers(h, layerThickness_ * d, static_cast<std::size_t>(bins_));
     Transport& transport = *transport_;
     const std::string section(transport.quantity().name);
-    const std::string modelName(transport.modelName());
     if (checkpoint_)
         transport.resume(geometry, StateCheckpoint::loadBooks(*checkpoint_, section));
     else
         transport.start(dem, geometry);
-    std::map<std::string, measure::BlockAverage> avg;
-    if (checkpoint_) avg = StateCheckpoint::loadAverages(*checkpoint_);
     const bool bridgeForces = transport.bridgeForces();
     const auto series = SeriesColumns::shearFlow(transport.quantity(), bridgeForces);
-    const double inertialForce = params_.density * d * d * d * d * gamma * gamma;
     RunOutputs out = checkpoint_ ? RunOutputs(caseDir_, series.columns(), *checkpoint_)
                                  : RunOutputs(caseDir_, series.columns());
+
+    // The observers of the loop: recorder, averager, steady-state monitor, checkpoint policy
+    // and summary, in the order they hear of each step.
+    SeriesRecorder recorder(out, series, transport.referenceFilm());
+    Transport::ClassSample classSample;  // buffers of the per-class measurements
+    SampleAverager::Extra classes;
+    if (classes_)
+        classes = [&](const solver::DemSolver& solver, SampleAverager::Averages& avg) {
+            transport.sampleClasses(solver, *classes_, classSample);
+            addClassSample(avg, *classes_, classSample);
+        };
+    SampleAverager averager(
+        SampleAverager::shearFlow(bridgeForces), [](const RunSample& s) { return s.strain; },
+        averageFrom_ - 1e-12,
+        checkpoint_ ? StateCheckpoint::loadAverages(*checkpoint_) : SampleAverager::Averages{},
+        classes);
     checkpoint_.reset();  // everything is restored; the file may now be replaced
-
-    const long long totalSteps = totalSteps_;
-    const double scale = d / params_.kn;
-    const double lp0 = transport.referenceFilm();
-
+    std::optional<SteadyStateMonitor> steady;
+    if (steady_)
+        steady.emplace(averager,
+                       SteadyStateMonitor::Settings{.tolerance = steadyTolerance_,
+                                                    .windowSamples = steadyWindowSamples(),
+                                                    .minStrain = steadyMinStrain_,
+                                                    .maxStrain = endStrain_,
+                                                    .averageFrom = averageFrom_,
+                                                    .seriesSteps = seriesSteps_,
+                                                    .strainPerStep = strainPerStep_,
+                                                    .application = appName()});
     const std::string forceKeys = transport.forceKeys();
     const auto& radii = dem.particles().radius();
     DivergenceGuard guard(
@@ -448,197 +444,111 @@ void ShearFlowRun::execute() {
         (forceKeys.empty() ? "the contact keys (contact.*, shear.gammaStar)" : forceKeys) +
             ", or run.stepsPerContactTime = " + std::to_string(params_.stepsPerContactTime));
     if (dem.stepCount() > 0) guard.checkpointWritten(dem.strain());  // restarted from it
-    // The checkpoint of the last step records how the run ended (summary.json's endCriterion).
-    auto writeCheckpoint = [&](const char* endCriterion) {
-        io::CheckpointWriter w(checkpointPath);
-        w.putStringAttribute("application", appName());
-        inputs_->save(w, appName());
-        StateCheckpoint::saveSolver(w, dem);
-        StateCheckpoint::saveBooks(w, section, transport.runningBooks());
-        StateCheckpoint::saveAverages(w, avg);
-        out.save(w);
-        if (endCriterion) StateCheckpoint::saveEnd(w, endCriterion, dem.strain());
-        w.commit();
-        guard.checkpointWritten(dem.strain());
-    };
-    Transport::ClassSample classSample;  // buffers of the per-class measurements
-    // One series row of the current state, added to the averages once they have started.
-    auto sampleRow = [&] {
-        const auto& st = dem.statistics();
-        const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
-        const RunSample sample{
-            .time = dem.time(),
-            .strain = dem.strain(),
-            .transport = transport.sample(dem),
-            .pcStar = stress.contactPressure() * scale,
-            .pkStar = stress.kineticPressure() * scale,
-            .sigmaxyStar = stress.total()(0, 1) * scale,
-            .temperatureStar = stress.granularTemperature / (gamma * gamma * d * d),
-            .maxOverlapStar = st.maxOverlap / d,
-            .capillaryForceStar =
-                st.forceBridges > 0
-                    ? st.capillaryForce / static_cast<double>(st.forceBridges) / inertialForce
-                    : 0.0,
-            .pullingBridgesPerParticle =
-                static_cast<double>(st.forceBridges) / static_cast<double>(dem.particles().size())};
-        out.writeRow(series.row(sample));
-        const TransportSample& t = sample.transport;
-        if (classes_ && dem.strain() >= averageFrom_ - 1e-12) {
-            transport.sampleClasses(dem, *classes_, classSample);
-            addClassSample(avg, *classes_, classSample);
-        }
-        if (dem.strain() >= averageFrom_ - 1e-12) {
-            avg[keys::qcondStar].add(t.qCondStar);
-            avg[keys::qconvStar].add(t.qConvStar);
-            avg[keys::qcondStarFitted].add(t.qCondStarFitted);
-            avg[keys::qconvStarFitted].add(t.qConvStarFitted);
-            avg[keys::Zc].add(t.Zc);
-            avg[keys::Zb].add(t.Zb);
-            avg[keys::pcStar].add(sample.pcStar);
-            avg[keys::sigmaxyStar].add(sample.sigmaxyStar);
-            avg[keys::granularTemperature].add(sample.temperatureStar);
-            if (bridgeForces) avg[keys::capillaryForceStar].add(sample.capillaryForceStar);
-        }
-    };
+    CheckpointPolicy checkpoints(
+        checkpointPath,
+        [&](io::CheckpointWriter& w) {
+            w.putStringAttribute("application", appName());
+            inputs_->save(w, appName());
+            StateCheckpoint::saveSolver(w, dem);
+            StateCheckpoint::saveBooks(w, section, transport.runningBooks());
+            StateCheckpoint::saveAverages(w, averager.averages());
+            out.save(w);
+        },
+        guard);
+    RunSummary summary(caseDir_ / "postProcessing" / "summary.json",
+                       [&](nlohmann::json& s, const solver::DemSolver& solver, const RunEnd& end) {
+                           summarise(s, solver, end, averager.averages(),
+                                     steady ? steady->averagedFrom() : averageFrom_);
+                       });
 
-    // run.endStrain = auto: the averaged samples of q*_cond and Z_c decide when to stop. The
-    // rule is evaluated every steadyEvery samples, a fixed cadence, so a restart stops where
-    // the run would have.
-    std::optional<measure::SteadyState> steady;
-    measure::SteadyState::Result steadyResult;
-    bool converged = false;
-    auto endCriterion = [&] {
-        return !steady_ ? "fixed" : (converged ? "converged" : "maxStrain");
-    };
-    constexpr std::size_t steadyEvery = 10;
-    if (steady_) steady.emplace(steadyRule(avg));
-    auto checkSteady = [&] {
-        const std::size_t count = avg[keys::qcondStar].count();
-        if (!steady || count == steady->count()) return false;  // no averaged sample added
-        steady->add({avg[keys::qcondStar].samples().back(), avg[keys::Zc].samples().back()});
-        if (steady->count() % steadyEvery != 0) return false;
-        steadyResult = steadyVerdict(*steady);
-        return steadyResult.converged;
-    };
+    const double scale = d / params_.kn;
+    const double inertialForce = params_.density * d * d * d * d * gamma * gamma;
+    RunLoop loop({.totalSteps = totalSteps_,
+                  .seriesSteps = seriesSteps_,
+                  .vtkSteps = vtkSteps_,
+                  .checkpointSteps = checkpointSteps_,
+                  .statistics = true,
+                  .stoppable = true},
+                 {.label = "strain",
+                  .end = endStrain_,
+                  .intervalSeconds = progressInterval_,
+                  .clock = [](const solver::DemSolver& s) { return s.strain(); }},
+                 transport, [&](const solver::DemSolver& solver) {
+                     return sample(solver, transport, scale, inertialForce);
+                 });
+    loop.guard(guard);
+    loop.add(recorder);
+    loop.add(averager);
+    if (steady) loop.add(*steady);
+    loop.add(checkpoints);
+    loop.add(summary);
+    loop.run(dem);
 
-    if (dem.stepCount() == 0 && vtkSteps_ > 0) out.writeSnapshot(dem, lp0);
-    ProgressReporter progress(std::cout, "strain", endStrain_, progressInterval_, n);
-    const long long firstStep = dem.stepCount() + 1;
-    for (long long s = firstStep; s <= totalSteps; ++s) {
-        const bool regular = s % seriesSteps_ == 0;
-        const bool last = s == totalSteps;
-        if (regular || last) dem.requestStatistics();
-        transport.beforeStep(dem);
-        dem.step();
-        // Before anything of the step is used or written.
-        guard.afterStep(dem);
-        if (regular || last) guard.check(dem);
-        transport.afterStep(dem);
-        progress.update(dem.strain(), s);
-        if (vtkSteps_ > 0 && s % vtkSteps_ == 0) out.writeSnapshot(dem, lp0);
-        if (regular) {
-            sampleRow();
-            converged = checkSteady();
-            // A stop signal waits for the end of the step: 20 mean steps (and checkpoints).
-            StopRequest::setGrace(20.0 * progress.elapsedSeconds() /
-                                  static_cast<double>(s - firstStep + 1));
-        }
-        const bool end = last || converged;
-        if ((checkpointSteps_ > 0 && s % checkpointSteps_ == 0) || end)
-            writeCheckpoint(end ? endCriterion() : nullptr);
-        if (end) {
-            // Off-interval outputs of the end, written after (and not counted in) the
-            // checkpoint: a continuation to a larger end strain drops them (class comment).
-            if (vtkSteps_ > 0 && s % vtkSteps_ != 0) out.writeSnapshot(dem, lp0);
-            if (!regular) sampleRow();
-        }
-        if (converged) break;
-        if (StopRequest::requested() && s < totalSteps) {
-            writeCheckpoint(nullptr);
-            throw io::Interrupted("stopped by signal " + std::to_string(StopRequest::signal()) +
-                                      " at strain " + std::to_string(dem.strain()) +
-                                      "; checkpoint written to " + checkpointPath.string() +
-                                      " (continue with --restart)",
-                                  StopRequest::signal());
-        }
-    }
-    StopRequest::setGrace(0.0);  // no more polls: the results are written
-    const long long stepsRun = dem.stepCount();
-    progress.finish(dem.strain(), stepsRun);
-    // The averages: over the window after the steady-state rule's truncation (auto), or from
-    // run.averageFromStrain.
-    double averagedFrom = averageFrom_;
-    if (steady) {
-        if (!converged) steadyResult = steady->evaluate();
-        const auto cut = static_cast<std::ptrdiff_t>(steadyResult.truncation);
-        for (auto& [key, a] : avg) {
-            const auto& x = a.samples();
-            if (static_cast<std::size_t>(cut) <= x.size())
-                a.setSamples(std::vector<double>(x.begin() + cut, x.end()));
-        }
-        averagedFrom = averageFrom_ + static_cast<double>(steadyResult.truncation) *
-                                          static_cast<double>(seriesSteps_) * strainPerStep_;
-        if (!converged)
-            std::cout << appName() << ": warning: run.maxStrain = " << endStrain_
-                      << " reached before the averages were steady (" << steadyResult.reason
-                      << "); the averages below are flagged (endCriterion = maxStrain)\n";
-    }
+    auto& avg = averager.averages();
+    std::cout << appName() << " (" << transport.modelName()
+              << "): q*_cond = " << avg[keys::qcondStar].mean() << " ± "
+              << avg[keys::qcondStar].error() << ", q*_conv = " << avg[keys::qconvStar].mean()
+              << " ± " << avg[keys::qconvStar].error() << ", Z_c = " << avg[keys::Zc].mean()
+              << ", Z_b = " << avg[keys::Zb].mean() << ", p_c* = " << avg[keys::pcStar].mean()
+              << "\nresults: " << (caseDir_ / "postProcessing").string()
+              << "/{summary.json,series.csv}\n";
+}
 
-    nlohmann::json summary = {
-        {keys::application, appName()},
-        {keys::model, modelName},
-        {keys::inputs, inputs_->summaryEntries()},
-        {keys::defaultedInputs, inputs_->defaultedKeys()},
-        {keys::unusedInputs, inputs_->unusedKeys()},
-        {"parameters", params_.toJson()},
-        {keys::particleCount, n},
-        {keys::phi, volumeFraction_},
-        {"boxLengthOverDiameter", h / d},
-        {"layerThicknessOverDiameter", layerThickness_},
-        {keys::gammaStar, params_.gammaStar},
-        {"endStrain", dem.strain()},
-        {"averageFromStrain", averagedFrom},
-        {"endCriterion", endCriterion()},
-        {keys::samples, avg[keys::Zc].count()},
-        {keys::steps, stepsRun},
-        {keys::particleSteps, static_cast<double>(stepsRun) * static_cast<double>(n)},
-        {keys::threads, threads_},
-        {"neighbourBuilds", dem.neighbours().buildCount()},
-        {keys::wallTime, progress.elapsedSeconds()},
-        {keys::particleStepsPerSecond, progress.rate(stepsRun)}};
-    if (steady) {
-        nlohmann::json st = {{"tolerance", steadyTolerance_},
-                             {"minStrain", steadyMinStrain_},
-                             {"maxStrain", endStrain_},
-                             {"converged", converged},
-                             {"truncatedSamples", steadyResult.truncation},
-                             {"windowSamples", steadyResult.window},
-                             {"reason", steadyResult.reason}};
-        for (const auto& sr : steadyResult.series)
-            st[sr.name] = {{"relativeError", sr.relativeError},
-                           {"halvesDistance", sr.halvesDistance}};
-        summary["steadyState"] = st;
-    }
-    for (auto& [key, a] : avg) {
-        if (key.starts_with("sizeClass")) continue;  // in their own block, below
-        summary[key] = a.mean();
-        summary[key + keys::errorSuffix] = a.error();
-    }
+RunSample ShearFlowRun::sample(const solver::DemSolver& dem, Transport& transport, double scale,
+                               double inertialForce) const {
+    const double d = params_.diameter;
+    const double gamma = params_.shearRate;
+    const auto& st = dem.statistics();
+    const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
+    return RunSample{
+        .time = dem.time(),
+        .strain = dem.strain(),
+        .transport = transport.sample(dem),
+        .pcStar = stress.contactPressure() * scale,
+        .pkStar = stress.kineticPressure() * scale,
+        .sigmaxyStar = stress.total()(0, 1) * scale,
+        .temperatureStar = stress.granularTemperature / (gamma * gamma * d * d),
+        .maxOverlapStar = st.maxOverlap / d,
+        .capillaryForceStar =
+            st.forceBridges > 0
+                ? st.capillaryForce / static_cast<double>(st.forceBridges) / inertialForce
+                : 0.0,
+        .pullingBridgesPerParticle =
+            static_cast<double>(st.forceBridges) / static_cast<double>(dem.particles().size())};
+}
+
+void ShearFlowRun::summarise(nlohmann::json& summary, const solver::DemSolver& dem,
+                             const RunEnd& end, SampleAverager::Averages& avg,
+                             double averagedFrom) const {
+    const std::size_t n = dem.particles().size();
+    const long long steps = dem.stepCount();
+    summary.update({{keys::application, appName()},
+                    {keys::model, std::string(transport_->modelName())},
+                    {keys::inputs, inputs_->summaryEntries()},
+                    {keys::defaultedInputs, inputs_->defaultedKeys()},
+                    {keys::unusedInputs, inputs_->unusedKeys()},
+                    {"parameters", params_.toJson()},
+                    {keys::particleCount, n},
+                    {keys::phi, volumeFraction_},
+                    {"boxLengthOverDiameter", dem.box().length() / params_.diameter},
+                    {"layerThicknessOverDiameter", layerThickness_},
+                    {keys::gammaStar, params_.gammaStar},
+                    {"endStrain", dem.strain()},
+                    {"averageFromStrain", averagedFrom},
+                    {"endCriterion", end.criterion},
+                    {keys::steps, steps},
+                    {keys::particleSteps, static_cast<double>(steps) * static_cast<double>(n)},
+                    {keys::threads, threads_},
+                    {"neighbourBuilds", dem.neighbours().buildCount()},
+                    {keys::wallTime, end.wallTime},
+                    {keys::particleStepsPerSecond, end.particleStepsPerSecond}});
     if (classes_) summary["sizeClasses"] = classSummary(avg, *classes_, *sizes_, dem.particles());
     if (!sizes_->isMono()) {
         nlohmann::json sizes = SizeDistributionInput::toJson(*sizes_, dem.particles());
         sizes["shortestContactTime"] = params_.shortestContactTime;
         summary["sizeDistribution"] = sizes;
     }
-    transport.summarise(summary, dem);
-    io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);
-    std::cout << appName() << " (" << modelName << "): q*_cond = " << avg[keys::qcondStar].mean()
-              << " ± " << avg[keys::qcondStar].error()
-              << ", q*_conv = " << avg[keys::qconvStar].mean() << " ± "
-              << avg[keys::qconvStar].error() << ", Z_c = " << avg[keys::Zc].mean()
-              << ", Z_b = " << avg[keys::Zb].mean() << ", p_c* = " << avg[keys::pcStar].mean()
-              << "\nresults: " << (caseDir_ / "postProcessing").string()
-              << "/{summary.json,series.csv}\n";
+    transport_->summarise(summary, dem);
 }
 
 }  // namespace pendular::run

@@ -8,15 +8,15 @@
 #include <numbers>
 
 #include "contact/LinearSpringDashpot.hpp"
-#include "io/SeriesWriter.hpp"
-#include "io/SummaryWriter.hpp"
-#include "measure/BlockAverage.hpp"
 #include "run/CostModel.hpp"
-#include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
 #include "run/RunKeys.hpp"
+#include "run/RunLoop.hpp"
 #include "run/RunOutputs.hpp"
+#include "run/RunSummary.hpp"
+#include "run/SampleAverager.hpp"
 #include "run/SeriesColumns.hpp"
+#include "run/SeriesRecorder.hpp"
 #include "run/TransportRegistry.hpp"
 #include "setup/OrderedChain.hpp"
 #include "setup/RandomPacking.hpp"
@@ -260,21 +260,12 @@ RunPlan StaticBedRun::plan() {
 
 void StaticBedRun::execute() {
     prepare();
-    const double d = diameter_;
     Bed& bed = *bed_;
     const std::size_t n = bed.particles.size();
-    const double h = bed.boxLength;
-    const double dt = bed.dt;
-    const double endTime = bed.endTime;
-    const double averageFrom = bed.averageFrom;
-    const auto totalSteps = bed.totalSteps;
-    const auto seriesSteps = bed.seriesSteps;
-    const auto vtkSteps = bed.vtkSteps;
-    const std::string modelName(transport_->modelName());
-
-    solver::DemSolver dem(std::move(bed.particles), core::LeesEdwardsBox(h, 0.0), frozenContact(),
-                          {.timeStep = dt,
-                           .skin = 0.2 * d,
+    solver::DemSolver dem(std::move(bed.particles), core::LeesEdwardsBox(bed.boxLength, 0.0),
+                          frozenContact(),
+                          {.timeStep = bed.dt,
+                           .skin = 0.2 * diameter_,
                            .sortInterval = 0,
                            .threads = static_cast<int>(threads_)});
     dem.setFrozen(true);
@@ -283,66 +274,60 @@ void StaticBedRun::execute() {
 
     const auto series = SeriesColumns::staticBed(transport.quantity());
     RunOutputs out(caseDir_, series.columns());
-    std::map<std::string, measure::BlockAverage> avg;
-    ProgressReporter progress(std::cout, "time", endTime, progressInterval_, n);
-    const double lp0 = transport.referenceFilm();
-    if (vtkSteps > 0) out.writeSnapshot(dem, lp0);
-    for (long long s = 1; s <= totalSteps; ++s) {
-        transport.beforeStep(dem);
-        dem.step();
-        transport.afterStep(dem);
-        progress.update(dem.time(), s);
-        if (vtkSteps > 0 && (s % vtkSteps == 0 || s == totalSteps)) out.writeSnapshot(dem, lp0);
-        if (s % seriesSteps != 0 && s != totalSteps) continue;
-        const RunSample sample{.time = dem.time(), .transport = transport.sample(dem)};
-        out.writeRow(series.row(sample));
-        const TransportSample& t = sample.transport;
-        if (dem.time() >= averageFrom - 1e-12 * endTime) {
-            avg[keys::qcondStar].add(t.qCondStar);
-            avg[keys::qconvStar].add(t.qConvStar);
-            avg[keys::qcondStarFitted].add(t.qCondStarFitted);
-            avg[keys::Zc].add(t.Zc);
-            avg[keys::Zb].add(t.Zb);
-        }
-    }
-    progress.finish(dem.time(), totalSteps);
+    SeriesRecorder recorder(out, series, transport.referenceFilm());
+    SampleAverager averager(
+        SampleAverager::staticBed(), [](const RunSample& s) { return s.time; },
+        bed.averageFrom - 1e-12 * bed.endTime);
+    RunSummary summary(
+        caseDir_ / "postProcessing" / "summary.json",
+        [&](nlohmann::json& s, const solver::DemSolver& solver, const RunEnd& end) {
+            const long long steps = solver.stepCount();
+            s.update({{keys::application, "staticBed"},
+                      {"bed", bedType_},
+                      {keys::model, std::string(transport.modelName())},
+                      {keys::inputs, inputs_->summaryEntries()},
+                      {keys::defaultedInputs, inputs_->defaultedKeys()},
+                      {keys::unusedInputs, inputs_->unusedKeys()},
+                      {keys::particleCount, n},
+                      {keys::threads, threads_},
+                      {keys::phi, bedType_ == "random" ? volumeFraction_ : 0.0},
+                      {keys::gammaStar, 0.0},
+                      {keys::pcStar, 0.0},
+                      {"dt", bed.dt},
+                      {"endTime", solver.time()},
+                      {"averageFromTime", bed.averageFrom},
+                      {keys::steps, steps},
+                      {keys::particleSteps, static_cast<double>(steps) * static_cast<double>(n)},
+                      {keys::wallTime, end.wallTime},
+                      {keys::particleStepsPerSecond, end.particleStepsPerSecond}});
+            transport.summarise(s, solver);
+            // The closed forms of docs/physics.md §8 (Eqs. 45, 47) for
+            // comparison, where the model has one.
+            if (bedType_ == "chain")
+                if (const auto theory = transport.chainFlux(static_cast<double>(chainLength_)))
+                    s[keys::qcondStarTheory] = *theory;
+        });
+    RunLoop loop(
+        {.totalSteps = bed.totalSteps, .seriesSteps = bed.seriesSteps, .vtkSteps = bed.vtkSteps},
+        {.label = "time",
+         .end = bed.endTime,
+         .intervalSeconds = progressInterval_,
+         .clock = [](const solver::DemSolver& s) { return s.time(); }},
+        transport, [&](const solver::DemSolver& solver) {
+            return RunSample{.time = solver.time(), .transport = transport.sample(solver)};
+        });
+    loop.add(recorder);
+    loop.add(averager);
+    loop.add(summary);
+    const nlohmann::json written = loop.run(dem);
 
-    nlohmann::json summary = {
-        {keys::application, "staticBed"},
-        {"bed", bedType_},
-        {keys::model, modelName},
-        {keys::inputs, inputs_->summaryEntries()},
-        {keys::defaultedInputs, inputs_->defaultedKeys()},
-        {keys::unusedInputs, inputs_->unusedKeys()},
-        {keys::particleCount, n},
-        {keys::threads, threads_},
-        {keys::phi, bedType_ == "random" ? volumeFraction_ : 0.0},
-        {keys::gammaStar, 0.0},
-        {keys::pcStar, 0.0},
-        {"dt", dt},
-        {"endTime", dem.time()},
-        {"averageFromTime", averageFrom},
-        {keys::steps, totalSteps},
-        {keys::particleSteps, static_cast<double>(totalSteps) * static_cast<double>(n)},
-        {keys::samples, avg[keys::Zc].count()},
-        {keys::wallTime, progress.elapsedSeconds()},
-        {keys::particleStepsPerSecond, progress.rate(totalSteps)}};
-    for (auto& [key, a] : avg) {
-        summary[key] = a.mean();
-        summary[key + keys::errorSuffix] = a.error();
-    }
-    transport.summarise(summary, dem);
-    // The closed forms of docs/physics.md §8 (Eqs. 45, 47) for comparison, where the model has one.
-    if (bedType_ == "chain")
-        if (const auto theory = transport.chainFlux(static_cast<double>(chainLength_)))
-            summary[keys::qcondStarTheory] = *theory;
-    io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);
-    std::cout << "staticBed (" << bedType_ << ", " << modelName
+    auto& avg = averager.averages();
+    std::cout << "staticBed (" << bedType_ << ", " << transport.modelName()
               << "): q*_cond = " << avg[keys::qcondStar].mean() << " ± "
               << avg[keys::qcondStar].error() << ", Z_c = " << avg[keys::Zc].mean()
               << ", Z_b = " << avg[keys::Zb].mean();
-    if (summary.contains(keys::qcondStarTheory))
-        std::cout << " (closed form q* = " << summary[keys::qcondStarTheory].get<double>() << ")";
+    if (written.contains(keys::qcondStarTheory))
+        std::cout << " (closed form q* = " << written[keys::qcondStarTheory].get<double>() << ")";
     std::cout << "\nresults: " << (caseDir_ / "postProcessing").string()
               << "/{summary.json,series.csv}\n";
 }
