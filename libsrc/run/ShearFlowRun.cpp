@@ -456,8 +456,9 @@ void ShearFlowRun::execute() {
         },
         guard);
     RunSummary summary(caseDir_ / "postProcessing" / "summary.json",
+                       {appName(), std::string(transport.modelName()), &*inputs_, threads_},
                        [&](nlohmann::json& s, const solver::DemSolver& solver, const RunEnd& end) {
-                           summarise(s, solver, end, averager.averages(),
+                           summarise(s, solver, end.criterion, averager.averages(),
                                      steady ? steady->averagedFrom() : averageFrom_);
                        });
 
@@ -518,30 +519,17 @@ RunSample ShearFlowRun::sample(const solver::DemSolver& dem, Transport& transpor
 }
 
 void ShearFlowRun::summarise(nlohmann::json& summary, const solver::DemSolver& dem,
-                             const RunEnd& end, SampleAverager::Averages& avg,
+                             const char* endCriterion, SampleAverager::Averages& avg,
                              double averagedFrom) const {
-    const std::size_t n = dem.particles().size();
-    const long long steps = dem.stepCount();
-    summary.update({{keys::application, appName()},
-                    {keys::model, std::string(transport_->modelName())},
-                    {keys::inputs, inputs_->summaryEntries()},
-                    {keys::defaultedInputs, inputs_->defaultedKeys()},
-                    {keys::unusedInputs, inputs_->unusedKeys()},
-                    {"parameters", params_.toJson()},
-                    {keys::particleCount, n},
+    summary.update({{"parameters", params_.toJson()},
                     {keys::phi, volumeFraction_},
                     {"boxLengthOverDiameter", dem.box().length() / params_.diameter},
                     {"layerThicknessOverDiameter", layerThickness_},
                     {keys::gammaStar, params_.gammaStar},
                     {"endStrain", dem.strain()},
                     {"averageFromStrain", averagedFrom},
-                    {"endCriterion", end.criterion},
-                    {keys::steps, steps},
-                    {keys::particleSteps, static_cast<double>(steps) * static_cast<double>(n)},
-                    {keys::threads, threads_},
-                    {"neighbourBuilds", dem.neighbours().buildCount()},
-                    {keys::wallTime, end.wallTime},
-                    {keys::particleStepsPerSecond, end.particleStepsPerSecond}});
+                    {"endCriterion", endCriterion},
+                    {"neighbourBuilds", dem.neighbours().buildCount()}});
     if (classes_) summary["sizeClasses"] = classSummary(avg, *classes_, *sizes_, dem.particles());
     if (!sizes_->isMono()) {
         nlohmann::json sizes = SizeDistributionInput::toJson(*sizes_, dem.particles());

@@ -65,7 +65,7 @@ private:
     RunSample sample(const solver::DemSolver& dem, Transport& transport, double scale,
                      double inertialForce) const;
     /// The run's own entries of summary.json.
-    void summarise(nlohmann::json& summary, const solver::DemSolver& dem, const RunEnd& end,
+    void summarise(nlohmann::json& summary, const solver::DemSolver& dem, const char* endCriterion,
                    SampleAverager::Averages& avg, double averagedFrom) const;
     long long totalSteps_ = 0, seriesSteps_ = 0, vtkSteps_ = 0, checkpointSteps_ = 0;
     std::optional<io::CheckpointFile> checkpoint_;

@@ -261,7 +261,6 @@ RunPlan StaticBedRun::plan() {
 void StaticBedRun::execute() {
     prepare();
     Bed& bed = *bed_;
-    const std::size_t n = bed.particles.size();
     solver::DemSolver dem(std::move(bed.particles), core::LeesEdwardsBox(bed.boxLength, 0.0),
                           frozenContact(),
                           {.timeStep = bed.dt,
@@ -280,29 +279,17 @@ void StaticBedRun::execute() {
         bed.averageFrom - 1e-12 * bed.endTime);
     RunSummary summary(
         caseDir_ / "postProcessing" / "summary.json",
-        [&](nlohmann::json& s, const solver::DemSolver& solver, const RunEnd& end) {
-            const long long steps = solver.stepCount();
-            s.update({{keys::application, "staticBed"},
-                      {"bed", bedType_},
-                      {keys::model, std::string(transport.modelName())},
-                      {keys::inputs, inputs_->summaryEntries()},
-                      {keys::defaultedInputs, inputs_->defaultedKeys()},
-                      {keys::unusedInputs, inputs_->unusedKeys()},
-                      {keys::particleCount, n},
-                      {keys::threads, threads_},
+        {"staticBed", std::string(transport.modelName()), &*inputs_, threads_},
+        [&](nlohmann::json& s, const solver::DemSolver& solver, const RunEnd&) {
+            s.update({{"bed", bedType_},
                       {keys::phi, bedType_ == "random" ? volumeFraction_ : 0.0},
                       {keys::gammaStar, 0.0},
                       {keys::pcStar, 0.0},
                       {"dt", bed.dt},
                       {"endTime", solver.time()},
-                      {"averageFromTime", bed.averageFrom},
-                      {keys::steps, steps},
-                      {keys::particleSteps, static_cast<double>(steps) * static_cast<double>(n)},
-                      {keys::wallTime, end.wallTime},
-                      {keys::particleStepsPerSecond, end.particleStepsPerSecond}});
+                      {"averageFromTime", bed.averageFrom}});
             transport.summarise(s, solver);
-            // The closed forms of docs/physics.md §8 (Eqs. 45, 47) for
-            // comparison, where the model has one.
+            // The closed forms of docs/physics.md §8 (Eqs. 45, 47), where the model has one.
             if (bedType_ == "chain")
                 if (const auto theory = transport.chainFlux(static_cast<double>(chainLength_)))
                     s[keys::qcondStarTheory] = *theory;

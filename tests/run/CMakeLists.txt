@@ -4,6 +4,7 @@ pendular_add_test_binary(runTests
     DivergenceGuardTest.cpp
     ParticleParametersTest.cpp
     RunInputsTest.cpp
+    RunLoopTest.cpp
     RunPlanTest.cpp
     SeriesColumnsTest.cpp
     SeriesLayoutTest.cpp
