@@ -376,81 +376,31 @@ std::string ShearFlowRun::appName() const { return std::string(kind_->shearAppli
 void ShearFlowRun::execute() {
     omp_set_num_threads(static_cast<int>(threads_));
     StopRequest::installWithWatchdog(appName());
-    const double d = params_.diameter;
-    const double gamma = params_.shearRate;
-    const std::filesystem::path checkpointPath = caseDir_ / "checkpoint" / "state.h5";
-
-    // Everything is read (and a bad checkpoint refused) before any file is written.
-    ShearSetup setup{.volumeFraction = volumeFraction_,
-                     .boxLengthInDiameters = boxLength_,
-                     .seed = static_cast<std::uint64_t>(seed_),
-                     .skinInDiameters = skin_,
-                     .threads = static_cast<int>(threads_),
-                     .innerSkinInDiameters = innerSkin_,
-                     .sizes = sizes_};
-    std::cout << appName() << ": ";
-    solver::DemSolver dem = checkpoint_
-                                ? StateCheckpoint::loadSolver(*checkpoint_, params_.contactModel(),
-                                                              gamma, setup.settings(params_))
-                                : setup.build(params_, &std::cout);
-    if (checkpoint_)
-        std::cout << "restart from " << checkpointPath.string() << " at strain " << dem.strain()
-                  << " (step " << dem.stepCount() << ")" << std::endl;
-    const double h = dem.box().length();
-    const auto geometry =
-        Transport::Geometry::betweenLayers(h, layerThickness_ * d, static_cast<std::size_t>(bins_));
+    solver::DemSolver dem = startSolver();
     Transport& transport = *transport_;
-    const std::string section(transport.quantity().name);
-    if (checkpoint_)
-        transport.resume(geometry, StateCheckpoint::loadBooks(*checkpoint_, section));
-    else
-        transport.start(dem, geometry);
-    const bool bridgeForces = transport.bridgeForces();
-    const auto series = SeriesColumns::shearFlow(transport.quantity(), bridgeForces);
+    const auto series = SeriesColumns::shearFlow(transport.quantity(), transport.bridgeForces());
     RunOutputs out = checkpoint_ ? RunOutputs(caseDir_, series.columns(), *checkpoint_)
                                  : RunOutputs(caseDir_, series.columns());
 
-    // The observers of the loop: recorder, averager, steady-state monitor, checkpoint policy
-    // and summary, in the order they hear of each step.
+    // The observers, in the order they hear of each output step.
     SeriesRecorder recorder(out, series, transport.referenceFilm());
-    Transport::ClassSample classSample;  // buffers of the per-class measurements
-    SampleAverager::Extra classes;
-    if (classes_)
-        classes = [&](const solver::DemSolver& solver, SampleAverager::Averages& avg) {
-            transport.sampleClasses(solver, *classes_, classSample);
-            addClassSample(avg, *classes_, classSample);
-        };
     SampleAverager averager(
-        SampleAverager::shearFlow(bridgeForces), [](const RunSample& s) { return s.strain; },
-        averageFrom_ - 1e-12,
+        SampleAverager::shearFlow(transport.bridgeForces()),
+        [](const RunSample& s) { return s.strain; }, averageFrom_ - 1e-12,
         checkpoint_ ? StateCheckpoint::loadAverages(*checkpoint_) : SampleAverager::Averages{},
-        classes);
+        classAverages());
     checkpoint_.reset();  // everything is restored; the file may now be replaced
     std::optional<SteadyStateMonitor> steady;
-    if (steady_)
-        steady.emplace(averager,
-                       SteadyStateMonitor::Settings{.tolerance = steadyTolerance_,
-                                                    .windowSamples = steadyWindowSamples(),
-                                                    .minStrain = steadyMinStrain_,
-                                                    .maxStrain = endStrain_,
-                                                    .averageFrom = averageFrom_,
-                                                    .seriesSteps = seriesSteps_,
-                                                    .strainPerStep = strainPerStep_,
-                                                    .application = appName()});
-    const std::string forceKeys = transport.forceKeys();
-    const auto& radii = dem.particles().radius();
-    DivergenceGuard guard(
-        2.0 * *std::min_element(radii.begin(), radii.end()),
-        (forceKeys.empty() ? "the contact keys (contact.*, shear.gammaStar)" : forceKeys) +
-            ", or run.stepsPerContactTime = " + std::to_string(params_.stepsPerContactTime));
-    if (dem.stepCount() > 0) guard.checkpointWritten(dem.strain());  // restarted from it
+    if (steady_) steady.emplace(averager, steadySettings());
+    DivergenceGuard guard = divergenceGuard(dem);
     CheckpointPolicy checkpoints(
-        checkpointPath,
+        caseDir_ / "checkpoint" / "state.h5",
         [&](io::CheckpointWriter& w) {
             w.putStringAttribute("application", appName());
             inputs_->save(w, appName());
             StateCheckpoint::saveSolver(w, dem);
-            StateCheckpoint::saveBooks(w, section, transport.runningBooks());
+            StateCheckpoint::saveBooks(w, std::string(transport.quantity().name),
+                                       transport.runningBooks());
             StateCheckpoint::saveAverages(w, averager.averages());
             out.save(w);
         },
@@ -462,8 +412,6 @@ void ShearFlowRun::execute() {
                                      steady ? steady->averagedFrom() : averageFrom_);
                        });
 
-    const double scale = d / params_.kn;
-    const double inertialForce = params_.density * d * d * d * d * gamma * gamma;
     RunLoop loop({.totalSteps = totalSteps_,
                   .seriesSteps = seriesSteps_,
                   .vtkSteps = vtkSteps_,
@@ -474,9 +422,8 @@ void ShearFlowRun::execute() {
                   .end = endStrain_,
                   .intervalSeconds = progressInterval_,
                   .clock = [](const solver::DemSolver& s) { return s.strain(); }},
-                 transport, [&](const solver::DemSolver& solver) {
-                     return sample(solver, transport, scale, inertialForce);
-                 });
+                 transport,
+                 [&](const solver::DemSolver& solver) { return sample(solver, transport); });
     loop.guard(guard);
     loop.add(recorder);
     loop.add(averager);
@@ -484,9 +431,70 @@ void ShearFlowRun::execute() {
     loop.add(checkpoints);
     loop.add(summary);
     loop.run(dem);
+    printResults(averager.averages());
+}
 
-    auto& avg = averager.averages();
-    std::cout << appName() << " (" << transport.modelName()
+solver::DemSolver ShearFlowRun::startSolver() {
+    // Everything is read (and a bad checkpoint refused) before any file is written.
+    ShearSetup setup{.volumeFraction = volumeFraction_,
+                     .boxLengthInDiameters = boxLength_,
+                     .seed = static_cast<std::uint64_t>(seed_),
+                     .skinInDiameters = skin_,
+                     .threads = static_cast<int>(threads_),
+                     .innerSkinInDiameters = innerSkin_,
+                     .sizes = sizes_};
+    std::cout << appName() << ": ";
+    solver::DemSolver dem =
+        checkpoint_ ? StateCheckpoint::loadSolver(*checkpoint_, params_.contactModel(),
+                                                  params_.shearRate, setup.settings(params_))
+                    : setup.build(params_, &std::cout);
+    if (checkpoint_)
+        std::cout << "restart from " << (caseDir_ / "checkpoint" / "state.h5").string()
+                  << " at strain " << dem.strain() << " (step " << dem.stepCount() << ")"
+                  << std::endl;
+    const auto geometry = Transport::Geometry::betweenLayers(
+        dem.box().length(), layerThickness_ * params_.diameter, static_cast<std::size_t>(bins_));
+    const std::string section(transport_->quantity().name);
+    if (checkpoint_)
+        transport_->resume(geometry, StateCheckpoint::loadBooks(*checkpoint_, section));
+    else
+        transport_->start(dem, geometry);
+    return dem;
+}
+
+SampleAverager::Extra ShearFlowRun::classAverages() {
+    if (!classes_) return {};
+    return [this, buffer = Transport::ClassSample{}](const solver::DemSolver& dem,
+                                                     SampleAverager::Averages& avg) mutable {
+        transport_->sampleClasses(dem, *classes_, buffer);
+        addClassSample(avg, *classes_, buffer);
+    };
+}
+
+SteadyStateMonitor::Settings ShearFlowRun::steadySettings() const {
+    return {.tolerance = steadyTolerance_,
+            .windowSamples = steadyWindowSamples(),
+            .minStrain = steadyMinStrain_,
+            .maxStrain = endStrain_,
+            .averageFrom = averageFrom_,
+            .seriesSteps = seriesSteps_,
+            .strainPerStep = strainPerStep_,
+            .application = appName()};
+}
+
+DivergenceGuard ShearFlowRun::divergenceGuard(const solver::DemSolver& dem) const {
+    const std::string forceKeys = transport_->forceKeys();
+    const auto& radii = dem.particles().radius();
+    DivergenceGuard guard(
+        2.0 * *std::min_element(radii.begin(), radii.end()),
+        (forceKeys.empty() ? "the contact keys (contact.*, shear.gammaStar)" : forceKeys) +
+            ", or run.stepsPerContactTime = " + std::to_string(params_.stepsPerContactTime));
+    if (dem.stepCount() > 0) guard.checkpointWritten(dem.strain());  // restarted from it
+    return guard;
+}
+
+void ShearFlowRun::printResults(SampleAverager::Averages& avg) const {
+    std::cout << appName() << " (" << transport_->modelName()
               << "): q*_cond = " << avg[keys::qcondStar].mean() << " ± "
               << avg[keys::qcondStar].error() << ", q*_conv = " << avg[keys::qconvStar].mean()
               << " ± " << avg[keys::qconvStar].error() << ", Z_c = " << avg[keys::Zc].mean()
@@ -495,10 +503,11 @@ void ShearFlowRun::execute() {
               << "/{summary.json,series.csv}\n";
 }
 
-RunSample ShearFlowRun::sample(const solver::DemSolver& dem, Transport& transport, double scale,
-                               double inertialForce) const {
+RunSample ShearFlowRun::sample(const solver::DemSolver& dem, Transport& transport) const {
     const double d = params_.diameter;
     const double gamma = params_.shearRate;
+    const double scale = d / params_.kn;
+    const double inertialForce = params_.density * d * d * d * d * gamma * gamma;
     const auto& st = dem.statistics();
     const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
     return RunSample{

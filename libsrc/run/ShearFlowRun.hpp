@@ -11,11 +11,13 @@
 #include "io/CheckpointFile.hpp"
 #include "measure/BlockAverage.hpp"
 #include "measure/SizeClasses.hpp"
+#include "run/DivergenceGuard.hpp"
 #include "run/ParticleParameters.hpp"
 #include "run/RunInputs.hpp"
 #include "run/RunObserver.hpp"
 #include "run/RunPlan.hpp"
 #include "run/SampleAverager.hpp"
+#include "run/SteadyStateMonitor.hpp"
 #include "run/Transport.hpp"
 #include "run/TransportRegistry.hpp"
 #include "setup/SizeDistribution.hpp"
@@ -61,9 +63,16 @@ private:
     double steadyTolerance_ = 0.0, steadyMinStrain_ = 0.0;
     /// Fewest samples in the window of the steady-state rule: 64, and run.steadyMinStrain.
     std::size_t steadyWindowSamples() const;
-    /// One series sample of the current state (stress scaled by scale = d_p/k_n).
-    RunSample sample(const solver::DemSolver& dem, Transport& transport, double scale,
-                     double inertialForce) const;
+    /// The packed bed (or the checkpoint's), its transport started (or resumed).
+    solver::DemSolver startSolver();
+    /// A polydisperse bed's per-class averages (none for equal spheres).
+    SampleAverager::Extra classAverages();
+    SteadyStateMonitor::Settings steadySettings() const;
+    DivergenceGuard divergenceGuard(const solver::DemSolver& dem) const;
+    /// One series sample of the current state.
+    RunSample sample(const solver::DemSolver& dem, Transport& transport) const;
+    /// The closing line on stdout.
+    void printResults(SampleAverager::Averages& avg) const;
     /// The run's own entries of summary.json.
     void summarise(nlohmann::json& summary, const solver::DemSolver& dem, const char* endCriterion,
                    SampleAverager::Averages& avg, double averagedFrom) const;
