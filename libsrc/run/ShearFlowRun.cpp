@@ -10,21 +10,22 @@
 #include <map>
 #include <optional>
 
-#include "io/Interrupted.hpp"
-#include "io/SeriesWriter.hpp"
-#include "io/SummaryWriter.hpp"
 #include "measure/BlockAverage.hpp"
-#include "measure/SteadyState.hpp"
 #include "measure/StressTensor.hpp"
+#include "run/CheckpointPolicy.hpp"
 #include "run/CostModel.hpp"
 #include "run/DivergenceGuard.hpp"
-#include "run/ProgressReporter.hpp"
 #include "run/ResourceCheck.hpp"
+#include "run/RunKeys.hpp"
+#include "run/RunLoop.hpp"
 #include "run/RunOutputs.hpp"
-#include "run/SeriesLayout.hpp"
+#include "run/RunSummary.hpp"
+#include "run/SeriesColumns.hpp"
+#include "run/SeriesRecorder.hpp"
 #include "run/ShearSetup.hpp"
 #include "run/SizeDistributionInput.hpp"
 #include "run/StateCheckpoint.hpp"
+#include "run/SteadyStateMonitor.hpp"
 #include "run/StopRequest.hpp"
 #include "setup/RandomPacking.hpp"
 
@@ -33,78 +34,6 @@ namespace pendular::run {
 using core::Range;
 
 namespace {
-
-/// What one series row of a shear run is taken from: the transport measurements (docs/physics.md
-/// §6) and the stress scaled as Eqs. 27–28 (§3).
-struct ShearSample {
-    double time = 0.0;
-    double strain = 0.0;
-    TransportSample transport;
-    double pcStar = 0.0;           ///< p_c d_p/k_n
-    double pkStar = 0.0;           ///< p_k d_p/k_n
-    double sigmaxyStar = 0.0;      ///< σ_xy d_p/k_n
-    double temperatureStar = 0.0;  ///< T/(γ d_p)²
-    double maxOverlapStar = 0.0;   ///< largest overlap / d_p
-    /// With bridge forces: the mean capillary force of the bridges that pull, over the inertial
-    /// force scale, F_cap/(ρ_p d_p⁴ γ²), and those bridges per particle.
-    double capillaryForceStar = 0.0;
-    double pullingBridgesPerParticle = 0.0;
-};
-
-/// The columns of series.csv and series.h5 of a shear run moving `quantity` (two more with
-/// bridge forces).
-SeriesLayout<ShearSample> shearSeries(const Transport::Quantity& quantity, bool bridgeForces) {
-    const std::string q(quantity.fluxUnit);
-    const std::string what(quantity.name);
-    using S = const ShearSample&;
-    SeriesLayout<ShearSample> l;
-    l.add("time", "s", "simulation time", [](S s) { return s.time; });
-    l.add("strain", "1", "shear strain gamma t", [](S s) { return s.strain; });
-    l.add("qcondX", q, "conductive " + what + " flux, x (Eq. 31)",
-          [](S s) { return s.transport.qCond.x(); });
-    l.add("qcondY", q, "conductive " + what + " flux, y (Eq. 31)",
-          [](S s) { return s.transport.qCond.y(); });
-    l.add("qcondZ", q, "conductive " + what + " flux, z (Eq. 31)",
-          [](S s) { return s.transport.qCond.z(); });
-    l.add("qconvX", q, "convective " + what + " flux, x",
-          [](S s) { return s.transport.qConv.x(); });
-    l.add("qconvY", q, "convective " + what + " flux, y",
-          [](S s) { return s.transport.qConv.y(); });
-    l.add("qconvZ", q, "convective " + what + " flux, z",
-          [](S s) { return s.transport.qConv.z(); });
-    l.add("qcondStar", "1", "scaled conductive flux, imposed gradient (Eq. 32 / 30)",
-          [](S s) { return s.transport.qCondStar; });
-    l.add("qconvStar", "1", "scaled convective flux, imposed gradient (Eq. 32 / 30)",
-          [](S s) { return s.transport.qConvStar; });
-    l.add("qcondStarFitted", "1", "scaled conductive flux, fitted gradient",
-          [](S s) { return s.transport.qCondStarFitted; });
-    l.add("qconvStarFitted", "1", "scaled convective flux, fitted gradient",
-          [](S s) { return s.transport.qConvStarFitted; });
-    l.add("fittedGradient", std::string(quantity.gradientUnit),
-          "gradient of the binned mean profile", [](S s) { return s.transport.fittedGradient; });
-    l.add("Zc", "1", "contact coordination number in the region (Eq. 33)",
-          [](S s) { return s.transport.Zc; });
-    l.add("Zb", "1", "bridge coordination number in the region (Eq. 33)",
-          [](S s) { return s.transport.Zb; });
-    l.add("pcStar", "1", "contact pressure p_c d_p/k_n (Eq. 28)", [](S s) { return s.pcStar; });
-    l.add("pkStar", "1", "kinetic pressure d_p/k_n", [](S s) { return s.pkStar; });
-    l.add("sigmaxyStar", "1", "shear stress sigma_xy d_p/k_n (Eq. 27)",
-          [](S s) { return s.sigmaxyStar; });
-    l.add("granularTemperatureStar", "1", "granular temperature T/(gamma d_p)^2",
-          [](S s) { return s.temperatureStar; });
-    l.add(what + "BalanceRelError", "1", "relative error of the " + what + " balance",
-          [](S s) { return s.transport.balanceRelError; });
-    l.add("maxOverlapOverDiameter", "1", "largest overlap / d_p",
-          [](S s) { return s.maxOverlapStar; });
-    if (bridgeForces) {
-        l.add("capillaryForceStar", "1",
-              "mean capillary force of the pulling bridges / (rho_p d_p^4 gamma^2)",
-              [](S s) { return s.capillaryForceStar; });
-        l.add("pullingBridgesPerParticle", "1", "bridges whose forces act, per particle",
-              [](S s) { return s.pullingBridgesPerParticle; });
-    }
-    return l;
-}
 
 /// Average key of a per-class value: sizeClass<k>.<name>.
 std::string classKey(std::size_t k, const std::string& name) {
@@ -188,16 +117,6 @@ nlohmann::json classSummary(std::map<std::string, measure::BlockAverage>& avg,
         }
     out["pairings"] = pairs;
     return out;
-}
-
-/// The steady-state rule's verdict on the samples so far. A truncation at the end of MSER's
-/// searched half means the transient may still be going on (the run is too short to tell):
-/// not converged, wait for more samples.
-measure::SteadyState::Result steadyVerdict(const measure::SteadyState& steady) {
-    auto result = steady.evaluate();
-    for (const auto& sr : result.series)
-        if (sr.truncationAtSearchLimit) result.converged = false;
-    return result;
 }
 
 }  // namespace
@@ -319,7 +238,9 @@ ShearFlowRun::ShearFlowRun(const std::filesystem::path& caseDir, const io::CaseD
         // start may have stopped at the same evaluation, so there would be nothing to run.
         if (end && end->criterion == "converged" && steady_) {
             auto averages = StateCheckpoint::loadAverages(*checkpoint_);
-            if (steadyVerdict(steadyRule(averages)).converged)
+            if (SteadyStateMonitor::verdict(
+                    SteadyStateMonitor::rule(averages, steadyTolerance_, steadyWindowSamples()))
+                    .converged)
                 dict.reject("run.steadyTolerance",
                             "is met as well by the averages of the checkpointed run, which "
                             "converged at strain " +
@@ -403,8 +324,8 @@ void ShearFlowRun::checkCase(const io::CaseDictionary& dict, double particles) {
     }
     ResourceCheck::checkParticles(dict, particles, "particles.boxLength");
     const double rows = static_cast<double>(totalSteps_) / static_cast<double>(seriesSteps_) + 2.0;
-    const auto columns =
-        static_cast<double>(shearSeries(transport_->quantity(), transport_->bridgeForces()).size());
+    const auto columns = static_cast<double>(
+        SeriesColumns::shearFlow(transport_->quantity(), transport_->bridgeForces()).size());
     ResourceCheck::checkOutput(dict, caseDir_, rows * columns * ResourceCheck::bytesPerSeriesCell,
                                "write.seriesInterval", "postProcessing/series.csv and series.h5");
     if (vtkSteps_ > 0) {
@@ -450,27 +371,70 @@ std::size_t ShearFlowRun::steadyWindowSamples() const {
                     static_cast<std::size_t>(std::ceil(steadyMinStrain_ / interval - 1e-9)));
 }
 
-measure::SteadyState ShearFlowRun::steadyRule(
-    std::map<std::string, measure::BlockAverage>& avg) const {
-    measure::SteadyState::Settings st;
-    st.relativeTolerance = steadyTolerance_;
-    st.minWindowSamples = steadyWindowSamples();
-    measure::SteadyState steady(std::vector<std::string>{"qcondStar", "Zc"}, st);
-    const auto& q = avg["qcondStar"].samples();
-    const auto& z = avg["Zc"].samples();
-    for (std::size_t k = 0; k < q.size(); ++k) steady.add({q[k], z[k]});
-    return steady;
-}
-
 std::string ShearFlowRun::appName() const { return std::string(kind_->shearApplication); }
 
 void ShearFlowRun::execute() {
     omp_set_num_threads(static_cast<int>(threads_));
     StopRequest::installWithWatchdog(appName());
-    const double d = params_.diameter;
-    const double gamma = params_.shearRate;
-    const std::filesystem::path checkpointPath = caseDir_ / "checkpoint" / "state.h5";
+    solver::DemSolver dem = startSolver();
+    Transport& transport = *transport_;
+    const auto series = SeriesColumns::shearFlow(transport.quantity(), transport.bridgeForces());
+    RunOutputs out = checkpoint_ ? RunOutputs(caseDir_, series.columns(), *checkpoint_)
+                                 : RunOutputs(caseDir_, series.columns());
 
+    // The observers, in the order they hear of each output step.
+    SeriesRecorder recorder(out, series, transport.referenceFilm());
+    SampleAverager averager(
+        SampleAverager::shearFlow(transport.bridgeForces()),
+        [](const RunSample& s) { return s.strain; }, averageFrom_ - 1e-12,
+        checkpoint_ ? StateCheckpoint::loadAverages(*checkpoint_) : SampleAverager::Averages{},
+        classAverages());
+    checkpoint_.reset();  // everything is restored; the file may now be replaced
+    std::optional<SteadyStateMonitor> steady;
+    if (steady_) steady.emplace(averager, steadySettings());
+    DivergenceGuard guard = divergenceGuard(dem);
+    CheckpointPolicy checkpoints(
+        caseDir_ / "checkpoint" / "state.h5",
+        [&](io::CheckpointWriter& w) {
+            w.putStringAttribute("application", appName());
+            inputs_->save(w, appName());
+            StateCheckpoint::saveSolver(w, dem);
+            StateCheckpoint::saveBooks(w, std::string(transport.quantity().name),
+                                       transport.runningBooks());
+            StateCheckpoint::saveAverages(w, averager.averages());
+            out.save(w);
+        },
+        guard);
+    RunSummary summary(caseDir_ / "postProcessing" / "summary.json",
+                       {appName(), std::string(transport.modelName()), &*inputs_, threads_},
+                       [&](nlohmann::json& s, const solver::DemSolver& solver, const RunEnd& end) {
+                           summarise(s, solver, end.criterion, averager.averages(),
+                                     steady ? steady->averagedFrom() : averageFrom_);
+                       });
+
+    RunLoop loop({.totalSteps = totalSteps_,
+                  .seriesSteps = seriesSteps_,
+                  .vtkSteps = vtkSteps_,
+                  .checkpointSteps = checkpointSteps_,
+                  .statistics = true,
+                  .stoppable = true},
+                 {.label = "strain",
+                  .end = endStrain_,
+                  .intervalSeconds = progressInterval_,
+                  .clock = [](const solver::DemSolver& s) { return s.strain(); }},
+                 transport,
+                 [&](const solver::DemSolver& solver) { return sample(solver, transport); });
+    loop.guard(guard);
+    loop.add(recorder);
+    loop.add(averager);
+    if (steady) loop.add(*steady);
+    loop.add(checkpoints);
+    loop.add(summary);
+    loop.run(dem);
+    printResults(averager.averages());
+}
+
+solver::DemSolver ShearFlowRun::startSolver() {
     // Everything is read (and a bad checkpoint refused) before any file is written.
     ShearSetup setup{.volumeFraction = volumeFraction_,
                      .boxLengthInDiameters = boxLength_,
@@ -480,235 +444,108 @@ void ShearFlowRun::execute() {
                      .innerSkinInDiameters = innerSkin_,
                      .sizes = sizes_};
     std::cout << appName() << ": ";
-    solver::DemSolver dem = checkpoint_
-                                ? StateCheckpoint::loadSolver(*checkpoint_, params_.contactModel(),
-                                                              gamma, setup.settings(params_))
-                                : setup.build(params_, &std::cout);
+    solver::DemSolver dem =
+        checkpoint_ ? StateCheckpoint::loadSolver(*checkpoint_, params_.contactModel(),
+                                                  params_.shearRate, setup.settings(params_))
+                    : setup.build(params_, &std::cout);
     if (checkpoint_)
-        std::cout << "restart from " << checkpointPath.string() << " at strain " << dem.strain()
-                  << " (step " << dem.stepCount() << ")" << std::endl;
-    const std::size_t n = dem.particles().size();
-    const double h = dem.box().length();
-    const double ell = layerThickness_ * d;
-    const auto geometry =
-        Transport::Geometry::betweenLayers(h, ell, static_cast<std::size_t>(bins_));
-    Transport& transport = *transport_;
-    const std::string section(transport.quantity().name);
-    const std::string modelName(transport.modelName());
+        std::cout << "restart from " << (caseDir_ / "checkpoint" / "state.h5").string()
+                  << " at strain " << dem.strain() << " (step " << dem.stepCount() << ")"
+                  << std::endl;
+    const auto geometry = Transport::Geometry::betweenLayers(
+        dem.box().length(), layerThickness_ * params_.diameter, static_cast<std::size_t>(bins_));
+    const std::string section(transport_->quantity().name);
     if (checkpoint_)
-        transport.resume(geometry, StateCheckpoint::loadBooks(*checkpoint_, section));
+        transport_->resume(geometry, StateCheckpoint::loadBooks(*checkpoint_, section));
     else
-        transport.start(dem, geometry);
-    std::map<std::string, measure::BlockAverage> avg;
-    if (checkpoint_) avg = StateCheckpoint::loadAverages(*checkpoint_);
-    const bool bridgeForces = transport.bridgeForces();
-    const auto series = shearSeries(transport.quantity(), bridgeForces);
-    const double inertialForce = params_.density * d * d * d * d * gamma * gamma;
-    RunOutputs out = checkpoint_ ? RunOutputs(caseDir_, series.columns(), *checkpoint_)
-                                 : RunOutputs(caseDir_, series.columns());
-    checkpoint_.reset();  // everything is restored; the file may now be replaced
+        transport_->start(dem, geometry);
+    return dem;
+}
 
-    const long long totalSteps = totalSteps_;
-    const double scale = d / params_.kn;
-    const double lp0 = transport.referenceFilm();
+SampleAverager::Extra ShearFlowRun::classAverages() {
+    if (!classes_) return {};
+    return [this, buffer = Transport::ClassSample{}](const solver::DemSolver& dem,
+                                                     SampleAverager::Averages& avg) mutable {
+        transport_->sampleClasses(dem, *classes_, buffer);
+        addClassSample(avg, *classes_, buffer);
+    };
+}
 
-    const std::string forceKeys = transport.forceKeys();
+SteadyStateMonitor::Settings ShearFlowRun::steadySettings() const {
+    return {.tolerance = steadyTolerance_,
+            .windowSamples = steadyWindowSamples(),
+            .minStrain = steadyMinStrain_,
+            .maxStrain = endStrain_,
+            .averageFrom = averageFrom_,
+            .seriesSteps = seriesSteps_,
+            .strainPerStep = strainPerStep_,
+            .application = appName()};
+}
+
+DivergenceGuard ShearFlowRun::divergenceGuard(const solver::DemSolver& dem) const {
+    const std::string forceKeys = transport_->forceKeys();
     const auto& radii = dem.particles().radius();
     DivergenceGuard guard(
         2.0 * *std::min_element(radii.begin(), radii.end()),
         (forceKeys.empty() ? "the contact keys (contact.*, shear.gammaStar)" : forceKeys) +
             ", or run.stepsPerContactTime = " + std::to_string(params_.stepsPerContactTime));
     if (dem.stepCount() > 0) guard.checkpointWritten(dem.strain());  // restarted from it
-    // The checkpoint of the last step records how the run ended (summary.json's endCriterion).
-    auto writeCheckpoint = [&](const char* endCriterion) {
-        io::CheckpointWriter w(checkpointPath);
-        w.putStringAttribute("application", appName());
-        inputs_->save(w, appName());
-        StateCheckpoint::saveSolver(w, dem);
-        StateCheckpoint::saveBooks(w, section, transport.runningBooks());
-        StateCheckpoint::saveAverages(w, avg);
-        out.save(w);
-        if (endCriterion) StateCheckpoint::saveEnd(w, endCriterion, dem.strain());
-        w.commit();
-        guard.checkpointWritten(dem.strain());
-    };
-    Transport::ClassSample classSample;  // buffers of the per-class measurements
-    // One series row of the current state, added to the averages once they have started.
-    auto sampleRow = [&] {
-        const auto& st = dem.statistics();
-        const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
-        const ShearSample sample{
-            .time = dem.time(),
-            .strain = dem.strain(),
-            .transport = transport.sample(dem),
-            .pcStar = stress.contactPressure() * scale,
-            .pkStar = stress.kineticPressure() * scale,
-            .sigmaxyStar = stress.total()(0, 1) * scale,
-            .temperatureStar = stress.granularTemperature / (gamma * gamma * d * d),
-            .maxOverlapStar = st.maxOverlap / d,
-            .capillaryForceStar =
-                st.forceBridges > 0
-                    ? st.capillaryForce / static_cast<double>(st.forceBridges) / inertialForce
-                    : 0.0,
-            .pullingBridgesPerParticle =
-                static_cast<double>(st.forceBridges) / static_cast<double>(dem.particles().size())};
-        out.writeRow(series.row(sample));
-        const TransportSample& t = sample.transport;
-        if (classes_ && dem.strain() >= averageFrom_ - 1e-12) {
-            transport.sampleClasses(dem, *classes_, classSample);
-            addClassSample(avg, *classes_, classSample);
-        }
-        if (dem.strain() >= averageFrom_ - 1e-12) {
-            avg["qcondStar"].add(t.qCondStar);
-            avg["qconvStar"].add(t.qConvStar);
-            avg["qcondStarFitted"].add(t.qCondStarFitted);
-            avg["qconvStarFitted"].add(t.qConvStarFitted);
-            avg["Zc"].add(t.Zc);
-            avg["Zb"].add(t.Zb);
-            avg["pcStar"].add(sample.pcStar);
-            avg["sigmaxyStar"].add(sample.sigmaxyStar);
-            avg["granularTemperature"].add(sample.temperatureStar);
-            if (bridgeForces) avg["capillaryForceStar"].add(sample.capillaryForceStar);
-        }
-    };
+    return guard;
+}
 
-    // run.endStrain = auto: the averaged samples of q*_cond and Z_c decide when to stop. The
-    // rule is evaluated every steadyEvery samples, a fixed cadence, so a restart stops where
-    // the run would have.
-    std::optional<measure::SteadyState> steady;
-    measure::SteadyState::Result steadyResult;
-    bool converged = false;
-    auto endCriterion = [&] {
-        return !steady_ ? "fixed" : (converged ? "converged" : "maxStrain");
-    };
-    constexpr std::size_t steadyEvery = 10;
-    if (steady_) steady.emplace(steadyRule(avg));
-    auto checkSteady = [&] {
-        const std::size_t count = avg["qcondStar"].count();
-        if (!steady || count == steady->count()) return false;  // no averaged sample added
-        steady->add({avg["qcondStar"].samples().back(), avg["Zc"].samples().back()});
-        if (steady->count() % steadyEvery != 0) return false;
-        steadyResult = steadyVerdict(*steady);
-        return steadyResult.converged;
-    };
+void ShearFlowRun::printResults(SampleAverager::Averages& avg) const {
+    std::cout << appName() << " (" << transport_->modelName()
+              << "): q*_cond = " << avg[keys::qcondStar].mean() << " ± "
+              << avg[keys::qcondStar].error() << ", q*_conv = " << avg[keys::qconvStar].mean()
+              << " ± " << avg[keys::qconvStar].error() << ", Z_c = " << avg[keys::Zc].mean()
+              << ", Z_b = " << avg[keys::Zb].mean() << ", p_c* = " << avg[keys::pcStar].mean()
+              << "\nresults: " << (caseDir_ / "postProcessing").string()
+              << "/{summary.json,series.csv}\n";
+}
 
-    if (dem.stepCount() == 0 && vtkSteps_ > 0) out.writeSnapshot(dem, lp0);
-    ProgressReporter progress(std::cout, "strain", endStrain_, progressInterval_, n);
-    const long long firstStep = dem.stepCount() + 1;
-    for (long long s = firstStep; s <= totalSteps; ++s) {
-        const bool regular = s % seriesSteps_ == 0;
-        const bool last = s == totalSteps;
-        if (regular || last) dem.requestStatistics();
-        transport.beforeStep(dem);
-        dem.step();
-        // Before anything of the step is used or written.
-        guard.afterStep(dem);
-        if (regular || last) guard.check(dem);
-        transport.afterStep(dem);
-        progress.update(dem.strain(), s);
-        if (vtkSteps_ > 0 && s % vtkSteps_ == 0) out.writeSnapshot(dem, lp0);
-        if (regular) {
-            sampleRow();
-            converged = checkSteady();
-            // A stop signal waits for the end of the step: 20 mean steps (and checkpoints).
-            StopRequest::setGrace(20.0 * progress.elapsedSeconds() /
-                                  static_cast<double>(s - firstStep + 1));
-        }
-        const bool end = last || converged;
-        if ((checkpointSteps_ > 0 && s % checkpointSteps_ == 0) || end)
-            writeCheckpoint(end ? endCriterion() : nullptr);
-        if (end) {
-            // Off-interval outputs of the end, written after (and not counted in) the
-            // checkpoint: a continuation to a larger end strain drops them (class comment).
-            if (vtkSteps_ > 0 && s % vtkSteps_ != 0) out.writeSnapshot(dem, lp0);
-            if (!regular) sampleRow();
-        }
-        if (converged) break;
-        if (StopRequest::requested() && s < totalSteps) {
-            writeCheckpoint(nullptr);
-            throw io::Interrupted("stopped by signal " + std::to_string(StopRequest::signal()) +
-                                      " at strain " + std::to_string(dem.strain()) +
-                                      "; checkpoint written to " + checkpointPath.string() +
-                                      " (continue with --restart)",
-                                  StopRequest::signal());
-        }
-    }
-    StopRequest::setGrace(0.0);  // no more polls: the results are written
-    const long long stepsRun = dem.stepCount();
-    progress.finish(dem.strain(), stepsRun);
-    // The averages: over the window after the steady-state rule's truncation (auto), or from
-    // run.averageFromStrain.
-    double averagedFrom = averageFrom_;
-    if (steady) {
-        if (!converged) steadyResult = steady->evaluate();
-        const auto cut = static_cast<std::ptrdiff_t>(steadyResult.truncation);
-        for (auto& [key, a] : avg) {
-            const auto& x = a.samples();
-            if (static_cast<std::size_t>(cut) <= x.size())
-                a.setSamples(std::vector<double>(x.begin() + cut, x.end()));
-        }
-        averagedFrom = averageFrom_ + static_cast<double>(steadyResult.truncation) *
-                                          static_cast<double>(seriesSteps_) * strainPerStep_;
-        if (!converged)
-            std::cout << appName() << ": warning: run.maxStrain = " << endStrain_
-                      << " reached before the averages were steady (" << steadyResult.reason
-                      << "); the averages below are flagged (endCriterion = maxStrain)\n";
-    }
+RunSample ShearFlowRun::sample(const solver::DemSolver& dem, Transport& transport) const {
+    const double d = params_.diameter;
+    const double gamma = params_.shearRate;
+    const double scale = d / params_.kn;
+    const double inertialForce = params_.density * d * d * d * d * gamma * gamma;
+    const auto& st = dem.statistics();
+    const auto stress = measure::StressTensor::compute(dem.particles(), dem.box(), st.virial);
+    return RunSample{
+        .time = dem.time(),
+        .strain = dem.strain(),
+        .transport = transport.sample(dem),
+        .pcStar = stress.contactPressure() * scale,
+        .pkStar = stress.kineticPressure() * scale,
+        .sigmaxyStar = stress.total()(0, 1) * scale,
+        .temperatureStar = stress.granularTemperature / (gamma * gamma * d * d),
+        .maxOverlapStar = st.maxOverlap / d,
+        .capillaryForceStar =
+            st.forceBridges > 0
+                ? st.capillaryForce / static_cast<double>(st.forceBridges) / inertialForce
+                : 0.0,
+        .pullingBridgesPerParticle =
+            static_cast<double>(st.forceBridges) / static_cast<double>(dem.particles().size())};
+}
 
-    nlohmann::json summary = {
-        {"application", appName()},
-        {"model", modelName},
-        {"inputs", inputs_->summaryEntries()},
-        {"defaultedInputs", inputs_->defaultedKeys()},
-        {"unusedInputs", inputs_->unusedKeys()},
-        {"parameters", params_.toJson()},
-        {"N", n},
-        {"phi", volumeFraction_},
-        {"boxLengthOverDiameter", h / d},
-        {"layerThicknessOverDiameter", layerThickness_},
-        {"gammaStar", params_.gammaStar},
-        {"endStrain", dem.strain()},
-        {"averageFromStrain", averagedFrom},
-        {"endCriterion", endCriterion()},
-        {"samples", avg["Zc"].count()},
-        {"steps", stepsRun},
-        {"particleSteps", static_cast<double>(stepsRun) * static_cast<double>(n)},
-        {"threads", threads_},
-        {"neighbourBuilds", dem.neighbours().buildCount()},
-        {"wallTime", progress.elapsedSeconds()},
-        {"particleStepsPerSecond", progress.rate(stepsRun)}};
-    if (steady) {
-        nlohmann::json st = {{"tolerance", steadyTolerance_},
-                             {"minStrain", steadyMinStrain_},
-                             {"maxStrain", endStrain_},
-                             {"converged", converged},
-                             {"truncatedSamples", steadyResult.truncation},
-                             {"windowSamples", steadyResult.window},
-                             {"reason", steadyResult.reason}};
-        for (const auto& sr : steadyResult.series)
-            st[sr.name] = {{"relativeError", sr.relativeError},
-                           {"halvesDistance", sr.halvesDistance}};
-        summary["steadyState"] = st;
-    }
-    for (auto& [key, a] : avg) {
-        if (key.starts_with("sizeClass")) continue;  // in their own block, below
-        summary[key] = a.mean();
-        summary[key + "Error"] = a.error();
-    }
+void ShearFlowRun::summarise(nlohmann::json& summary, const solver::DemSolver& dem,
+                             const char* endCriterion, SampleAverager::Averages& avg,
+                             double averagedFrom) const {
+    summary.update({{"parameters", params_.toJson()},
+                    {keys::phi, volumeFraction_},
+                    {"boxLengthOverDiameter", dem.box().length() / params_.diameter},
+                    {"layerThicknessOverDiameter", layerThickness_},
+                    {keys::gammaStar, params_.gammaStar},
+                    {"endStrain", dem.strain()},
+                    {"averageFromStrain", averagedFrom},
+                    {"endCriterion", endCriterion},
+                    {"neighbourBuilds", dem.neighbours().buildCount()}});
     if (classes_) summary["sizeClasses"] = classSummary(avg, *classes_, *sizes_, dem.particles());
     if (!sizes_->isMono()) {
         nlohmann::json sizes = SizeDistributionInput::toJson(*sizes_, dem.particles());
         sizes["shortestContactTime"] = params_.shortestContactTime;
         summary["sizeDistribution"] = sizes;
     }
-    transport.summarise(summary, dem);
-    io::SummaryWriter::writeJsonAtomically(caseDir_ / "postProcessing" / "summary.json", summary);
-    std::cout << appName() << " (" << modelName << "): q*_cond = " << avg["qcondStar"].mean()
-              << " ± " << avg["qcondStar"].error() << ", q*_conv = " << avg["qconvStar"].mean()
-              << " ± " << avg["qconvStar"].error() << ", Z_c = " << avg["Zc"].mean()
-              << ", Z_b = " << avg["Zb"].mean() << ", p_c* = " << avg["pcStar"].mean()
-              << "\nresults: " << (caseDir_ / "postProcessing").string()
-              << "/{summary.json,series.csv}\n";
+    transport_->summarise(summary, dem);
 }
 
 }  // namespace pendular::run

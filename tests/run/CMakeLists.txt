@@ -4,7 +4,9 @@ pendular_add_test_binary(runTests
     DivergenceGuardTest.cpp
     ParticleParametersTest.cpp
     RunInputsTest.cpp
+    RunLoopTest.cpp
     RunPlanTest.cpp
+    SeriesColumnsTest.cpp
     SeriesLayoutTest.cpp
     StopRequestTest.cpp
     ShearSetupTest.cpp
