@@ -1,3 +1,3 @@
 # Sources of libsrc/contact.
-target_sources(pendular PRIVATE ContactModelRegistry.cpp ContactParameters.cpp HertzMindlin.cpp
+target_sources(pendular PRIVATE ContactParameters.cpp HertzMindlin.cpp
                                 LinearSpringDashpot.cpp)

@@ -5,17 +5,30 @@
 #include <variant>
 
 #include "contact/ContactContext.hpp"
+#include "contact/ContactLaw.hpp"
 #include "contact/HertzMindlin.hpp"
 #include "contact/LinearSpringDashpot.hpp"
 #include "core/ModelRegistry.hpp"
 
 namespace pendular::contact {
 
-/// One contact model of a run. The solver visits it once per step and runs the pair loop as a
-/// template over the concrete model (no virtual call per pair; docs/performance.md, "Solver").
-/// A new law adds its class here, in ContactModelRegistry's `Model`, and its kernel in
-/// solver/ContactBatch.cpp.
-using ContactModel = std::variant<LinearSpringDashpot, HertzMindlin>;
+/// A variant of contact laws, each checked against the ContactLaw concept (a law that lacks a
+/// part fails to compile here, naming it).
+template <ContactLaw... Laws>
+using ContactLaws = std::variant<Laws...>;
+
+/// One contact model of a run: the registry row. The solver visits it once per step and runs
+/// the pair loop as a template over the concrete law (no virtual call per pair;
+/// docs/performance.md, "Solver"); everything else asks the law through std::visit. A new law
+/// is its own file pair (a class modelling ContactLaw) and its name in this list.
+using ContactModel = ContactLaws<LinearSpringDashpot, HertzMindlin>;
+
+/// Whether every alternative of a variant is a contact law.
+template <class Model>
+inline constexpr bool everyContactLaw = false;
+template <class... Laws>
+inline constexpr bool everyContactLaw<std::variant<Laws...>> = (ContactLaw<Laws> && ...);
+static_assert(everyContactLaw<ContactModel>);
 
 /// The registration table of the contact models (core::ModelRegistry): every run has one, the
 /// first (linearSpringDashpot, the study's) is the default.
@@ -33,7 +46,11 @@ struct ContactModelKind {
 using ContactModelRegistry = core::ModelRegistry<ContactModelKind>;
 
 /// Duration of a head-on collision of an equal pair at relative speed v by the model's closed
-/// form: Eqs. 5–6 for the linear spring (any v), Hertz's undamped t_c for hertzMindlin [s].
-double contactTimeOf(const ContactModel& model, const ContactContext& context, double v);
+/// form (the law's contactTime: Eqs. 5–6 for the linear spring, any v; Hertz's undamped t_c
+/// for hertzMindlin) [s].
+template <class Model>
+double contactTimeOf(const Model& model, const ContactContext& context, double v) {
+    return std::visit([&](const auto& law) { return law.contactTime(context, v); }, model);
+}
 
 }  // namespace pendular::contact

@@ -51,6 +51,43 @@ double HertzMindlin::dampingFactor(double restitution) {
            std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
 }
 
+double HertzMindlin::contactTime(const ContactContext& context, double v) const {
+    const double r = 0.5 * context.diameter;
+    return contactTime(context.effectiveMass, reducedRadius(r, r), c_.effectiveYoungsModulus, v);
+}
+
+CollisionTheory HertzMindlin::collision(const ContactContext& context, double effectiveMass,
+                                        double v) const {
+    const double r = 0.5 * context.diameter;
+    const double rstar = reducedRadius(r, r);
+    const DampedCollision damped = dampedCollision(c_.restitution);
+    return {.restitution = damped.restitution,
+            .duration = damped.durationFactor *
+                        contactTime(effectiveMass, rstar, c_.effectiveYoungsModulus, v),
+            .maxOverlap = maxOverlap(effectiveMass, rstar, c_.effectiveYoungsModulus, v)};
+}
+
+std::vector<ContactEntry> HertzMindlin::planEntries(double contactTime) const {
+    return {
+        ContactEntry::number(
+            "effectiveYoungsModulus", c_.effectiveYoungsModulus, "Pa",
+            "Y* of hertzMindlin: of contact.youngsModulus, or the largest overlap of kn at v_char"),
+        ContactEntry::number("contactTime", contactTime, "s", "t_c, Hertz, undamped, at v_char")};
+}
+
+std::vector<ContactEntry> HertzMindlin::summaryEntries(const ContactContext& context) const {
+    return {ContactEntry::word("contactModel", std::string(typeName)),
+            ContactEntry::number("effectiveShearModulus", c_.effectiveShearModulus),
+            ContactEntry::number("dampingFactor", dampingFactor(context.restitution))};
+}
+
+ContactCaseParameters HertzMindlin::caseParameters(const ContactContext&) const {
+    return {.stiffnessRatio = 0.0,
+            .normalDamping = 0.0,
+            .effectiveYoungsModulus = c_.effectiveYoungsModulus,
+            .takesStiffness = false};
+}
+
 // Out of line: compiled with the library's instruction set, like ContactBatch's lanes.
 ContactForce HertzMindlin::force(const ContactGeometry& g, double ri, double rj, const Vec3& wi,
                                  const Vec3& wj, double effectiveMass, double dt,

@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <string_view>
+#include <vector>
 
 #include "contact/ContactContext.hpp"
 #include "contact/ContactLane.hpp"
+#include "contact/ContactLaw.hpp"
 #include "contact/PairContact.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Vector.hpp"
@@ -35,6 +37,8 @@ namespace pendular::contact {
 class HertzMindlin {
 public:
     static constexpr std::string_view typeName = "hertzMindlin";
+    /// The tangential spring u_t per pair.
+    static constexpr ContactHistory history{.tangentialSprings = 1};
 
     struct Coefficients {
         double effectiveYoungsModulus;  ///< Y* [Pa]
@@ -86,6 +90,18 @@ public:
     /// Contact force for a touching pair (δ > 0): the kernel on one pair; updates u_t.
     ContactForce force(const ContactGeometry& g, double ri, double rj, const Vec3& wi,
                        const Vec3& wj, double effectiveMass, double dt, Vec3& springT) const;
+
+    /// Hertz's undamped t_c of the equal pair at relative speed v [s] (contactTime below).
+    double contactTime(const ContactContext& context, double v) const;
+    /// e_n itself, Hertz's t_c at v lengthened by the damping (dampedCollision), and the
+    /// undamped largest overlap (maxOverlap).
+    CollisionTheory collision(const ContactContext& context, double effectiveMass, double v) const;
+    /// The plan's Y* and t_c.
+    std::vector<ContactEntry> planEntries(double contactTime) const;
+    /// The model's name, G* and the damping factor 2 sqrt(5/6) β.
+    std::vector<ContactEntry> summaryEntries(const ContactContext& context) const;
+    /// The law's Y*; it takes no linear stiffness.
+    ContactCaseParameters caseParameters(const ContactContext& context) const;
 
     /// Elastic energy of a touching pair, (8/15) Y* sqrt(R*) δ^{5/2} + ½ S_t |u_t|² [J] (the
     /// tangential part with the stiffness of the current overlap).

@@ -28,6 +28,37 @@ LinearSpringDashpot LinearSpringDashpot::read(const core::Dictionary& dict,
                                 .friction = context.friction});
 }
 
+double LinearSpringDashpot::contactTime(const ContactContext& context, double /*v*/) const {
+    const double meff = context.effectiveMass;
+    return ContactParameters::contactTime(meff, c_.kn, normalDamping(meff));
+}
+
+CollisionTheory LinearSpringDashpot::collision(const ContactContext& context, double effectiveMass,
+                                               double v) const {
+    return {.restitution = ContactParameters::restitution(effectiveMass, c_.kn,
+                                                          normalDamping(context.effectiveMass)),
+            .duration = contactTime(context, v),
+            .maxOverlap = v * std::sqrt(effectiveMass / c_.kn)};
+}
+
+std::vector<ContactEntry> LinearSpringDashpot::planEntries(double contactTime) const {
+    return {ContactEntry::number("contactTime", contactTime, "s", "t_c, Eqs. 5-6")};
+}
+
+std::vector<ContactEntry> LinearSpringDashpot::summaryEntries(const ContactContext& context) const {
+    const double ratio = c_.stiffnessRatio;
+    const double etan = normalDamping(context.effectiveMass);
+    return {ContactEntry::number("stiffnessRatio", ratio), ContactEntry::number("etan", etan),
+            ContactEntry::number("kt", c_.kn * ratio), ContactEntry::number("etat", etan * ratio)};
+}
+
+ContactCaseParameters LinearSpringDashpot::caseParameters(const ContactContext& context) const {
+    return {.stiffnessRatio = c_.stiffnessRatio,
+            .normalDamping = normalDamping(context.effectiveMass),
+            .effectiveYoungsModulus = 0.0,
+            .takesStiffness = true};
+}
+
 // Out of line: compiled with the library's instruction set (FMA with -march=native), like
 // ContactBatch's lanes, whatever the caller's flags.
 ContactForce LinearSpringDashpot::force(const ContactGeometry& g, double ri, double rj,

@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <string_view>
+#include <vector>
 
 #include "contact/ContactContext.hpp"
 #include "contact/ContactLane.hpp"
+#include "contact/ContactLaw.hpp"
 #include "contact/PairContact.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Vector.hpp"
@@ -34,6 +36,8 @@ namespace pendular::contact {
 class LinearSpringDashpot {
 public:
     static constexpr std::string_view typeName = "linearSpringDashpot";
+    /// The tangential spring u_t per pair.
+    static constexpr ContactHistory history{.tangentialSprings = 1};
     struct Coefficients {
         double kn;              ///< normal stiffness [N/m]
         double restitution;     ///< e_n in (0, 1]
@@ -98,6 +102,17 @@ public:
                        double effectiveMass) const {
         return c_.kn * overlap - normalDamping(effectiveMass) * vn;
     }
+
+    /// t_c = π/ω of the equal pair (Eqs. 5–6), whatever the speed [s].
+    double contactTime(const ContactContext& context, double v) const;
+    /// Eqs. 5–7 with η_n of the case's equal pair; the largest overlap v sqrt(m_eff/k_n).
+    CollisionTheory collision(const ContactContext& context, double effectiveMass, double v) const;
+    /// The plan's t_c.
+    std::vector<ContactEntry> planEntries(double contactTime) const;
+    /// k_t/k_n, η_n, k_t and η_t of the equal pair.
+    std::vector<ContactEntry> summaryEntries(const ContactContext& context) const;
+    /// k_t/k_n and η_n of the equal pair.
+    ContactCaseParameters caseParameters(const ContactContext& context) const;
 
     /// Elastic energy stored in a touching pair's springs, ½ k_n δ² + ½ k_t |u_t|² [J] (the
     /// radii, which the Hertz law needs, play no part).

@@ -101,32 +101,14 @@ BinaryCollisionRun::BinaryCollisionRun(const std::filesystem::path& caseDir,
 }
 
 double BinaryCollisionRun::contactDuration() const {
-    if (params_.isLinear()) return params_.contactTime;
-    const double r = 0.5 * params_.diameter;
-    const double ystar = std::get<contact::HertzMindlin>(params_.contactModel())
-                             .coefficients()
-                             .effectiveYoungsModulus;
-    return contact::HertzMindlin::dampedCollision(params_.restitution).durationFactor *
-           contact::HertzMindlin::contactTime(params_.effectiveMass(),
-                                              contact::HertzMindlin::reducedRadius(r, r), ystar,
-                                              velocity_);
+    return params_.collisionTheory(velocity_).duration;
 }
 
 void BinaryCollisionRun::checkCollision(const io::CaseDictionary& dict, double approach) const {
     const double d = params_.diameter;
-    const double meff = params_.effectiveMass();
     // The largest overlap of the head-on collision without damping (damping only lowers it):
-    // v sqrt(m_eff/k_n) for the spring, Hertz's closed form for hertzMindlin.
-    double overlap = velocity_ * std::sqrt(meff / params_.kn);
-    if (!params_.isLinear()) {
-        const double r = 0.5 * d;
-        overlap = contact::HertzMindlin::maxOverlap(
-            meff, contact::HertzMindlin::reducedRadius(r, r),
-            std::get<contact::HertzMindlin>(params_.contactModel())
-                .coefficients()
-                .effectiveYoungsModulus,
-            velocity_);
-    }
+    // the contact law's closed form (v sqrt(m_eff/k_n) for the spring, Hertz's for hertzMindlin).
+    const double overlap = params_.collisionTheory(velocity_).maxOverlap;
     if (!(overlap <= maxOverlapFraction * d)) {
         // The likelier culprit: the impact speed, or the stiffness (its key as given), by the
         // decades each moves the overlap from that of the defaults (δ ∝ v^0.8 Y^-0.4 with Y,
@@ -145,8 +127,8 @@ void BinaryCollisionRun::checkCollision(const io::CaseDictionary& dict, double a
             "describes two spheres, and near 1 d_p their centres pass (allowed: a "
             "largest overlap of at most %.2g d_p)",
             overlap / d, velocity_, params_.kn,
-            params_.isLinear() ? "linear spring" : "hertzMindlin", maxOverlapFraction,
-            maxOverlapFraction);
+            std::string(contact::ContactModelRegistry::nameOf(params_.contactModel())).c_str(),
+            maxOverlapFraction, maxOverlapFraction);
         dict.reject(fast > soft || !std::isfinite(soft) ? "collision.velocity" : stiffnessKey, buf);
     }
     // Without bridge forces nothing slows the approach: the run must last until the surfaces
@@ -180,7 +162,7 @@ RunPlan BinaryCollisionRun::plan() const {
     p.model = std::string(transfer::LiquidModelRegistry::nameOf(*liquid_));
     p.add("N", 2.0, "", "spheres");
     p.add("kn", params_.kn, "N/m");
-    p.add("contactTime", params_.contactTime, "s", "t_c, Eqs. 5-6");
+    for (const auto& e : params_.contactPlanEntries()) p.add(e.name, e.value, e.unit, e.note);
     p.add("dt", params_.timeStep, "s", "t_c/N_tc");
     if (const auto* c = std::get_if<transfer::ModelC>(&*liquid_))
         p.add("referenceTime", c->coefficients().referenceTime, "s", "t_ref");
@@ -329,10 +311,7 @@ void BinaryCollisionRun::execute() {
     // Theory of the contact model: Eqs. 5–7 for the linear spring; for hertzMindlin e_n itself
     // and Hertz's t_c at the impact speed, lengthened by the damping (HertzMindlin).
     const double contactTimeTheory = contactDuration();
-    const double restitutionTheory =
-        params_.isLinear()
-            ? contact::ContactParameters::restitution(meff, params_.kn, params_.etan)
-            : contact::HertzMindlin::dampedCollision(params_.restitution).restitution;
+    const double restitutionTheory = params_.collisionTheory(velocity_).restitution;
     nlohmann::json summary = {
         {"application", "binaryCollision"},
         {"inputs", inputs_->summaryEntries()},

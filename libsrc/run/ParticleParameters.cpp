@@ -83,24 +83,24 @@ ParticleParameters ParticleParameters::read(const io::CaseDictionary& dict, Stif
     // The coefficients of the other contact models may stay in the case (sweeps switch
     // contact.model with --set).
     for (const auto key : contact::ContactModelRegistry::keys()) dict.markUsed(std::string(key));
-    if (const auto* linear = std::get_if<contact::LinearSpringDashpot>(&p.contact)) {
-        p.stiffnessRatio = linear->coefficients().stiffnessRatio;
-        p.etan = linear->normalDamping(meff);
-    } else {
-        // (A shear case takes no contact.stiffness for either model: it is an unknown key
-        // there, reported with the others.)
-        if (stiffness == Stiffness::fromStiffnessOrModulus && dict.contains("contact.stiffness"))
-            dict.reject("contact.stiffness",
-                        "is the stiffness of the linear spring; contact.model = hertzMindlin "
-                        "takes contact.youngsModulus (or shear.gammaStar in a shear case)");
-        const auto& hertz = std::get<contact::HertzMindlin>(p.contact).coefficients();
+    const contact::ContactCaseParameters law =
+        std::visit([&](const auto& m) { return m.caseParameters(context); }, p.contact);
+    // (A shear case takes no contact.stiffness for any model: it is an unknown key there,
+    // reported with the others.)
+    if (!law.takesStiffness && stiffness == Stiffness::fromStiffnessOrModulus &&
+        dict.contains("contact.stiffness"))
+        dict.reject("contact.stiffness",
+                    "is the stiffness of the linear spring; contact.model = " +
+                        std::string(contact::ContactModelRegistry::nameOf(p.contact)) +
+                        " takes contact.youngsModulus (or shear.gammaStar in a shear case)");
+    p.stiffnessRatio = law.stiffnessRatio;
+    p.etan = law.normalDamping;
+    if (law.effectiveYoungsModulus > 0.0) {
         // Y* and Y of the law itself (Hertz's reduced radius R* = r/2 of an equal pair; the
         // study's Eq. 9 writes r_eff = r there).
-        p.effectiveYoungsModulus = hertz.effectiveYoungsModulus;
+        p.effectiveYoungsModulus = law.effectiveYoungsModulus;
         p.youngsModulus =
-            2.0 * (1.0 - p.poissonRatio * p.poissonRatio) * hertz.effectiveYoungsModulus;
-        p.stiffnessRatio = 0.0;
-        p.etan = 0.0;
+            2.0 * (1.0 - p.poissonRatio * p.poissonRatio) * law.effectiveYoungsModulus;
     }
     p.contactTime = contact::contactTimeOf(p.contact, context, p.characteristicVelocity);
     p.timeStep = p.contactTime / static_cast<double>(p.stepsPerContactTime);
@@ -210,8 +210,14 @@ double ParticleParameters::mass() const {
     return density * std::numbers::pi * diameter * diameter * diameter / 6.0;
 }
 
-bool ParticleParameters::isLinear() const {
-    return std::holds_alternative<contact::LinearSpringDashpot>(contact);
+std::vector<contact::ContactEntry> ParticleParameters::contactPlanEntries() const {
+    return std::visit([&](const auto& m) { return m.planEntries(contactTime); }, contact);
+}
+
+contact::CollisionTheory ParticleParameters::collisionTheory(double v) const {
+    return std::visit(
+        [&](const auto& m) { return m.collision(contactContext(diameter), effectiveMass(), v); },
+        contact);
 }
 
 nlohmann::json ParticleParameters::toJson() const {
@@ -220,19 +226,16 @@ nlohmann::json ParticleParameters::toJson() const {
                         {"restitutionTarget", restitution},
                         {"friction", friction},
                         {"poissonRatio", poissonRatio}};
-    if (isLinear()) j["stiffnessRatio"] = stiffnessRatio;
     j["shearRate"] = shearRate;
     j["gammaStar"] = gammaStar;
     j["kn"] = kn;
-    if (isLinear()) {
-        j["etan"] = etan;
-        j["kt"] = kn * stiffnessRatio;
-        j["etat"] = etan * stiffnessRatio;
-    } else {
-        const auto& hertz = std::get<contact::HertzMindlin>(contact);
-        j["contactModel"] = contact::HertzMindlin::typeName;
-        j["effectiveShearModulus"] = hertz.coefficients().effectiveShearModulus;
-        j["dampingFactor"] = contact::HertzMindlin::dampingFactor(restitution);
+    const auto entries = std::visit(
+        [&](const auto& m) { return m.summaryEntries(contactContext(diameter)); }, contact);
+    for (const auto& e : entries) {
+        if (e.text.empty())
+            j[e.name] = e.value;
+        else
+            j[e.name] = e.text;
     }
     j["contactTime"] = contactTime;
     j["stepsPerContactTime"] = stepsPerContactTime;

@@ -110,8 +110,10 @@ struct ParticleParameters {
     double mass() const;
     double effectiveMass() const { return 0.5 * mass(); }
     const contact::ContactModel& contactModel() const { return contact; }
-    /// Whether the contact model is the linear spring–dashpot.
-    bool isLinear() const;
+    /// The contact law's lines of the dry-run plan (its t_c and what else it reports).
+    std::vector<contact::ContactEntry> contactPlanEntries() const;
+    /// The contact law's closed-form head-on collision of two d_p spheres at relative speed v.
+    contact::CollisionTheory collisionTheory(double v) const;
     /// Inputs and derived coefficients for summary.json.
     nlohmann::json toJson() const;
 };

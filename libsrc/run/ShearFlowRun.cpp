@@ -421,13 +421,7 @@ void ShearFlowRun::makePlan(double particles) {
     plan_.model = std::string(transport_->modelName());
     plan_.add("N", particles, "", "particles");
     plan_.add("kn", params_.kn, "N/m", "Eq. 26");
-    if (params_.isLinear()) {
-        plan_.add("contactTime", params_.contactTime, "s", "t_c, Eqs. 5-6");
-    } else {
-        plan_.add("effectiveYoungsModulus", params_.effectiveYoungsModulus, "Pa",
-                  "Y* of hertzMindlin: the largest overlap of kn at v_char");
-        plan_.add("contactTime", params_.contactTime, "s", "t_c, Hertz, undamped, at v_char");
-    }
+    for (const auto& e : params_.contactPlanEntries()) plan_.add(e.name, e.value, e.unit, e.note);
     if (!sizes_->isMono())
         plan_.add("shortestContactTime", params_.shortestContactTime, "s",
                   "t_c of two smallest spheres (polydisperse)");

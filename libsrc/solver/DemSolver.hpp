@@ -81,10 +81,15 @@ struct DemSettings {
 /// and neighbours().exportState(). Everything else is derived. A run is bit-identical to itself
 /// for a fixed thread count, and differs between thread counts only by the order of the force
 /// sums.
-class DemSolver {
+///
+/// Model is a std::variant of contact laws (contact::ContactLaw), visited once per step:
+/// DemSolver, of contact::ContactModel, is the solver of every run; a test may run laws of its
+/// own through BasicDemSolver (its definitions are in DemSolverImpl.hpp).
+template <class Model>
+class BasicDemSolver {
 public:
-    DemSolver(core::Particles particles, core::LeesEdwardsBox box,
-              contact::ContactModel contactModel, const DemSettings& settings);
+    BasicDemSolver(core::Particles particles, core::LeesEdwardsBox box, Model contactModel,
+                   const DemSettings& settings);
 
     /// Advances one step Δt.
     void step();
@@ -146,7 +151,7 @@ public:
     const core::Particles& particles() const { return particles_; }
     core::LeesEdwardsBox& box() { return box_; }
     const core::LeesEdwardsBox& box() const { return box_; }
-    const contact::ContactModel& contactModel() const { return contact_; }
+    const Model& contactModel() const { return contact_; }
     neighbour::VerletList& neighbours() { return list_; }
     const neighbour::VerletList& neighbours() const { return list_; }
 
@@ -228,7 +233,7 @@ private:
 
     core::Particles particles_;
     core::LeesEdwardsBox box_;
-    contact::ContactModel contact_;
+    Model contact_;
     BridgePass bridge_;
     neighbour::VerletList list_;
     DemSettings settings_;
@@ -258,5 +263,10 @@ private:
     std::vector<ContactBatch> batches_;
     std::vector<std::vector<std::uint32_t>> batchSlots_;
 };
+
+extern template class BasicDemSolver<contact::ContactModel>;
+
+/// The solver of pendular's runs, over the registered contact laws.
+using DemSolver = BasicDemSolver<contact::ContactModel>;
 
 }  // namespace pendular::solver

@@ -41,6 +41,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/Range.hpp"
@@ -357,7 +358,8 @@ int main(int argc, char** argv) {
             if (!lammpsDir.empty()) {
                 if (liquid)
                     std::cerr << c->name << ": no LAMMPS files (LAMMPS has no liquid bridges)\n";
-                else if (!params.isLinear())
+                else if (!std::holds_alternative<contact::LinearSpringDashpot>(
+                             params.contactModel()))
                     std::cerr << c->name
                               << ": no LAMMPS files (lammpsShear.in runs the linear spring)\n";
                 else
