@@ -307,7 +307,6 @@ void BinaryCollisionRun::execute() {
     state(overlap, n, vrel);
     const double vnFinal = vrel.dot(n);
 
-    const double meff = params_.effectiveMass();
     // Theory of the contact model: Eqs. 5–7 for the linear spring; for hertzMindlin e_n itself
     // and Hertz's t_c at the impact speed, lengthened by the damping (HertzMindlin).
     const double contactTimeTheory = contactDuration();

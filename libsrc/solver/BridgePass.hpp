@@ -8,6 +8,7 @@
 #include "cohesion/ViscousModel.hpp"
 #include "core/Vector.hpp"
 #include "neighbour/PairHistory.hpp"
+#include "solver/ForcePass.hpp"
 
 namespace pendular::solver {
 
@@ -61,6 +62,30 @@ public:
                std::uint32_t ownEnd, Sums* sums) const {
         run_(*this, in, slots, n, f, bf, ownEnd, sums);
     }
+
+    /// One thread's bridge forces in the pair loop (a ForcePass): apply() on the near pairs of
+    /// each batch, if on.
+    class Rows {
+    public:
+        Rows(const BridgePass& pass, bool on, const Input& in, Vec3* f, Vec3* bf,
+             std::uint32_t ownEnd, Sums* sums)
+            : pass_(pass), on_(on), in_(in), f_(f), bf_(bf), ownEnd_(ownEnd), sums_(sums) {}
+        void batch(const PairBatch& b) {
+            if (on_) pass_.apply(in_, b.near, b.nearCount, f_, bf_, ownEnd_, sums_);
+        }
+        void complete(std::uint32_t) {}
+        void particle(std::size_t) {}
+        void finish() {}
+
+    private:
+        const BridgePass& pass_;
+        bool on_;
+        Input in_;
+        Vec3* f_;
+        Vec3* bf_;
+        std::uint32_t ownEnd_;
+        Sums* sums_;
+    };
 
 private:
     using Run = void (*)(const BridgePass&, const Input&, const std::uint32_t*, std::size_t, Vec3*,

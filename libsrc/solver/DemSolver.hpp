@@ -70,10 +70,13 @@ struct DemSettings {
 /// law and no virtual call. Particles may be reordered at list builds (spatial sorting); refer to
 /// them by id, not by index.
 ///
-/// A step is one fused motion pass and a pair loop in batches of listed pairs, built from
-/// PairScreening (which pairs touch), ContactBatch (the contact law in SIMD lanes), InnerList
-/// (fewer pairs screened), RowBlocks (threads without races) and NearPairCollector (pairs for the
-/// liquid and heat passes). How a step is organised, and why: docs/performance.md, "Solver".
+/// A step is one fused motion pass, then the force passes (ForcePasses, composed at compile
+/// time: ContactPass, BridgePass::Rows, BodyForcePass) over batches of listed pairs, then the
+/// second half kick of each row once every pass is done with it (fused into the pair loop for
+/// speed). Built from PairScreening (which pairs touch), ContactBatch (the contact law in SIMD
+/// lanes), InnerList (fewer pairs screened), RowBlocks (threads without races) and
+/// NearPairCollector (pairs for the liquid and heat passes). How a step is organised, and why:
+/// docs/performance.md, "Solver".
 ///
 /// State for a bit-identical continuation (checkpoint/restart): the particles (all arrays,
 /// including force and torque, which the first half kick uses), box().offset(), time(),
@@ -128,6 +131,10 @@ public:
     /// the pair loop list its near pairs (setNearPairsWanted), among which it finds the bridges.
     void setBridgeForces(const BridgePass& bridge);
     const BridgePass& bridgeForces() const { return bridge_; }
+    /// A uniform acceleration g on every particle, f_i += m_i g (gravity; BodyForcePass); zero
+    /// by default. Not part of a checkpoint: the caller sets it again on a restart.
+    void setBodyAcceleration(const Vec3& g) { bodyAcceleration_ = g; }
+    const Vec3& bodyAcceleration() const { return bodyAcceleration_; }
     /// The pairs the last force evaluation found within the interaction range, and the held
     /// pairs, with their squared distances, if wanted and still current: evaluated at this
     /// step's positions (stepCount() unchanged since), with the current list and
@@ -214,10 +221,11 @@ private:
     /// The pair loop on the predicted velocities; with Kick the second half kick follows.
     template <bool Kick>
     void pairLoop(PairStatistics* stats, int threads);
-    /// One thread's block of rows of the pair loop with the contact law `law` (a kernel of
-    /// contact::ContactLane), then its share of the buffer reduction (a barrier inside when
-    /// threads > 1: call from within the parallel region). With Near, also the thread's near
-    /// pairs. With select, the thread first selects its inner pairs.
+    /// One thread's block of rows of the pair loop: the force passes with the contact law `law`
+    /// (a kernel of contact::ContactLane) and, with Kick, the second half kick of each row they
+    /// are done with; then its share of the buffer reduction (a barrier inside when threads > 1:
+    /// call from within the parallel region). With Near, also the thread's near pairs. With
+    /// select, the thread first selects its inner pairs.
     template <bool Stats, bool Kick, bool Near, class Kernel>
     void pairRows(const Kernel& law, int tid, int threads, bool select);
     /// pairRows for the run-time choice of contact model, statistics and near pairs.
@@ -235,6 +243,7 @@ private:
     core::LeesEdwardsBox box_;
     Model contact_;
     BridgePass bridge_;
+    Vec3 bodyAcceleration_ = Vec3::Zero();
     neighbour::VerletList list_;
     DemSettings settings_;
     double time_ = 0.0;

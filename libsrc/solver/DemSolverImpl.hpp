@@ -7,8 +7,11 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "solver/BodyForcePass.hpp"
 #include "solver/ContactBatch.hpp"
+#include "solver/ContactPass.hpp"
 #include "solver/DemSolver.hpp"
+#include "solver/ForcePass.hpp"
 #include "solver/PairScreening.hpp"
 
 namespace pendular::solver {
@@ -338,7 +341,6 @@ std::optional<neighbour::NearPairs> BasicDemSolver<Model>::nearPairs() const {
 template <class Model>
 template <bool Stats, bool Kick, bool Near, class Kernel>
 void BasicDemSolver<Model>::pairRows(const Kernel& law, int tid, int threads, bool select) {
-    using B = ContactBatch;
     const Vec3* __restrict vp = vPred_.data();
     const Vec3* __restrict wp = wPred_.data();
     const double* __restrict im = particles_.inverseMass().data();
@@ -404,109 +406,78 @@ void BasicDemSolver<Model>::pairRows(const Kernel& law, int tid, int threads, bo
     }
     screen.pairEnd = static_cast<std::uint32_t>(qEnd);
 
-    const bool bridges = Near && bridge_.active();
-    const BridgePass::Input bridgeIn{.x = screen.x,
-                                     .r = screen.r,
-                                     .rows = pairRow,
-                                     .nb = nb,
-                                     .hist = hist,
-                                     .vp = vp,
-                                     .length = screen.length,
-                                     .halfLength = screen.halfLength,
-                                     .shift = screen.shift,
-                                     .imageVelocity = screen.imageVelocity};
+    // The force passes, in the order they add their forces: contact, bridge forces (on the
+    // bridged pairs among the near pairs), body forces.
+    ContactPass<Stats, Kernel> contact(law,
+                                       {.off = off,
+                                        .rows = pairRow,
+                                        .nb = nb,
+                                        .hist = hist,
+                                        .vp = vp,
+                                        .wp = wp,
+                                        .r = screen.r,
+                                        .im = im,
+                                        .f = f,
+                                        .t = t,
+                                        .bf = bf,
+                                        .bt = bt,
+                                        .ownEnd = static_cast<std::uint32_t>(i1),
+                                        .dt = dt},
+                                       batch, slotOf);
     BridgePass::Sums bridgeSums;
+    BridgePass::Rows bridges(bridge_, Near && bridge_.active(),
+                             {.x = screen.x,
+                              .r = screen.r,
+                              .rows = pairRow,
+                              .nb = nb,
+                              .hist = hist,
+                              .vp = vp,
+                              .length = screen.length,
+                              .halfLength = screen.halfLength,
+                              .shift = screen.shift,
+                              .imageVelocity = screen.imageVelocity},
+                             f, bf, static_cast<std::uint32_t>(i1), Stats ? &bridgeSums : nullptr);
+    BodyForcePass body(bodyAcceleration_, particles_.mass().data(), f);
+    ForcePasses passes(contact, bridges, body);
+    // A row is done when every pass is: its particle forces, then its second half kick.
+    auto rowDone = [&](std::size_t i) {
+        passes.particle(i);
+        if constexpr (Kick) {
+            v[i] += (h * im[i]) * f[i];
+            w[i] += (h * ii[i]) * t[i];
+        }
+    };
 
-    PairStatistics local;
-    std::size_t rowDone = i0;  // rows before this one have been kicked
-    // The row whose own pairs are being summed (i1: none), and their sums so far: a row's sum
-    // runs over its pairs in list order whatever the batches, so that it does not depend on
-    // which pairs are screened.
-    std::size_t row = i1;
-    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    std::size_t done = i0;  // rows before this one are done
     for (std::size_t q = qBegin; q < qEnd;) {
         // Batches of consecutive pairs; a row may span several batches.
-        const std::size_t q1 = std::min(qEnd, q + B::capacity);
+        const std::size_t q1 = std::min(qEnd, q + ContactBatch::capacity);
         const std::size_t nearBegin = nearCount;
         const std::size_t m = prefetch ? PairScreening::screen<Near, true>(screen, slots, q, q1,
                                                                            batch, slotOf, nearCount)
                                        : PairScreening::screen<Near, false>(
                                              screen, slots, q, q1, batch, slotOf, nearCount);
-        PairScreening::gather(m, batch, slotOf, pairRow, nb, vp, wp, particles_.radius().data(), im,
-                              hist);
-        batch.evaluate(law, m, dt);
-        // Scatter in list order: the force on i of its pairs is summed first.
-        for (std::size_t c = 0; c < m; ++c) {
-            const std::uint32_t a = pairRow[slotOf[c]], b = nb[slotOf[c]];
-            neighbour::PairHistory& hk = hist[slotOf[c]];
-            hk.touched = true;
-            hk.springT = Vec3(batch[B::sx][c], batch[B::sy][c], batch[B::sz][c]);
-            if (a != row) {
-                if (row != i1) {
-                    f[row] += fi;
-                    t[row] += ti;
-                }
-                row = a;
-                fi.setZero();
-                ti.setZero();
-            }
-            const Vec3 fq(batch[B::fx][c], batch[B::fy][c], batch[B::fz][c]);
-            const Vec3 tj(batch[B::tjx][c], batch[B::tjy][c], batch[B::tjz][c]);
-            fi += fq;
-            ti += Vec3(batch[B::tix][c], batch[B::tiy][c], batch[B::tiz][c]);
-            if (b < i1) {
-                f[b] -= fq;
-                t[b] += tj;
-            } else {
-                bf[b - i1] -= fq;
-                bt[b - i1] += tj;
-            }
-            if constexpr (Stats) {
-                local.virial +=
-                    Vec3(batch[B::dx][c], batch[B::dy][c], batch[B::dz][c]) * fq.transpose();
-                ++local.contacts;
-                local.maxOverlap = std::max(local.maxOverlap, batch[B::overlap][c]);
-            }
-        }
-        // The bridged pairs of this batch (among its near pairs), before its rows are kicked.
-        if (bridges)
-            bridge_.apply(bridgeIn, screen.near + nearBegin, nearCount - nearBegin, f, bf,
-                          static_cast<std::uint32_t>(i1), Stats ? &bridgeSums : nullptr);
+        passes.batch(
+            {.touching = m, .near = screen.near + nearBegin, .nearCount = nearCount - nearBegin});
         q = q1;
         // Every pair before slot kDone is done.
         const std::uint32_t kDone =
             q < qEnd ? (slots ? slots[q] : static_cast<std::uint32_t>(q)) : kEnd;
-        if (row != i1 && off[row + 1] <= kDone) {
-            f[row] += fi;
-            t[row] += ti;
-            row = i1;
-            fi.setZero();
-            ti.setZero();
-        }
+        passes.complete(kDone);
         // Rows before these only add to higher rows, so the force of a row whose pairs are all
         // done is complete, unless a pair of an earlier block reaches it (that waits for the
         // buffers).
-        if constexpr (Kick) {
-            for (; rowDone < i1 && off[rowDone + 1] <= kDone; ++rowDone) {
-                if (foreign[rowDone]) continue;
-                v[rowDone] += (h * im[rowDone]) * f[rowDone];
-                w[rowDone] += (h * ii[rowDone]) * t[rowDone];
-            }
-        }
+        for (; done < i1 && off[done + 1] <= kDone; ++done)
+            if (!foreign[done]) rowDone(done);
     }
-    if (row != i1) {
-        f[row] += fi;
-        t[row] += ti;
-    }
-    if constexpr (Kick) {
-        for (; rowDone < i1; ++rowDone) {  // rows without pairs after the last batch
-            if (foreign[rowDone]) continue;
-            v[rowDone] += (h * im[rowDone]) * f[rowDone];
-            w[rowDone] += (h * ii[rowDone]) * t[rowDone];
-        }
-    }
+    passes.finish();
+    for (; done < i1; ++done)  // rows without pairs after the last batch
+        if (!foreign[done]) rowDone(done);
     if constexpr (Stats) {
-        local.virial += bridgeSums.virial;
+        PairStatistics local;
+        local.virial = contact.sums().virial + bridgeSums.virial;
+        local.contacts = contact.sums().contacts;
+        local.maxOverlap = contact.sums().maxOverlap;
         local.capillaryForce = bridgeSums.capillary;
         local.forceBridges = bridgeSums.bridges;
         threadStats_[static_cast<std::size_t>(tid)] = local;
@@ -516,12 +487,7 @@ void BasicDemSolver<Model>::pairRows(const Kernel& law, int tid, int threads, bo
 #pragma omp barrier
         // Add what the earlier blocks put into their buffers, in block order, for the particles
         // they reach; these are shared out among all threads.
-        blocks_.reduce(tid, f, t, [&](std::size_t a) {
-            if constexpr (Kick) {
-                v[a] += (h * im[a]) * f[a];
-                w[a] += (h * ii[a]) * t[a];
-            }
-        });
+        blocks_.reduce(tid, f, t, rowDone);
     }
 }
 

@@ -777,6 +777,49 @@ TEST(DemSolver, ElasticFrictionlessGasConservesEnergy) { elasticGasConservesEner
 
 TEST(DemSolver, ElasticFrictionlessHertzGasConservesEnergy) { elasticGasConservesEnergy(true); }
 
+/// The body force pass (gravity) with the contact pass: two spheres collide head-on along x
+/// while falling along z. The pair forces cancel, so the total momentum gains (m_0 + m_1) g t
+/// and the centre of mass falls by g t²/2 (velocity Verlet is exact for a constant force), both
+/// to round-off, only if every half kick (the first step's included) sees the body force.
+TEST(DemSolver, BodyForceAcceleratesEveryParticleThroughACollision) {
+    const LinearSpringDashpot model({kKn, 0.7, 1.0, 0.3});
+    const double meff = 0.5 * sphereMass();
+    const double tc = ContactParameters::contactTime(meff, kKn, model.normalDamping(meff));
+    const double dt = tc / 50.0;
+    const double h = 20.0 * kD;
+    const Vec3 g(0.0, 0.0, -9.81);
+    const Vec3 centre(0.5 * h, 0.5 * h, 0.5 * h);
+    core::Particles p;
+    p.add(0, centre - Vec3(2.0 * kR + 10.37 * dt, 0.0, 0.1 * kR), kR, kDensity);
+    p.add(1, centre, kR, kDensity);
+    p.velocity()[0] = Vec3(1.0, 0.0, 0.2);
+    DemSolver s(std::move(p), core::LeesEdwardsBox(h, 0.0), model,
+                DemSettings{.timeStep = dt,
+                            .skin = 0.1 * kD,
+                            .sortInterval = 1,
+                            .threads = testThreads(),
+                            .minParticlesPerThread = 1});
+    s.setBodyAcceleration(g);
+    const double m = sphereMass();
+    const Vec3 p0 = s.momentum();
+    const auto& x = s.particles().position();
+    const Vec3 c0 = 0.5 * (x[0] + x[1]);
+    const Vec3 u0 = p0 / (2.0 * m);
+    std::size_t contacts = 0;
+    for (int n = 0; n < 200; ++n) {
+        s.step();
+        s.requestStatistics();
+        contacts += s.statistics().contacts;
+    }
+    ASSERT_GT(contacts, 0u);  // they collided
+    const double t = s.time();
+    const Vec3 expected = p0 + 2.0 * m * g * t;
+    EXPECT_LT((s.momentum() - expected).norm(), 1e-12 * expected.norm());
+    const Vec3 c = 0.5 * (x[0] + x[1]);
+    const Vec3 cExpected = c0 + u0 * t + 0.5 * g * t * t;
+    EXPECT_LT((c - cExpected).norm(), 1e-12 * h);
+}
+
 TEST(DemSolver, RejectsNonPositiveTimeStep) {
     core::Particles p;
     p.add(0, Vec3::Zero(), kR, kDensity);
