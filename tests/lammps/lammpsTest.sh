@@ -4,7 +4,8 @@
 # of liquid in a sheared bed on 1-3 ranks, rank independence, restart, bad input.
 # Usage: lammpsTest.sh <bin dir> <case> [ranks]
 #   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | ranks-C |
-#         collision-B2 | collision-C | bridgeForce-willett | restart-C | badInput
+#         collision-B2 | collision-C | bridgeForce-willett | forceCollision-willett |
+#         restart-C | badInput
 set -euo pipefail
 bin=$1 case=$2 np=${3:-1}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -154,6 +155,60 @@ bridgeForce-*)
         END { printf "momentum drift %.3e relative over %d steps, %d of them bridged\n",
               m / p0, NR, bridged; exit !(NR > 200 && bridged > 50 && m <= 1e-12 * p0) }' ||
         fail "bridge forces changed the momentum (or no bridge formed)"
+    ;;
+forceCollision-*)
+    # The wet-dry collision with a capillary law, against binaryCollision on the same contact law,
+    # time step and t_ref, with the law off ("none") and on. Both apply the same bridge force to
+    # the same state (V_b, separation; checked by instrumenting both, docs/lammps.md), but their
+    # contact dashpots differ: pendular's takes end-of-step predicted velocities (docs/physics.md
+    # §13, decision 3), LAMMPS's gran/hooke the half-step ones, which moves the overlap by ~1e-7 m
+    # over a contact. Without the law that leaves the parting velocities dv_0 apart. With it the
+    # zero crossing of the overlap may fall one step later in one code, which then applies one
+    # more step of the unclipped dashpot's pull (-eta_n v_n at delta -> 0, decision 2): at most
+    # eta_n v dt/m_eff more. So: V_b agrees at every step both are bridged (1e-12 L_p,0); the
+    # last contact steps differ by at most one; |dv| <= dv_0 + eta_n v dt/m_eff; and with the
+    # impulse of binaryCollision's extra contact step removed, |dv| <= dv_0.
+    law=${case#forceCollision-}
+    cp -r "$here/../../tutorials/binaryCollision/modelsB2vsC/"{system,constant} .
+    value() { sed -n "s/.*\"$1\": \([^,}]*\).*/\1/p" "$2" | head -1; }
+    for f in none "$law"; do
+        "$bin/binaryCollision" --case . --set collision.film1=0 --set liquid.model=C \
+            --set liquid.bridgeForce="$f" --set liquid.surfaceTension=0.02 > binaryCollision.log 2>&1 ||
+            { cat binaryCollision.log; fail "binaryCollision failed"; }
+        cp postProcessing/summary.json "summary.$f"
+        # step overlap force vn bridge/L_p,0
+        awk -F, 'NR > 1 { print NR - 1, $3, $4, $5, $7 }' postProcessing/series.csv > "pendular.$f"
+        s=summary.$f
+        run collision.in -var kn "$(value kn "$s")" -var etan "$(value etan "$s")" \
+            -var dt "$(value dt "$s")" -var steps "$(value steps "$s")" -var keys \
+            "model C epsilon 1e-3 referenceTime $(value referenceTime "$s") bridgeForce $f surfaceTension 0.02" ||
+            { cat log.out; fail "pendular-lammps failed"; }
+        thermoRows | awk '{ print $1, $5, $6, $2 }' > "lammps.$f"  # step overlap vn bridge/L_p,0
+    done
+    s=summary.$law
+    awk -v etan="$(value etan "$s")" -v dt="$(value dt "$s")" -v law="$law" '
+        FILENAME ~ /^pendular/ { k = (FILENAME ~ /none$/) ? "d" : "w"; P[k, $1] = $5; Po[k, $1] = $2
+                                 Pf[k, $1] = $3; Pv[k] = $4; if ($2 > 0) Pc[k] = $1; next }
+        { k = (FILENAME ~ /none$/) ? "d" : "w"; L[k, $1] = $4; Lv[k] = $3; if ($2 > 0) Lc[k] = $1
+          if (k == "w" && $4 > 0 && P[k, $1] > 0) { n++; e = $4 - P[k, $1]; if (e < 0) e = -e
+                                                   if (e > m) m = e } }
+        END {
+            meff = 1000 * atan2(0, -1) / 12 * 1e-9      # rho pi d^3 / 12
+            dv0 = Lv["d"] - Pv["d"]; if (dv0 < 0) dv0 = -dv0
+            dv = Lv["w"] - Pv["w"]; adv = dv < 0 ? -dv : dv
+            bound = dv0 + etan * Pv["w"] * dt / meff
+            corr = Pv["w"]; for (t = Lc["w"] + 1; t <= Pc["w"]; t++) corr -= Pf["w", t] * dt / meff
+            dc = Lv["w"] - corr; if (dc < 0) dc = -dc
+            printf "%s: V_b agrees within %.3e L_p,0 over %d bridged steps; last contact step " \
+                   "%d (LAMMPS) %d (binaryCollision); parting v_n %.6f and %.6f (%.3e apart; " \
+                   "without the law %.6f and %.6f, dv_0 = %.3e; bound %.3e); without the extra " \
+                   "contact step %.3e\n", law, m, n, Lc["w"], Pc["w"], Lv["w"], Pv["w"], adv,
+                   Lv["d"], Pv["d"], dv0, bound, dc
+            dcs = Pc["w"] - Lc["w"]; if (dcs < 0) dcs = -dcs
+            exit !(n > 50 && m <= 1e-12 && Lc["d"] == Pc["d"] && dcs <= 1 && adv <= bound &&
+                   dc <= dv0 && Lv["d"] - Lv["w"] > 10 * dv0)
+        }' pendular.none pendular."$law" lammps.none lammps."$law" ||
+        fail "the collision with $law differs from binaryCollision's beyond the dashpots' difference"
     ;;
 restart-*)
     model=${case#restart-}
