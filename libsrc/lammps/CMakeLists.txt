@@ -4,6 +4,7 @@
 # top-level CMakeLists.txt finds LAMMPS and fmt's headers).
 add_library(pendularLammps SHARED
   AtomBridges.cpp
+  BridgeForceCheck.cpp
   ComputePendularBridges.cpp
   ComputePendularLiquid.cpp
   FixPendularLiquid.cpp

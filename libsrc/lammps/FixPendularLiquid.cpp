@@ -122,6 +122,11 @@ FixPendularLiquid::FixPendularLiquid(LAMMPS* lmp, int narg, char** arg)
     comm_forward = 1;
     nevery = 1;
     maxexchange = 1 + partners_.maxPackedSize();
+    if (bridgeForces_) {
+        // The bridge forces enter LAMMPS's virial (compute pressure), as pendular's stress.
+        virial_global_flag = virial_peratom_flag = 1;
+        thermo_virial = 1;
+    }
 
     grow_arrays(atom->nmax);
     atom->add_callback(Atom::GROW);
@@ -265,6 +270,7 @@ void FixPendularLiquid::readBridgeForces(const StyleKeywords& dict, double shear
     viscous_ = cohesion::ViscousModelRegistry::create(dict, parameters);
     bridgeForces_ = !std::holds_alternative<cohesion::NoCapillaryForce>(capillary_) ||
                     !std::holds_alternative<cohesion::NoViscousForce>(viscous_);
+    if (bridgeForces_) forceCheck_.emplace(parameters, capillary_, viscous_, referenceRadius_);
 }
 
 double FixPendularLiquid::referenceFilm(double radius) const {
@@ -322,6 +328,9 @@ void FixPendularLiquid::init() {
         fail(std::string("units ") + update->unit_style + " is not supported (allowed: si)");
     wetRegion_ = regionIndex("wetRegion", wetRegionId_);
     dryRegion_ = regionIndex("dryRegion", dryRegionId_);
+    // pendular's bounds on the bridge forces, with this run's pair style and timestep.
+    if (forceCheck_)
+        if (const auto why = forceCheck_->failure(*lmp, groupbit, world)) fail(*why);
 }
 
 void FixPendularLiquid::setup_post_neighbor() { buildPairs(); }
@@ -354,8 +363,9 @@ void FixPendularLiquid::setup(int vflag) {
     post_force(vflag);
 }
 
-void FixPendularLiquid::post_force(int) {
+void FixPendularLiquid::post_force(int vflag) {
     if (!bridgeForces_) return;
+    v_init(vflag);
     const int nlocal = atom->nlocal;
     double** x = atom->x;
     double** v = atom->v;
@@ -384,10 +394,21 @@ void FixPendularLiquid::post_force(int) {
                 const auto b = cohesion::BridgeForce::of(capillaryLaw, viscousLaw, lane);
                 if (!b.acts()) continue;
                 const Vec3 fi = b.normal() * n;
-                if (i < nlocal)
+                int owned[2], count = 0;
+                if (i < nlocal) {
                     for (int c = 0; c < 3; ++c) f[i][c] += fi[c];
-                if (j < nlocal)
+                    owned[count++] = i;
+                }
+                if (j < nlocal) {
                     for (int c = 0; c < 3; ++c) f[j][c] -= fi[c];
+                    owned[count++] = j;
+                }
+                if (evflag) {  // v_init() set it (vflag_either stays 0 in LAMMPS 2022)
+                    // r_ij ⊗ f_ij; a pair joining two ranks is listed on both, each tallies half.
+                    double w[6] = {d.x() * fi.x(), d.y() * fi.y(), d.z() * fi.z(),
+                                   d.x() * fi.y(), d.x() * fi.z(), d.y() * fi.z()};
+                    v_tally(count, owned, 2.0, w);
+                }
             }
         },
         capillary_, viscous_);

@@ -15,6 +15,7 @@
 #include "cohesion/CapillaryModel.hpp"
 #include "cohesion/ViscousModel.hpp"
 #include "lammps/AtomBridges.hpp"
+#include "lammps/BridgeForceCheck.hpp"
 #include "transfer/TransferHost.hpp"
 #include "transfer/liquid/LiquidModel.hpp"
 #include "transfer/liquid/LiquidTransfer.hpp"
@@ -118,6 +119,7 @@ private:
     cohesion::CapillaryModel capillary_;
     cohesion::ViscousModel viscous_;
     bool bridgeForces_ = false;
+    std::optional<BridgeForceCheck> forceCheck_;  // the time step's resolution of the forces
     transfer::LiquidTransfer transfer_;
     std::string modelName_;
     double referenceFilm_ = 0.0;    // L_p,0 [m³] of the reference diameter

@@ -155,6 +155,16 @@ bridgeForce-*)
         END { printf "momentum drift %.3e relative over %d steps, %d of them bridged\n",
               m / p0, NR, bridged; exit !(NR > 200 && bridged > 50 && m <= 1e-12 * p0) }' ||
         fail "bridge forces changed the momentum (or no bridge formed)"
+    # compute pressure includes the bridge forces: its virial (pair and fixes) is sum x_i.f_i/(3V)
+    # of the atoms' total forces at every step (a box that is not periodic, forces summing to
+    # zero), to round-off; and differs from the pair's alone on the steps bridged out of contact.
+    thermoRows | awk '{ d = $7 - $9; if (d < 0) d = -d; if (d > m) m = d
+                        a = $9 < 0 ? -$9 : $9; if (a > top) top = a
+                        if ($5 < 0 && $2 > 0 && $7 != 0 && $8 == 0) apart++ }
+        END { printf "virial pressure = sum x.f/(3V) within %.3e Pa (largest %.3e Pa); %d steps " \
+                     "with a bridge force only\n", m, top, apart
+              exit !(top > 0 && m <= 1e-12 * top && apart > 20) }' ||
+        fail "compute pressure does not include the bridge forces"
     ;;
 forceCollision-*)
     # The wet-dry collision with a capillary law, against binaryCollision on the same contact law,
@@ -266,6 +276,10 @@ forceWithoutBridges|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 bridge
 unknownLaw|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce glue"|bridgeForce glue is not valid (allowed: none, willett, rabinovich)
 noSurfaceTension|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett"|bridgeForce willett needs the liquid's surface tension
 computeWithoutFix|-var computefix nofix|compute pendular/liquid: fix ID nofix does not exist
+viscousUnresolved|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 viscousForce pitois viscosity 1"|viscosity 1 is not resolved by timestep 1e-06: the Pitois force (viscousForce pitois) is a dashpot 6 pi mu_l R\*^2/s, largest at s = viscousMinSeparation r_eff = 0.001 r_eff, and one step changes the relative velocity of two atoms of diameter 0.001 m by 9 mu_l dt/(c_min rho d^2) = 9 (allowed: <= 0.1
+viscousDerived|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 viscousForce pitois surfaceTension 0.02"|surfaceTension 0.02 derives viscosity = .* Pa s by Eq. 21 (with referenceTime), which is not resolved by timestep 1e-06
+capillaryUnresolved|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett surfaceTension 40"|surfaceTension 40 pulls atoms deeper into contact than the contact resolves: the pair style's spring (gran/hooke, kn = 1000 N/m) balances a bridge's force F_cap = 2 pi sigma_l r_eff at the overlap F_cap/(k_n d) = pi sigma_l/k_n = 0.126 d (allowed: <= 0.1 d: surfaceTension <= 31.8 N/m at this kn, or kn >= 1257 N/m)
+capillaryDerived|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett viscosity 100"|viscosity 100 derives surfaceTension = 50 N/m by Eq. 21 (with referenceTime), which pulls atoms deeper into contact than the contact resolves
 CASES
     [ "$status" = 0 ] || fail "some bad inputs were not refused as they should be"
     ;;
