@@ -119,9 +119,9 @@ FixPendularLiquid::FixPendularLiquid(LAMMPS* lmp, int narg, char** arg)
     peratom_flag = 1;
     size_peratom_cols = outputColumns;
     peratom_freq = 1;
-    comm_forward = 1;
+    comm_forward = predicted_ ? 3 : 1;
     nevery = 1;
-    maxexchange = 1 + partners_.maxPackedSize();
+    maxexchange = 1 + (predicted_ ? 3 : 0) + partners_.maxPackedSize();
     if (bridgeForces_) {
         // The bridge forces enter LAMMPS's virial (compute pressure), as pendular's stress.
         virial_global_flag = virial_peratom_flag = 1;
@@ -140,6 +140,7 @@ FixPendularLiquid::~FixPendularLiquid() {
     atom->delete_callback(id, Atom::GROW);
     atom->delete_callback(id, Atom::RESTART);
     memory->destroy(film_);
+    memory->destroy(kick_);
     memory->destroy(output_);
 }
 
@@ -271,6 +272,7 @@ void FixPendularLiquid::readBridgeForces(const StyleKeywords& dict, double shear
     bridgeForces_ = !std::holds_alternative<cohesion::NoCapillaryForce>(capillary_) ||
                     !std::holds_alternative<cohesion::NoViscousForce>(viscous_);
     if (bridgeForces_) forceCheck_.emplace(parameters, capillary_, viscous_, referenceRadius_);
+    predicted_ = !std::holds_alternative<cohesion::NoViscousForce>(viscous_);
 }
 
 double FixPendularLiquid::referenceFilm(double radius) const {
@@ -311,7 +313,7 @@ void FixPendularLiquid::setInitialFilms() {
 
 int FixPendularLiquid::setmask() {
     return FixConst::POST_NEIGHBOR | FixConst::END_OF_STEP |
-           (bridgeForces_ ? FixConst::POST_FORCE : 0);
+           (bridgeForces_ ? FixConst::POST_FORCE : 0) | (predicted_ ? FixConst::POST_INTEGRATE : 0);
 }
 
 void FixPendularLiquid::init() {
@@ -359,8 +361,19 @@ void FixPendularLiquid::setup(int vflag) {
     applyReservoirs();
     storePairs();
     fillOutputs();
-    // The forces of bridges carried over from a restart act from the first step.
+    // The forces of bridges carried over from a restart act from the first step, with the
+    // velocities as they are (pendular's first force evaluation).
+    if (predicted_)
+        for (int i = 0; i < 3 * atom->nlocal; ++i) kick_[i] = 0.0;
     post_force(vflag);
+}
+
+void FixPendularLiquid::post_integrate() {
+    // After every initial_integrate (v is v(t + Δt/2)) and before the forces are cleared: the
+    // half kick of the last step's total force, as pendular's DemSolver::moveBlock predicts.
+    const double h = 0.5 * update->dt;
+    for (int i = 0; i < atom->nlocal; ++i)
+        for (int c = 0; c < 3; ++c) kick_[3 * i + c] = h * atom->f[i][c] / atom->rmass[i];
 }
 
 void FixPendularLiquid::post_force(int vflag) {
@@ -371,6 +384,8 @@ void FixPendularLiquid::post_force(int vflag) {
     double** v = atom->v;
     double** f = atom->f;
     const double* r = atom->radius;
+    if (predicted_) forwardToGhosts(kick_, 3);  // ghosts' own v, remapped by LAMMPS, plus kick
+    const double* kick = kick_;
     // One std::visit per step; the laws' kernels per pair (cohesion::BridgeForce).
     std::visit(
         [&](const auto& capillary, const auto& viscous) {
@@ -384,8 +399,10 @@ void FixPendularLiquid::post_force(int vflag) {
                 const double distance = d.norm();
                 if (!(distance > 0.0)) continue;
                 const Vec3 n = d / distance;
-                const double vn = (v[i][0] - v[j][0]) * n.x() + (v[i][1] - v[j][1]) * n.y() +
-                                  (v[i][2] - v[j][2]) * n.z();
+                Vec3 dv(v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]);
+                if (kick)
+                    for (int c = 0; c < 3; ++c) dv[c] += kick[3 * i + c] - kick[3 * j + c];
+                const double vn = dv.dot(n);
                 const cohesion::BridgeLane lane{.separation = distance - r[i] - r[j],
                                                 .bridgeVolume = s.bridgeVolume,
                                                 .ri = r[i],
@@ -629,25 +646,32 @@ std::span<const double> FixPendularLiquid::films() const {
     return {film_, static_cast<std::size_t>(atom->nlocal + atom->nghost)};
 }
 
-void FixPendularLiquid::forwardToGhosts(double* perAtom) {
+void FixPendularLiquid::forwardToGhosts(double* perAtom, int width) {
     commArray_ = perAtom;
-    comm->forward_comm_fix(this, 1);
+    commWidth_ = width;
+    comm->forward_comm_fix(this, width);
     commArray_ = film_;
+    commWidth_ = 1;
 }
 
 int FixPendularLiquid::pack_forward_comm(int n, int* list, double* buf, int, int*) {
-    for (int m = 0; m < n; ++m) buf[m] = commArray_[list[m]];
-    return n;
+    const int w = commWidth_;
+    for (int m = 0; m < n; ++m)
+        for (int c = 0; c < w; ++c) buf[w * m + c] = commArray_[w * list[m] + c];
+    return w * n;
 }
 
 void FixPendularLiquid::unpack_forward_comm(int n, int first, double* buf) {
-    for (int m = 0; m < n; ++m) commArray_[first + m] = buf[m];
+    const int w = commWidth_;
+    for (int m = 0; m < n; ++m)
+        for (int c = 0; c < w; ++c) commArray_[w * (first + m) + c] = buf[w * m + c];
 }
 
 void FixPendularLiquid::grow_arrays(int nmax) {
     memory->grow(film_, nmax, "pendular/liquid:film");
     memory->grow(output_, nmax, outputColumns, "pendular/liquid:output");
     partners_.grow(nmax);
+    if (predicted_) memory->grow(kick_, 3 * nmax, "pendular/liquid:kick");
     array_atom = output_;
     commArray_ = film_;
 }
@@ -656,25 +680,34 @@ void FixPendularLiquid::copy_arrays(int i, int j, int) {
     film_[j] = film_[i];
     for (int c = 0; c < outputColumns; ++c) output_[j][c] = output_[i][c];
     partners_.copy(i, j);
+    if (predicted_)
+        for (int c = 0; c < 3; ++c) kick_[3 * j + c] = kick_[3 * i + c];
 }
 
 void FixPendularLiquid::set_arrays(int i) {
     film_[i] = 0.0;
     for (int c = 0; c < outputColumns; ++c) output_[i][c] = 0.0;
     partners_.clear(i);
+    if (predicted_)
+        for (int c = 0; c < 3; ++c) kick_[3 * i + c] = 0.0;
 }
 
 int FixPendularLiquid::pack_exchange(int i, double* buf) {
+    // Atoms migrate after post_integrate: the kick travels with them.
     buf[0] = film_[i];
-    return 1 + partners_.pack(i, buf + 1);
+    const int k = predicted_ ? 3 : 0;
+    for (int c = 0; c < k; ++c) buf[1 + c] = kick_[3 * i + c];
+    return 1 + k + partners_.pack(i, buf + 1 + k);
 }
 
 int FixPendularLiquid::unpack_exchange(int nlocal, double* buf) {
     film_[nlocal] = buf[0];
     for (int c = 0; c < outputColumns; ++c) output_[nlocal][c] = 0.0;
-    const int n = partners_.unpack(nlocal, buf + 1);
+    const int k = predicted_ ? 3 : 0;
+    for (int c = 0; c < k; ++c) kick_[3 * nlocal + c] = buf[1 + c];
+    const int n = partners_.unpack(nlocal, buf + 1 + k);
     if (n < 0) error->one(FLERR, withStyle("exchange buffer holds more partners than maxPartners"));
-    return 1 + n;
+    return 1 + k + n;
 }
 
 int FixPendularLiquid::pack_restart(int i, double* buf) {
@@ -719,7 +752,7 @@ void FixPendularLiquid::restart(char* buf) {
 
 double FixPendularLiquid::memory_usage() {
     const double n = atom->nmax;
-    return n * sizeof(double) * (1 + outputColumns) +
+    return n * sizeof(double) * (1 + outputColumns + (predicted_ ? 3 : 0)) +
            n * partners_.capacity() * sizeof(AtomBridges::Entry) +
            static_cast<double>(state_.capacity()) *
                (sizeof(transfer::LiquidPairState) + 2 * sizeof(std::uint32_t));

@@ -52,6 +52,7 @@ public:
     void setup(int) override;
     void setup_post_neighbor() override;
     void post_neighbor() override;
+    void post_integrate() override;
     void post_force(int vflag) override;
     void end_of_step() override;
 
@@ -75,8 +76,9 @@ public:
     static FixPendularLiquid* find(LAMMPS_NS::LAMMPS* lmp, const std::string& id,
                                    const std::string& style);
 
-    /// Copies owners' values of a per-atom array (nlocal + nghost entries) into its ghosts.
-    void forwardToGhosts(double* perAtom);
+    /// Copies owners' values of a per-atom array (nlocal + nghost entries of width values each)
+    /// into its ghosts.
+    void forwardToGhosts(double* perAtom, int width = 1);
 
     // For compute pendular/liquid.
     std::span<const double> films() const;
@@ -120,6 +122,10 @@ private:
     cohesion::ViscousModel viscous_;
     bool bridgeForces_ = false;
     std::optional<BridgeForceCheck> forceCheck_;  // the time step's resolution of the forces
+    // With a viscous law: per atom (3 values) the half kick (Δt/2) f/m of the last step's total
+    // force, so the law sees pendular's end-of-step predicted velocity v + kick (decision 3).
+    bool predicted_ = false;
+    double* kick_ = nullptr;
     transfer::LiquidTransfer transfer_;
     std::string modelName_;
     double referenceFilm_ = 0.0;    // L_p,0 [m³] of the reference diameter
@@ -152,6 +158,7 @@ private:
     double lostBridges_ = 0.0;  // bridges ruptured because the list no longer held their pair
 
     double* commArray_ = nullptr;  // the array forward communication carries
+    int commWidth_ = 1;            // its values per atom
 };
 
 }  // namespace pendular::lammps

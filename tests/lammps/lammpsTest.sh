@@ -145,10 +145,14 @@ bridgeForce-*)
     # spheres on one rank or on two (the bridge then joins atoms of two ranks, each rank adds
     # the force to its own atom): equal and opposite, so the momentum stays what it was to
     # 1e-12 relative at every step, while the bridge exists and after it ruptured.
+    # pitois: willett and pitois together (the viscous law's predicted velocities need the ghost
+    # atom's half kick on 2 ranks).
     law=${case#bridgeForce-}
+    laws="bridgeForce $law"
+    [ "$law" = pitois ] && laws="bridgeForce willett viscousForce pitois"
     run collision.in -var kn 382.44779337466775 -var etan 6.707864858475793e-4 \
         -var dt 1.285026936634335e-6 -var steps 234 \
-        -var keys "model C epsilon 1e-3 referenceTime 5.14e-5 bridgeForce $law surfaceTension 0.02" ||
+        -var keys "model C epsilon 1e-3 referenceTime 5.14e-5 $laws surfaceTension 0.02" ||
         { cat log.out; fail "pendular-lammps failed"; }
     thermoRows | awk 'NR == 1 { p0 = $4 } { d = $4 - p0; if (d < 0) d = -d; if (d > m) m = d
                                              if ($2 > 0) bridged++ }
@@ -176,14 +180,22 @@ forceCollision-*)
     # zero crossing of the overlap may fall one step later in one code, which then applies one
     # more step of the unclipped dashpot's pull (-eta_n v_n at delta -> 0, decision 2): at most
     # eta_n v dt/m_eff more. So: V_b agrees at every step both are bridged (1e-12 L_p,0); the
-    # last contact steps differ by at most one; |dv| <= dv_0 + eta_n v dt/m_eff; and with the
-    # impulse of binaryCollision's extra contact step removed, |dv| <= dv_0.
+    # last contact steps differ by at most one; |dv| <= dv_0 + eta_n v dt/m_eff; and if they
+    # differ, with the impulse of binaryCollision's extra contact step removed, |dv| <= dv_0.
+    # pitois: willett and pitois together; the fix gives the viscous law pendular's predicted
+    # velocities (decision 3), without which |dv| was 3.0e-3, twice the bound.
     law=${case#forceCollision-}
+    laws="bridgeForce $law"
+    [ "$law" = pitois ] && laws="bridgeForce willett viscousForce pitois"
     cp -r "$here/../../tutorials/binaryCollision/modelsB2vsC/"{system,constant} .
     value() { sed -n "s/.*\"$1\": \([^,}]*\).*/\1/p" "$2" | head -1; }
     for f in none "$law"; do
-        "$bin/binaryCollision" --case . --set collision.film1=0 --set liquid.model=C \
-            --set liquid.bridgeForce="$f" --set liquid.surfaceTension=0.02 > binaryCollision.log 2>&1 ||
+        if [ "$f" = none ]; then keys="bridgeForce none"; else keys=$laws; fi
+        set -- $keys
+        sets=(--set "liquid.$1=$2")
+        [ $# -gt 2 ] && sets+=(--set "liquid.$3=$4")
+        "$bin/binaryCollision" --case . --set collision.film1=0 --set liquid.model=C "${sets[@]}" \
+            --set liquid.surfaceTension=0.02 > binaryCollision.log 2>&1 ||
             { cat binaryCollision.log; fail "binaryCollision failed"; }
         cp postProcessing/summary.json "summary.$f"
         # step overlap force vn bridge/L_p,0
@@ -191,7 +203,7 @@ forceCollision-*)
         s=summary.$f
         run collision.in -var kn "$(value kn "$s")" -var etan "$(value etan "$s")" \
             -var dt "$(value dt "$s")" -var steps "$(value steps "$s")" -var keys \
-            "model C epsilon 1e-3 referenceTime $(value referenceTime "$s") bridgeForce $f surfaceTension 0.02" ||
+            "model C epsilon 1e-3 referenceTime $(value referenceTime "$s") $keys surfaceTension 0.02" ||
             { cat log.out; fail "pendular-lammps failed"; }
         thermoRows | awk '{ print $1, $5, $6, $2 }' > "lammps.$f"  # step overlap vn bridge/L_p,0
     done
@@ -216,7 +228,7 @@ forceCollision-*)
                    Lv["d"], Pv["d"], dv0, bound, dc
             dcs = Pc["w"] - Lc["w"]; if (dcs < 0) dcs = -dcs
             exit !(n > 50 && m <= 1e-12 && Lc["d"] == Pc["d"] && dcs <= 1 && adv <= bound &&
-                   dc <= dv0 && Lv["d"] - Lv["w"] > 10 * dv0)
+                   (dcs == 0 || dc <= dv0) && Lv["d"] - Lv["w"] > 10 * dv0)
         }' pendular.none pendular."$law" lammps.none lammps."$law" ||
         fail "the collision with $law differs from binaryCollision's beyond the dashpots' difference"
     ;;
