@@ -10,6 +10,7 @@
 #include <pair.h>
 #include <update.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,17 +25,28 @@ namespace pendular::lammps {
 
 namespace {
 
-/// "" for a property given; "KEY VALUE derives PROPERTY = X UNIT by Eq. 21, which " for one
-/// derived from the other (KEY the fix's keyword of that other property).
-std::string derivation(const cohesion::BridgeForceParameters::Property& p, const char* property,
-                       const char* unit, const char* otherKeyword, double otherValue) {
-    if (!p.derived) return "";
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "%s %.4g derives %s = %.4g %s by Eq. 21 (with referenceTime), "
-                  "which ",
-                  otherKeyword, otherValue, property, p.value, unit);
-    return buf;
+/// How a message names the property that breaks a bound: start "KEY VALUE " when the fix was
+/// given it; when Eq. 21 derived it from the other property, start "OTHER V derives KEY = X UNIT
+/// by Eq. 21 (with referenceTime), which " and lever "OTHER <= Y OTHER_UNIT, or " (at a given
+/// t_ref the two are proportional, so the other must shrink by the same ratio = bound/value).
+struct Subject {
+    std::string start, lever;
+};
+
+Subject subject(const cohesion::BridgeForceParameters::Property& p, const char* key,
+                const char* unit, double other, const char* otherKey, const char* otherUnit,
+                double ratio) {
+    char start[200], lever[100] = "";
+    if (!p.derived) {
+        std::snprintf(start, sizeof start, "%s %.4g ", key, p.value);
+    } else {
+        std::snprintf(start, sizeof start,
+                      "%s %.4g derives %s = %.4g %s by Eq. 21 (with referenceTime), which ",
+                      otherKey, other, key, p.value, unit);
+        std::snprintf(lever, sizeof lever, "%s <= %.3g %s, or ", otherKey, other * ratio,
+                      otherUnit);
+    }
+    return {start, lever};
 }
 
 }  // namespace
@@ -83,46 +95,37 @@ std::optional<std::string> BridgeForceCheck::viscousFailure(LAMMPS_NS::LAMMPS& l
     const LAMMPS_NS::Atom& atom = *lmp.atom;
     const double mu = parameters_.requireViscosity(), cmin = *minSeparation_;
     const double dt = lmp.update->dt;
-    // The atom where one step changes the velocity most: its own density and diameter.
-    double local = 0.0;
-    for (int i = 0; i < atom.nlocal; ++i) {
-        if (!(atom.mask[i] & groupbit) || !(atom.radius[i] > 0.0)) continue;
+    // The atom where one step changes the velocity most: its own density and diameter (0 for
+    // an atom outside the group).
+    auto perStepOf = [&](int i) {
+        if (!(atom.mask[i] & groupbit) || !(atom.radius[i] > 0.0)) return 0.0;
         const double d = 2.0 * atom.radius[i];
         const double rho = atom.rmass[i] / (std::acos(-1.0) / 6.0 * d * d * d);
-        local = std::max(local, BridgeForceResolution::viscousPerStep(mu, cmin, rho, d, dt));
-    }
+        return BridgeForceResolution::viscousPerStep(mu, cmin, rho, d, dt);
+    };
+    double local = 0.0;
+    for (int i = 0; i < atom.nlocal; ++i) local = std::max(local, perStepOf(i));
     double perStep = 0.0;
     MPI_Allreduce(&local, &perStep, 1, MPI_DOUBLE, MPI_MAX, world);
     const double limit = BridgeForceResolution::maxViscousPerStep;
     if (!(perStep > limit)) return std::nullopt;
     double dLocal = std::numeric_limits<double>::infinity(), d = 0.0;
-    for (int i = 0; i < atom.nlocal; ++i) {
-        if (!(atom.mask[i] & groupbit) || !(atom.radius[i] > 0.0)) continue;
-        const double di = 2.0 * atom.radius[i];
-        const double rho = atom.rmass[i] / (std::acos(-1.0) / 6.0 * di * di * di);
-        if (BridgeForceResolution::viscousPerStep(mu, cmin, rho, di, dt) == perStep)
-            dLocal = std::min(dLocal, di);
-    }
+    for (int i = 0; i < atom.nlocal; ++i)
+        if (perStepOf(i) == perStep) dLocal = std::min(dLocal, 2.0 * atom.radius[i]);
     MPI_Allreduce(&dLocal, &d, 1, MPI_DOUBLE, MPI_MIN, world);
     const auto& viscosity = *parameters_.viscosity();
-    const std::string derived =
-        derivation(viscosity, "viscosity", "Pa s", "surfaceTension",
-                   viscosity.derived ? parameters_.requireSurfaceTension() : 0.0);
-    char given[80] = "", lever[80] = "";
-    if (derived.empty())
-        std::snprintf(given, sizeof given, "viscosity %.4g ", mu);
-    else  // Eq. 21: mu_l is proportional to sigma_l at a given t_ref
-        std::snprintf(lever, sizeof lever, "surfaceTension <= %.3g N/m, or ",
-                      parameters_.requireSurfaceTension() * limit / perStep);
+    const Subject who = subject(viscosity, "viscosity", "Pa s",
+                                viscosity.derived ? parameters_.requireSurfaceTension() : 0.0,
+                                "surfaceTension", "N/m", limit / perStep);
     char buf[900];
     std::snprintf(
         buf, sizeof buf,
-        "%s%sis not resolved by timestep %.4g: the Pitois force (viscousForce pitois) is a "
+        "%sis not resolved by timestep %.4g: the Pitois force (viscousForce pitois) is a "
         "dashpot 6 pi mu_l R*^2/s, largest at s = viscousMinSeparation r_eff = %.3g r_eff, and "
         "one step changes the relative velocity of two atoms of diameter %.4g m by 9 mu_l dt/"
         "(c_min rho d^2) = %.3g (allowed: <= %.2g, as for a contact's dashpot: %sviscosity <= "
         "%.3g Pa s, or timestep <= %.3g, or viscousMinSeparation >= %.3g)",
-        derived.c_str(), given, dt, cmin, d, perStep, limit, lever, mu * limit / perStep,
+        who.start.c_str(), dt, cmin, d, perStep, limit, who.lever.c_str(), mu * limit / perStep,
         dt * limit / perStep, cmin * perStep / limit);
     return std::string(buf);
 }
@@ -146,22 +149,17 @@ std::optional<std::string> BridgeForceCheck::capillaryFailure(LAMMPS_NS::LAMMPS&
         sigma, parameters_.effectiveRadius(), *kn, 2.0 * referenceRadius_);
     if (!(overlap > limit)) return std::nullopt;
     const auto& tension = *parameters_.surfaceTension();
-    const std::string derived = derivation(tension, "surfaceTension", "N/m", "viscosity",
-                                           tension.derived ? parameters_.requireViscosity() : 0.0);
-    char given[80] = "", lever[80] = "";
-    if (derived.empty())
-        std::snprintf(given, sizeof given, "surfaceTension %.4g ", sigma);
-    else  // Eq. 21: sigma_l is proportional to mu_l at a given t_ref
-        std::snprintf(lever, sizeof lever, "viscosity <= %.3g Pa s, or ",
-                      parameters_.requireViscosity() * limit / overlap);
+    const Subject who = subject(tension, "surfaceTension", "N/m",
+                                tension.derived ? parameters_.requireViscosity() : 0.0, "viscosity",
+                                "Pa s", limit / overlap);
     char buf[700];
     std::snprintf(
         buf, sizeof buf,
-        "%s%spulls atoms deeper into contact than the contact resolves: the pair style's spring "
+        "%spulls atoms deeper into contact than the contact resolves: the pair style's spring "
         "(%s, kn = %.4g N/m) balances a bridge's force F_cap = 2 pi sigma_l r_eff at the overlap "
         "F_cap/(k_n d) = pi sigma_l/k_n = %.3g d (allowed: <= %.2g d: %ssurfaceTension <= %.3g N/m "
         "at this kn, or kn >= %.4g N/m)",
-        derived.c_str(), given, lmp.force->pair_style, *kn, overlap, limit, lever,
+        who.start.c_str(), lmp.force->pair_style, *kn, overlap, limit, who.lever.c_str(),
         sigma * limit / overlap, *kn * overlap / limit);
     return std::string(buf);
 }
