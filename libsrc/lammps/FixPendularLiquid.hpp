@@ -15,6 +15,7 @@
 #include "cohesion/CapillaryModel.hpp"
 #include "cohesion/ViscousModel.hpp"
 #include "lammps/AtomBridges.hpp"
+#include "lammps/BridgeForceCheck.hpp"
 #include "lammps/PendularFix.hpp"
 #include "transfer/TransferHost.hpp"
 #include "transfer/liquid/LiquidModel.hpp"
@@ -42,20 +43,26 @@ namespace pendular::lammps {
 /// reservoirs (wetRegion, dryRegion), the per-atom copy of the pair state and the outputs.
 /// With bridge forces (keywords bridgeForce, viscousForce), post_force adds each bridge's
 /// cohesion::BridgeForce to the owned atoms of its pair, with the bridges of the last transfer
-/// step, as pendular's force loop does before its transfer pass.
+/// step, as pendular's force loop does before its transfer pass; with a viscous law it sees
+/// pendular's predicted velocities (the half kick kept per atom in post_integrate, migrating
+/// with the atom and sent to ghosts), and the forces enter LAMMPS's virial.
 class FixPendularLiquid : public PendularFix {
 public:
     static constexpr const char* styleName = "pendular/liquid";
 
     FixPendularLiquid(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+    ~FixPendularLiquid() override;
 
     int setmask() override;
     void init() override;
     void setup(int) override;
     void setup_post_neighbor() override;
     void post_neighbor() override;
+    void post_integrate() override;
     void post_force(int vflag) override;
     void end_of_step() override;
+    int pack_exchange(int i, double* buf) override;
+    int unpack_exchange(int nlocal, double* buf) override;
 
     double memory_usage() override;
 
@@ -70,9 +77,9 @@ public:
     // books() [m³]: initial total, injected and removed by the reservoirs (PendularFix).
 
 protected:
-    void growExtra(int nmax) override { partners_.grow(nmax); }
-    void copyExtra(int i, int j) override { partners_.copy(i, j); }
-    void clearExtra(int i) override { partners_.clear(i); }
+    void growExtra(int nmax) override;
+    void copyExtra(int i, int j) override;
+    void clearExtra(int i) override;
     int packExtra(int i, double* buf) const override { return partners_.pack(i, buf); }
     int unpackExtra(int i, const double* buf) override { return partners_.unpack(i, buf); }
     int extraSize(int i) const override { return partners_.packedSize(i); }
@@ -99,6 +106,12 @@ private:
     cohesion::CapillaryModel capillary_;
     cohesion::ViscousModel viscous_;
     bool bridgeForces_ = false;
+    std::optional<BridgeForceCheck> forceCheck_;  // the time step's resolution of the forces
+    // With a viscous law: per atom (3 values) the half kick (Δt/2) f/m of the last step's total
+    // force, so the law sees pendular's end-of-step predicted velocity v + kick (decision 3).
+    // Not in restart files: a run starts from the velocities as they are (setup()).
+    bool predicted_ = false;
+    double* kick_ = nullptr;
     transfer::LiquidTransfer transfer_;
     std::string modelName_;
     double referenceFilm_ = 0.0;    // L_p,0 [m³] of the reference diameter

@@ -221,19 +221,25 @@ std::span<const double> PendularFix::values() const {
 
 bool PendularFix::countsPair(std::size_t k) const { return pairs_.countsPair(k, atom->nlocal); }
 
-void PendularFix::forwardToGhosts(double* perAtom) {
+void PendularFix::forwardToGhosts(double* perAtom, int width) {
     commArray_ = perAtom;
-    comm->forward_comm_fix(this, 1);
+    commWidth_ = width;
+    comm->forward_comm_fix(this, width);
     commArray_ = value_;
+    commWidth_ = 1;
 }
 
 int PendularFix::pack_forward_comm(int n, int* list, double* buf, int, int*) {
-    for (int m = 0; m < n; ++m) buf[m] = commArray_[list[m]];
-    return n;
+    const int w = commWidth_;
+    for (int m = 0; m < n; ++m)
+        for (int c = 0; c < w; ++c) buf[w * m + c] = commArray_[w * list[m] + c];
+    return w * n;
 }
 
 void PendularFix::unpack_forward_comm(int n, int first, double* buf) {
-    for (int m = 0; m < n; ++m) commArray_[first + m] = buf[m];
+    const int w = commWidth_;
+    for (int m = 0; m < n; ++m)
+        for (int c = 0; c < w; ++c) commArray_[w * (first + m) + c] = buf[w * m + c];
 }
 
 void PendularFix::grow_arrays(int nmax) {

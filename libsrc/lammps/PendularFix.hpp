@@ -56,8 +56,9 @@ public:
     int pack_forward_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) override;
     void unpack_forward_comm(int n, int first, double* buf) override;
 
-    /// Copies owners' values of a per-atom array (nlocal + nghost entries) into its ghosts.
-    void forwardToGhosts(double* perAtom);
+    /// Copies owners' values of a per-atom array (nlocal + nghost entries of width values each)
+    /// into its ghosts; width at most comm_forward.
+    void forwardToGhosts(double* perAtom, int width = 1);
 
     /// The fix of ID id and type F, for the computes; error->all naming the style (e.g.
     /// "compute pendular/liquid") unless it exists and is one.
@@ -143,6 +144,7 @@ protected:
 
 private:
     double* commArray_ = nullptr;  // the array forward communication carries
+    int commWidth_ = 1;            // its values per atom
     int extraExchange_ = 0;
 };
 
