@@ -172,7 +172,7 @@ void FixPendularLiquid::setInitialFilms() {
 }
 
 int FixPendularLiquid::setmask() {
-    return FixConst::POST_NEIGHBOR | FixConst::END_OF_STEP |
+    return FixConst::PRE_EXCHANGE | FixConst::POST_NEIGHBOR | FixConst::END_OF_STEP |
            (bridgeForces_ ? FixConst::POST_FORCE : 0) | (predicted_ ? FixConst::POST_INTEGRATE : 0);
 }
 
@@ -187,6 +187,21 @@ void FixPendularLiquid::setup_post_neighbor() { buildPairs(); }
 
 void FixPendularLiquid::post_neighbor() { buildPairs(); }
 
+// Atoms are about to migrate or be reordered (their indices then no longer match pairs_), and
+// at the end of a run the commands between runs may write, delete or move atoms: the pair state
+// goes to the atoms first.
+void FixPendularLiquid::setup_pre_exchange() { syncExtra(); }
+
+void FixPendularLiquid::pre_exchange() { syncExtra(); }
+
+void FixPendularLiquid::post_run() { syncExtra(); }
+
+void FixPendularLiquid::syncExtra() {
+    if (!partnersStale_) return;
+    partnersStale_ = false;
+    storePairs();
+}
+
 void FixPendularLiquid::setup(int vflag) {
     // Films that touch must be listed: the skin must reach twice the thickest film.
     LammpsHost host(*this, world);
@@ -198,7 +213,7 @@ void FixPendularLiquid::setup(int vflag) {
              " m): raise the skin (neighbor SKIN bin)");
     reservoirs_.start(totalLiquid());
     applyReservoirs();
-    storePairs();
+    partnersStale_ = true;
     fillOutputs();
     // The forces of bridges carried over from a restart act from the first step, with the
     // velocities as they are (pendular's first force evaluation).
@@ -285,7 +300,7 @@ void FixPendularLiquid::end_of_step() {
         error->one(FLERR, withStyle(e.what()));
     }
     applyReservoirs();
-    storePairs();
+    partnersStale_ = true;
     fillOutputs();
 }
 
@@ -387,7 +402,7 @@ void FixPendularLiquid::applyReservoirs() {
     const int nall = nlocal + atom->nghost;
     dry_.assign(static_cast<std::size_t>(nall), 0.0);
     for (int i = 0; i < nlocal; ++i)
-        if (reservoirs_.inRegion(dryRegion, i)) dry_[static_cast<std::size_t>(i)] = 1.0;
+        if (reservoirs_.wasInLow(i)) dry_[static_cast<std::size_t>(i)] = 1.0;
     forwardToGhosts(dry_.data());
     bool changed = false;
     for (std::size_t k = 0; k < state_.size(); ++k) {
@@ -403,17 +418,23 @@ void FixPendularLiquid::applyReservoirs() {
 }
 
 void FixPendularLiquid::fillOutputs() {
-    for (int i = 0; i < atom->nlocal; ++i) {
-        double bridged = 0.0, count = 0.0;
-        for (const auto& e : partners_.entries(i))
-            if (static_cast<int>(e.flags) & 1) {
-                bridged += 0.5 * e.bridgeVolume;
-                count += 1.0;
+    const int nlocal = atom->nlocal;
+    // Columns 3 and 4 first hold the bridges' half volumes and their count, summed per owned
+    // atom in slot order (the order storePairs gives an atom's partners).
+    for (int i = 0; i < nlocal; ++i) output_[i][2] = output_[i][3] = 0.0;
+    for (std::size_t k = 0; k < state_.size(); ++k) {
+        const transfer::LiquidPairState& s = state_[k];
+        if (!s.hasBridge) continue;
+        for (const std::uint32_t a : {pairs_.first(k), pairs_.second(k)})
+            if (static_cast<int>(a) < nlocal) {
+                output_[a][2] += 0.5 * s.bridgeVolume;
+                output_[a][3] += 1.0;
             }
+    }
+    for (int i = 0; i < nlocal; ++i) {
         output_[i][0] = value_[i];
         output_[i][1] = value_[i] / referenceFilm(atom->radius[i]);
-        output_[i][2] = value_[i] + bridged;
-        output_[i][3] = count;
+        output_[i][2] = value_[i] + output_[i][2];
     }
 }
 

@@ -30,8 +30,10 @@ namespace pendular::lammps {
 ///
 /// State: films L_i [m³] per atom (grow/copy/exchange/restart); pair state per atom as partner
 /// tags (AtomBridges), rebuilt into an array aligned with force->pair->list after every
-/// re-neighbouring (post_neighbor) and written back after every transfer step, so migration
-/// (pack_exchange) and restart files always carry the current bridges. Requires newton_pair
+/// re-neighbouring (post_neighbor) and written back only where LAMMPS needs it (syncExtra):
+/// before atoms migrate or are reordered (pre_exchange, copy_arrays, pack_exchange), before
+/// restart files are written and at the end of every run, so migration and restart files
+/// always carry the current bridges. Requires newton_pair
 /// off: then every rank lists every pair of its own atoms and computes a pair with a ghost as
 /// its owner does, so owned films are complete without reverse communication.
 ///
@@ -58,9 +60,12 @@ public:
     void setup(int) override;
     void setup_post_neighbor() override;
     void post_neighbor() override;
+    void setup_pre_exchange() override;
+    void pre_exchange() override;
     void post_integrate() override;
     void post_force(int vflag) override;
     void end_of_step() override;
+    void post_run() override;
     int pack_exchange(int i, double* buf) override;
     int unpack_exchange(int nlocal, double* buf) override;
 
@@ -85,6 +90,7 @@ protected:
     int extraSize(int i) const override { return partners_.packedSize(i); }
     int maxExtraSize() const override { return partners_.maxPackedSize(); }
     std::string extraLimit() const override;
+    void syncExtra() override;
 
 private:
     void readKeywords(int narg, char** arg);
@@ -92,9 +98,10 @@ private:
     /// The per-pair array of the current list from the per-atom partners; partners no longer
     /// listed (beyond the list's reach) rupture, returning the atom's share to its film.
     void buildPairs();
-    /// The per-atom partners from the per-pair array (after each transfer step).
+    /// The per-atom partners from the per-pair array (syncExtra, after transfer steps).
     void storePairs();
     void applyReservoirs();
+    /// The per-atom outputs from the films and the per-pair array.
     void fillOutputs();
     double totalLiquid() const;  // films + bridges over all ranks
 
@@ -125,8 +132,10 @@ private:
     bool dryBridges_ = true;
     std::vector<double> dry_;  // per atom (owned and ghosts): 1 in the dry region
 
-    // Per atom: the partners (the films are value()).
+    // Per atom: the partners (the films are value()); stale while state_ holds transfer steps
+    // not yet copied to them (syncExtra).
     AtomBridges partners_;
+    bool partnersStale_ = false;
 
     // Per pair of pairs_ (force->pair->list, both atoms in the group), first = lower tag.
     std::vector<transfer::LiquidPairState> state_;

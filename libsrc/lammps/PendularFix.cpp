@@ -251,6 +251,7 @@ void PendularFix::grow_arrays(int nmax) {
 }
 
 void PendularFix::copy_arrays(int i, int j, int) {
+    syncExtra();
     value_[j] = value_[i];
     for (int c = 0; c < outputColumns_; ++c) output_[j][c] = output_[i][c];
     copyExtra(i, j);
@@ -263,11 +264,13 @@ void PendularFix::set_arrays(int i) {
 }
 
 int PendularFix::pack_exchange(int i, double* buf) {
+    syncExtra();
     buf[0] = value_[i];
     return 1 + packExtra(i, buf + 1);
 }
 
 int PendularFix::unpack_exchange(int nlocal, double* buf) {
+    syncExtra();
     value_[nlocal] = buf[0];
     for (int c = 0; c < outputColumns_; ++c) output_[nlocal][c] = 0.0;
     const int n = unpackExtra(nlocal, buf + 1);
@@ -277,6 +280,7 @@ int PendularFix::unpack_exchange(int nlocal, double* buf) {
 }
 
 int PendularFix::pack_restart(int i, double* buf) {
+    syncExtra();
     // LAMMPS's convention: the first value is the count of values, itself included.
     buf[1] = value_[i];
     const int n = 2 + packExtra(i, buf + 2);
@@ -294,7 +298,10 @@ void PendularFix::unpack_restart(int nlocal, int nth) {
                                     " of this fix allows"));
 }
 
-int PendularFix::size_restart(int i) { return 2 + extraSize(i); }
+int PendularFix::size_restart(int i) {
+    syncExtra();
+    return 2 + extraSize(i);
+}
 
 int PendularFix::maxsize_restart() { return 2 + maxExtraSize(); }
 

@@ -134,6 +134,10 @@ protected:
     virtual int maxExtraSize() const { return 0; }
     /// The limit unpackExtra enforces, for its message ("maxPartners = 32").
     virtual std::string extraLimit() const { return {}; }
+    /// Brings that state up to date before LAMMPS copies, packs or writes any atom's (the
+    /// liquid fix copies its pair state to the atoms only then); called by copy_arrays, the
+    /// exchange and the restart packing.
+    virtual void syncExtra() {}
 
     std::string style_;  // "pendular/liquid"
     int outputColumns_;

@@ -51,15 +51,31 @@ void Reservoirs::apply(double* value, int groupbit, const std::function<double(i
                        const std::function<double(int)>& weight) {
     const int nlocal = lmp_->atom->nlocal;
     const int* mask = lmp_->atom->mask;
+    LAMMPS_NS::Region* const* regions = lmp_->domain->regions;
+    LAMMPS_NS::Region* highRegion = high_ >= 0 ? regions[high_] : nullptr;
+    LAMMPS_NS::Region* lowRegion = low_ >= 0 ? regions[low_] : nullptr;
+    where_.assign(static_cast<std::size_t>(nlocal), 0);
+    if (!highRegion && !lowRegion) return;
+    if (highRegion) highRegion->prematch();
+    if (lowRegion) lowRegion->prematch();
+    // One mapping into the box per atom (inRegion's), matched against both regions.
+    for (int i = 0; i < nlocal; ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        double p[3] = {lmp_->atom->x[i][0], lmp_->atom->x[i][1], lmp_->atom->x[i][2]};
+        lmp_->domain->remap(p);
+        std::uint8_t w = 0;
+        if (highRegion && highRegion->match(p[0], p[1], p[2])) w |= highBit;
+        if (lowRegion && lowRegion->match(p[0], p[1], p[2])) w |= lowBit;
+        where_[static_cast<std::size_t>(i)] = w;
+    }
     // The step's changes are summed first and then added to the books, as pendular books its
     // layers: adding each atom's change to the running totals loses about one rounding of the
     // totals per atom and step (measured: 7e-12 relative after 25 000 steps of the study's box).
+    // The high region's atoms first, then the low one's.
     double injected = 0.0, removed = 0.0;
-    auto reset = [&](int region, bool isHigh) {
-        if (region < 0) return;
-        lmp_->domain->regions[region]->prematch();
+    auto reset = [&](std::uint8_t bit, bool isHigh) {
         for (int i = 0; i < nlocal; ++i) {
-            if (!(mask[i] & groupbit) || !inRegion(region, i)) continue;
+            if (!(where_[static_cast<std::size_t>(i)] & bit)) continue;
             const double target = isHigh ? highValue(i) : 0.0;
             const double change = (target - value[i]) * weight(i);
             if (change > 0.0)
@@ -69,8 +85,8 @@ void Reservoirs::apply(double* value, int groupbit, const std::function<double(i
             value[i] = target;
         }
     };
-    reset(high_, true);
-    reset(low_, false);
+    if (highRegion) reset(highBit, true);
+    if (lowRegion) reset(lowBit, false);
     injected_ += injected;
     removed_ += removed;
 }

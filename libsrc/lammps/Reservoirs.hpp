@@ -4,9 +4,11 @@
 
 #include <mpi.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 class LAMMPS;
@@ -40,9 +42,13 @@ public:
     /// Whether owned atom i lies in the region (its position mapped into the periodic box).
     bool inRegion(int region, int i) const;
     /// Resets the group's owned atoms in the regions: value[i] = highValue(i) in the high one,
-    /// 0 in the low one, booking weight(i) times each change.
+    /// 0 in the low one (an atom in both ends at 0), booking weight(i) times each change. Each
+    /// atom is mapped into the box once and matched against both regions (inRegion's test).
     void apply(double* value, int groupbit, const std::function<double(int)>& highValue,
                const std::function<double(int)>& weight);
+    /// Whether owned atom i of the group was in the low region at the last apply() (the
+    /// positions since unchanged: the same step); false for atoms outside the group.
+    bool wasInLow(int i) const { return (where_[static_cast<std::size_t>(i)] & lowBit) != 0; }
     /// Books an amount taken out otherwise (liquid: a bridge emptied in the dry region).
     void bookRemoved(double amount) { removed_ += amount; }
 
@@ -61,6 +67,9 @@ private:
     int high_ = -1, low_ = -1;
     double injected_ = 0.0, removed_ = 0.0, initial_ = 0.0;
     bool started_ = false;
+    // Per owned atom at the last apply(): highBit, lowBit (the regions it lies in).
+    static constexpr std::uint8_t highBit = 1, lowBit = 2;
+    std::vector<std::uint8_t> where_;
 };
 
 }  // namespace pendular::lammps
