@@ -2,7 +2,9 @@
 #include "lammps/ComputePendularHeat.hpp"
 
 #include <atom.h>
+#include <domain.h>
 #include <group.h>
+#include <region.h>
 #include <update.h>
 
 #include <algorithm>
@@ -17,12 +19,13 @@ namespace pendular::lammps {
 using namespace LAMMPS_NS;
 
 ComputePendularHeat::ComputePendularHeat(LAMMPS* lmp, int narg, char** arg)
-    : PendularCompute(lmp, narg, arg, styleName, "pendular/heat", size) {
+    : PendularCompute(lmp, narg, arg, styleName, "pendular/heat", size, true) {
     fix_ = PendularFix::find<FixPendularHeat>(lmp, fixId_, styleWords_);
 }
 
 void ComputePendularHeat::init() {
     fix_ = PendularFix::find<FixPendularHeat>(lmp, fixId_, styleWords_);
+    findRegion();
 }
 
 void ComputePendularHeat::compute_vector() {
@@ -38,19 +41,22 @@ void ComputePendularHeat::compute_vector() {
     // Rates of the last step, if they belong to the current slots (not before the first step).
     const bool withRates = rates.size() == pairs.size();
 
-    // Local sums: N_p, Σ θ, contacts, q_cond, contacts to atoms of other ranks.
+    // Local sums: N_p, Σ θ (the region's atoms), contacts, q_cond (the region's pairs),
+    // contacts to atoms of other ranks (all).
     double s[7] = {};
     std::unordered_set<tagint> owned;
     for (int i = 0; i < nlocal; ++i) owned.insert(atom->tag[i]);
     double extreme[2] = {std::numeric_limits<double>::infinity(),
                          std::numeric_limits<double>::infinity()};  // min θ, −max θ
+    if (region_ >= 0) domain->regions[region_]->prematch();
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & fixBit)) continue;
         const double t = theta[static_cast<std::size_t>(i)];
-        s[0] += 1.0;
-        s[1] += t;
         extreme[0] = std::min(extreme[0], t);
         extreme[1] = std::min(extreme[1], -t);
+        if (!inRegion(x[i])) continue;
+        s[0] += 1.0;
+        s[1] += t;
     }
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         if (!fix_->countsPair(k)) continue;
@@ -60,10 +66,10 @@ void ComputePendularHeat::compute_vector() {
             d[c] = x[i][c] - x[j][c];
             d2 += d[c] * d[c];
         }
-        if (std::sqrt(d2) < r[i] + r[j]) {
-            s[2] += 1.0;
-            if (!owned.contains(atom->tag[j])) s[6] += 1.0;  // j is a ghost of another rank
-        }
+        const bool contact = std::sqrt(d2) < r[i] + r[j];
+        if (contact && !owned.contains(atom->tag[j])) s[6] += 1.0;  // j: a ghost of another rank
+        if (!pairInRegion(x[i], x[j])) continue;  // Z_c and q_cond: the region's pairs
+        if (contact) s[2] += 1.0;
         if (withRates)
             for (int c = 0; c < 3; ++c) s[3 + c] += rates[k] * d[c];
     }

@@ -9,7 +9,8 @@ namespace pendular::lammps {
 class FixPendularHeat;
 
 /// Global vector (docs/lammps.md), over the fix's group, summed over all ranks with every pair
-/// counted once (where its lower-tag atom is owned):
+/// counted once (where its lower-tag atom is owned); with keyword region, N_p and the mean θ
+/// over the atoms whose centres lie in it, Z_c and q_cond over the pairs whose midpoint does:
 ///  1 thermal energy E = Σ m_i c_p θ_i T_ref [J]; 2 injected and 3 removed by the reservoirs
 ///  since the first run [J]; 4 the balance error |E − (E_0 + injected − removed)| /
 ///  max(E_0 + injected, m c_p T_ref of one atom); 5–7 q_cond = (1/V) Σ_pairs Q (x_i − x_j)

@@ -67,13 +67,12 @@ void ComputePendularLiquid::compute_vector() {
         }
         // Z_c, Z_b and q_cond: the pairs whose midpoint lies in the region (x_j is the image
         // of j next to i).
-        double d[3], mid[3], d2 = 0.0;
+        double d[3], d2 = 0.0;
         for (int c = 0; c < 3; ++c) {
             d[c] = x[i][c] - x[j][c];
-            mid[c] = x[j][c] + 0.5 * d[c];
             d2 += d[c] * d[c];
         }
-        if (!inRegion(mid)) continue;
+        if (!pairInRegion(x[i], x[j])) continue;
         if (p.hasBridge && p.bridgeVolume > 0.0) s[4] += 1.0;
         if (std::sqrt(d2) < r[i] + r[j]) s[3] += 1.0;
         const double half = 0.5 * (p.rateI - p.rateJ);

@@ -70,4 +70,11 @@ bool PendularCompute::inRegion(const double* point) const {
     return domain->regions[region_]->match(p[0], p[1], p[2]);
 }
 
+bool PendularCompute::pairInRegion(const double* xi, const double* xj) const {
+    if (region_ < 0) return true;
+    double mid[3];
+    for (int c = 0; c < 3; ++c) mid[c] = xj[c] + 0.5 * (xi[c] - xj[c]);
+    return inRegion(mid);
+}
+
 }  // namespace pendular::lammps

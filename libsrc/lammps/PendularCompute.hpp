@@ -30,6 +30,9 @@ protected:
     /// Whether a point (mapped into the box, as pendular's averaging region does) lies in the
     /// region; true without one.
     bool inRegion(const double* point) const;
+    /// Whether the pair of atoms at xi and xj (xj the image next to xi) is counted in the
+    /// region: its midpoint xj + (xi − xj)/2 is, as pendular counts a pair; true without one.
+    bool pairInRegion(const double* xi, const double* xj) const;
 
     std::string styleWords_;  // "compute pendular/liquid"
     std::string fixId_;

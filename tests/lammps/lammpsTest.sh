@@ -274,6 +274,24 @@ heatChain-*)
         NR > 1 { e = 1 - ($1 - 1) / (n - 1); d = $3 - e; if (d < 0) d = -d; if (d > m) m = d }
         END { printf "linear profile within %.3e\n", m; exit !(NR == n + 1 && m <= 0.01) }' ||
         fail "the profile is not linear"
+    # compute pendular/heat region: the inner N-2 atoms and the N-2 contacts whose midpoints lie
+    # in the region. In the steady state every contact carries the same Q, so the region's
+    # q_y = (N-2) Q s/((N-2) d^3) is N/(N-1) times the whole chain's (N-1) Q s/(N d^3); Z_c =
+    # 2 (N-2)/(N-2) = 2 (the chain's 2 (N-1)/N); the mean theta of the inner atoms is 1/2 by
+    # the profile's symmetry; the extremes stay the whole group's (the reservoirs' 0 and 1).
+    # 1e-5: the longest chain (20) is 1.4e-7 from its steady state after these steps; without
+    # the region the ratio would be 1 and Z_c 2 (N-1)/N.
+    region=$(grep '^REGION' log.out) || { cat log.out; fail "no REGION line"; }
+    echo "$region"
+    read -r _ _ qr _ qa _ zr _ mr _ lo _ hi <<< "$region"
+    awk -v qr="$qr" -v qa="$qa" -v zr="$zr" -v mr="$mr" -v lo="$lo" -v hi="$hi" -v n="$n" '
+        function abs(v) { return v < 0 ? -v : v }
+        BEGIN { ratio = qr / qa; e = n / (n - 1)
+                printf "region: q_y/q_y(all) = %.12g (expected %.12g), Z_c = %.17g, mean theta %.12g\n",
+                       ratio, e, zr, mr
+                exit !(abs(ratio - e) <= 1e-5 * e && abs(zr - 2) <= 1e-12 && abs(mr - 0.5) <= 1e-5 &&
+                       lo == 0 && hi == 1) }' ||
+        fail "compute pendular/heat region does not average over the region's atoms and pairs"
     ;;
 heatConservation)
     # Energy: sum m c_p theta T_ref plus the removed minus the injected heat stays the initial
@@ -378,6 +396,8 @@ heatComputeOnLiquid|-var computestyle pendular/heat|compute pendular/heat: fix l
 heatComputeWithoutFix|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var computefix nofix|compute pendular/heat: fix ID nofix does not exist
 computeNoRegion|-var computefix "liq region nowhere volume 1e-9"|compute pendular/liquid: region nowhere does not exist
 computeRegionNoVolume|-var computefix "liq region box"|compute pendular/liquid: region box needs the keyword volume
+heatComputeNoRegion|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var computefix "liq region nowhere volume 1e-9"|compute pendular/heat: region nowhere does not exist
+heatComputeRegionNoVolume|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var computefix "liq region box"|compute pendular/heat: region box needs the keyword volume
 viscousUnresolved|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 viscousForce pitois viscosity 1"|viscosity 1 is not resolved by timestep 1e-06: the Pitois force (viscousForce pitois) is a dashpot 6 pi mu_l R\*^2/s, largest at s = viscousMinSeparation r_eff = 0.001 r_eff, and one step changes the relative velocity of two atoms of diameter 0.001 m by 9 mu_l dt/(c_min rho d^2) = 9 (allowed: <= 0.1
 viscousDerived|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 viscousForce pitois surfaceTension 0.02"|surfaceTension 0.02 derives viscosity = .* Pa s by Eq. 21 (with referenceTime), which is not resolved by timestep 1e-06
 capillaryUnresolved|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett surfaceTension 40"|surfaceTension 40 pulls atoms deeper into contact than the contact resolves: the pair style's spring (gran/hooke, kn = 1000 N/m) balances a bridge's force F_cap = 2 pi sigma_l r_eff at the overlap F_cap/(k_n d) = pi sigma_l/k_n = 0.126 d (allowed: <= 0.1 d: surfaceTension <= 31.8 N/m at this kn, or kn >= 1257 N/m)
