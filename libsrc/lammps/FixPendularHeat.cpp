@@ -145,7 +145,7 @@ void FixPendularHeat::end_of_step() {
         error->one(FLERR, withStyle(e.what()));
     }
     applyReservoirs();
-    fillOutputs();
+    if (outputsDue()) fillOutputs();
 }
 
 void FixPendularHeat::applyReservoirs() {

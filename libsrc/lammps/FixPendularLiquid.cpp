@@ -301,7 +301,7 @@ void FixPendularLiquid::end_of_step() {
     }
     applyReservoirs();
     partnersStale_ = true;
-    fillOutputs();
+    if (outputsDue()) fillOutputs();
 }
 
 void FixPendularLiquid::buildPairs() {

@@ -98,7 +98,8 @@ PendularFix::CommonSettings PendularFix::readArguments(StyleKeywords& dict, int 
                                                        const FixKeyword& onFix) {
     for (const auto& [keyword, key] : model) dict.define(keyword, key);
     const std::string common[] = {"shearRate",         "diameter",       words.initial,
-                                  words.initialRegion, words.highRegion, words.lowRegion};
+                                  words.initialRegion, words.highRegion, words.lowRegion,
+                                  "outputEvery"};
     auto isFixKeyword = [&](const std::string& k) {
         for (const std::string& f : common)
             if (k == f) return true;
@@ -141,6 +142,10 @@ PendularFix::CommonSettings PendularFix::readArguments(StyleKeywords& dict, int 
             high = v;
         } else if (k == words.lowRegion) {
             low = v;
+        } else if (k == "outputEvery") {
+            // LAMMPS's readers (dump custom, compute reduce, variables, fix ave/atom) refuse
+            // steps that are not multiples of peratom_freq.
+            peratom_freq = static_cast<int>(one.getInt("fix." + k, 1, core::Range::atLeast(1)));
         } else {
             onFix(k, v, one);
         }
@@ -219,6 +224,8 @@ std::span<const double> PendularFix::values() const {
     return {value_, static_cast<std::size_t>(atom->nlocal + atom->nghost)};
 }
 
+bool PendularFix::outputsDue() const { return update->ntimestep % peratom_freq == 0; }
+
 bool PendularFix::countsPair(std::size_t k) const { return pairs_.countsPair(k, atom->nlocal); }
 
 void PendularFix::forwardToGhosts(double* perAtom, int width) {
@@ -231,6 +238,10 @@ void PendularFix::forwardToGhosts(double* perAtom, int width) {
 
 int PendularFix::pack_forward_comm(int n, int* list, double* buf, int, int*) {
     const int w = commWidth_;
+    if (w == 1) {  // the passes' arrays, several times per step
+        for (int m = 0; m < n; ++m) buf[m] = commArray_[list[m]];
+        return n;
+    }
     for (int m = 0; m < n; ++m)
         for (int c = 0; c < w; ++c) buf[w * m + c] = commArray_[w * list[m] + c];
     return w * n;
@@ -238,6 +249,10 @@ int PendularFix::pack_forward_comm(int n, int* list, double* buf, int, int*) {
 
 void PendularFix::unpack_forward_comm(int n, int first, double* buf) {
     const int w = commWidth_;
+    if (w == 1) {
+        for (int m = 0; m < n; ++m) commArray_[first + m] = buf[m];
+        return;
+    }
     for (int m = 0; m < n; ++m)
         for (int c = 0; c < w; ++c) commArray_[w * (first + m) + c] = buf[w * m + c];
 }

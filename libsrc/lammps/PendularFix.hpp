@@ -120,6 +120,10 @@ protected:
     /// region (if >= 0), times scale(i). Fails if any is not finite (or negative, nonNegative).
     void setInitial(double value, const std::string& variable, int region, const std::string& what,
                     bool nonNegative, const std::function<double(int)>& scale);
+    /// Whether the per-atom outputs are to be filled at the end of this step: every
+    /// outputEvery steps (keyword, default 1; LAMMPS's peratom_freq), the only steps LAMMPS
+    /// lets a dump, compute or variable read them.
+    bool outputsDue() const;
     /// The atoms for a pass: positions, radii, value(), masses (may be empty).
     transfer::TransferParticles particles(std::span<const double> mass) const;
 

@@ -7,7 +7,7 @@
 # Usage: lammpsTest.sh <bin dir> <case> [ranks]
 #   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | ranks-C |
 #         collision-B2 | collision-C | bridgeForce-willett | forceCollision-willett |
-#         restart-C | badInput | heatChain-10 | heatConservation | heatWithLiquid | heatRestart
+#         outputEvery-C | restart-C | badInput | heatChain-10 | heatConservation | heatWithLiquid | heatRestart
 set -euo pipefail
 bin=$1 case=$2 np=${3:-1}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -234,6 +234,28 @@ forceCollision-*)
         }' pendular.none pendular."$law" lammps.none lammps."$law" ||
         fail "the collision with $law differs from binaryCollision's beyond the dashpots' difference"
     ;;
+outputEvery-*)
+    # outputEvery N fills the per-atom outputs only every N steps (peratom_freq): a dump every 5
+    # steps of the sheared bed with outputEvery 5 is byte for byte the dump of outputEvery 1
+    # (every snapshot, so the outputs were filled at each of those steps), and a dump every 3
+    # steps is refused by LAMMPS.
+    model=${case#outputEvery-}
+    keys="model $model epsilon 1e-3 Gamma 0.1 shearRate 250"
+    res="wetRegion wet dryRegion dry"
+    for every in 1 5; do
+        run shear.in -var keys "$keys" -var res "$res outputEvery $every" -var steps 200 \
+            -var atoms 5 -var final no -var tag every$every ||
+            { cat log.out; fail "pendular-lammps failed with outputEvery $every"; }
+    done
+    snapshots=$(grep -c 'ITEM: TIMESTEP' every5.atoms)
+    [ "$snapshots" = 41 ] || fail "$snapshots snapshots, expected 41"
+    cmp every1.atoms every5.atoms || fail "the outputs of outputEvery 5 differ from outputEvery 1"
+    echo "outputEvery 5: $snapshots snapshots identical to outputEvery 1"
+    if run shear.in -var keys "$keys" -var res "$res outputEvery 5" -var steps 20 -var atoms 3 \
+        -var final no -var tag every3; then fail "a dump every 3 steps of outputEvery 5 ran"; fi
+    grep -q 'Dump custom and fix not computed at compatible times' log.out ||
+        { cat log.out; fail "a dump every 3 steps of outputEvery 5: not LAMMPS's refusal"; }
+    ;;
 restart-*)
     model=${case#restart-}
     keys="model $model epsilon 1e-3 Gamma 0.1 shearRate 250"
@@ -376,6 +398,8 @@ notGranular|-var pair "zero 1e-3"|requires a granular pair style
 forceWithoutBridges|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 bridgeForce willett surfaceTension 0.02"|bridgeForce willett needs a liquid model with bridges
 unknownLaw|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce glue"|bridgeForce glue is not valid (allowed: none, willett, rabinovich)
 noSurfaceTension|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett"|bridgeForce willett needs the liquid's surface tension
+outputEveryZero|-var fixargs "model A epsilon 1e-3 outputEvery 0"|fix pendular/liquid: outputEvery 0 is out of range (allowed: 1 <= value)
+heatOutputEvery|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1 outputEvery 2.5"|fix pendular/heat: outputEvery 2.5 is not an integer
 computeWithoutFix|-var computefix nofix|compute pendular/liquid: fix ID nofix does not exist
 heatRange|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity -1"|ERROR: fix pendular/heat: conductivity -1 is out of range (allowed: 0 < value)
 heatCapacity|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1 heatCapacity 0"|heatCapacity 0 is out of range (allowed: 0 < value)
