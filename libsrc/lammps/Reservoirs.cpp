@@ -39,11 +39,16 @@ void Reservoirs::init() {
     low_ = regionIndex(lowKeyword_, lowId_);
 }
 
-bool Reservoirs::inRegion(int region, int i) const {
+void Reservoirs::inBox(int i, double* p) const {
     // Regions see the atom in the box: between re-neighbourings an owned atom may have left it
     // through a periodic face (its image inside is where the region must find it).
-    double p[3] = {lmp_->atom->x[i][0], lmp_->atom->x[i][1], lmp_->atom->x[i][2]};
+    for (int c = 0; c < 3; ++c) p[c] = lmp_->atom->x[i][c];
     lmp_->domain->remap(p);
+}
+
+bool Reservoirs::inRegion(int region, int i) const {
+    double p[3];
+    inBox(i, p);
     return lmp_->domain->regions[region]->match(p[0], p[1], p[2]);
 }
 
@@ -61,8 +66,8 @@ void Reservoirs::apply(double* value, int groupbit, const std::function<double(i
     // One mapping into the box per atom (inRegion's), matched against both regions.
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & groupbit)) continue;
-        double p[3] = {lmp_->atom->x[i][0], lmp_->atom->x[i][1], lmp_->atom->x[i][2]};
-        lmp_->domain->remap(p);
+        double p[3];
+        inBox(i, p);
         std::uint8_t w = 0;
         if (highRegion && highRegion->match(p[0], p[1], p[2])) w |= highBit;
         if (lowRegion && lowRegion->match(p[0], p[1], p[2])) w |= lowBit;

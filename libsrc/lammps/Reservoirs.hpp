@@ -61,6 +61,9 @@ public:
     void readRestart(const char* buf);
 
 private:
+    /// The position of owned atom i mapped into the periodic box.
+    void inBox(int i, double* p) const;
+
     LAMMPS_NS::LAMMPS* lmp_;
     std::string style_;
     std::string highKeyword_, highId_, lowKeyword_, lowId_;
