@@ -3,6 +3,7 @@
 
 #include <atom.h>
 #include <error.h>
+#include <memory.h>
 #include <neighbor.h>
 #include <update.h>
 
@@ -79,9 +80,17 @@ FixPendularLiquid::FixPendularLiquid(LAMMPS* lmp, int narg, char** arg)
     partners_ = AtomBridges(capacity);
 
     readKeywords(narg, arg);
-    startArrays(partners_.maxPackedSize());
+    comm_forward = predicted_ ? 3 : 1;
+    if (bridgeForces_) {
+        // The bridge forces enter LAMMPS's virial (compute pressure), as pendular's stress.
+        virial_global_flag = virial_peratom_flag = 1;
+        thermo_virial = 1;
+    }
+    startArrays(partners_.maxPackedSize() + (predicted_ ? 3 : 0));
     setInitialFilms();
 }
+
+FixPendularLiquid::~FixPendularLiquid() { memory->destroy(kick_); }
 
 std::string FixPendularLiquid::extraLimit() const {
     return "maxPartners = " + std::to_string(partners_.capacity());
@@ -148,6 +157,8 @@ void FixPendularLiquid::readBridgeForces(const StyleKeywords& dict, double shear
     viscous_ = cohesion::ViscousModelRegistry::create(dict, parameters);
     bridgeForces_ = !std::holds_alternative<cohesion::NoCapillaryForce>(capillary_) ||
                     !std::holds_alternative<cohesion::NoViscousForce>(viscous_);
+    if (bridgeForces_) forceCheck_.emplace(parameters, capillary_, viscous_, referenceRadius_);
+    predicted_ = !std::holds_alternative<cohesion::NoViscousForce>(viscous_);
 }
 
 double FixPendularLiquid::referenceFilm(double radius) const {
@@ -161,15 +172,35 @@ void FixPendularLiquid::setInitialFilms() {
 }
 
 int FixPendularLiquid::setmask() {
-    return FixConst::POST_NEIGHBOR | FixConst::END_OF_STEP |
-           (bridgeForces_ ? FixConst::POST_FORCE : 0);
+    return FixConst::PRE_EXCHANGE | FixConst::POST_NEIGHBOR | FixConst::END_OF_STEP |
+           (bridgeForces_ ? FixConst::POST_FORCE : 0) | (predicted_ ? FixConst::POST_INTEGRATE : 0);
 }
 
-void FixPendularLiquid::init() { PendularFix::init(); }
+void FixPendularLiquid::init() {
+    PendularFix::init();
+    // pendular's bounds on the bridge forces, with this run's pair style and timestep.
+    if (forceCheck_)
+        if (const auto why = forceCheck_->failure(*lmp, groupbit, world)) fail(*why);
+}
 
 void FixPendularLiquid::setup_post_neighbor() { buildPairs(); }
 
 void FixPendularLiquid::post_neighbor() { buildPairs(); }
+
+// Atoms are about to migrate or be reordered (their indices then no longer match pairs_), and
+// at the end of a run the commands between runs may write, delete or move atoms: the pair state
+// goes to the atoms first.
+void FixPendularLiquid::setup_pre_exchange() { syncExtra(); }
+
+void FixPendularLiquid::pre_exchange() { syncExtra(); }
+
+void FixPendularLiquid::post_run() { syncExtra(); }
+
+void FixPendularLiquid::syncExtra() {
+    if (!partnersStale_) return;
+    partnersStale_ = false;
+    storePairs();
+}
 
 void FixPendularLiquid::setup(int vflag) {
     // Films that touch must be listed: the skin must reach twice the thickest film.
@@ -182,19 +213,33 @@ void FixPendularLiquid::setup(int vflag) {
              " m): raise the skin (neighbor SKIN bin)");
     reservoirs_.start(totalLiquid());
     applyReservoirs();
-    storePairs();
+    partnersStale_ = true;
     fillOutputs();
-    // The forces of bridges carried over from a restart act from the first step.
+    // The forces of bridges carried over from a restart act from the first step, with the
+    // velocities as they are (pendular's first force evaluation).
+    if (predicted_)
+        for (int i = 0; i < 3 * atom->nlocal; ++i) kick_[i] = 0.0;
     post_force(vflag);
 }
 
-void FixPendularLiquid::post_force(int) {
+void FixPendularLiquid::post_integrate() {
+    // After every initial_integrate (v is v(t + Δt/2)) and before the forces are cleared: the
+    // half kick of the last step's total force, as pendular's DemSolver::moveBlock predicts.
+    const double h = 0.5 * update->dt;
+    for (int i = 0; i < atom->nlocal; ++i)
+        for (int c = 0; c < 3; ++c) kick_[3 * i + c] = h * atom->f[i][c] / atom->rmass[i];
+}
+
+void FixPendularLiquid::post_force(int vflag) {
     if (!bridgeForces_) return;
+    v_init(vflag);
     const int nlocal = atom->nlocal;
     double** x = atom->x;
     double** v = atom->v;
     double** f = atom->f;
     const double* r = atom->radius;
+    if (predicted_) forwardToGhosts(kick_, 3);  // ghosts' own v, remapped by LAMMPS, plus kick
+    const double* kick = kick_;
     // One std::visit per step; the laws' kernels per pair (cohesion::BridgeForce).
     std::visit(
         [&](const auto& capillary, const auto& viscous) {
@@ -209,8 +254,10 @@ void FixPendularLiquid::post_force(int) {
                 const double distance = d.norm();
                 if (!(distance > 0.0)) continue;
                 const Vec3 n = d / distance;
-                const double vn = (v[i][0] - v[j][0]) * n.x() + (v[i][1] - v[j][1]) * n.y() +
-                                  (v[i][2] - v[j][2]) * n.z();
+                Vec3 dv(v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]);
+                if (kick)
+                    for (int c = 0; c < 3; ++c) dv[c] += kick[3 * i + c] - kick[3 * j + c];
+                const double vn = dv.dot(n);
                 const cohesion::BridgeLane lane{.separation = distance - r[i] - r[j],
                                                 .bridgeVolume = s.bridgeVolume,
                                                 .ri = r[i],
@@ -219,10 +266,21 @@ void FixPendularLiquid::post_force(int) {
                 const auto b = cohesion::BridgeForce::of(capillaryLaw, viscousLaw, lane);
                 if (!b.acts()) continue;
                 const Vec3 fi = b.normal() * n;
-                if (i < nlocal)
+                int owned[2], count = 0;
+                if (i < nlocal) {
                     for (int c = 0; c < 3; ++c) f[i][c] += fi[c];
-                if (j < nlocal)
+                    owned[count++] = i;
+                }
+                if (j < nlocal) {
                     for (int c = 0; c < 3; ++c) f[j][c] -= fi[c];
+                    owned[count++] = j;
+                }
+                if (evflag) {  // v_init() set it (vflag_either stays 0 in LAMMPS 2022)
+                    // r_ij ⊗ f_ij; a pair joining two ranks is listed on both, each tallies half.
+                    double w[6] = {d.x() * fi.x(), d.y() * fi.y(), d.z() * fi.z(),
+                                   d.x() * fi.y(), d.x() * fi.z(), d.y() * fi.z()};
+                    v_tally(count, owned, 2.0, w);
+                }
             }
         },
         capillary_, viscous_);
@@ -242,8 +300,8 @@ void FixPendularLiquid::end_of_step() {
         error->one(FLERR, withStyle(e.what()));
     }
     applyReservoirs();
-    storePairs();
-    fillOutputs();
+    partnersStale_ = true;
+    if (outputsDue()) fillOutputs();
 }
 
 void FixPendularLiquid::buildPairs() {
@@ -345,7 +403,7 @@ void FixPendularLiquid::applyReservoirs() {
     const int nall = nlocal + atom->nghost;
     dry_.assign(static_cast<std::size_t>(nall), 0.0);
     for (int i = 0; i < nlocal; ++i)
-        if (reservoirs_.inRegion(dryRegion, i)) dry_[static_cast<std::size_t>(i)] = 1.0;
+        if (reservoirs_.wasInLow(i)) dry_[static_cast<std::size_t>(i)] = 1.0;
     forwardToGhosts(dry_.data());
     bool changed = false;
     for (std::size_t k = 0; k < state_.size(); ++k) {
@@ -361,17 +419,23 @@ void FixPendularLiquid::applyReservoirs() {
 }
 
 void FixPendularLiquid::fillOutputs() {
-    for (int i = 0; i < atom->nlocal; ++i) {
-        double bridged = 0.0, count = 0.0;
-        for (const auto& e : partners_.entries(i))
-            if (static_cast<int>(e.flags) & 1) {
-                bridged += 0.5 * e.bridgeVolume;
-                count += 1.0;
+    const int nlocal = atom->nlocal;
+    // Columns 3 and 4 first hold the bridges' half volumes and their count, summed per owned
+    // atom in slot order (the order storePairs gives an atom's partners).
+    for (int i = 0; i < nlocal; ++i) output_[i][2] = output_[i][3] = 0.0;
+    for (std::size_t k = 0; k < state_.size(); ++k) {
+        const transfer::LiquidPairState& s = state_[k];
+        if (!s.hasBridge) continue;
+        for (const std::uint32_t a : {pairs_.first(k), pairs_.second(k)})
+            if (static_cast<int>(a) < nlocal) {
+                output_[a][2] += 0.5 * s.bridgeVolume;
+                output_[a][3] += 1.0;
             }
+    }
+    for (int i = 0; i < nlocal; ++i) {
         output_[i][0] = value_[i];
         output_[i][1] = value_[i] / referenceFilm(atom->radius[i]);
-        output_[i][2] = value_[i] + bridged;
-        output_[i][3] = count;
+        output_[i][2] = value_[i] + output_[i][2];
     }
 }
 
@@ -386,9 +450,42 @@ double FixPendularLiquid::totalLiquid() const {
     return total;
 }
 
+void FixPendularLiquid::growExtra(int nmax) {
+    partners_.grow(nmax);
+    if (predicted_) memory->grow(kick_, 3 * nmax, "pendular/liquid:kick");
+}
+
+void FixPendularLiquid::copyExtra(int i, int j) {
+    partners_.copy(i, j);
+    if (predicted_)
+        for (int c = 0; c < 3; ++c) kick_[3 * j + c] = kick_[3 * i + c];
+}
+
+void FixPendularLiquid::clearExtra(int i) {
+    partners_.clear(i);
+    if (predicted_)
+        for (int c = 0; c < 3; ++c) kick_[3 * i + c] = 0.0;
+}
+
+int FixPendularLiquid::pack_exchange(int i, double* buf) {
+    // Atoms migrate after post_integrate: the kick travels with them (after the partners; it is
+    // not in restart files, which PendularFix's packing of the partners also writes).
+    const int n = PendularFix::pack_exchange(i, buf);
+    if (!predicted_) return n;
+    for (int c = 0; c < 3; ++c) buf[n + c] = kick_[3 * i + c];
+    return n + 3;
+}
+
+int FixPendularLiquid::unpack_exchange(int nlocal, double* buf) {
+    const int n = PendularFix::unpack_exchange(nlocal, buf);
+    if (!predicted_) return n;
+    for (int c = 0; c < 3; ++c) kick_[3 * nlocal + c] = buf[n + c];
+    return n + 3;
+}
+
 double FixPendularLiquid::memory_usage() {
     const double n = atom->nmax;
-    return n * sizeof(double) * (1 + outputColumns) +
+    return n * sizeof(double) * (1 + outputColumns + (predicted_ ? 3 : 0)) +
            n * partners_.capacity() * sizeof(AtomBridges::Entry) +
            static_cast<double>(state_.capacity()) * sizeof(transfer::LiquidPairState) +
            pairs_.memoryUsage();

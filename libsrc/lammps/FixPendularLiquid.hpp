@@ -15,6 +15,7 @@
 #include "cohesion/CapillaryModel.hpp"
 #include "cohesion/ViscousModel.hpp"
 #include "lammps/AtomBridges.hpp"
+#include "lammps/BridgeForceCheck.hpp"
 #include "lammps/PendularFix.hpp"
 #include "transfer/TransferHost.hpp"
 #include "transfer/liquid/LiquidModel.hpp"
@@ -29,8 +30,10 @@ namespace pendular::lammps {
 ///
 /// State: films L_i [m³] per atom (grow/copy/exchange/restart); pair state per atom as partner
 /// tags (AtomBridges), rebuilt into an array aligned with force->pair->list after every
-/// re-neighbouring (post_neighbor) and written back after every transfer step, so migration
-/// (pack_exchange) and restart files always carry the current bridges. Requires newton_pair
+/// re-neighbouring (post_neighbor) and written back only where LAMMPS needs it (syncExtra):
+/// before atoms migrate or are reordered (pre_exchange, copy_arrays, pack_exchange), before
+/// restart files are written and at the end of every run, so migration and restart files
+/// always carry the current bridges. Requires newton_pair
 /// off: then every rank lists every pair of its own atoms and computes a pair with a ghost as
 /// its owner does, so owned films are complete without reverse communication.
 ///
@@ -42,20 +45,29 @@ namespace pendular::lammps {
 /// reservoirs (wetRegion, dryRegion), the per-atom copy of the pair state and the outputs.
 /// With bridge forces (keywords bridgeForce, viscousForce), post_force adds each bridge's
 /// cohesion::BridgeForce to the owned atoms of its pair, with the bridges of the last transfer
-/// step, as pendular's force loop does before its transfer pass.
+/// step, as pendular's force loop does before its transfer pass; with a viscous law it sees
+/// pendular's predicted velocities (the half kick kept per atom in post_integrate, migrating
+/// with the atom and sent to ghosts), and the forces enter LAMMPS's virial.
 class FixPendularLiquid : public PendularFix {
 public:
     static constexpr const char* styleName = "pendular/liquid";
 
     FixPendularLiquid(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+    ~FixPendularLiquid() override;
 
     int setmask() override;
     void init() override;
     void setup(int) override;
     void setup_post_neighbor() override;
     void post_neighbor() override;
+    void setup_pre_exchange() override;
+    void pre_exchange() override;
+    void post_integrate() override;
     void post_force(int vflag) override;
     void end_of_step() override;
+    void post_run() override;
+    int pack_exchange(int i, double* buf) override;
+    int unpack_exchange(int nlocal, double* buf) override;
 
     double memory_usage() override;
 
@@ -70,14 +82,15 @@ public:
     // books() [m³]: initial total, injected and removed by the reservoirs (PendularFix).
 
 protected:
-    void growExtra(int nmax) override { partners_.grow(nmax); }
-    void copyExtra(int i, int j) override { partners_.copy(i, j); }
-    void clearExtra(int i) override { partners_.clear(i); }
+    void growExtra(int nmax) override;
+    void copyExtra(int i, int j) override;
+    void clearExtra(int i) override;
     int packExtra(int i, double* buf) const override { return partners_.pack(i, buf); }
     int unpackExtra(int i, const double* buf) override { return partners_.unpack(i, buf); }
     int extraSize(int i) const override { return partners_.packedSize(i); }
     int maxExtraSize() const override { return partners_.maxPackedSize(); }
     std::string extraLimit() const override;
+    void syncExtra() override;
 
 private:
     void readKeywords(int narg, char** arg);
@@ -85,9 +98,10 @@ private:
     /// The per-pair array of the current list from the per-atom partners; partners no longer
     /// listed (beyond the list's reach) rupture, returning the atom's share to its film.
     void buildPairs();
-    /// The per-atom partners from the per-pair array (after each transfer step).
+    /// The per-atom partners from the per-pair array (syncExtra, after transfer steps).
     void storePairs();
     void applyReservoirs();
+    /// The per-atom outputs from the films and the per-pair array.
     void fillOutputs();
     double totalLiquid() const;  // films + bridges over all ranks
 
@@ -99,6 +113,12 @@ private:
     cohesion::CapillaryModel capillary_;
     cohesion::ViscousModel viscous_;
     bool bridgeForces_ = false;
+    std::optional<BridgeForceCheck> forceCheck_;  // the time step's resolution of the forces
+    // With a viscous law: per atom (3 values) the half kick (Δt/2) f/m of the last step's total
+    // force, so the law sees pendular's end-of-step predicted velocity v + kick (decision 3).
+    // Not in restart files: a run starts from the velocities as they are (setup()).
+    bool predicted_ = false;
+    double* kick_ = nullptr;
     transfer::LiquidTransfer transfer_;
     std::string modelName_;
     double referenceFilm_ = 0.0;    // L_p,0 [m³] of the reference diameter
@@ -112,8 +132,10 @@ private:
     bool dryBridges_ = true;
     std::vector<double> dry_;  // per atom (owned and ghosts): 1 in the dry region
 
-    // Per atom: the partners (the films are value()).
+    // Per atom: the partners (the films are value()); stale while state_ holds transfer steps
+    // not yet copied to them (syncExtra).
     AtomBridges partners_;
+    bool partnersStale_ = false;
 
     // Per pair of pairs_ (force->pair->list, both atoms in the group), first = lower tag.
     std::vector<transfer::LiquidPairState> state_;

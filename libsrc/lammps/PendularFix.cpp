@@ -98,7 +98,8 @@ PendularFix::CommonSettings PendularFix::readArguments(StyleKeywords& dict, int 
                                                        const FixKeyword& onFix) {
     for (const auto& [keyword, key] : model) dict.define(keyword, key);
     const std::string common[] = {"shearRate",         "diameter",       words.initial,
-                                  words.initialRegion, words.highRegion, words.lowRegion};
+                                  words.initialRegion, words.highRegion, words.lowRegion,
+                                  "outputEvery"};
     auto isFixKeyword = [&](const std::string& k) {
         for (const std::string& f : common)
             if (k == f) return true;
@@ -141,6 +142,10 @@ PendularFix::CommonSettings PendularFix::readArguments(StyleKeywords& dict, int 
             high = v;
         } else if (k == words.lowRegion) {
             low = v;
+        } else if (k == "outputEvery") {
+            // LAMMPS's readers (dump custom, compute reduce, variables, fix ave/atom) refuse
+            // steps that are not multiples of peratom_freq.
+            peratom_freq = static_cast<int>(one.getInt("fix." + k, 1, core::Range::atLeast(1)));
         } else {
             onFix(k, v, one);
         }
@@ -219,21 +224,37 @@ std::span<const double> PendularFix::values() const {
     return {value_, static_cast<std::size_t>(atom->nlocal + atom->nghost)};
 }
 
+bool PendularFix::outputsDue() const { return update->ntimestep % peratom_freq == 0; }
+
 bool PendularFix::countsPair(std::size_t k) const { return pairs_.countsPair(k, atom->nlocal); }
 
-void PendularFix::forwardToGhosts(double* perAtom) {
+void PendularFix::forwardToGhosts(double* perAtom, int width) {
     commArray_ = perAtom;
-    comm->forward_comm_fix(this, 1);
+    commWidth_ = width;
+    comm->forward_comm_fix(this, width);
     commArray_ = value_;
+    commWidth_ = 1;
 }
 
 int PendularFix::pack_forward_comm(int n, int* list, double* buf, int, int*) {
-    for (int m = 0; m < n; ++m) buf[m] = commArray_[list[m]];
-    return n;
+    const int w = commWidth_;
+    if (w == 1) {  // the passes' arrays, several times per step
+        for (int m = 0; m < n; ++m) buf[m] = commArray_[list[m]];
+        return n;
+    }
+    for (int m = 0; m < n; ++m)
+        for (int c = 0; c < w; ++c) buf[w * m + c] = commArray_[w * list[m] + c];
+    return w * n;
 }
 
 void PendularFix::unpack_forward_comm(int n, int first, double* buf) {
-    for (int m = 0; m < n; ++m) commArray_[first + m] = buf[m];
+    const int w = commWidth_;
+    if (w == 1) {
+        for (int m = 0; m < n; ++m) commArray_[first + m] = buf[m];
+        return;
+    }
+    for (int m = 0; m < n; ++m)
+        for (int c = 0; c < w; ++c) commArray_[w * (first + m) + c] = buf[w * m + c];
 }
 
 void PendularFix::grow_arrays(int nmax) {
@@ -245,6 +266,7 @@ void PendularFix::grow_arrays(int nmax) {
 }
 
 void PendularFix::copy_arrays(int i, int j, int) {
+    syncExtra();
     value_[j] = value_[i];
     for (int c = 0; c < outputColumns_; ++c) output_[j][c] = output_[i][c];
     copyExtra(i, j);
@@ -257,11 +279,13 @@ void PendularFix::set_arrays(int i) {
 }
 
 int PendularFix::pack_exchange(int i, double* buf) {
+    syncExtra();
     buf[0] = value_[i];
     return 1 + packExtra(i, buf + 1);
 }
 
 int PendularFix::unpack_exchange(int nlocal, double* buf) {
+    syncExtra();
     value_[nlocal] = buf[0];
     for (int c = 0; c < outputColumns_; ++c) output_[nlocal][c] = 0.0;
     const int n = unpackExtra(nlocal, buf + 1);
@@ -271,6 +295,7 @@ int PendularFix::unpack_exchange(int nlocal, double* buf) {
 }
 
 int PendularFix::pack_restart(int i, double* buf) {
+    syncExtra();
     // LAMMPS's convention: the first value is the count of values, itself included.
     buf[1] = value_[i];
     const int n = 2 + packExtra(i, buf + 2);
@@ -288,7 +313,10 @@ void PendularFix::unpack_restart(int nlocal, int nth) {
                                     " of this fix allows"));
 }
 
-int PendularFix::size_restart(int i) { return 2 + extraSize(i); }
+int PendularFix::size_restart(int i) {
+    syncExtra();
+    return 2 + extraSize(i);
+}
 
 int PendularFix::maxsize_restart() { return 2 + maxExtraSize(); }
 

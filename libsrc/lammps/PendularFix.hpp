@@ -56,8 +56,9 @@ public:
     int pack_forward_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) override;
     void unpack_forward_comm(int n, int first, double* buf) override;
 
-    /// Copies owners' values of a per-atom array (nlocal + nghost entries) into its ghosts.
-    void forwardToGhosts(double* perAtom);
+    /// Copies owners' values of a per-atom array (nlocal + nghost entries of width values each)
+    /// into its ghosts; width at most comm_forward.
+    void forwardToGhosts(double* perAtom, int width = 1);
 
     /// The fix of ID id and type F, for the computes; error->all naming the style (e.g.
     /// "compute pendular/liquid") unless it exists and is one.
@@ -119,6 +120,10 @@ protected:
     /// region (if >= 0), times scale(i). Fails if any is not finite (or negative, nonNegative).
     void setInitial(double value, const std::string& variable, int region, const std::string& what,
                     bool nonNegative, const std::function<double(int)>& scale);
+    /// Whether the per-atom outputs are to be filled at the end of this step: every
+    /// outputEvery steps (keyword, default 1; LAMMPS's peratom_freq), the only steps LAMMPS
+    /// lets a dump, compute or variable read them.
+    bool outputsDue() const;
     /// The atoms for a pass: positions, radii, value(), masses (may be empty).
     transfer::TransferParticles particles(std::span<const double> mass) const;
 
@@ -133,6 +138,10 @@ protected:
     virtual int maxExtraSize() const { return 0; }
     /// The limit unpackExtra enforces, for its message ("maxPartners = 32").
     virtual std::string extraLimit() const { return {}; }
+    /// Brings that state up to date before LAMMPS copies, packs or writes any atom's (the
+    /// liquid fix copies its pair state to the atoms only then); called by copy_arrays, the
+    /// exchange and the restart packing.
+    virtual void syncExtra() {}
 
     std::string style_;  // "pendular/liquid"
     int outputColumns_;
@@ -143,6 +152,7 @@ protected:
 
 private:
     double* commArray_ = nullptr;  // the array forward communication carries
+    int commWidth_ = 1;            // its values per atom
     int extraExchange_ = 0;
 };
 

@@ -6,8 +6,8 @@
 # restart, heat and liquid fixes on the same atoms.
 # Usage: lammpsTest.sh <bin dir> <case> [ranks]
 #   case: chain-A-5, chain-C-20, ... | conservation-C | conservation-B2 | ranks-C |
-#         collision-B2 | collision-C | bridgeForce-willett | restart-C | badInput |
-#         heatChain-10 | heatConservation | heatWithLiquid | heatRestart
+#         collision-B2 | collision-C | bridgeForce-willett | forceCollision-willett |
+#         outputEvery-C | restart-C | badInput | heatChain-10 | heatConservation | heatWithLiquid | heatRestart
 set -euo pipefail
 bin=$1 case=$2 np=${3:-1}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -147,16 +147,114 @@ bridgeForce-*)
     # spheres on one rank or on two (the bridge then joins atoms of two ranks, each rank adds
     # the force to its own atom): equal and opposite, so the momentum stays what it was to
     # 1e-12 relative at every step, while the bridge exists and after it ruptured.
+    # pitois: willett and pitois together (the viscous law's predicted velocities need the ghost
+    # atom's half kick on 2 ranks).
     law=${case#bridgeForce-}
+    laws="bridgeForce $law"
+    [ "$law" = pitois ] && laws="bridgeForce willett viscousForce pitois"
     run collision.in -var kn 382.44779337466775 -var etan 6.707864858475793e-4 \
         -var dt 1.285026936634335e-6 -var steps 234 \
-        -var keys "model C epsilon 1e-3 referenceTime 5.14e-5 bridgeForce $law surfaceTension 0.02" ||
+        -var keys "model C epsilon 1e-3 referenceTime 5.14e-5 $laws surfaceTension 0.02" ||
         { cat log.out; fail "pendular-lammps failed"; }
     thermoRows | awk 'NR == 1 { p0 = $4 } { d = $4 - p0; if (d < 0) d = -d; if (d > m) m = d
                                              if ($2 > 0) bridged++ }
         END { printf "momentum drift %.3e relative over %d steps, %d of them bridged\n",
               m / p0, NR, bridged; exit !(NR > 200 && bridged > 50 && m <= 1e-12 * p0) }' ||
         fail "bridge forces changed the momentum (or no bridge formed)"
+    # compute pressure includes the bridge forces: its virial (pair and fixes) is sum x_i.f_i/(3V)
+    # of the atoms' total forces at every step (a box that is not periodic, forces summing to
+    # zero), to round-off; and differs from the pair's alone on the steps bridged out of contact.
+    thermoRows | awk '{ d = $7 - $9; if (d < 0) d = -d; if (d > m) m = d
+                        a = $9 < 0 ? -$9 : $9; if (a > top) top = a
+                        if ($5 < 0 && $2 > 0 && $7 != 0 && $8 == 0) apart++ }
+        END { printf "virial pressure = sum x.f/(3V) within %.3e Pa (largest %.3e Pa); %d steps " \
+                     "with a bridge force only\n", m, top, apart
+              exit !(top > 0 && m <= 1e-12 * top && apart > 20) }' ||
+        fail "compute pressure does not include the bridge forces"
+    ;;
+forceCollision-*)
+    # The wet-dry collision with a capillary law, against binaryCollision on the same contact law,
+    # time step and t_ref, with the law off ("none") and on. Both apply the same bridge force to
+    # the same state (V_b, separation; checked by instrumenting both, docs/lammps.md), but their
+    # contact dashpots differ: pendular's takes end-of-step predicted velocities (docs/physics.md
+    # §13, decision 3), LAMMPS's gran/hooke the half-step ones, which moves the overlap by ~1e-7 m
+    # over a contact. Without the law that leaves the parting velocities dv_0 apart. With it the
+    # zero crossing of the overlap may fall one step later in one code, which then applies one
+    # more step of the unclipped dashpot's pull (-eta_n v_n at delta -> 0, decision 2): at most
+    # eta_n v dt/m_eff more. So: V_b agrees at every step both are bridged (1e-12 L_p,0); the
+    # last contact steps differ by at most one; |dv| <= dv_0 + eta_n v dt/m_eff; and if they
+    # differ, with the impulse of binaryCollision's extra contact step removed, |dv| <= dv_0.
+    # pitois: willett and pitois together; the fix gives the viscous law pendular's predicted
+    # velocities (decision 3), without which |dv| was 3.0e-3, twice the bound.
+    law=${case#forceCollision-}
+    laws="bridgeForce $law"
+    [ "$law" = pitois ] && laws="bridgeForce willett viscousForce pitois"
+    cp -r "$here/../../tutorials/binaryCollision/modelsB2vsC/"{system,constant} .
+    value() { sed -n "s/.*\"$1\": \([^,}]*\).*/\1/p" "$2" | head -1; }
+    for f in none "$law"; do
+        if [ "$f" = none ]; then keys="bridgeForce none"; else keys=$laws; fi
+        set -- $keys
+        sets=(--set "liquid.$1=$2")
+        [ $# -gt 2 ] && sets+=(--set "liquid.$3=$4")
+        "$bin/binaryCollision" --case . --set collision.film1=0 --set liquid.model=C "${sets[@]}" \
+            --set liquid.surfaceTension=0.02 > binaryCollision.log 2>&1 ||
+            { cat binaryCollision.log; fail "binaryCollision failed"; }
+        cp postProcessing/summary.json "summary.$f"
+        # step overlap force vn bridge/L_p,0
+        awk -F, 'NR > 1 { print NR - 1, $3, $4, $5, $7 }' postProcessing/series.csv > "pendular.$f"
+        s=summary.$f
+        run collision.in -var kn "$(value kn "$s")" -var etan "$(value etan "$s")" \
+            -var dt "$(value dt "$s")" -var steps "$(value steps "$s")" -var keys \
+            "model C epsilon 1e-3 referenceTime $(value referenceTime "$s") $keys surfaceTension 0.02" ||
+            { cat log.out; fail "pendular-lammps failed"; }
+        thermoRows | awk '{ print $1, $5, $6, $2 }' > "lammps.$f"  # step overlap vn bridge/L_p,0
+    done
+    s=summary.$law
+    awk -v etan="$(value etan "$s")" -v dt="$(value dt "$s")" -v law="$law" '
+        FILENAME ~ /^pendular/ { k = (FILENAME ~ /none$/) ? "d" : "w"; P[k, $1] = $5; Po[k, $1] = $2
+                                 Pf[k, $1] = $3; Pv[k] = $4; if ($2 > 0) Pc[k] = $1; next }
+        { k = (FILENAME ~ /none$/) ? "d" : "w"; L[k, $1] = $4; Lv[k] = $3; if ($2 > 0) Lc[k] = $1
+          if (k == "w" && $4 > 0 && P[k, $1] > 0) { n++; e = $4 - P[k, $1]; if (e < 0) e = -e
+                                                   if (e > m) m = e } }
+        END {
+            meff = 1000 * atan2(0, -1) / 12 * 1e-9      # rho pi d^3 / 12
+            dv0 = Lv["d"] - Pv["d"]; if (dv0 < 0) dv0 = -dv0
+            dv = Lv["w"] - Pv["w"]; adv = dv < 0 ? -dv : dv
+            bound = dv0 + etan * Pv["w"] * dt / meff
+            corr = Pv["w"]; for (t = Lc["w"] + 1; t <= Pc["w"]; t++) corr -= Pf["w", t] * dt / meff
+            dc = Lv["w"] - corr; if (dc < 0) dc = -dc
+            printf "%s: V_b agrees within %.3e L_p,0 over %d bridged steps; last contact step " \
+                   "%d (LAMMPS) %d (binaryCollision); parting v_n %.6f and %.6f (%.3e apart; " \
+                   "without the law %.6f and %.6f, dv_0 = %.3e; bound %.3e); without the extra " \
+                   "contact step %.3e\n", law, m, n, Lc["w"], Pc["w"], Lv["w"], Pv["w"], adv,
+                   Lv["d"], Pv["d"], dv0, bound, dc
+            dcs = Pc["w"] - Lc["w"]; if (dcs < 0) dcs = -dcs
+            exit !(n > 50 && m <= 1e-12 && Lc["d"] == Pc["d"] && dcs <= 1 && adv <= bound &&
+                   (dcs == 0 || dc <= dv0) && Lv["d"] - Lv["w"] > 10 * dv0)
+        }' pendular.none pendular."$law" lammps.none lammps."$law" ||
+        fail "the collision with $law differs from binaryCollision's beyond the dashpots' difference"
+    ;;
+outputEvery-*)
+    # outputEvery N fills the per-atom outputs only every N steps (peratom_freq): a dump every 5
+    # steps of the sheared bed with outputEvery 5 is byte for byte the dump of outputEvery 1
+    # (every snapshot, so the outputs were filled at each of those steps), and a dump every 3
+    # steps is refused by LAMMPS.
+    model=${case#outputEvery-}
+    keys="model $model epsilon 1e-3 Gamma 0.1 shearRate 250"
+    res="wetRegion wet dryRegion dry"
+    for every in 1 5; do
+        run shear.in -var keys "$keys" -var res "$res outputEvery $every" -var steps 200 \
+            -var atoms 5 -var final no -var tag every$every ||
+            { cat log.out; fail "pendular-lammps failed with outputEvery $every"; }
+    done
+    snapshots=$(grep -c 'ITEM: TIMESTEP' every5.atoms)
+    [ "$snapshots" = 41 ] || fail "$snapshots snapshots, expected 41"
+    cmp every1.atoms every5.atoms || fail "the outputs of outputEvery 5 differ from outputEvery 1"
+    echo "outputEvery 5: $snapshots snapshots identical to outputEvery 1"
+    if run shear.in -var keys "$keys" -var res "$res outputEvery 5" -var steps 20 -var atoms 3 \
+        -var final no -var tag every3; then fail "a dump every 3 steps of outputEvery 5 ran"; fi
+    grep -q 'Dump custom and fix not computed at compatible times' log.out ||
+        { cat log.out; fail "a dump every 3 steps of outputEvery 5: not LAMMPS's refusal"; }
     ;;
 restart-*)
     model=${case#restart-}
@@ -198,6 +296,24 @@ heatChain-*)
         NR > 1 { e = 1 - ($1 - 1) / (n - 1); d = $3 - e; if (d < 0) d = -d; if (d > m) m = d }
         END { printf "linear profile within %.3e\n", m; exit !(NR == n + 1 && m <= 0.01) }' ||
         fail "the profile is not linear"
+    # compute pendular/heat region: the inner N-2 atoms and the N-2 contacts whose midpoints lie
+    # in the region. In the steady state every contact carries the same Q, so the region's
+    # q_y = (N-2) Q s/((N-2) d^3) is N/(N-1) times the whole chain's (N-1) Q s/(N d^3); Z_c =
+    # 2 (N-2)/(N-2) = 2 (the chain's 2 (N-1)/N); the mean theta of the inner atoms is 1/2 by
+    # the profile's symmetry; the extremes stay the whole group's (the reservoirs' 0 and 1).
+    # 1e-5: the longest chain (20) is 1.4e-7 from its steady state after these steps; without
+    # the region the ratio would be 1 and Z_c 2 (N-1)/N.
+    region=$(grep '^REGION' log.out) || { cat log.out; fail "no REGION line"; }
+    echo "$region"
+    read -r _ _ qr _ qa _ zr _ mr _ lo _ hi <<< "$region"
+    awk -v qr="$qr" -v qa="$qa" -v zr="$zr" -v mr="$mr" -v lo="$lo" -v hi="$hi" -v n="$n" '
+        function abs(v) { return v < 0 ? -v : v }
+        BEGIN { ratio = qr / qa; e = n / (n - 1)
+                printf "region: q_y/q_y(all) = %.12g (expected %.12g), Z_c = %.17g, mean theta %.12g\n",
+                       ratio, e, zr, mr
+                exit !(abs(ratio - e) <= 1e-5 * e && abs(zr - 2) <= 1e-12 && abs(mr - 0.5) <= 1e-5 &&
+                       lo == 0 && hi == 1) }' ||
+        fail "compute pendular/heat region does not average over the region's atoms and pairs"
     ;;
 heatConservation)
     # Energy: sum m c_p theta T_ref plus the removed minus the injected heat stays the initial
@@ -282,6 +398,8 @@ notGranular|-var pair "zero 1e-3"|requires a granular pair style
 forceWithoutBridges|-var fixargs "model A epsilon 1e-3 referenceTime 1e-3 bridgeForce willett surfaceTension 0.02"|bridgeForce willett needs a liquid model with bridges
 unknownLaw|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce glue"|bridgeForce glue is not valid (allowed: none, willett, rabinovich)
 noSurfaceTension|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett"|bridgeForce willett needs the liquid's surface tension
+outputEveryZero|-var fixargs "model A epsilon 1e-3 outputEvery 0"|fix pendular/liquid: outputEvery 0 is out of range (allowed: 1 <= value)
+heatOutputEvery|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1 outputEvery 2.5"|fix pendular/heat: outputEvery 2.5 is not an integer
 computeWithoutFix|-var computefix nofix|compute pendular/liquid: fix ID nofix does not exist
 heatRange|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity -1"|ERROR: fix pendular/heat: conductivity -1 is out of range (allowed: 0 < value)
 heatCapacity|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1 heatCapacity 0"|heatCapacity 0 is out of range (allowed: 0 < value)
@@ -302,6 +420,12 @@ heatComputeOnLiquid|-var computestyle pendular/heat|compute pendular/heat: fix l
 heatComputeWithoutFix|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var computefix nofix|compute pendular/heat: fix ID nofix does not exist
 computeNoRegion|-var computefix "liq region nowhere volume 1e-9"|compute pendular/liquid: region nowhere does not exist
 computeRegionNoVolume|-var computefix "liq region box"|compute pendular/liquid: region box needs the keyword volume
+heatComputeNoRegion|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var computefix "liq region nowhere volume 1e-9"|compute pendular/heat: region nowhere does not exist
+heatComputeRegionNoVolume|-var fixstyle pendular/heat -var computestyle pendular/heat -var fixargs "conductivity 1" -var computefix "liq region box"|compute pendular/heat: region box needs the keyword volume
+viscousUnresolved|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 viscousForce pitois viscosity 1"|viscosity 1 is not resolved by timestep 1e-06: the Pitois force (viscousForce pitois) is a dashpot 6 pi mu_l R\*^2/s, largest at s = viscousMinSeparation r_eff = 0.001 r_eff, and one step changes the relative velocity of two atoms of diameter 0.001 m by 9 mu_l dt/(c_min rho d^2) = 9 (allowed: <= 0.1
+viscousDerived|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 viscousForce pitois surfaceTension 0.02"|surfaceTension 0.02 derives viscosity = .* Pa s by Eq. 21 (with referenceTime), which is not resolved by timestep 1e-06
+capillaryUnresolved|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett surfaceTension 40"|surfaceTension 40 pulls atoms deeper into contact than the contact resolves: the pair style's spring (gran/hooke, kn = 1000 N/m) balances a bridge's force F_cap = 2 pi sigma_l r_eff at the overlap F_cap/(k_n d) = pi sigma_l/k_n = 0.126 d (allowed: <= 0.1 d: surfaceTension <= 31.8 N/m at this kn, or kn >= 1257 N/m)
+capillaryDerived|-var fixargs "model C epsilon 1e-3 referenceTime 1e-3 bridgeForce willett viscosity 100"|viscosity 100 derives surfaceTension = 50 N/m by Eq. 21 (with referenceTime), which pulls atoms deeper into contact than the contact resolves
 CASES
     [ "$status" = 0 ] || fail "some bad inputs were not refused as they should be"
     ;;
