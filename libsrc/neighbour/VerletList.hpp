@@ -142,6 +142,18 @@ private:
         std::vector<std::uint32_t> offsets, neighbours;
         std::vector<PairHistory> history;
     } carry_;
+    // The steps of build(), in order (see VerletList.cpp).
+    void carryStatefulHistories(std::size_t oldN);
+    std::vector<std::uint32_t> oldIndexOfNew(const core::Particles& p) const;
+    std::vector<std::vector<std::uint32_t>> collectRows(const core::Particles& p,
+                                                        const core::LeesEdwardsBox& box,
+                                                        double range, int nthreads,
+                                                        double perParticle);
+    void matchHistories(std::vector<std::vector<std::uint32_t>>& blockRows, std::size_t n,
+                        int nthreads, bool sameOrder, const std::vector<std::uint32_t>& oldOfNew,
+                        std::vector<std::uint8_t>& matched);
+    void keepBridgedPairs(const core::Particles& p, const std::vector<std::uint8_t>& matched);
+    void recordBuild(const core::Particles& p, double time, double range, int nthreads);
     void deriveIndexes();
 };
 
