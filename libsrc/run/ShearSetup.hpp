@@ -28,7 +28,8 @@ struct ShearSetup {
     double innerSkinInDiameters = defaultInnerSkin;
     /// The size distribution of the bed, d_p its number mean; empty: equal spheres of d_p.
     std::optional<setup::SizeDistribution> sizes = std::nullopt;
-    static constexpr double defaultInnerSkin = 0.03;  // docs/performance.md, seventh round
+    // docs/performance.md, "An inner list for the screening".
+    static constexpr double defaultInnerSkin = 0.03;
 
     /// Integration settings of the run (Δt = t_c/N_tc, skin, sorting, threads).
     solver::DemSettings settings(const ParticleParameters& params) const;

@@ -24,7 +24,7 @@
 // With --lammps DIR each case's state after the warm-up is also written as a LAMMPS data file
 // DIR/<case>.data with the matching parameters in DIR/<case>.vars, so that
 // utilities/benchmarkShear/lammpsShear.in runs the same particles with LAMMPS
-// (docs/performance.md "LAMMPS on the same host").
+// (docs/performance.md "Against LAMMPS").
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -117,7 +117,7 @@ void resetPeakRss() {
 /// (ping-pong on one atomic), or a negative value if 100 ms did not suffice (e.g. both threads
 /// on one CPU). The first trips, which include waking the threads, are not timed. On a virtual
 /// machine this moves by 5× when the hypervisor places the vCPUs on near or far cores, and the
-/// 2-thread figures with it (docs/performance.md, fifth round).
+/// 2-thread figures with it (docs/performance.md, "Threads (OpenMP)").
 double threadRoundTripNs() {
     constexpr int untimed = 1000, trips = 5000;
     alignas(64) std::atomic<int> flag{0};
