@@ -147,6 +147,28 @@ void checkDefault(const std::string& key, double defaultValue, const Range& rang
     }
 }
 
+// The value of a key table default that a reader's default can be compared with: the whole
+// text, or its first word when only a remark in parentheses follows ("0 (none)"); empty when the
+// default is not one value of the key's kind (required, derived, or depending on other keys).
+std::string plainDefault(const KeySpec& spec) {
+    const std::string& t = spec.defaultText;
+    const auto space = t.find(' ');
+    const bool remarkOnly = space != std::string::npos && t.compare(space, 2, " (") == 0 &&
+                            t.back() == ')' &&
+                            t.find_first_of(";(", space + 2) == std::string::npos;
+    const std::string v = space == std::string::npos ? t : remarkOnly ? t.substr(0, space) : "";
+    switch (spec.kind) {
+        case KeySpec::Kind::real:
+        case KeySpec::Kind::integer:
+            return parseReal(v) ? v : "";
+        case KeySpec::Kind::boolean:
+            return parseBool(v) ? v : "";
+        case KeySpec::Kind::word:
+            return std::find(spec.words.begin(), spec.words.end(), v) != spec.words.end() ? v : "";
+        default:
+            return "";
+    }
+}
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -323,6 +345,7 @@ double CaseDictionary::getReal(const std::string& key, double defaultValue,
                                const Range& range) const {
     checkDefault(key, defaultValue, range);
     noteTableRange(key, KeySpec::Kind::real, range);
+    noteTableDefault(key, formatNumber(defaultValue));
     const Entry* e = find(key);
     const double v = e ? parseRealEntry(key, *e, range) : defaultValue;
     recordUse(key, e, formatNumber(v));
@@ -385,6 +408,7 @@ std::vector<double> CaseDictionary::getRealList(const std::string& key, const Ra
 long CaseDictionary::getInt(const std::string& key, long defaultValue, const Range& range) const {
     checkDefault(key, static_cast<double>(defaultValue), range);
     noteTableRange(key, KeySpec::Kind::integer, range);
+    noteTableDefault(key, std::to_string(defaultValue));
     const Entry* e = find(key);
     const long v = e ? parseIntEntry(key, *e, range) : defaultValue;
     recordUse(key, e, std::to_string(v));
@@ -414,6 +438,7 @@ bool CaseDictionary::parseBoolEntry(const std::string& key, const Entry& e) cons
 
 bool CaseDictionary::getBool(const std::string& key, bool defaultValue) const {
     noteTableKind(key, KeySpec::Kind::boolean);
+    noteTableDefault(key, defaultValue ? "true" : "false");
     const Entry* e = find(key);
     const bool v = e ? parseBoolEntry(key, *e) : defaultValue;
     recordUse(key, e, v ? "true" : "false");
@@ -433,6 +458,7 @@ std::string CaseDictionary::getWord(const std::string& key, const std::string& d
                                " is not one of its allowed words (" + join(allowed) + ")");
     }
     noteTableWords(key, allowed);
+    noteTableDefault(key, defaultValue);
     const Entry* e = find(key);
     if (e) checkWordEntry(key, *e, allowed);
     const std::string v = e ? e->value : defaultValue;
@@ -494,6 +520,19 @@ void CaseDictionary::noteTableWords(const std::string& key,
             tableMismatches_.insert(key + " allows the word '" + w +
                                     "', which the key table lacks");
     }
+}
+
+void CaseDictionary::noteTableDefault(const std::string& key, const std::string& fallback) const {
+    const KeySpec* spec = KeyTable::find(key);
+    if (!spec) return;
+    const std::string plain = plainDefault(*spec);
+    if (plain.empty()) return;
+    const auto a = parseReal(plain), b = parseReal(fallback);
+    const auto p = parseBool(plain), q = parseBool(fallback);
+    const bool same = a && b ? *a == *b : p && q ? *p == *q : plain == fallback;
+    if (!same)
+        tableMismatches_.insert(key + " is read with the default " + fallback +
+                                ", the key table's (and docs/cases.md's) is " + plain);
 }
 
 void CaseDictionary::checkKeyTable() const {

@@ -82,7 +82,8 @@ public:
     void checkAllUsed(const std::map<std::string, std::string>& sectionHints = {}) const;
 
     /// Throws std::logic_error if a key read (or marked, or asked about) is not in KeyTable, is
-    /// read as another kind, or with a range or words that are not inside the table's: the
+    /// read as another kind, with a range or words that are not inside the table's, or with a
+    /// default other than the table's (where that is one plain value): the
     /// applications call it after reading, so that a key without a table row fails every test
     /// that runs them.
     void checkKeyTable() const;
@@ -143,6 +144,8 @@ private:
     const KeySpec* noteTableKind(const std::string& key, KeySpec::Kind kind) const;
     void noteTableRange(const std::string& key, KeySpec::Kind kind, const Range& range) const;
     void noteTableWords(const std::string& key, const std::vector<std::string>& allowed) const;
+    /// Notes a mismatch when the table's default is one plain value and the reader's differs.
+    void noteTableDefault(const std::string& key, const std::string& fallback) const;
     [[noreturn]] void fail(const std::string& key, const Entry& e, const std::string& why) const;
 
     void recordUse(const std::string& key, const Entry* e, std::string canonical) const;

@@ -31,7 +31,9 @@ struct KeySpec {
     core::Range range;
     /// word: the allowed words; real: words allowed instead of a number (run.endStrain = auto).
     std::vector<std::string> words;
-    std::string defaultText;  ///< the default as docs/cases.md gives it, or "required"
+    /// The default as docs/cases.md gives it (KeyTableTest compares them), or "required"; where it
+    /// is one plain value, CaseDictionary::checkKeyTable refuses a reader with another default.
+    std::string defaultText;
 
     bool readBy(App app) const { return (apps & app) != 0; }
 };

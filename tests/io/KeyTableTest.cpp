@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <set>
@@ -38,17 +40,23 @@ unsigned appOfAbbreviation(const std::string& a) {
     return 0;
 }
 
-// The keys of docs/cases.md's tables of system/controlDict and constant/*, with the bits of
-// the applications that read them: the ✓ (or any text) in the SL, SH, SB, BC columns; in a
-// table without them, the applications named in its heading, unless the "used by" cell names
-// some by their abbreviations, as "(SL, BC)" or "SL; SB random bed".
-std::map<std::string, unsigned> documentedKeys() {
+// A key of docs/cases.md's tables of system/controlDict and constant/*: the bits of the
+// applications that read it (the ✓ (or any text) in the SL, SH, SB, BC columns; in a table
+// without them, the applications named in its heading, unless the "used by" cell names some by
+// their abbreviations, as "(SL, BC)" or "SL; SB random bed"), and its default cell without the
+// backticks.
+struct DocumentedKey {
+    unsigned apps = 0;
+    std::string defaultText;
+};
+
+std::map<std::string, DocumentedKey> documentedKeys() {
     std::ifstream in(std::string(PENDULAR_SOURCE_DIR) + "/docs/cases.md");
     EXPECT_TRUE(in) << "docs/cases.md";
     const std::regex heading(R"(^### `\[(\w+)\]`(.*)$)");
     const std::regex listed(R"(\(((SL|SH|SB|BC)(, (SL|SH|SB|BC))*)\))");
     const std::regex leading(R"(^(SL|SH|SB|BC); (SL|SH|SB|BC)\b)");
-    std::map<std::string, unsigned> keys;
+    std::map<std::string, DocumentedKey> keys;
     std::string line, section;
     unsigned headingApps = 0;
     std::vector<std::string> columns;
@@ -69,8 +77,12 @@ std::map<std::string, unsigned> documentedKeys() {
             const auto row = cells(line);
             const std::string name = row[0].substr(1, row[0].size() - 2);
             unsigned apps = 0;
+            std::string defaultText;
             for (std::size_t c = 1; c < columns.size() && c < row.size(); ++c) {
-                if (columns[c] == "used by") {
+                if (columns[c] == "default") {
+                    std::remove_copy(row[c].begin(), row[c].end(), std::back_inserter(defaultText),
+                                     '`');
+                } else if (columns[c] == "used by") {
                     const std::string usedBy = row[c];
                     std::string found;
                     if (std::regex_search(usedBy, m, listed))
@@ -83,7 +95,7 @@ std::map<std::string, unsigned> documentedKeys() {
                     apps |= appOfAbbreviation(columns[c]);
                 }
             }
-            keys[section + "." + name] = apps != 0 ? apps : headingApps;
+            keys[section + "." + name] = {apps != 0 ? apps : headingApps, defaultText};
         } else if (line.empty()) {
             columns.clear();
         }
@@ -109,11 +121,26 @@ TEST(KeyTable, DocsListExactlyItsKeysWithTheSameApplications) {
             ADD_FAILURE() << spec.key << " is in io/KeyTable.cpp but not in docs/cases.md";
             continue;
         }
-        EXPECT_EQ(appsText(it->second), appsText(spec.apps))
+        EXPECT_EQ(appsText(it->second.apps), appsText(spec.apps))
             << spec.key << ": applications in docs/cases.md vs io/KeyTable.cpp";
     }
-    for (const auto& [key, apps] : documented)
+    for (const auto& [key, doc] : documented)
         EXPECT_TRUE(inTable.count(key)) << key << " is in docs/cases.md but not in io/KeyTable.cpp";
+}
+
+// Defaults live in the key table: docs/cases.md's default column says the same, and the
+// readers' defaults are compared with it by checkKeyTable (the next tests and every run).
+TEST(KeyTable, DocsGiveTheTableDefaults) {
+    const auto documented = documentedKeys();
+    std::size_t compared = 0;
+    for (const auto& spec : KeyTable::all()) {
+        const auto it = documented.find(spec.key);
+        if (it == documented.end()) continue;  // reported by the test above
+        EXPECT_EQ(it->second.defaultText, spec.defaultText)
+            << spec.key << ": default in docs/cases.md vs io/KeyTable.cpp";
+        ++compared;
+    }
+    EXPECT_EQ(compared, KeyTable::all().size());
 }
 
 TEST(KeyTable, RowsAreConsistent) {
@@ -203,6 +230,31 @@ TEST(KeyTable, ReadersThatDisagreeWithTheTableAreProgrammingErrors) {
                     d.getWord("liquid.model", "none", {"none", "D"});
                 }),
                 HasSubstr("allows the word 'D'"));
+    // A default other than the table's plain value; defaults that depend on other keys or on
+    // the application ("endStrain/2; 0 with auto") are not compared.
+    EXPECT_THAT(mismatch([](const CaseDictionary& d) {
+                    d.getReal("run.maxStrain", 30.0, Range::positive());
+                }),
+                HasSubstr("run.maxStrain is read with the default 30, the key table's (and "
+                          "docs/cases.md's) is 20"));
+    EXPECT_THAT(mismatch([](const CaseDictionary& d) {
+                    d.getReal("write.vtkInterval", 0.5, Range::nonNegative());
+                }),
+                HasSubstr("write.vtkInterval is read with the default 0.5"));
+    EXPECT_THAT(
+        mismatch([](const CaseDictionary& d) { d.getInt("run.seed", 2, Range::nonNegative()); }),
+        HasSubstr("run.seed is read with the default 2"));
+    EXPECT_THAT(mismatch([](const CaseDictionary& d) {
+                    d.getWord("liquid.bridgeForce", "willett", {"none", "willett"});
+                }),
+                HasSubstr("liquid.bridgeForce is read with the default willett"));
+    EXPECT_EQ(mismatch([](const CaseDictionary& d) {
+                  d.getReal("write.vtkInterval", 0.0, Range::nonNegative());
+                  d.getInt("run.seed", 1, Range::nonNegative());
+                  d.getWord("liquid.bridgeForce", "none", {"none", "willett"});
+                  d.getReal("run.averageFromStrain", 7.0, Range::nonNegative());
+              }),
+              "");
 }
 
 TEST(Range, Within) {
