@@ -42,9 +42,9 @@ namespace pendular::transfer {
 ///     (Heun: the mean of two forward-Euler stages), which keeps every film and bridge non-negative
 ///     (and model A within the range of its inputs) because each Euler stage does at τ λ_max <= 1,
 ///     and conserves liquid to round-off because every pair exchange is antisymmetric (C: what the
-///     films lose the bridge gains). Stage rates are computed for all pairs from one state; each
-///     film then adds the changes of its pairs in a fixed order (its row of the list, then its
-///     column), so the result is deterministic.
+///     films lose the bridge gains). Each stage is one serial pass over the exchanging pairs in
+///     list order that adds each pair's change to both films, so the result is the same for
+///     every thread count.
 ///  3. PairHistory::rateI/rateJ = volume actually moved into i / j by this pair over the step
 ///     (events included) / Δt [m³/s] (docs/physics.md §6); PairHistory::transferContact = (δ > 0).
 /// Model `none` only clears the rates.
@@ -63,13 +63,10 @@ namespace pendular::transfer {
 /// state on both (as the pass leaves it). Statistics count a rank's own pairs (a pair with a
 /// ghost on each of its two ranks).
 ///
-/// Speed: candidate pairs are classified in one pass (on up to list.threads() threads), and
-/// events and exchange then run over compact lists. The candidates are every listed pair, or
-/// the force loop's near pairs and the pairs this pass tracks, or, when the near pairs include
-/// the solver's held pairs and apply() is given their flags (solver::DemSolver::heldPairs(),
-/// which it then keeps: 1 for every pair it tracks), the near pairs alone, with the distances
-/// the force loop computed: the force pass screens, this pass only classifies. Every choice
-/// gives the same result bit for bit. How and why: docs/performance.md, "Liquid pass".
+/// Speed: the candidates are classified in one pass, events and exchange run over compact
+/// lists; the candidates may be every listed pair, or the force loop's near pairs (with the
+/// solver's held pairs and distances: the force pass screens, this pass only classifies), with
+/// the same result bit for bit. How and why: docs/performance.md, "Liquid pass".
 class LiquidTransfer {
 public:
     /// Candidate pairs per thread of the classification (PassThreads; default 5 000).
