@@ -64,9 +64,10 @@ namespace pendular::transfer {
 /// ghost on each of its two ranks).
 ///
 /// Speed: the candidates are classified in one pass, events and exchange run over compact
-/// lists; the candidates may be every listed pair, or the force loop's near pairs (with the
-/// solver's held pairs and distances: the force pass screens, this pass only classifies), with
-/// the same result bit for bit. How and why: docs/performance.md, "Liquid pass".
+/// lists. The candidates are every listed pair, or the force loop's near pairs and the pairs
+/// this pass tracks, or, given the solver's held-pair flags (which apply() then keeps: 1 for
+/// every pair it tracks), the near pairs alone with the force loop's distances; every choice
+/// gives the same result bit for bit. How and why: docs/performance.md, "Liquid pass".
 class LiquidTransfer {
 public:
     /// Candidate pairs per thread of the classification (PassThreads; default 5 000).
