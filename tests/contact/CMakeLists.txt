@@ -6,4 +6,5 @@ pendular_add_test_binary(contactTests
     ContactParametersTest.cpp
     HertzMindlinTest.cpp
     LinearSpringDashpotTest.cpp
+    TangentialResetTest.cpp
   LIBS pendular::pendular)
