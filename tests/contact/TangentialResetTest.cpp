@@ -66,10 +66,13 @@ Impact impact(double vt0, double vn0, Reset reset) {
     s.vx = vt0;
     s.vy = -vn0;
     double slidImpulse = 0.0;
-    for (int step = 0; step < 100000; ++step) {
+    const auto halfKick = [&s] {
         s.vx += 0.5 * dt * s.fx / mass;
         s.vy += 0.5 * dt * s.fy / mass;
         s.wz += 0.5 * dt * s.tz / inertia;
+    };
+    for (int step = 0; step < 100000; ++step) {
+        halfKick();
         s.x += dt * s.vx;
         s.y += dt * s.vy;
         if (s.y >= radius) {
@@ -84,9 +87,7 @@ Impact impact(double vt0, double vn0, Reset reset) {
         s.fy = f.fy;
         s.tz = f.tiz;
         slidImpulse += friction * std::abs(f.normalForce) * dt;
-        s.vx += 0.5 * dt * s.fx / mass;
-        s.vy += 0.5 * dt * s.fy / mass;
-        s.wz += 0.5 * dt * s.tz / inertia;
+        halfKick();
     }
     // Contact point −r e_y: v_cp = v_x + r ω_z.
     return {s.vy / vn0, -(s.vx + radius * s.wz) / vt0, slidImpulse};
