@@ -6,6 +6,7 @@ pendular_add_test_binary(contactTests
     ContactParametersTest.cpp
     HertzMindlinTest.cpp
     LinearSpringDashpotTest.cpp
+    TangentialResetTest.cpp
   LIBS pendular::pendular)
 # The test-only third law, in a binary of its own: it runs through the solver's pair loop,
 # instantiated in ThirdContactLawTest.cpp with the flags and instruction set of libsrc/solver.
