@@ -308,7 +308,7 @@ void BinaryCollisionRun::execute() {
     const double vnFinal = vrel.dot(n);
 
     // Theory of the contact model: Eqs. 5–7 for the linear spring; for hertzMindlin e_n itself
-    // and Hertz's t_c at the impact speed, lengthened by the damping (HertzMindlin).
+    // and Hertz's t_c at the impact speed, lengthened by the damping (the law's collision theory).
     const double contactTimeTheory = contactDuration();
     const double restitutionTheory = params_.collisionTheory(velocity_).restitution;
     nlohmann::json summary = {

@@ -7,10 +7,10 @@ namespace pendular::solver {
 
 /// Touching pairs of the pair loop gathered into columns (one double per pair and quantity) so
 /// that the contact law is evaluated for several pairs at once in SIMD lanes, without a branch
-/// per pair. The law is the model's own kernel (contact::LinearSpringDashpot::Kernel, Eqs. 2–4, or
-/// contact::HertzMindlin::Kernel, on contact::ContactLane components), the code the model's
-/// force() runs on one pair; tests/solver (ContactBatchTest) checks the two against each other
-/// for sticking, sliding, fresh and rotating contacts. Why columns, not a call per pair:
+/// per pair. The law is the model's own kernel (each law's Kernel, e.g.
+/// contact::LinearSpringDashpot::Kernel, Eqs. 2–4, on contact::ContactLane components), the code
+/// the model's force() runs on one pair; tests/solver (ContactBatchTest) checks the two against
+/// each other for sticking, sliding, fresh and rotating contacts. Why columns, not a call per pair:
 /// docs/performance.md, "Solver" and "Pair loop in batches".
 ///
 /// Units: SI, as in the contact models. Usage: fill the input columns of pairs 0..n−1,

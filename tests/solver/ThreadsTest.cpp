@@ -209,7 +209,7 @@ TEST(Threads, LiquidPassOnNearPairsEqualsScreeningEveryPair) {
     using Rules = transfer::BridgeRules;
     // The default rules, and both other ones (the pairs tracked differ with filmContact).
     for (const Rules rules :
-         {Rules{}, Rules{Rules::Lifetime::filmContact, Rules::Sharing::sharedAmongBridges}}) {
+         {Rules{}, Rules{Rules::Lifetime::filmContact, Rules::Sharing::sharedAmongBridges, {}}}) {
         auto c = liquidModel().coefficients();
         c.rules = rules;
         const transfer::ModelC model(c);
