@@ -12,6 +12,7 @@
 #include <limits>
 #include <unordered_set>
 
+#include "core/CompensatedSum.hpp"
 #include "lammps/FixPendularLiquid.hpp"
 
 namespace pendular::lammps {
@@ -43,6 +44,7 @@ void ComputePendularLiquid::compute_vector() {
     // Local sums: films, bridges, N_p, contacts, bridges holding liquid, bridges to atoms of
     // other ranks, q_cond, q_conv.
     double s[13] = {};
+    core::CompensatedSum films, bridges;  // s[0] and s[1]: the books' totals, compensated
     std::unordered_set<tagint> owned;
     for (int i = 0; i < nlocal; ++i) owned.insert(atom->tag[i]);
     double minimum[2] = {std::numeric_limits<double>::infinity(),
@@ -50,7 +52,7 @@ void ComputePendularLiquid::compute_vector() {
     if (region_ >= 0) domain->regions[region_]->prematch();
     for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & fixBit)) continue;
-        s[0] += film[static_cast<std::size_t>(i)];
+        films.add(film[static_cast<std::size_t>(i)]);
         minimum[0] = std::min(minimum[0], film[static_cast<std::size_t>(i)]);
         if (!inRegion(x[i])) continue;  // N_p and q_conv: the atoms of the region
         s[2] += 1.0;
@@ -61,7 +63,7 @@ void ComputePendularLiquid::compute_vector() {
         const int i = static_cast<int>(slots.first[k]), j = static_cast<int>(slots.second[k]);
         const auto& p = state[k];
         if (p.hasBridge) {
-            s[1] += p.bridgeVolume;
+            bridges.add(p.bridgeVolume);
             minimum[1] = std::min(minimum[1], p.bridgeVolume);
             if (!owned.contains(atom->tag[j])) s[5] += 1.0;  // j is a ghost of another rank
         }
@@ -78,6 +80,8 @@ void ComputePendularLiquid::compute_vector() {
         const double half = 0.5 * (p.rateI - p.rateJ);
         for (int c = 0; c < 3; ++c) s[7 + c] += half * d[c];
     }
+    s[0] = films.value();
+    s[1] = bridges.value();
     double g[13];
     MPI_Allreduce(s, g, 13, MPI_DOUBLE, MPI_SUM, world);
     double smallest[2];

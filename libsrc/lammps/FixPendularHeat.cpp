@@ -9,6 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/CompensatedSum.hpp"
 #include "lammps/LammpsHost.hpp"
 #include "lammps/StyleKeywords.hpp"
 #include "transfer/heat/HeatContext.hpp"
@@ -173,9 +174,10 @@ void FixPendularHeat::fillOutputs() {
 }
 
 double FixPendularHeat::thermalEnergy() const {
-    double local = 0.0;
+    core::CompensatedSum sum;
     for (int i = 0; i < atom->nlocal; ++i)
-        if (atom->mask[i] & groupbit) local += energyPerUnit(i) * value_[i];
+        if (atom->mask[i] & groupbit) sum.add(energyPerUnit(i) * value_[i]);
+    const double local = sum.value();
     double total = 0.0;
     MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
     return total;

@@ -17,6 +17,7 @@
 #include "cohesion/BridgeForceParameters.hpp"
 #include "cohesion/CapillaryModelRegistry.hpp"
 #include "cohesion/ViscousModelRegistry.hpp"
+#include "core/CompensatedSum.hpp"
 #include "lammps/LammpsHost.hpp"
 #include "lammps/StyleKeywords.hpp"
 #include "transfer/liquid/LiquidContext.hpp"
@@ -440,11 +441,12 @@ void FixPendularLiquid::fillOutputs() {
 }
 
 double FixPendularLiquid::totalLiquid() const {
-    double local = 0.0;
+    core::CompensatedSum sum;  // 10^6 films in a plain sum lose ~1e-11 of the balance
     for (int i = 0; i < atom->nlocal; ++i)
-        if (atom->mask[i] & groupbit) local += value_[i];
+        if (atom->mask[i] & groupbit) sum.add(value_[i]);
     for (std::size_t k = 0; k < state_.size(); ++k)
-        if (state_[k].hasBridge && countsPair(k)) local += state_[k].bridgeVolume;
+        if (state_[k].hasBridge && countsPair(k)) sum.add(state_[k].bridgeVolume);
+    const double local = sum.value();
     double total = 0.0;
     MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
     return total;

@@ -1,3 +1,4 @@
 # Tests of core.
-pendular_add_test_binary(coreTests SOURCES BlockOutputTest.cpp LeesEdwardsBoxTest.cpp ModelRegistryTest.cpp
-                         ParticlesTest.cpp LIBS pendular::pendular)
+pendular_add_test_binary(coreTests SOURCES BlockOutputTest.cpp CompensatedSumTest.cpp
+                         LeesEdwardsBoxTest.cpp ModelRegistryTest.cpp ParticlesTest.cpp
+                         LIBS pendular::pendular)

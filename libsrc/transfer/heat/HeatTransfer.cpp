@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/CompensatedSum.hpp"
 #include "transfer/BoxHost.hpp"
 #include "transfer/heat/HeatTransferImpl.hpp"
 
@@ -26,16 +27,12 @@ void HeatTransfer::apply(const HeatModel& model, core::Particles& p,
 
 double HeatTransfer::thermalEnergy(const core::Particles& p, double heatCapacity,
                                    double referenceTemperature) {
-    double sum = 0.0, carry = 0.0;  // Neumaier
+    core::CompensatedSum sum;
     const auto& theta = p.temperature();
     const auto& m = p.mass();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const double v = m[i] * heatCapacity * theta[i] * referenceTemperature;
-        const double t = sum + v;
-        carry += std::abs(sum) >= std::abs(v) ? (sum - t) + v : (v - t) + sum;
-        sum = t;
-    }
-    return sum + carry;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        sum.add(m[i] * heatCapacity * theta[i] * referenceTemperature);
+    return sum.value();
 }
 
 template void HeatTransfer::apply(const NoHeat&, core::Particles&, const core::LeesEdwardsBox&,

@@ -4,28 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pendular::transfer {
+#include "core/CompensatedSum.hpp"
 
-namespace {
-// Neumaier's compensated sum.
-struct CompensatedSum {
-    double sum = 0.0, carry = 0.0;
-    void add(double v) {
-        const double t = sum + v;
-        if (std::abs(sum) >= std::abs(v))
-            carry += (sum - t) + v;
-        else
-            carry += (v - t) + sum;
-        sum = t;
-    }
-    double value() const { return sum + carry; }
-};
-}  // namespace
+namespace pendular::transfer {
 
 LiquidInventory LiquidInventory::of(const core::Particles& particles,
                                     const neighbour::VerletList& list) {
     LiquidInventory inv;
-    CompensatedSum film, bridge;
+    core::CompensatedSum film, bridge;
     const auto& L = particles.liquid();
     for (std::size_t i = 0; i < L.size(); ++i) {
         film.add(L[i]);
