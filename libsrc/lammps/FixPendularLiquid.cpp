@@ -7,6 +7,7 @@
 #include <neighbor.h>
 #include <update.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -405,17 +406,25 @@ void FixPendularLiquid::applyReservoirs() {
     for (int i = 0; i < nlocal; ++i)
         if (reservoirs_.wasInLow(i)) dry_[static_cast<std::size_t>(i)] = 1.0;
     forwardToGhosts(dry_.data());
-    bool changed = false;
-    for (std::size_t k = 0; k < state_.size(); ++k) {
-        transfer::LiquidPairState& s = state_[k];
-        if (!s.hasBridge || s.bridgeVolume == 0.0) continue;
-        if (dry_[pairs_.first(k)] == 0.0 && dry_[pairs_.second(k)] == 0.0) continue;
-        if (countsPair(k)) removed += s.bridgeVolume;
-        s.bridgeVolume = 0.0;
-        changed = true;
+    // Only the slots of dry atoms are visited (most pairs have none); the emptied bridges are
+    // summed in slot order, as a pass over all slots would sum them.
+    emptied_.clear();
+    for (int a = 0; a < nall; ++a) {
+        if (dry_[static_cast<std::size_t>(a)] == 0.0) continue;
+        for (const std::uint32_t k :
+             pairs_.slotsOf(static_cast<std::uint32_t>(a), static_cast<std::size_t>(nall))) {
+            transfer::LiquidPairState& s = state_[k];
+            // A bridge with both atoms dry is emptied at the first and skipped at the second.
+            if (!s.hasBridge || s.bridgeVolume == 0.0) continue;
+            emptied_.emplace_back(k, s.bridgeVolume);
+            s.bridgeVolume = 0.0;
+        }
     }
+    std::sort(emptied_.begin(), emptied_.end());
+    for (const auto& [k, volume] : emptied_)
+        if (countsPair(k)) removed += volume;
     reservoirs_.bookRemoved(removed);
-    if (changed) pairs_.touch();
+    if (!emptied_.empty()) pairs_.touch();
 }
 
 void FixPendularLiquid::fillOutputs() {

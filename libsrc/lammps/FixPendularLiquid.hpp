@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cohesion/CapillaryModel.hpp"
@@ -131,6 +132,7 @@ private:
     // Reservoirs: wetRegion and dryRegion are reservoirs_'s high and low regions.
     bool dryBridges_ = true;
     std::vector<double> dry_;  // per atom (owned and ghosts): 1 in the dry region
+    std::vector<std::pair<std::uint32_t, double>> emptied_;  // slot, V_b of the dry bridges
 
     // Per atom: the partners (the films are value()); stale while state_ holds transfer steps
     // not yet copied to them (syncExtra).

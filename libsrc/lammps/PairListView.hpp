@@ -12,6 +12,7 @@
 // clang-format on
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "transfer/TransferHost.hpp"
@@ -41,13 +42,22 @@ public:
     bool countsPair(std::size_t k, int nlocal) const {
         return static_cast<int>(first_[k]) < nlocal;
     }
+    /// The slots of atom a (as first or second) in ascending order, for the nall atoms (owned
+    /// and ghosts) the list was built over; the index is made at the first call after a build.
+    std::span<const std::uint32_t> slotsOf(std::uint32_t a, std::size_t nall);
     /// Bytes held.
-    double memoryUsage() const { return 2.0 * sizeof(std::uint32_t) * first_.capacity(); }
+    double memoryUsage() const {
+        return sizeof(std::uint32_t) *
+               (2.0 * first_.capacity() + atomSlots_.capacity() + atomStart_.capacity());
+    }
 
 private:
     void finish();
+    void indexAtoms(std::size_t nall);
 
     std::vector<std::uint32_t> first_, second_;
+    // Per atom a: its slots are atomSlots_[atomStart_[a] .. atomStart_[a + 1]) (empty: stale).
+    std::vector<std::uint32_t> atomSlots_, atomStart_;
     transfer::PairSlots slots_;
     std::uint64_t revision_ = 0;
 };
