@@ -86,8 +86,7 @@ public:
     /// other references with the same test, e.g. DemSolver's inner pairs).
     static double displacementSquared(const Vec3& x, const Vec3& x0,
                                       const core::LeesEdwardsBox& box, double elapsed) {
-        const double ax =
-            (x.x() - x0.x()) - box.shearRate() * (x0.y() - 0.5 * box.length()) * elapsed;
+        const double ax = (x.x() - x0.x()) - box.meanVelocity(x0.y()) * elapsed;
         return box.minimumImageSquaredNorm(ax, x.y() - x0.y(), x.z() - x0.z());
     }
     /// The rebuild test of the class comment: whether a pair farther apart than cut − skin

@@ -6,7 +6,6 @@
 #include <variant>
 
 #include "cohesion/BridgeForce.hpp"
-#include "solver/PairScreening.hpp"
 
 namespace pendular::solver {
 
@@ -35,13 +34,12 @@ void BridgePass::run(const BridgePass& pass, const Input& in, const std::uint32_
         const std::uint32_t a = in.rows[k], b = in.nb[k];
         double dx = in.x[3 * a] - in.x[3 * b], dy = in.x[3 * a + 1] - in.x[3 * b + 1],
                dz = in.x[3 * a + 2] - in.x[3 * b + 2];
-        const double sy =
-            PairScreening::minimumImage(dx, dy, dz, in.length, in.halfLength, in.shift);
+        const double sy = in.box.minimumImage(dx, dy, dz);
         const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
         const Vec3 d(dx, dy, dz);
         const Vec3 normal = d / dist;
         Vec3 rv = in.vp[a] - in.vp[b];
-        rv.x() -= sy * in.imageVelocity;
+        rv.x() -= sy * in.box.imageVelocity();
         const cohesion::BridgeLane lane{.separation = dist - in.r[a] - in.r[b],
                                         .bridgeVolume = h.bridgeVolume,
                                         .ri = in.r[a],

@@ -6,6 +6,7 @@
 
 #include "cohesion/CapillaryModel.hpp"
 #include "cohesion/ViscousModel.hpp"
+#include "core/LeesEdwardsBox.hpp"
 #include "core/Vector.hpp"
 #include "neighbour/PairHistory.hpp"
 #include "solver/ForcePass.hpp"
@@ -36,8 +37,8 @@ public:
         const std::uint32_t* rows;  ///< i of each listed pair
         const std::uint32_t* nb;    ///< j of each listed pair
         const neighbour::PairHistory* hist;
-        const Vec3* vp;                                   ///< predicted velocities
-        double length, halfLength, shift, imageVelocity;  ///< the Lees–Edwards box
+        const Vec3* vp;            ///< predicted velocities
+        core::LeesEdwardsBox box;  ///< the domain
     };
     /// What apply() adds up with Stats.
     struct Sums {

@@ -364,10 +364,7 @@ void BasicDemSolver<Model>::pairRows(const Kernel& law, int tid, int threads, bo
                                 .rows = pairRow,
                                 .touched = touched_.data(),
                                 .hist = hist,
-                                .length = box_.length(),
-                                .halfLength = 0.5 * box_.length(),
-                                .shift = box_.offset(),
-                                .imageVelocity = box_.imageVelocity(),
+                                .box = box_,
                                 .near = nullptr,
                                 .nearDistance2 = nullptr,
                                 .range = range_,
@@ -432,10 +429,7 @@ void BasicDemSolver<Model>::pairRows(const Kernel& law, int tid, int threads, bo
                               .nb = nb,
                               .hist = hist,
                               .vp = vp,
-                              .length = screen.length,
-                              .halfLength = screen.halfLength,
-                              .shift = screen.shift,
-                              .imageVelocity = screen.imageVelocity},
+                              .box = screen.box},
                              f, bf, static_cast<std::uint32_t>(i1), Stats ? &bridgeSums : nullptr);
     BodyForcePass body(bodyAcceleration_, particles_.mass().data(), f);
     ForcePasses passes(contact, bridges, body);

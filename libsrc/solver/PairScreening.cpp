@@ -13,8 +13,8 @@ std::size_t PairScreening::screen(const Input& in, const std::uint32_t* __restri
     const std::uint32_t* __restrict nb = in.nb;
     const std::uint32_t* __restrict rows = in.rows;
     std::uint8_t* __restrict touched = in.touched;
-    const double length = in.length, halfLength = in.halfLength;
-    const double shift = in.shift, imageVelocity = in.imageVelocity;
+    const auto box = in.box;  // a local copy: its fields stay in registers
+    const double imageVelocity = box.imageVelocity();
     std::uint32_t* __restrict near = in.near;
     double* __restrict nearD2 = in.nearDistance2;
     const std::uint8_t* __restrict held = in.held;
@@ -47,7 +47,7 @@ std::size_t PairScreening::screen(const Input& in, const std::uint32_t* __restri
         }
         double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
                dz = x[3 * a + 2] - x[3 * b + 2];
-        const double sy = minimumImage(dx, dy, dz, length, halfLength, shift);
+        const double sy = box.minimumImage(dx, dy, dz);
         const double sum = r[a] + r[b];
         const double dd = dx * dx + dy * dy + dz * dz;
         batch[B::dx][m] = dx;
@@ -81,13 +81,13 @@ std::size_t PairScreening::selectInner(const Input& in, std::uint32_t k0, std::u
     const double* __restrict r = in.r;
     const std::uint32_t* __restrict nb = in.nb;
     const std::uint32_t* __restrict rows = in.rows;
-    const double length = in.length, halfLength = in.halfLength, shift = in.shift;
+    const auto box = in.box;  // a local copy: its fields stay in registers
     std::size_t m = 0;
     for (std::uint32_t k = k0; k < k1; ++k) {
         const std::size_t a = rows[k], b = nb[k];
         double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
                dz = x[3 * a + 2] - x[3 * b + 2];
-        minimumImage(dx, dy, dz, length, halfLength, shift);
+        box.minimumImage(dx, dy, dz);
         const double reach = r[a] + r[b] + cut;
         const bool inside = (dx * dx + dy * dy + dz * dz < reach * reach) | (in.held[k] != 0);
         o[m] = k;

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/LeesEdwardsBox.hpp"
 #include "core/Vector.hpp"
 #include "neighbour/PairHistory.hpp"
 #include "solver/ContactBatch.hpp"
@@ -14,7 +15,8 @@ namespace pendular::solver {
 /// the contact law needs: screen() finds the touching pairs of up to ContactBatch::capacity
 /// listed pairs (and, on request, those within the interaction range), selectInner() the
 /// listed pairs within an inner cut-off, gather() the touching pairs' velocities, radii, masses
-/// and springs. All use minimumImage(), a branch-free form of the Lees–Edwards minimum image.
+/// and springs. All use the box's branch-free minimum image (core::LeesEdwardsBox::minimumImage
+/// on components), inlined.
 /// The three are kept out of line (each call does a batch): inlined into one loop with the
 /// scatter, the compiler spilled most of the ~40 live pointers (docs/performance.md, "Pair loop
 /// in batches"). Stateless: Input holds pointers to the solver's arrays.
@@ -28,10 +30,10 @@ public:
         const std::uint32_t* rows;  ///< i of each listed pair
         std::uint8_t* touched;      ///< copy of PairHistory::touched, one byte per pair
         neighbour::PairHistory* hist;
-        double length, halfLength, shift, imageVelocity;  ///< the Lees–Edwards box
-        std::uint32_t* near;    ///< with Near: slots of the pairs within range of contact
-        double* nearDistance2;  ///< with Near: their |d|²
-        double range;           ///< the interaction range [m]
+        core::LeesEdwardsBox box;  ///< the domain (copied: its fields stay in registers)
+        std::uint32_t* near;       ///< with Near: slots of the pairs within range of contact
+        double* nearDistance2;     ///< with Near: their |d|²
+        double range;              ///< the interaction range [m]
         /// One byte per pair: 1 for a held pair (DemSolver::heldPairs()), which is near and
         /// inner whatever its distance.
         const std::uint8_t* held;
@@ -46,21 +48,6 @@ public:
     /// (docs/performance.md, "Prefetching"): far enough for a memory access to complete before
     /// the pair is screened, gathered and scattered (64 pairs take about 1 µs).
     static constexpr std::uint32_t prefetchAhead = 64;
-
-    /// core::LeesEdwardsBox::minimumImage of d = (dx, dy, dz) without branches on the data (the
-    /// same operations: ±1 and 0 factors make the shifts exact, so the result is the same bit
-    /// for bit). Returns the y image factor (+1: the image below).
-    [[gnu::always_inline]] static inline double minimumImage(double& dx, double& dy, double& dz,
-                                                             double length, double halfLength,
-                                                             double shift) {
-        const double sy = dy > halfLength ? 1.0 : (dy < -halfLength ? -1.0 : 0.0);
-        dy -= sy * length;
-        dx -= sy * shift;
-        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
-        dx -= dx > halfLength ? length : (dx < -halfLength ? -length : 0.0);
-        dz -= dz > halfLength ? length : (dz < -halfLength ? -length : 0.0);
-        return sy;
-    }
 
     /// Screens the listed pairs slots[q] for q in [q0, q1) (slots null: pairs q0..q1−1; at most
     /// ContactBatch::capacity): writes d, |d|², r_i + r_j and the image velocity of every pair

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include "core/LeesEdwardsBox.hpp"
 
@@ -166,6 +168,57 @@ TEST(LeesEdwardsBox, MinimumImageAcrossTheShearedBoundary) {
     Vec3 plainSep = xi - xj;
     plain.minimumImage(plainSep);
     EXPECT_GT(plainSep.norm(), 0.25 * kH);
+}
+
+/// The minimum image as plain branches, one image shift at a time (the reference the pair loop's
+/// branch-free form must reproduce bit for bit).
+void branchedImage(double h, double offset, double gamma, double& dx, double& dy, double& dz,
+                   double& dvx) {
+    if (dy > 0.5 * h) {
+        dy -= h;
+        dx -= offset;
+        dvx -= gamma * h;
+    } else if (dy < -0.5 * h) {
+        dy += h;
+        dx += offset;
+        dvx += gamma * h;
+    }
+    for (int k = 0; k < 2; ++k) {
+        if (dx > 0.5 * h)
+            dx -= h;
+        else if (dx < -0.5 * h)
+            dx += h;
+    }
+    if (dz > 0.5 * h)
+        dz -= h;
+    else if (dz < -0.5 * h)
+        dz += h;
+}
+
+TEST(LeesEdwardsBox, BranchFreeMinimumImageEqualsThePlainBranchesBitForBit) {
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), o(0.0, 1.0);
+    for (int k = 0; k < 20000; ++k) {
+        const double gamma = k % 3 == 0 ? -kGamma : kGamma;
+        LeesEdwardsBox box(kH, gamma);
+        box.setOffset(o(rng) * kH);
+        // Differences of positions in [0, H): every component in (−H, H), some at ±H/2 and ±0.
+        double dx = u(rng) * kH, dy = u(rng) * kH, dz = u(rng) * kH;
+        if (k % 7 == 0) dy = (k % 2 ? 0.5 : -0.5) * kH;
+        if (k % 11 == 0) dy = k % 2 ? 0.0 : -0.0;
+        double ex = dx, ey = dy, ez = dz, ev = k % 5 == 0 ? -0.0 : u(rng);
+        const double v0 = ev;
+        branchedImage(kH, box.offset(), gamma, ex, ey, ez, ev);
+        double fx = dx, fy = dy, fz = dz, fv = v0;
+        box.minimumImage(fx, fy, fz, fv);
+        const double sy = box.minimumImage(dx, dy, dz);
+        for (const auto& [got, want] : std::initializer_list<std::pair<double, double>>{
+                 {dx, ex}, {dy, ey}, {dz, ez}, {fx, ex}, {fy, ey}, {fz, ez}, {fv, ev}}) {
+            ASSERT_EQ(std::signbit(got), std::signbit(want)) << k;
+            ASSERT_EQ(got, want) << k;
+        }
+        ASSERT_EQ(v0 - sy * box.imageVelocity(), ev) << k;
+    }
 }
 
 TEST(LeesEdwardsBox, MinimumImageMatchesBruteForceOverImages) {

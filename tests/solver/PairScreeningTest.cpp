@@ -1,7 +1,7 @@
-// Tests of solver::PairScreening: its branch-free minimum image equals core::LeesEdwardsBox's bit
-// for bit; screen() finds exactly the touching pairs (and the near pairs) of a random sheared bed,
-// with or without prefetching and through a slot list, and resets the pairs that stopped
-// touching; selectInner() keeps exactly the pairs within its cut; gather() copies the inputs.
+// Tests of solver::PairScreening: screen() finds exactly the touching pairs (and the near pairs) of
+// a random sheared bed, with or without prefetching and through a slot list, and resets the pairs
+// that stopped touching; selectInner() keeps exactly the pairs within its cut; gather() copies the
+// inputs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,26 +19,6 @@ namespace {
 using B = ContactBatch;
 using test::kD;
 using test::RandomBed;
-
-TEST(PairScreening, MinimumImageEqualsTheBoxBitForBit) {
-    const double h = 7.3e-3;
-    std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> u(-1.0, 1.0), o(0.0, 1.0);
-    for (int k = 0; k < 20000; ++k) {
-        core::LeesEdwardsBox box(h, 15.0);
-        box.setOffset(o(rng) * h);
-        // Differences of positions in [0, H): every component in (−H, H), some near ±H/2.
-        double dx = u(rng) * h, dy = u(rng) * h, dz = u(rng) * h;
-        if (k % 7 == 0) dy = (k % 2 ? 0.5 : -0.5) * h;
-        double ex = dx, ey = dy, ez = dz, dvx = 0.0;
-        box.minimumImage(ex, ey, ez, dvx);
-        const double sy = PairScreening::minimumImage(dx, dy, dz, h, 0.5 * h, box.offset());
-        ASSERT_EQ(dx, ex) << k;
-        ASSERT_EQ(dy, ey) << k;
-        ASSERT_EQ(dz, ez) << k;
-        ASSERT_EQ(-sy * box.imageVelocity(), dvx) << k;
-    }
-}
 
 /// Runs screen() over every listed pair in batches, as the pair loop does (slots: null for
 /// every pair, else the slots screened); returns the list slots of the touching pairs, in order,
