@@ -10,7 +10,7 @@ namespace pendular::core {
 /// A domain: the region with its boundaries, as the solver, the lists, the measures and the
 /// writers use it. The Lees–Edwards box is the one implementation today; the wall-bounded shear
 /// cell of issue 26 is to be the second. Flow x, gradient y, vorticity z.
-/// - minimum image of a separation: minimumImage(dx, dy, dz) in the pair loop's batches (no
+/// - minimum image of a separation: batchMinimumImage(dx, dy, dz) in the pair loop's batches (no
 ///   branch on the data; returns the y image factor sy), minimumImage(d) and
 ///   minimumImage(d, dvx) elsewhere, squaredDistance(a, b);
 /// - wrap of a position that left the domain, with the velocity remap across the boundary:
@@ -23,7 +23,7 @@ namespace pendular::core {
 /// - its time: shearRate(), offset(), advance(dt), setOffset() (strain and restart).
 template <class D>
 concept Domain = requires(const D& d, D& m, Vec3& x, Vec3& v, double& c, double y) {
-    { d.minimumImage(c, c, c) } -> std::same_as<double>;
+    { d.batchMinimumImage(c, c, c) } -> std::same_as<double>;
     { d.minimumImage(c, c, c, c) } -> std::same_as<void>;
     { d.minimumImage(x) } -> std::same_as<void>;
     { d.minimumImage(x, c) } -> std::same_as<void>;

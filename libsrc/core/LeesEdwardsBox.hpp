@@ -36,17 +36,40 @@ public:
 
     /// The same on the components (for loops that keep them in registers: a Vec3 written by
     /// its components and read whole stalls the load on the stores).
+    /// Branches, not the batch form below: the list build's candidates rarely cross y = 0 or H,
+    /// so the branches predict well (the batch form made the builds 28 % slower).
     void minimumImage(double& dx, double& dy, double& dz, double& dvx) const {
-        const double sy = minimumImage(dx, dy, dz);
-        if (sy != 0.0) dvx -= sy * (gamma_ * h_);
+        if (dy > halfH_) {
+            dy -= h_;
+            dx -= offset_;
+            dvx -= gamma_ * h_;
+        } else if (dy < -halfH_) {
+            dy += h_;
+            dx += offset_;
+            dvx += gamma_ * h_;
+        }
+        // After the shift |dx| < 2H.
+        if (dx > halfH_)
+            dx -= h_;
+        else if (dx < -halfH_)
+            dx += h_;
+        if (dx > halfH_)
+            dx -= h_;
+        else if (dx < -halfH_)
+            dx += h_;
+        if (dz > halfH_)
+            dz -= h_;
+        else if (dz < -halfH_)
+            dz += h_;
     }
 
-    /// The minimum image of d = (dx, dy, dz) without velocity and without branches on the data,
-    /// for the pair loop's batches (solver::PairScreening): through y it shifts by ∓H and ∓Δ,
-    /// then x (|dx| < 2H after the shift, so twice) and z by ∓H. The ±1 and 0 factors make the
-    /// shifts exact. Returns the y image factor sy (+1: the image below); the image velocity of
-    /// the pair is −sy γH. The one coding of the minimum image: every other form calls it.
-    [[gnu::always_inline]] inline double minimumImage(double& dx, double& dy, double& dz) const {
+    /// The same minimum image of d = (dx, dy, dz) without velocity and without branches on the
+    /// data, for the pair loop's batches (solver::PairScreening, solver::BridgePass), which keep
+    /// the components in registers and vectorise. The ±1 and 0 factors make the shifts exact, so
+    /// it equals the branched form bit for bit (tested).
+    /// Returns the y image factor sy (+1: the image below); the pair's image velocity is −sy γH.
+    [[gnu::always_inline]] inline double batchMinimumImage(double& dx, double& dy,
+                                                           double& dz) const {
         const double sy = dy > halfH_ ? 1.0 : (dy < -halfH_ ? -1.0 : 0.0);
         dy -= sy * h_;
         dx -= sy * offset_;
@@ -58,7 +81,8 @@ public:
 
     /// |d|² of the minimum image of d = (dx, dy, dz) (on components, in registers).
     double minimumImageSquaredNorm(double dx, double dy, double dz) const {
-        minimumImage(dx, dy, dz);
+        double unused = 0.0;
+        minimumImage(dx, dy, dz, unused);
         return dx * dx + dy * dy + dz * dz;
     }
 
@@ -68,7 +92,10 @@ public:
     }
 
     /// Minimum image without velocity.
-    void minimumImage(Vec3& d) const { minimumImage(d.x(), d.y(), d.z()); }
+    void minimumImage(Vec3& d) const {
+        double dvx = 0.0;
+        minimumImage(d, dvx);
+    }
 
     /// Maps a particle that left the box back in: through y = H it re-enters at y − H with
     /// x − Δ and v_x − γH; through y = 0 the reverse; x and z are plainly periodic.

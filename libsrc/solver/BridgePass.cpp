@@ -34,7 +34,7 @@ void BridgePass::run(const BridgePass& pass, const Input& in, const std::uint32_
         const std::uint32_t a = in.rows[k], b = in.nb[k];
         double dx = in.x[3 * a] - in.x[3 * b], dy = in.x[3 * a + 1] - in.x[3 * b + 1],
                dz = in.x[3 * a + 2] - in.x[3 * b + 2];
-        const double sy = in.box.minimumImage(dx, dy, dz);
+        const double sy = in.box.batchMinimumImage(dx, dy, dz);
         const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
         const Vec3 d(dx, dy, dz);
         const Vec3 normal = d / dist;

@@ -47,7 +47,7 @@ std::size_t PairScreening::screen(const Input& in, const std::uint32_t* __restri
         }
         double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
                dz = x[3 * a + 2] - x[3 * b + 2];
-        const double sy = box.minimumImage(dx, dy, dz);
+        const double sy = box.batchMinimumImage(dx, dy, dz);
         const double sum = r[a] + r[b];
         const double dd = dx * dx + dy * dy + dz * dz;
         batch[B::dx][m] = dx;
@@ -87,7 +87,7 @@ std::size_t PairScreening::selectInner(const Input& in, std::uint32_t k0, std::u
         const std::size_t a = rows[k], b = nb[k];
         double dx = x[3 * a] - x[3 * b], dy = x[3 * a + 1] - x[3 * b + 1],
                dz = x[3 * a + 2] - x[3 * b + 2];
-        box.minimumImage(dx, dy, dz);
+        box.batchMinimumImage(dx, dy, dz);
         const double reach = r[a] + r[b] + cut;
         const bool inside = (dx * dx + dy * dy + dz * dz < reach * reach) | (in.held[k] != 0);
         o[m] = k;

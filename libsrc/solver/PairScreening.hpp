@@ -15,8 +15,8 @@ namespace pendular::solver {
 /// the contact law needs: screen() finds the touching pairs of up to ContactBatch::capacity
 /// listed pairs (and, on request, those within the interaction range), selectInner() the
 /// listed pairs within an inner cut-off, gather() the touching pairs' velocities, radii, masses
-/// and springs. All use the box's branch-free minimum image (core::LeesEdwardsBox::minimumImage
-/// on components), inlined.
+/// and springs. All use the box's branch-free minimum image
+/// (core::LeesEdwardsBox::batchMinimumImage), inlined.
 /// The three are kept out of line (each call does a batch): inlined into one loop with the
 /// scatter, the compiler spilled most of the ~40 live pointers (docs/performance.md, "Pair loop
 /// in batches"). Stateless: Input holds pointers to the solver's arrays.
@@ -65,7 +65,7 @@ public:
                                                 std::uint32_t* __restrict slot,
                                                 std::size_t& nearCount);
 
-    /// The inner pairs of slots [k0, k1): those with |d| < r_i + r_j + cut (minimumImage) and
+    /// The inner pairs of slots [k0, k1): those with |d| < r_i + r_j + cut (batchMinimumImage) and
     /// the held ones, written to o (ascending; room for k1 − k0) and counted. A pair left out
     /// cannot touch; one that touched at the last step (it cannot have moved that far in a step,
     /// but nothing else would reset it) is reset as screen() resets a pair that stopped touching.

@@ -211,7 +211,7 @@ TEST(LeesEdwardsBox, BranchFreeMinimumImageEqualsThePlainBranchesBitForBit) {
         branchedImage(kH, box.offset(), gamma, ex, ey, ez, ev);
         double fx = dx, fy = dy, fz = dz, fv = v0;
         box.minimumImage(fx, fy, fz, fv);
-        const double sy = box.minimumImage(dx, dy, dz);
+        const double sy = box.batchMinimumImage(dx, dy, dz);
         for (const auto& [got, want] : std::initializer_list<std::pair<double, double>>{
                  {dx, ex}, {dy, ey}, {dz, ez}, {fx, ex}, {fy, ey}, {fz, ez}, {fv, ev}}) {
             ASSERT_EQ(std::signbit(got), std::signbit(want)) << k;
