@@ -64,7 +64,7 @@ public:
     }
 
     /// The same minimum image of d = (dx, dy, dz) without velocity and without branches on the
-    /// data, for the pair loop's batches (solver::PairScreening, solver::BridgePass), which keep
+    /// data, for the pair loop's batches (solver::PairScreening and the bridge pass), which keep
     /// the components in registers and vectorise. The ±1 and 0 factors make the shifts exact, so
     /// it equals the branched form bit for bit (tested).
     /// Returns the y image factor sy (+1: the image below); the pair's image velocity is −sy γH.
