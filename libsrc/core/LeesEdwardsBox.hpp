@@ -1,6 +1,7 @@
 // Cubic periodic box with Lees–Edwards shear boundaries in y (docs/physics.md §2).
 #pragma once
 
+#include "core/Domain.hpp"
 #include "core/Vector.hpp"
 
 namespace pendular::core {
@@ -35,6 +36,8 @@ public:
 
     /// The same on the components (for loops that keep them in registers: a Vec3 written by
     /// its components and read whole stalls the load on the stores).
+    /// Branches, not the batch form below: the list build's candidates rarely cross y = 0 or H,
+    /// so the branches predict well (the batch form made the builds 28 % slower).
     void minimumImage(double& dx, double& dy, double& dz, double& dvx) const {
         if (dy > halfH_) {
             dy -= h_;
@@ -58,6 +61,22 @@ public:
             dz -= h_;
         else if (dz < -halfH_)
             dz += h_;
+    }
+
+    /// The same minimum image of d = (dx, dy, dz) without velocity and without branches on the
+    /// data, for the pair loop's batches (solver::PairScreening and the bridge pass), which keep
+    /// the components in registers and vectorise. The ±1 and 0 factors make the shifts exact, so
+    /// it equals the branched form bit for bit (tested).
+    /// Returns the y image factor sy (+1: the image below); the pair's image velocity is −sy γH.
+    [[gnu::always_inline]] inline double batchMinimumImage(double& dx, double& dy,
+                                                           double& dz) const {
+        const double sy = dy > halfH_ ? 1.0 : (dy < -halfH_ ? -1.0 : 0.0);
+        dy -= sy * h_;
+        dx -= sy * offset_;
+        dx -= dx > halfH_ ? h_ : (dx < -halfH_ ? -h_ : 0.0);
+        dx -= dx > halfH_ ? h_ : (dx < -halfH_ ? -h_ : 0.0);
+        dz -= dz > halfH_ ? h_ : (dz < -halfH_ ? -h_ : 0.0);
+        return sy;
     }
 
     /// |d|² of the minimum image of d = (dx, dy, dz) (on components, in registers).
@@ -92,5 +111,7 @@ private:
     double gamma_;
     double offset_ = 0.0;
 };
+
+static_assert(Domain<LeesEdwardsBox>, "the Lees–Edwards box is a Domain");
 
 }  // namespace pendular::core
